@@ -1,0 +1,10 @@
+add_library(marsim_sim
+  flight.cc frames.cc ini.cc rk_propagator.cc run.cc scenario.cc solve.cc summary.cc
+  rk/tableau.cc)
+target_include_directories(marsim_sim PUBLIC ${MARSIM_SOURCE_DIR})
+target_link_libraries(marsim_sim PUBLIC marsim_atmosphere Boost::headers ${QUADMATH_LIBRARY})
+
+add_executable(marsim-solo marsim_solo.cc)
+target_link_libraries(marsim-solo PRIVATE marsim_sim Boost::program_options)
+
+add_subdirectory(test)

@@ -1,0 +1,68 @@
+#include "sim/flight.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "atmosphere/standin.h"
+#include "atmosphere/table.h"
+#include "sim/frames.h"
+
+namespace marsim {
+
+FlightSetup prepare_flight(const Scenario& sc) {
+  FlightSetup f;
+  f.scenario = sc;
+  f.model.planet = sc.planet;
+  f.model.vehicle = sc.vehicle;
+  if (sc.vehicle.drag && sc.atmosphere.enabled) {
+    const auto columns = atmosphere::read_table(sc.atmosphere.table);
+    const double r_star = kMolarGas_J_molK / kMolarMassMars_kg_mol;
+    f.atmosphere = std::make_shared<atmosphere::Profile>(atmosphere::spline_profile(
+        columns.front(), sc.atmosphere.stride, sc.planet.mu_m3_s2, sc.planet.radius_m, r_star,
+        kGammaMarsAir));
+    f.model.atmosphere = f.atmosphere.get();
+  }
+  f.x0 = launch_state(sc.launch, sc.planet, sc.vehicle.mass_kg);
+  f.burn_command.engine_on = true;
+  f.burn_command.mode = ThrustMode::kGimbal;
+  f.burn_command.eps_rad = sc.burn.eps_deg * kDegToRad;
+  f.burn_command.psi_rad = sc.burn.psi_deg * kDegToRad;
+  const double mdot = sc.vehicle.mass_flow_kg_s();
+  const double t_exhaust = (sc.vehicle.mass_kg - sc.vehicle.dry_mass_kg) / mdot;
+  f.burn_end_s = std::min(sc.burn.duration_s, t_exhaust);
+
+  StopRequest& cs = f.coast_stop;
+  cs.t_end_s = sc.coast.max_time_s;
+  cs.impact_altitude_m = sc.launch.altitude_km * 1e3 - 1.0;
+  switch (sc.coast.until) {
+    case CoastUntil::kApoapsis: cs.at_apoapsis = true; break;
+    case CoastUntil::kAltitude: {
+      cs.at_altitude = true;
+      cs.altitude_m = sc.coast.altitude_km * 1e3;
+      cs.altitude_direction = 0;
+      break;
+    }
+    case CoastUntil::kTime: cs.t_end_s = sc.coast.time_s; break;
+  }
+  return f;
+}
+
+Circularisation circularise(const FlightSetup& setup, const State& x) {
+  const auto& sc = setup.scenario;
+  const Vec3<double> r{x[0], x[1], x[2]}, v{x[3], x[4], x[5]};
+  const double rn = norm(r);
+  const double v_r = dot(v, r) / rn;
+  const double v_h = norm(v - r * (v_r / rn));
+  const double v2 = std::sqrt(sc.planet.mu_m3_s2 / rn);
+  Circularisation c;
+  if (sc.target.inclination_deg && sc.target.plane_change)
+    c.plane_change_deg = *sc.target.inclination_deg - inclination_deg(x);
+  const double di = c.plane_change_deg * kDegToRad;
+  // |v_target - v| with v_target horizontal, turned by di from v's plane.
+  c.dv_m_s = std::sqrt(std::max(0.0, v_r * v_r + v_h * v_h + v2 * v2 - 2.0 * v_h * v2 * std::cos(di)));
+  c.propellant_kg = x[6] * (1.0 - std::exp(-c.dv_m_s / (kG0_m_s2 * sc.vehicle.isp_s)));
+  c.mass_after_kg = x[6] - c.propellant_kg;
+  return c;
+}
+
+}  // namespace marsim

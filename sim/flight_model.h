@@ -1,0 +1,193 @@
+// The 3DOF point-mass flight model (model.md), written once as a template
+// over the scalar type: double and float128 for evaluation, taylor::Expr for
+// recording the tape the Taylor integrator expands.
+//
+// State x = (r_I [m], v_I [m/s], m [kg]) in the inertial Mars-centred frame I.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "atmosphere/profile.h"
+#include "sim/constants.h"
+#include "sim/drag.h"
+#include "sim/vec3.h"
+
+namespace marsim {
+
+inline constexpr int kStateSize = 7;
+template <class S>
+using StateT = std::array<S, kStateSize>;
+using State = StateT<double>;
+
+struct Planet {
+  double mu_m3_s2 = kMuMars_m3_s2;
+  double radius_m = kRadiusMola_m;
+  double omega_rad_s = kOmegaMars_rad_s;
+};
+
+struct Vehicle {
+  double thrust_N = 0.0;
+  double isp_s = 0.0;
+  double mass_kg = 0.0;      // lift-off mass
+  double dry_mass_kg = 0.0;  // the engine stops when the mass reaches it
+  double reference_area_m2 = kAreaMav_m2;
+  bool drag = true;
+
+  double mass_flow_kg_s() const { return thrust_N / (kG0_m_s2 * isp_s); }
+};
+
+// How the thrust is pointed (model.md, Frames).
+enum class ThrustMode {
+  kGimbal,    // eps_T, psi_T relative to the trajectory frame B of V_G
+  kAttitude,  // pitch above the local horizontal, azimuth from north
+};
+
+struct ThrustCommand {
+  bool engine_on = false;
+  double throttle = 1.0;  // scales thrust and mass flow together
+  ThrustMode mode = ThrustMode::kGimbal;
+  double eps_rad = 0.0;    // gimbal: thrust elevation (up positive)
+  double psi_rad = 0.0;    // gimbal: thrust azimuth (right of velocity positive)
+  double pitch_rad = 0.0;  // attitude: above local horizontal
+  double azimuth_rad = 0.0;  // attitude: from north, clockwise
+};
+
+struct FlightModel {
+  Planet planet;
+  Vehicle vehicle;
+  const atmosphere::Profile* atmosphere = nullptr;  // null: vacuum
+  DragTable drag;
+};
+
+// The pieces of the model that are only piecewise smooth: the atmosphere
+// region (-1 below, n above, else section) and the C_D segment in Mach.
+struct Regime {
+  int atmosphere = 0;
+  int drag = 0;
+  bool operator==(const Regime& o) const {
+    return atmosphere == o.atmosphere && drag == o.drag;
+  }
+};
+
+// Picks the regime from the values (for evaluation at a point).
+template <class S>
+struct SelectByValue {
+  const FlightModel* model;
+  Regime chosen{};
+  int atmosphere(const S& h_m) {
+    return chosen.atmosphere = model->atmosphere->index(static_cast<double>(h_m));
+  }
+  int drag(const S& mach) {
+    return chosen.drag = model->drag.segment(static_cast<double>(mach));
+  }
+};
+
+// Holds the regime fixed (for recording a tape valid inside one regime).
+struct SelectFixed {
+  Regime regime;
+  template <class S>
+  int atmosphere(const S&) { return regime.atmosphere; }
+  template <class S>
+  int drag(const S&) { return regime.drag; }
+};
+
+// Quantities whose zeros end steps or phases.
+template <class S>
+struct Observables {
+  S altitude_m;  // |r| - R
+  S mach;        // 0 without drag (vacuum or drag off)
+  S r_dot_v;     // r . v [m^2/s]: zero at apoapsis and periapsis
+};
+
+// dx/dt for state x at time t under command cmd.
+template <class S, class Select>
+Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Select& sel,
+                          const S& t, const S* x, S* dxdt) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  (void)t;
+  const Vec3<S> r{x[0], x[1], x[2]};
+  const Vec3<S> v{x[3], x[4], x[5]};
+  const S m = x[6];
+
+  const S r2 = dot(r, r);
+  const S r_norm = sqrt(r2);
+  const S mu_over_r3 = S(fm.planet.mu_m3_s2) / (r2 * r_norm);
+  Vec3<S> a = r * (-mu_over_r3);
+
+  // Ground-relative velocity V_G = v - Omega x r, Omega = (0, 0, w).
+  const S w(fm.planet.omega_rad_s);
+  const Vec3<S> vg{v.x + w * r.y, v.y - w * r.x, v.z};
+  const S vg2 = dot(vg, vg);
+
+  Observables<S> obs{r_norm - S(fm.planet.radius_m), S(0), dot(r, v)};
+  // The atmosphere acts on the flight only through drag.
+  const bool with_drag = fm.atmosphere != nullptr && fm.vehicle.drag;
+  const bool need_vg_norm = with_drag || (cmd.engine_on && cmd.mode == ThrustMode::kGimbal);
+  S vg_norm(0);
+  if (need_vg_norm) vg_norm = sqrt(vg2);
+
+  if (with_drag) {
+    const int region = sel.atmosphere(obs.altitude_m);
+    S temp_K, rho;
+    fm.atmosphere->eval(region, obs.altitude_m, temp_K, rho);
+    const S sound = sqrt(S(fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK) * temp_K);
+    obs.mach = vg_norm / sound;
+    const int seg = sel.drag(obs.mach);
+    const S cd = fm.drag.eval(seg, obs.mach);
+    // D/m x_B = 0.5 rho S C_D |V_G| V_G / m
+    const S k = S(-0.5 * fm.vehicle.reference_area_m2) * rho * cd * vg_norm / m;
+    a = a + vg * k;
+  }
+
+  S mdot(0);
+  if (cmd.engine_on) {
+    const S accel = S(cmd.throttle * fm.vehicle.thrust_N) / m;
+    Vec3<S> u;
+    if (cmd.mode == ThrustMode::kGimbal) {
+      // x_B = V_G/|V_G|, y_B = (V_G x r)/|V_G x r|, z_B = x_B x y_B.
+      const Vec3<S> n = cross(vg, r);
+      const S n_norm = sqrt(dot(n, n));
+      const Vec3<S> xb = vg / vg_norm;
+      const Vec3<S> yb = n / n_norm;
+      const Vec3<S> zb = cross(xb, yb);
+      const double ce = std::cos(cmd.eps_rad), se = std::sin(cmd.eps_rad);
+      const double cp = std::cos(cmd.psi_rad), sp = std::sin(cmd.psi_rad);
+      u = xb * S(cp * ce) + yb * S(sp * ce) - zb * S(se);
+    } else {
+      // NED at the vehicle: north, east, up from r.
+      const S rho_xy = sqrt(r.x * r.x + r.y * r.y);
+      const Vec3<S> up = r / r_norm;
+      const Vec3<S> east{-r.y / rho_xy, r.x / rho_xy, S(0)};
+      const Vec3<S> north = cross(up, east);
+      const double ct = std::cos(cmd.pitch_rad), st = std::sin(cmd.pitch_rad);
+      const double ca = std::cos(cmd.azimuth_rad), sa = std::sin(cmd.azimuth_rad);
+      u = north * S(ct * ca) + east * S(ct * sa) + up * S(st);
+    }
+    a = a + u * accel;
+    mdot = S(-cmd.throttle * fm.vehicle.mass_flow_kg_s());
+  }
+
+  dxdt[0] = v.x;
+  dxdt[1] = v.y;
+  dxdt[2] = v.z;
+  dxdt[3] = a.x;
+  dxdt[4] = a.y;
+  dxdt[5] = a.z;
+  dxdt[6] = mdot;
+  return obs;
+}
+
+// Convenience: dx/dt at a point, regime chosen by value.
+template <class S>
+Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, const S& t,
+                          const S* x, S* dxdt, Regime* regime = nullptr) {
+  SelectByValue<S> sel{&fm};
+  auto obs = flight_rhs(fm, cmd, sel, t, x, dxdt);
+  if (regime) *regime = sel.chosen;
+  return obs;
+}
+
+}  // namespace marsim

@@ -1,0 +1,49 @@
+// A small INI reader that remembers where every value came from, so that
+// every error names the file, the line and the key.
+#pragma once
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace marsim {
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct IniValue {
+  std::string text;
+  std::string origin;  // "file:line" or "--set"
+  bool used = false;
+};
+
+class Ini {
+ public:
+  // Throws ConfigError for a malformed line or a duplicate key.
+  static Ini parse_file(const std::string& path);
+  static Ini parse_string(const std::string& text, const std::string& name);
+
+  // Applies "section.key=value"; the key must name a known section.
+  void set(const std::string& assignment);
+
+  bool has(const std::string& section, const std::string& key) const;
+  // The value, marked as used; throws if missing.
+  IniValue& get(const std::string& section, const std::string& key);
+  IniValue* find(const std::string& section, const std::string& key);
+  bool has_section(const std::string& section) const { return data_.count(section) > 0; }
+  std::string where(const std::string& section) const;
+  const std::string& name() const { return name_; }
+
+  // Throws for a section not in `known` and for any key no getter asked for.
+  void reject_unused(const std::set<std::string>& known) const;
+
+ private:
+  std::string name_;
+  std::map<std::string, std::map<std::string, IniValue>> data_;
+  std::map<std::string, std::string> section_origin_;
+};
+
+}  // namespace marsim

@@ -1,0 +1,66 @@
+// What every integrator offers the flight phases: propagate the state under
+// a constant command until a time, or until a stop event (apoapsis, an
+// altitude crossing, impact), whichever comes first.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "sim/flight_model.h"
+
+namespace marsim {
+
+enum class StopReason { kTime, kApoapsis, kAltitude, kImpact };
+const char* to_string(StopReason r);
+
+struct StopRequest {
+  double t_end_s = HUGE_VAL;
+  bool at_apoapsis = false;          // r.v falls through zero
+  bool at_altitude = false;          // altitude crosses altitude_m ...
+  double altitude_m = 0.0;
+  int altitude_direction = 0;        // ... rising (+1), falling (-1), either (0)
+  bool at_impact = true;             // altitude falls through impact_altitude_m
+  double impact_altitude_m = -1e4;
+};
+
+template <class S>
+struct Stop {
+  S t;
+  StateT<S> x;
+  StopReason reason;
+};
+
+struct IntegratorStats {
+  long steps = 0;        // accepted steps
+  long rejected = 0;     // rejected steps (step-size control)
+  long rhs_evals = 0;    // right-hand-side evaluations (TSI: tape sweeps)
+  long event_steps = 0;  // steps shortened to end on an event or a knot
+  void add(const IntegratorStats& o) {
+    steps += o.steps; rejected += o.rejected; rhs_evals += o.rhs_evals;
+    event_steps += o.event_steps;
+  }
+};
+
+template <class S>
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  // Called after every accepted step that ends at (t, x).
+  virtual void on_step(const S& t, const StateT<S>& x) = 0;
+};
+
+template <class S>
+class Propagator {
+ public:
+  virtual ~Propagator() = default;
+  virtual Stop<S> propagate(const ThrustCommand& cmd, const S& t0, const StateT<S>& x0,
+                            const StopRequest& stop, StepObserver<S>* observer) = 0;
+  virtual std::string name() const = 0;
+  const IntegratorStats& stats() const { return stats_; }
+  void reset_stats() { stats_ = IntegratorStats{}; }
+
+ protected:
+  IntegratorStats stats_;
+};
+
+}  // namespace marsim

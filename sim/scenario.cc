@@ -1,0 +1,229 @@
+#include "sim/scenario.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+namespace marsim {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(Ini& ini) : ini_(ini) {}
+
+  [[noreturn]] void fail(const IniValue& v, const std::string& section, const std::string& key,
+                         const std::string& what) const {
+    throw ConfigError(v.origin + ": [" + section + "] " + key + ": " + what);
+  }
+
+  double number(const IniValue& v, const std::string& s, const std::string& k) const {
+    const char* b = v.text.c_str();
+    char* e = nullptr;
+    errno = 0;
+    const double x = std::strtod(b, &e);
+    if (v.text.empty() || e == b || *e != '\0' || errno == ERANGE || !std::isfinite(x))
+      fail(v, s, k, "'" + v.text + "' is not a number");
+    return x;
+  }
+
+  double req(const std::string& s, const std::string& k) { return number(ini_.get(s, k), s, k); }
+  double opt(const std::string& s, const std::string& k, double def) {
+    IniValue* v = ini_.find(s, k);
+    return v ? number(*v, s, k) : def;
+  }
+  std::optional<double> maybe(const std::string& s, const std::string& k) {
+    IniValue* v = ini_.find(s, k);
+    if (!v) return std::nullopt;
+    return number(*v, s, k);
+  }
+  bool flag(const std::string& s, const std::string& k, bool def) {
+    IniValue* v = ini_.find(s, k);
+    if (!v) return def;
+    if (v->text == "on" || v->text == "true" || v->text == "yes" || v->text == "1") return true;
+    if (v->text == "off" || v->text == "false" || v->text == "no" || v->text == "0") return false;
+    fail(*v, s, k, "'" + v->text + "' is not on/off");
+  }
+  // Checks lo <= x <= hi (open bounds when strict).
+  void range(double x, const std::string& s, const std::string& k, double lo, double hi,
+             bool strict_lo = false, const char* why = nullptr) {
+    const bool ok = (strict_lo ? x > lo : x >= lo) && x <= hi;
+    if (!ok)
+      bad(s, k, why ? why : ("must be in " + std::string(strict_lo ? "(" : "[") + fmt(lo) + ", " +
+                             fmt(hi) + "]"));
+  }
+  [[noreturn]] void bad(const std::string& s, const std::string& k, const std::string& what) {
+    IniValue* v = ini_.find(s, k);
+    if (v) fail(*v, s, k, v->text + " " + what);
+    throw ConfigError(ini_.name() + ": [" + s + "] " + k + ": " + what);
+  }
+  IniValue* raw_opt(const std::string& s, const std::string& k) { return ini_.find(s, k); }
+
+ private:
+  static std::string fmt(double x) {
+    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+  }
+  Ini& ini_;
+};
+
+constexpr double kInf = HUGE_VAL;
+
+}  // namespace
+
+Scenario parse_scenario(Ini& ini, const std::string& path) {
+  static const std::set<std::string> known{"scenario", "planet", "vehicle", "launch", "burn",
+                                           "coast", "target", "integrator", "atmosphere", "reported"};
+  Reader rd(ini);
+  Scenario sc;
+  sc.path = path;
+  for (const std::string s : {"vehicle", "launch", "burn"})
+    if (!ini.has_section(s)) throw ConfigError(path + ": missing required section [" + s + "]");
+
+  if (IniValue* v = rd.raw_opt("scenario", "name")) sc.name = v->text;
+  if (sc.name.empty()) sc.name = std::filesystem::path(path).stem().string();
+
+  sc.planet.mu_m3_s2 = rd.opt("planet", "mu_m3_s2", sc.planet.mu_m3_s2);
+  rd.range(sc.planet.mu_m3_s2, "planet", "mu_m3_s2", 0, kInf, true);
+  sc.planet.radius_m = rd.opt("planet", "radius_m", sc.planet.radius_m);
+  rd.range(sc.planet.radius_m, "planet", "radius_m", 0, kInf, true);
+  sc.planet.omega_rad_s = rd.opt("planet", "omega_rad_s", sc.planet.omega_rad_s);
+  rd.range(sc.planet.omega_rad_s, "planet", "omega_rad_s", -1e-2, 1e-2);
+
+  auto& veh = sc.vehicle;
+  veh.thrust_N = rd.req("vehicle", "thrust_N");
+  rd.range(veh.thrust_N, "vehicle", "thrust_N", 0, kInf, true, "must be > 0");
+  veh.isp_s = rd.req("vehicle", "isp_s");
+  rd.range(veh.isp_s, "vehicle", "isp_s", 0, kInf, true, "must be > 0");
+  veh.mass_kg = rd.req("vehicle", "mass_kg");
+  rd.range(veh.mass_kg, "vehicle", "mass_kg", 0, kInf, true, "must be > 0");
+  veh.dry_mass_kg = rd.opt("vehicle", "dry_mass_kg", 0.0);
+  if (veh.dry_mass_kg < 0 || veh.dry_mass_kg >= veh.mass_kg)
+    rd.bad("vehicle", "dry_mass_kg", "must be >= 0 and below mass_kg");
+  veh.reference_area_m2 = rd.opt("vehicle", "reference_area_m2", veh.reference_area_m2);
+  rd.range(veh.reference_area_m2, "vehicle", "reference_area_m2", 0, kInf, false, "must be >= 0");
+  veh.drag = rd.flag("vehicle", "drag", true);
+
+  auto& l = sc.launch;
+  l.latitude_deg = rd.req("launch", "latitude_deg");
+  rd.range(l.latitude_deg, "launch", "latitude_deg", -90, 90);
+  l.longitude_deg = rd.req("launch", "longitude_deg");
+  rd.range(l.longitude_deg, "launch", "longitude_deg", -360, 360);
+  l.altitude_km = rd.req("launch", "altitude_km");
+  rd.range(l.altitude_km, "launch", "altitude_km", -20, 1e5);
+  l.ground_speed_m_s = rd.req("launch", "ground_speed_m_s");
+  rd.range(l.ground_speed_m_s, "launch", "ground_speed_m_s", 0, 1e5, true,
+           "must be > 0 (the trajectory frame needs a velocity direction)");
+  l.flight_path_deg = rd.req("launch", "flight_path_deg");
+  rd.range(l.flight_path_deg, "launch", "flight_path_deg", -90, 90);
+  l.heading_deg = rd.req("launch", "heading_deg");
+  rd.range(l.heading_deg, "launch", "heading_deg", -360, 360);
+
+  sc.burn.duration_s = rd.req("burn", "duration_s");
+  rd.range(sc.burn.duration_s, "burn", "duration_s", 0, 1e6, false, "must be >= 0");
+  sc.burn.eps_deg = rd.opt("burn", "eps_deg", 0.0);
+  rd.range(sc.burn.eps_deg, "burn", "eps_deg", -90, 90);
+  sc.burn.psi_deg = rd.opt("burn", "psi_deg", 0.0);
+  rd.range(sc.burn.psi_deg, "burn", "psi_deg", -180, 180);
+
+  if (IniValue* v = rd.raw_opt("coast", "until")) {
+    const std::string& u = v->text;
+    if (u == "apoapsis") {
+      sc.coast.until = CoastUntil::kApoapsis;
+    } else if (u.rfind("altitude_km=", 0) == 0 || u.rfind("time_s=", 0) == 0) {
+      const bool alt = u[0] == 'a';
+      IniValue num{u.substr(u.find('=') + 1), v->origin, true};
+      const double x = rd.number(num, "coast", "until");
+      if (alt) {
+        sc.coast.until = CoastUntil::kAltitude;
+        sc.coast.altitude_km = x;
+      } else {
+        if (!(x > 0)) rd.fail(*v, "coast", "until", "time_s must be > 0");
+        sc.coast.until = CoastUntil::kTime;
+        sc.coast.time_s = x;
+      }
+    } else {
+      rd.fail(*v, "coast", "until",
+              "'" + u + "' is not one of apoapsis, altitude_km=<km>, time_s=<s>");
+    }
+  }
+  sc.coast.max_time_s = rd.opt("coast", "max_time_s", sc.coast.max_time_s);
+  rd.range(sc.coast.max_time_s, "coast", "max_time_s", 0, 1e9, true);
+
+  sc.target.apoapsis_km = rd.maybe("target", "apoapsis_km");
+  if (sc.target.apoapsis_km) rd.range(*sc.target.apoapsis_km, "target", "apoapsis_km", 0, 1e6, true,
+                                      "must be above the surface (> 0 km MOLA)");
+  sc.target.inclination_deg = rd.maybe("target", "inclination_deg");
+  if (sc.target.inclination_deg)
+    rd.range(*sc.target.inclination_deg, "target", "inclination_deg", 0, 180);
+  sc.target.plane_change = rd.flag("target", "plane_change", true);
+
+  auto& ig = sc.integrator;
+  if (IniValue* v = rd.raw_opt("integrator", "method")) {
+    static const std::set<std::string> methods{"tsi", "rkf45", "rkf56", "rkf78",
+                                               "dopri87", "rk4", "euler"};
+    if (!methods.count(v->text))
+      rd.fail(*v, "integrator", "method",
+              "'" + v->text + "' is not one of tsi, rkf45, rkf56, rkf78, dopri87, rk4, euler");
+    ig.method = v->text;
+  }
+  ig.tolerance = rd.opt("integrator", "tolerance", ig.tolerance);
+  rd.range(ig.tolerance, "integrator", "tolerance", 1e-40, 1e-2, false);
+  if (IniValue* v = rd.raw_opt("integrator", "order")) {
+    if (v->text == "auto") {
+      ig.order = 0;
+    } else {
+      const double k = rd.number(*v, "integrator", "order");
+      if (k != std::floor(k) || k < 2 || k > 60)
+        rd.fail(*v, "integrator", "order", "must be 'auto' or a whole number from 2 to 60");
+      ig.order = static_cast<int>(k);
+    }
+  }
+  if (IniValue* v = rd.raw_opt("integrator", "step_rule")) {
+    if (v->text == "jorba-zou") ig.step_rule = taylor::StepRule::kJorbaZou;
+    else if (v->text == "scott-martini") ig.step_rule = taylor::StepRule::kScottMartini;
+    else rd.fail(*v, "integrator", "step_rule", "'" + v->text + "' is not jorba-zou or scott-martini");
+  }
+  ig.fixed_step_s = rd.opt("integrator", "fixed_step_s", ig.fixed_step_s);
+  rd.range(ig.fixed_step_s, "integrator", "fixed_step_s", 0, 1e6, true);
+  ig.prephase_s = rd.opt("integrator", "prephase_s", ig.prephase_s);
+  rd.range(ig.prephase_s, "integrator", "prephase_s", 0, 1e3);
+
+  sc.atmosphere.enabled = rd.flag("atmosphere", "enabled", true);
+  if (IniValue* v = rd.raw_opt("atmosphere", "table")) {
+    std::filesystem::path p(v->text);
+    if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+    sc.atmosphere.table = p.lexically_normal().string();
+    if (!std::filesystem::exists(sc.atmosphere.table))
+      rd.fail(*v, "atmosphere", "table", "no such file: " + sc.atmosphere.table);
+  }
+  const double stride = rd.opt("atmosphere", "stride", sc.atmosphere.stride);
+  if (stride != std::floor(stride) || stride < 1 || stride > 1000)
+    rd.bad("atmosphere", "stride", "must be a whole number from 1 to 1000");
+  sc.atmosphere.stride = static_cast<int>(stride);
+  if (sc.vehicle.drag && sc.atmosphere.enabled && sc.atmosphere.table.empty())
+    throw ConfigError(path + ": [atmosphere] table: missing required key (drag is on)");
+
+  auto& rep = sc.reported;
+  if (IniValue* v = rd.raw_opt("reported", "source")) rep.source = v->text;
+  rep.propellant_kg = rd.maybe("reported", "propellant_kg");
+  rep.burnout_fpa_deg = rd.maybe("reported", "burnout_fpa_deg");
+  rep.circularisation_dv_m_s = rd.maybe("reported", "circularisation_dv_m_s");
+  rep.ascent_time_s = rd.maybe("reported", "ascent_time_s");
+  rep.eps_deg = rd.maybe("reported", "eps_deg");
+  rep.psi_deg = rd.maybe("reported", "psi_deg");
+
+  ini.reject_unused(known);
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  Ini ini = Ini::parse_file(path);
+  for (const auto& o : overrides) ini.set(o);
+  return parse_scenario(ini, path);
+}
+
+}  // namespace marsim

@@ -1,0 +1,86 @@
+// A scenario file (INI): the vehicle, launch, burn, coast, target,
+// integrator and atmosphere of one run. Every key is validated; every error
+// names the file, line and key (ConfigError, exit code 2 in the tools).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/flight_model.h"
+#include "sim/ini.h"
+#include "sim/taylor/step_control.h"
+
+namespace marsim {
+
+struct LaunchSite {
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;  // rotating frame
+  double altitude_km = 0.0;    // km MOLA
+  double ground_speed_m_s = 0.0;
+  double flight_path_deg = 0.0;  // above the horizontal
+  double heading_deg = 0.0;      // from north, clockwise
+};
+
+struct BurnSpec {
+  double duration_s = 0.0;
+  double eps_deg = 0.0;  // constant thrust elevation (gimbal mode)
+  double psi_deg = 0.0;  // constant thrust azimuth
+};
+
+enum class CoastUntil { kApoapsis, kAltitude, kTime };
+
+struct CoastSpec {
+  CoastUntil until = CoastUntil::kApoapsis;
+  double altitude_km = 0.0;  // kAltitude
+  double time_s = 0.0;       // kTime: coast end, seconds after lift-off
+  double max_time_s = 1e5;   // give up (escape) after this time since lift-off
+};
+
+struct TargetSpec {
+  std::optional<double> apoapsis_km;
+  std::optional<double> inclination_deg;
+  bool plane_change = true;  // circularisation turns the plane to the inclination
+};
+
+struct IntegratorSpec {
+  std::string method = "tsi";  // tsi, rkf45, rkf56, rkf78, dopri87, rk4, euler
+  double tolerance = 1e-12;
+  int order = 0;  // TSI: 0 = from the tolerance
+  taylor::StepRule step_rule = taylor::StepRule::kJorbaZou;
+  double fixed_step_s = 0.1;  // rk4, euler
+  double prephase_s = 0.0;    // TSI: first seconds by RKF78 at 1e-15 (thesis)
+};
+
+struct AtmosphereSpec {
+  std::string table;  // path, resolved against the scenario's folder
+  int stride = 10;    // stand-in spline: every stride-th table row is a knot
+  bool enabled = true;
+};
+
+// Figures a publication reports for this case, to print beside ours.
+struct ReportedFigures {
+  std::string source;
+  std::optional<double> propellant_kg, burnout_fpa_deg, circularisation_dv_m_s, ascent_time_s,
+      eps_deg, psi_deg;
+};
+
+struct Scenario {
+  std::string path;
+  std::string name;
+  Planet planet;
+  Vehicle vehicle;
+  LaunchSite launch;
+  BurnSpec burn;
+  CoastSpec coast;
+  TargetSpec target;
+  IntegratorSpec integrator;
+  AtmosphereSpec atmosphere;
+  ReportedFigures reported;
+};
+
+// Reads, applies overrides ("section.key=value"), validates.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+Scenario parse_scenario(Ini& ini, const std::string& path);
+
+}  // namespace marsim
