@@ -1,0 +1,3 @@
+add_executable(tsi_vs_rkf78 tsi_vs_rkf78.cc)
+target_link_libraries(tsi_vs_rkf78 PRIVATE marsim_sim)
+target_compile_definitions(tsi_vs_rkf78 PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")

@@ -24,6 +24,25 @@ struct Rhs {
   }
 };
 
+double altitude_m(const FlightModel& fm, const V7& x) {
+  return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - fm.planet.radius_m;
+}
+
+double mach_of(const FlightModel& fm, const V7& x) {
+  double temp, rho;
+  fm.atmosphere->eval(altitude_m(fm, x), temp, rho);
+  const double w = fm.planet.omega_rad_s;
+  const double gx = x[3] + w * x[1], gy = x[4] - w * x[0], gz = x[5];
+  return std::sqrt(gx * gx + gy * gy + gz * gz) /
+         std::sqrt(fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK * temp);
+}
+
+// The regime by value (atmosphere region, C_D segment) at a state.
+Regime regime_at(const FlightModel& fm, const V7& x) {
+  if (!fm.atmosphere || !fm.vehicle.drag) return {};
+  return {fm.atmosphere->index(altitude_m(fm, x)), fm.drag.segment(mach_of(fm, x))};
+}
+
 // The stop functions of a request at a state: zero on the event.
 struct StopFunctions {
   const FlightModel* fm;
@@ -90,9 +109,11 @@ class RkPropagatorBase : public Propagator<double> {
       if (clamp) t = stop.t_end_s;
       if (!clamp || h > dt_) dt_ = h;
       ++stats_.steps;
+      if (opt_.stop_at_knots && fm_.atmosphere && fm_.vehicle.drag) end_at_knot(f, t_start, x_start, t, x);
       StopReason reason;
       if (sf.crossed(x_start, x, reason)) {
-        locate(f, sf, reason, t_start, x_start, t - t_start, t, x);
+        auto g = [&](const V7& y) { return sf.value(y, reason); };
+        locate(f, g, t_start, x_start, t - t_start, t, x);
         ++stats_.event_steps;
         if (observer) observer->on_step(t, x);
         return {t, x, reason};
@@ -114,11 +135,12 @@ class RkPropagatorBase : public Propagator<double> {
   double dt_ = 0.0;
 
  private:
-  // Illinois regula falsi on the step size from the step start.
-  void locate(Rhs& f, const StopFunctions& sf, StopReason reason, double t0, const V7& x0,
-              double h, double& t, V7& x) {
+  // Illinois regula falsi on the step size from the step start: the
+  // smallest step that ends on g's far side. g(x0) and g(x) differ in sign.
+  template <class G>
+  void locate(Rhs& f, const G& g, double t0, const V7& x0, double h, double& t, V7& x) {
     double a = 0.0, b = h;
-    double ga = sf.value(x0, reason), gb = sf.value(x, reason);
+    double ga = g(x0), gb = g(x);
     V7 xb = x, xm;
     int side = 0;
     for (int it = 0; it < 80; ++it) {
@@ -126,7 +148,7 @@ class RkPropagatorBase : public Propagator<double> {
       double m = (a * gb - b * ga) / (gb - ga);
       if (!(m > a && m < b)) m = 0.5 * (a + b);
       plain_step(f, t0, x0, m, xm);
-      const double gm = sf.value(xm, reason);
+      const double gm = g(xm);
       if (gm == 0.0) { b = m; xb = xm; break; }
       if ((gm > 0.0) == (ga > 0.0)) {
         a = m; ga = gm;
@@ -140,6 +162,35 @@ class RkPropagatorBase : public Propagator<double> {
     }
     t = t0 + b;
     x = xb;
+  }
+
+  // Ends the step from (t0, x0) to (t, x) at the first C_D knot or
+  // atmosphere section bound it crosses, where the model's derivatives jump.
+  void end_at_knot(Rhs& f, double t0, const V7& x0, double& t, V7& x) {
+    const Regime r0 = regime_at(fm_, x0), r1 = regime_at(fm_, x);
+    if (r0 == r1) return;
+    double best_t = t;
+    V7 best_x = x;
+    if (r1.atmosphere != r0.atmosphere) {
+      const auto& atm = *fm_.atmosphere;
+      const double bound = r1.atmosphere > r0.atmosphere ? atm.upper(r0.atmosphere) : atm.lower(r0.atmosphere);
+      auto g = [&](const V7& y) { return altitude_m(fm_, y) - bound; };
+      double tt = t;
+      V7 xx = x;
+      locate(f, g, t0, x0, t - t0, tt, xx);
+      if (tt < best_t) { best_t = tt; best_x = xx; }
+    }
+    if (r1.drag != r0.drag) {
+      const double knot = r1.drag > r0.drag ? fm_.drag.upper(r0.drag) : fm_.drag.lower(r0.drag);
+      auto g = [&](const V7& y) { return mach_of(fm_, y) - knot; };
+      double tt = t;
+      V7 xx = x;
+      locate(f, g, t0, x0, t - t0, tt, xx);
+      if (tt < best_t) { best_t = tt; best_x = xx; }
+    }
+    t = best_t;
+    x = best_x;
+    ++stats_.event_steps;
   }
 };
 

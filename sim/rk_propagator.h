@@ -17,6 +17,10 @@ struct RkOptions {
   double tolerance = 1e-12;      // absolute and relative (embedded pairs)
   double fixed_step_s = 0.1;     // RK4 and Euler
   double initial_step_s = 1e-3;  // first attempt of the adaptive methods
+  // End steps at C_D knots and atmosphere section bounds, where the model's
+  // derivatives jump (an embedded pair's error estimate does not see the
+  // kink, so crossing it silently costs accuracy).
+  bool stop_at_knots = true;
 };
 
 // method: euler, rk4, rkf45, rkf56, dopri87, rkf78.

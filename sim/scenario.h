@@ -50,6 +50,7 @@ struct IntegratorSpec {
   taylor::StepRule step_rule = taylor::StepRule::kJorbaZou;
   double fixed_step_s = 0.1;  // rk4, euler
   double prephase_s = 0.0;    // TSI: first seconds by RKF78 at 1e-15 (thesis)
+  bool rk_stop_at_knots = true;  // Runge-Kutta: end steps at C_D knots, section bounds
 };
 
 struct AtmosphereSpec {

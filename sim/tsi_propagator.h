@@ -55,7 +55,6 @@ class TsiPropagator : public Propagator<S> {
  public:
   TsiPropagator(const FlightModel& fm, const TsiOptions& opt) : fm_(fm), opt_(opt) {
     order_ = opt.order > 0 ? opt.order : taylor::order_for_tolerance(opt.tolerance);
-    groups_.groups = {{0, 1, 2}, {3, 4, 5}, {6}};
   }
 
   std::string name() const override { return "tsi"; }
@@ -77,7 +76,7 @@ class TsiPropagator : public Propagator<S> {
       taylor::Tape<S>& tape = tape_for(cmd, regime);
       series_.compute(t, x.data(), order_);
       this->stats_.rhs_evals += order_ + 1;
-      S h = taylor::step_size(series_, groups_, order_, S(opt_.tolerance), opt_.rule, previous_step);
+      S h = taylor::step_size(series_, order_, S(opt_.tolerance), opt_.rule, previous_step);
       if (!(h > S(0))) throw std::runtime_error("tsi: step size collapsed at t = " +
                                                 std::to_string(static_cast<double>(t)));
       h = std::min(h, S(opt_.max_step_s));
@@ -177,7 +176,6 @@ class TsiPropagator : public Propagator<S> {
   const FlightModel& fm_;
   TsiOptions opt_;
   int order_;
-  taylor::VarGroups groups_;
   std::map<Key, std::unique_ptr<taylor::Tape<S>>> tapes_;
   taylor::Series<S> series_;
   const taylor::Tape<S>* current_ = nullptr;

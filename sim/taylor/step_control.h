@@ -21,46 +21,34 @@ inline int order_for_tolerance(double tol) {
   return std::max(2, static_cast<int>(std::ceil(-0.5 * std::log(tol) + 1.0)));
 }
 
-// State variables grouped by what they measure (position, velocity, mass):
-// each group's error is relative to the group's size, at least one unit.
-struct VarGroups {
-  std::vector<std::vector<int>> groups;
-};
-
-// Step size for a series computed to order p, with tolerance tol.
+// Step size for a series computed to order p, with tolerance tol: each
+// state variable i may err by tol * max(1, |x_i|) (absolute and relative
+// tolerance tol, as Odeint's error checker), the step is the smallest any
+// variable allows.
 template <class S>
-S step_size(const Series<S>& s, const VarGroups& vg, int p, const S& tol, StepRule rule,
-            const S& previous_step) {
+S step_size(const Series<S>& s, int p, const S& tol, StepRule rule, const S& previous_step) {
   using std::abs;
   using std::exp;
-  using std::log;
   using std::pow;
+  const int n = s.tape().num_vars();
   S h_min(HUGE_VAL);
-  for (const auto& g : vg.groups) {
-    S scale(1), n_pm1(0), n_p(0);
-    for (int i : g) {
-      const S* c = s.var(i);
-      scale = std::max(scale, S(abs(c[0])));
-      n_pm1 = std::max(n_pm1, S(abs(c[p - 1])));
-      n_p = std::max(n_p, S(abs(c[p])));
-    }
-    const S eps = tol * scale;
+  for (int i = 0; i < n; ++i) {
+    const S* c = s.var(i);
+    const S eps = tol * std::max(S(1), S(abs(c[0])));
+    const S n_pm1 = abs(c[p - 1]), n_p = abs(c[p]);
     S h(HUGE_VAL);
     if (rule == StepRule::kJorbaZou) {
       if (n_pm1 > S(0)) h = std::min(h, S(pow(eps / n_pm1, S(1) / S(p - 1))));
       if (n_p > S(0)) h = std::min(h, S(pow(eps / n_p, S(1) / S(p))));
-    } else {
+    } else if (n_pm1 > S(0) || n_p > S(0)) {
       // h_{l+1} = (tau / (|X(K-1)| + K |X(K)| h_l))^(1/(K-1))
-      if (n_pm1 > S(0) || n_p > S(0)) {
-        h = previous_step > S(0) && std::isfinite(static_cast<double>(previous_step))
-                ? previous_step
-                : S(1);
-        for (int l = 0; l < 30; ++l) {
-          const S next = pow(eps / (n_pm1 + S(p) * n_p * h), S(1) / S(p - 1));
-          const bool done = abs(next - h) <= S(1e-6) * h;
-          h = next;
-          if (done) break;
-        }
+      h = previous_step > S(0) && std::isfinite(static_cast<double>(previous_step)) ? previous_step
+                                                                                     : S(1);
+      for (int l = 0; l < 30; ++l) {
+        const S next = pow(eps / (n_pm1 + S(p) * n_p * h), S(1) / S(p - 1));
+        const bool done = abs(next - h) <= S(1e-6) * h;
+        h = next;
+        if (done) break;
       }
     }
     h_min = std::min(h_min, h);

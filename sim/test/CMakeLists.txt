@@ -7,3 +7,6 @@ function(marsim_test name)
 endfunction()
 
 marsim_test(recurrences_test)
+marsim_test(workshop_test)
+marsim_test(flight_test)
+marsim_test(scenario_test)
