@@ -78,6 +78,7 @@ Profile spline_profile(const Column& column, int stride, double mu_m3_s2, double
     s.ln_density = interval(h[i], h[i + 1], l[i], l[i + 1], ml[i], ml[i + 1]);
     p.sections.push_back(s);
   }
+  p.finalize();
   return p;
 }
 

@@ -21,12 +21,13 @@ struct DragTable {
   double slope(int j) const {
     return j >= kKnots - 1 ? 0.0 : (cd[j + 1] - cd[j]) / (mach[j + 1] - mach[j]);
   }
-  // C_D = cd[j] + slope(j) (M - mach[j]) on segment j.
-  template <class S>
-  S eval(int j, const S& m) const {
-    return S(cd[j]) + S(slope(j)) * (m - S(mach[j]));
+  // C_D = c0 + c1 M on segment j.
+  double c0(int j) const { return cd[j] - slope(j) * mach[j]; }
+  double c1(int j) const { return slope(j); }
+  double eval(double m) const {
+    const int j = segment(m);
+    return c0(j) + c1(j) * m;
   }
-  double eval(double m) const { return eval<double>(segment(m), m); }
   // Mach bounds of segment j (lower, upper; upper < 0 means none).
   double lower(int j) const { return mach[j]; }
   double upper(int j) const { return j >= kKnots - 1 ? -1.0 : mach[j + 1]; }

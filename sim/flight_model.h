@@ -70,26 +70,56 @@ struct Regime {
   }
 };
 
-// Picks the regime from the values (for evaluation at a point).
-template <class S>
-struct SelectByValue {
-  const FlightModel* model;
-  Regime chosen{};
-  int atmosphere(const S& h_m) {
-    return chosen.atmosphere = model->atmosphere->index(static_cast<double>(h_m));
-  }
-  int drag(const S& mach) {
-    return chosen.drag = model->drag.segment(static_cast<double>(mach));
-  }
+// The numbers the equations of motion take from the regime and the command.
+// C is double for evaluation, the Taylor recording scalar when they are tape
+// parameters (so one tape serves every regime and command of its shape).
+template <class C>
+struct DragCoeffsT {
+  C c0 = C(0), c1 = C(0);  // C_D = c0 + c1 M
+};
+template <class C>
+struct ThrustCoeffsT {
+  C thrust_N = C(0);     // throttle x thrust
+  C mdot_kg_s = C(0);    // throttle x mass flow
+  C u1 = C(0), u2 = C(0), u3 = C(0);  // direction weights, see thrust_coeffs()
 };
 
-// Holds the regime fixed (for recording a tape valid inside one regime).
-struct SelectFixed {
-  Regime regime;
-  template <class S>
-  int atmosphere(const S&) { return regime.atmosphere; }
-  template <class S>
-  int drag(const S&) { return regime.drag; }
+inline DragCoeffsT<double> drag_coeffs(const DragTable& t, int segment) {
+  return {t.c0(segment), t.c1(segment)};
+}
+// Gimbal: u = u1 x_B + u2 y_B - u3 z_B with (cos psi cos eps, sin psi cos
+// eps, sin eps); attitude: u = u1 north + u2 east + u3 up with (cos theta
+// cos A, cos theta sin A, sin theta).
+inline ThrustCoeffsT<double> thrust_coeffs(const Vehicle& v, const ThrustCommand& c) {
+  ThrustCoeffsT<double> t;
+  if (!c.engine_on) return t;
+  t.thrust_N = c.throttle * v.thrust_N;
+  t.mdot_kg_s = c.throttle * v.mass_flow_kg_s();
+  const double a = c.mode == ThrustMode::kGimbal ? c.eps_rad : c.pitch_rad;
+  const double b = c.mode == ThrustMode::kGimbal ? c.psi_rad : c.azimuth_rad;
+  t.u1 = std::cos(b) * std::cos(a);
+  t.u2 = std::sin(b) * std::cos(a);
+  t.u3 = std::sin(a);
+  return t;
+}
+
+// Looks the regime up by value (for evaluation at a point).
+template <class S>
+struct ValueInputs {
+  const FlightModel* model;
+  ThrustCoeffsT<double> thrust_coeffs;
+  Regime chosen{};
+  ValueInputs(const FlightModel& fm, const ThrustCommand& cmd)
+      : model(&fm), thrust_coeffs(marsim::thrust_coeffs(fm.vehicle, cmd)) {}
+  const atmosphere::Region& atmosphere(const S& h_m) {
+    chosen.atmosphere = model->atmosphere->index(static_cast<double>(h_m));
+    return model->atmosphere->region(chosen.atmosphere);
+  }
+  DragCoeffsT<double> drag(const S& mach) {
+    chosen.drag = model->drag.segment(static_cast<double>(mach));
+    return drag_coeffs(model->drag, chosen.drag);
+  }
+  const ThrustCoeffsT<double>& thrust() const { return thrust_coeffs; }
 };
 
 // Quantities whose zeros end steps or phases.
@@ -98,14 +128,15 @@ struct Observables {
   S altitude_m;  // |r| - R
   S mach;        // 0 without drag (vacuum or drag off)
   S r_dot_v;     // r . v [m^2/s]: zero at apoapsis and periapsis
+  S drag_accel;  // |drag acceleration| [m/s^2]
 };
 
-// dx/dt for state x at time t under command cmd.
-template <class S, class Select>
-Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Select& sel,
+// dx/dt for state x at time t. `in` supplies the atmosphere region, the
+// C_D segment and the thrust (see ValueInputs); cmd gives the shape only
+// (engine on or off, direction mode).
+template <class S, class Inputs>
+Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Inputs& in,
                           const S& t, const S* x, S* dxdt) {
-  using std::cos;
-  using std::sin;
   using std::sqrt;
   (void)t;
   const Vec3<S> r{x[0], x[1], x[2]};
@@ -122,7 +153,7 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Selec
   const Vec3<S> vg{v.x + w * r.y, v.y - w * r.x, v.z};
   const S vg2 = dot(vg, vg);
 
-  Observables<S> obs{r_norm - S(fm.planet.radius_m), S(0), dot(r, v)};
+  Observables<S> obs{r_norm - S(fm.planet.radius_m), S(0), dot(r, v), S(0)};
   // The atmosphere acts on the flight only through drag.
   const bool with_drag = fm.atmosphere != nullptr && fm.vehicle.drag;
   const bool need_vg_norm = with_drag || (cmd.engine_on && cmd.mode == ThrustMode::kGimbal);
@@ -130,21 +161,23 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Selec
   if (need_vg_norm) vg_norm = sqrt(vg2);
 
   if (with_drag) {
-    const int region = sel.atmosphere(obs.altitude_m);
+    const auto& region = in.atmosphere(obs.altitude_m);
     S temp_K, rho;
-    fm.atmosphere->eval(region, obs.altitude_m, temp_K, rho);
+    region.eval(obs.altitude_m, r_norm, temp_K, rho);
     const S sound = sqrt(S(fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK) * temp_K);
     obs.mach = vg_norm / sound;
-    const int seg = sel.drag(obs.mach);
-    const S cd = fm.drag.eval(seg, obs.mach);
+    const auto cd_coeffs = in.drag(obs.mach);
+    const S cd = S(cd_coeffs.c0) + S(cd_coeffs.c1) * obs.mach;
     // D/m x_B = 0.5 rho S C_D |V_G| V_G / m
     const S k = S(-0.5 * fm.vehicle.reference_area_m2) * rho * cd * vg_norm / m;
     a = a + vg * k;
+    obs.drag_accel = -k * vg_norm;
   }
 
   S mdot(0);
   if (cmd.engine_on) {
-    const S accel = S(cmd.throttle * fm.vehicle.thrust_N) / m;
+    const auto& th = in.thrust();
+    const S accel = S(th.thrust_N) / m;
     Vec3<S> u;
     if (cmd.mode == ThrustMode::kGimbal) {
       // x_B = V_G/|V_G|, y_B = (V_G x r)/|V_G x r|, z_B = x_B x y_B.
@@ -153,21 +186,17 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Selec
       const Vec3<S> xb = vg / vg_norm;
       const Vec3<S> yb = n / n_norm;
       const Vec3<S> zb = cross(xb, yb);
-      const double ce = std::cos(cmd.eps_rad), se = std::sin(cmd.eps_rad);
-      const double cp = std::cos(cmd.psi_rad), sp = std::sin(cmd.psi_rad);
-      u = xb * S(cp * ce) + yb * S(sp * ce) - zb * S(se);
+      u = xb * S(th.u1) + yb * S(th.u2) - zb * S(th.u3);
     } else {
       // NED at the vehicle: north, east, up from r.
       const S rho_xy = sqrt(r.x * r.x + r.y * r.y);
       const Vec3<S> up = r / r_norm;
       const Vec3<S> east{-r.y / rho_xy, r.x / rho_xy, S(0)};
       const Vec3<S> north = cross(up, east);
-      const double ct = std::cos(cmd.pitch_rad), st = std::sin(cmd.pitch_rad);
-      const double ca = std::cos(cmd.azimuth_rad), sa = std::sin(cmd.azimuth_rad);
-      u = north * S(ct * ca) + east * S(ct * sa) + up * S(st);
+      u = north * S(th.u1) + east * S(th.u2) + up * S(th.u3);
     }
     a = a + u * accel;
-    mdot = S(-cmd.throttle * fm.vehicle.mass_flow_kg_s());
+    mdot = -S(th.mdot_kg_s);
   }
 
   dxdt[0] = v.x;
@@ -184,9 +213,9 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Selec
 template <class S>
 Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, const S& t,
                           const S* x, S* dxdt, Regime* regime = nullptr) {
-  SelectByValue<S> sel{&fm};
-  auto obs = flight_rhs(fm, cmd, sel, t, x, dxdt);
-  if (regime) *regime = sel.chosen;
+  ValueInputs<S> in(fm, cmd);
+  auto obs = flight_rhs(fm, cmd, in, t, x, dxdt);
+  if (regime) *regime = in.chosen;
   return obs;
 }
 

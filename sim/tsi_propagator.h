@@ -30,23 +30,84 @@ struct TsiOptions {
   double max_step_s = HUGE_VAL;
 };
 
-// Records the flight model under one regime and command into a tape.
-// Outputs: 0 altitude, 1 Mach, 2 r.v.
+// What a tape's structure depends on: everything else (the regime's
+// coefficients, the thrust and its direction) is a parameter.
+struct TapeShape {
+  bool engine_on = false;
+  ThrustMode mode = ThrustMode::kGimbal;
+  int temperature_degree = 0;
+  int density_degree = 0;
+  bool uses_inv_r = false;
+  bool operator<(const TapeShape& o) const {
+    return std::tie(engine_on, mode, temperature_degree, density_degree, uses_inv_r) <
+           std::tie(o.engine_on, o.mode, o.temperature_degree, o.density_degree, o.uses_inv_r);
+  }
+};
+
+// The parameter values of a regime and command, in the order
+// ParamInputs creates them.
 template <class S>
-std::unique_ptr<taylor::Tape<S>> record_flight_tape(const FlightModel& fm,
-                                                    const ThrustCommand& cmd,
-                                                    const Regime& regime) {
+void append_param_values(std::vector<S>& out, const atmosphere::Region& reg,
+                         const DragCoeffsT<double>& drag, const ThrustCoeffsT<double>& th) {
+  for (double v : {th.thrust_N, th.mdot_kg_s, th.u1, th.u2, th.u3, drag.c0, drag.c1})
+    out.push_back(S(v));
+  for (const auto* poly : {&reg.temperature_K, &reg.ln_density}) {
+    out.push_back(S(poly->mid_m));
+    out.push_back(S(poly->inv_half));
+    for (int k = 0; k <= poly->degree; ++k) out.push_back(S(poly->c[k]));
+  }
+  if (reg.uses_inv_r) out.push_back(S(reg.inv_r));
+}
+
+// Inputs whose every number is a tape parameter.
+template <class S>
+struct ParamInputs {
+  using E = taylor::Expr<S>;
+  atmosphere::RegionT<E> region;
+  DragCoeffsT<E> drag_c;
+  ThrustCoeffsT<E> thrust_c;
+
+  ParamInputs(taylor::Tape<S>* tape, const TapeShape& shape) {
+    auto p = [&]() { return E::param(tape, S(0)); };
+    for (E* e : {&thrust_c.thrust_N, &thrust_c.mdot_kg_s, &thrust_c.u1, &thrust_c.u2,
+                 &thrust_c.u3, &drag_c.c0, &drag_c.c1})
+      *e = p();
+    region.temperature_K.degree = shape.temperature_degree;
+    region.ln_density.degree = shape.density_degree;
+    for (auto* poly : {&region.temperature_K, &region.ln_density}) {
+      poly->mid_m = p();
+      poly->inv_half = p();
+      for (int k = 0; k <= poly->degree; ++k) poly->c[k] = p();
+    }
+    region.uses_inv_r = shape.uses_inv_r;
+    if (shape.uses_inv_r) region.inv_r = p();
+  }
+  template <class X>
+  const atmosphere::RegionT<E>& atmosphere(const X&) const { return region; }
+  template <class X>
+  const DragCoeffsT<E>& drag(const X&) const { return drag_c; }
+  const ThrustCoeffsT<E>& thrust() const { return thrust_c; }
+};
+
+// Records the flight model for one tape shape. Outputs: 0 altitude, 1 Mach,
+// 2 r.v.
+template <class S>
+std::unique_ptr<taylor::Tape<S>> record_flight_tape(const FlightModel& fm, const TapeShape& shape) {
   using E = taylor::Expr<S>;
   auto tape = std::make_unique<taylor::Tape<S>>(kStateSize);
+  ParamInputs<S> in(tape.get(), shape);
   std::array<E, kStateSize> x, dx;
   for (int i = 0; i < kStateSize; ++i) x[i] = E::var(tape.get(), i);
-  SelectFixed sel{regime};
+  ThrustCommand cmd;
+  cmd.engine_on = shape.engine_on;
+  cmd.mode = shape.mode;
   const E t = E::time(tape.get());
-  Observables<E> obs = flight_rhs<E>(fm, cmd, sel, t, x.data(), dx.data());
+  Observables<E> obs = flight_rhs<E>(fm, cmd, in, t, x.data(), dx.data());
   for (int i = 0; i < kStateSize; ++i) tape->set_deriv(i, dx[i].node_on(tape.get()));
   tape->add_output(obs.altitude_m.node_on(tape.get()));
   tape->add_output(obs.mach.node_on(tape.get()));
   tape->add_output(obs.r_dot_v.node_on(tape.get()));
+  tape->add_output(obs.drag_accel.node_on(tape.get()));
   return tape;
 }
 
@@ -79,6 +140,7 @@ class TsiPropagator : public Propagator<S> {
       S h = taylor::step_size(series_, order_, S(opt_.tolerance), opt_.rule, previous_step);
       if (!(h > S(0))) throw std::runtime_error("tsi: step size collapsed at t = " +
                                                 std::to_string(static_cast<double>(t)));
+      if (with_drag) h = std::min(h, drag_limited_step(tape, h));
       h = std::min(h, S(opt_.max_step_s));
       bool to_end = false;
       if (t + h >= t_end) { h = t_end - t; to_end = true; }
@@ -122,6 +184,26 @@ class TsiPropagator : public Propagator<S> {
   }
 
  private:
+  // The state's coefficients do not show a drag series that has not
+  // converged yet: exp(ln rho(t)) over a step where ln rho changes by D has
+  // its largest terms near order D, beyond the order of the step, while
+  // drag is small beside gravity. So the drag acceleration's own series must
+  // meet the tolerance too: its truncation error, integrated over the step,
+  // within the velocity's allowance tol max(1, |v|).
+  S drag_limited_step(const taylor::Tape<S>& tape, const S& h_state) const {
+    using std::abs;
+    using std::pow;
+    const S* c = series_.coeffs(tape.output(3));
+    S vmax(1);
+    for (int i = 3; i < 6; ++i) vmax = std::max(vmax, S(abs(series_.var(i)[0])));
+    const S eps = S(opt_.tolerance) * vmax / h_state;
+    const int p = order_;
+    S h(HUGE_VAL);
+    if (abs(c[p - 1]) > S(0)) h = std::min(h, S(pow(eps / abs(c[p - 1]), S(1) / S(p - 1))));
+    if (abs(c[p]) > S(0)) h = std::min(h, S(pow(eps / abs(c[p]), S(1) / S(p))));
+    return h * S(std::exp(-0.7 / (p - 1)));
+  }
+
   // The regime at (t, x): by value, with ties on a bound broken by the
   // direction the bound is being crossed in.
   Regime settle_regime(const ThrustCommand& cmd, const S& t, const StateT<S>& x) {
@@ -146,37 +228,34 @@ class TsiPropagator : public Propagator<S> {
     return r;
   }
 
+  // The tape for this regime and command, its parameters set.
   taylor::Tape<S>& tape_for(const ThrustCommand& cmd, const Regime& regime) {
-    Key key{regime.atmosphere, regime.drag, bits(cmd)};
-    auto it = tapes_.find(key);
-    if (it == tapes_.end()) {
-      if (tapes_.size() > 256) tapes_.clear();
-      it = tapes_.emplace(key, record_flight_tape<S>(fm_, cmd, regime)).first;
+    static const atmosphere::Region kNoAtmosphere{};
+    const bool with_drag = fm_.atmosphere != nullptr && fm_.vehicle.drag;
+    const atmosphere::Region& reg =
+        with_drag ? fm_.atmosphere->region(regime.atmosphere) : kNoAtmosphere;
+    TapeShape shape{cmd.engine_on, cmd.mode, reg.temperature_K.degree, reg.ln_density.degree,
+                    reg.uses_inv_r};
+    auto it = tapes_.find(shape);
+    if (it == tapes_.end()) it = tapes_.emplace(shape, record_flight_tape<S>(fm_, shape)).first;
+    taylor::Tape<S>& tape = *it->second;
+    values_.clear();
+    append_param_values<S>(values_, reg, drag_coeffs(fm_.drag, regime.drag),
+                           thrust_coeffs(fm_.vehicle, cmd));
+    for (int i = 0; i < tape.num_params(); ++i) tape.set_param(i, values_[i]);
+    if (series_.max_order() < order_ || current_ != &tape) {
+      series_.reset(&tape, order_);
+      current_ = &tape;
+      last_tape_size_ = tape.size();
     }
-    if (series_.max_order() < order_ || current_ != it->second.get()) {
-      series_.reset(it->second.get(), order_);
-      current_ = it->second.get();
-      last_tape_size_ = current_->size();
-    }
-    return *it->second;
+    return tape;
   }
-
-  using Bits = std::array<unsigned char, sizeof(ThrustCommand)>;
-  static Bits bits(const ThrustCommand& c) {
-    // Field by field, so padding never enters the key.
-    Bits b{};
-    size_t off = 0;
-    auto put = [&](const auto& v) { std::memcpy(b.data() + off, &v, sizeof v); off += sizeof v; };
-    put(c.engine_on); put(c.throttle); put(c.mode); put(c.eps_rad); put(c.psi_rad);
-    put(c.pitch_rad); put(c.azimuth_rad);
-    return b;
-  }
-  using Key = std::tuple<int, int, Bits>;
 
   const FlightModel& fm_;
   TsiOptions opt_;
   int order_;
-  std::map<Key, std::unique_ptr<taylor::Tape<S>>> tapes_;
+  std::map<TapeShape, std::unique_ptr<taylor::Tape<S>>> tapes_;
+  std::vector<S> values_;
   taylor::Series<S> series_;
   const taylor::Tape<S>* current_ = nullptr;
   int last_tape_size_ = 0;

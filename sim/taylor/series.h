@@ -17,73 +17,87 @@ namespace marsim::taylor {
 
 namespace detail {
 
+// sum_{j=lo}^{hi} f[j] g[k-j], with four partial sums (the additions are
+// the latency bound of a single running sum).
+template <class S>
+[[gnu::always_inline]] inline S dot(const S* f, const S* g, int lo, int hi, int k) {
+  S s0(0), s1(0), s2(0), s3(0);
+  int j = lo;
+  for (; j + 3 <= hi; j += 4) {
+    s0 += f[j] * g[k - j];
+    s1 += f[j + 1] * g[k - j - 1];
+    s2 += f[j + 2] * g[k - j - 2];
+    s3 += f[j + 3] * g[k - j - 3];
+  }
+  for (; j <= hi; ++j) s0 += f[j] * g[k - j];
+  return (s0 + s1) + (s2 + s3);
+}
+// sum_{j=lo}^{hi} j f[j] g[k-j].
+template <class S>
+[[gnu::always_inline]] inline S wdot(const S* f, const S* g, int lo, int hi, int k) {
+  S s0(0), s1(0), s2(0), s3(0);
+  int j = lo;
+  for (; j + 3 <= hi; j += 4) {
+    s0 += S(j) * f[j] * g[k - j];
+    s1 += S(j + 1) * f[j + 1] * g[k - j - 1];
+    s2 += S(j + 2) * f[j + 2] * g[k - j - 2];
+    s3 += S(j + 3) * f[j + 3] * g[k - j - 3];
+  }
+  for (; j <= hi; ++j) s0 += S(j) * f[j] * g[k - j];
+  return (s0 + s1) + (s2 + s3);
+}
+
 // Coefficient k of w = f * g.
 template <class S>
 inline S mul(const S* f, const S* g, int k) {
-  S s(0);
-  for (int j = 0; j <= k; ++j) s += f[j] * g[k - j];
-  return s;
+  return dot(f, g, 0, k, k);
 }
 // Coefficient k of w = f^2.
 template <class S>
 inline S sqr(const S* f, int k) {
-  S s(0);
-  for (int j = 0; j < (k + 1) / 2; ++j) s += f[j] * f[k - j];
-  s *= S(2);
+  S s = S(2) * dot(f, f, 0, (k + 1) / 2 - 1, k);
   if (k % 2 == 0) s += f[k / 2] * f[k / 2];
   return s;
 }
 // Coefficient k of w = f / g (w[0..k-1] known).
 template <class S>
 inline S div(const S* f, const S* g, const S* w, int k) {
-  S s = f[k];
-  for (int j = 1; j <= k; ++j) s -= g[j] * w[k - j];
-  return s / g[0];
+  return (f[k] - dot(g, w, 1, k, k)) / g[0];
 }
 // Coefficient k of w = c / g.
 template <class S>
 inline S cdiv(const S& c, const S* g, const S* w, int k) {
-  S s = k == 0 ? c : S(0);
-  for (int j = 1; j <= k; ++j) s -= g[j] * w[k - j];
-  return s / g[0];
+  return ((k == 0 ? c : S(0)) - dot(g, w, 1, k, k)) / g[0];
 }
 // Coefficient k >= 1 of w = sqrt(f).
 template <class S>
 inline S sqrt(const S* f, const S* w, int k) {
-  S s(0);
-  for (int j = 1; j < (k + 1) / 2; ++j) s += w[j] * w[k - j];
-  s *= S(2);
+  S s = S(2) * dot(w, w, 1, (k + 1) / 2 - 1, k);
   if (k % 2 == 0) s += w[k / 2] * w[k / 2];
   return (f[k] - s) / (S(2) * w[0]);
 }
-// Coefficient k >= 1 of w = f^alpha (eq. 5.91).
+// Coefficient k >= 1 of w = f^alpha (eq. 5.91):
+// sum_{j<k} (k alpha - j (alpha + 1)) f[k-j] w[j] / (k f[0]).
 template <class S>
 inline S pow(const S* f, const S* w, const S& alpha, int k) {
-  S s(0);
-  for (int j = 0; j < k; ++j) s += (S(k) * alpha - S(j) * (alpha + S(1))) * f[k - j] * w[j];
-  return s / (S(k) * f[0]);
+  const S plain = dot(w, f, 0, k - 1, k), weighted = wdot(w, f, 0, k - 1, k);
+  return (S(k) * alpha * plain - (alpha + S(1)) * weighted) / (S(k) * f[0]);
 }
-// Coefficient k >= 1 of w = exp(f) (eq. 5.92).
+// Coefficient k >= 1 of w = exp(f) (eq. 5.92): sum_{i=1}^{k} i f[i] w[k-i] / k.
 template <class S>
 inline S exp(const S* f, const S* w, int k) {
-  S s(0);
-  for (int j = 0; j < k; ++j) s += S(k - j) * w[j] * f[k - j];
-  return s / S(k);
+  return wdot(f, w, 1, k, k) / S(k);
 }
 // Coefficient k >= 1 of w = log(f).
 template <class S>
 inline S log(const S* f, const S* w, int k) {
-  S s(0);
-  for (int j = 1; j < k; ++j) s += S(j) * w[j] * f[k - j];
-  return (f[k] - s / S(k)) / f[0];
+  return (f[k] - wdot(w, f, 1, k - 1, k) / S(k)) / f[0];
 }
 // Coefficient k >= 1 of sin(f) from cos(f) (eq. 5.94); of cos(f) from sin(f)
 // with the sign flipped (eq. 5.93).
 template <class S>
 inline S sin_from_cos(const S* f, const S* c, int k) {
-  S s(0);
-  for (int j = 1; j <= k; ++j) s += S(j) * c[k - j] * f[j];
-  return s / S(k);
+  return wdot(f, c, 1, k, k) / S(k);
 }
 
 }  // namespace detail
@@ -98,6 +112,24 @@ class Series {
     tape_ = tape;
     stride_ = max_order + 1;
     c_.assign(static_cast<size_t>(tape->size()) * stride_, S(0));
+    // The program: every node that is not a leaf, in tape order; nodes with
+    // a constant series only at order 0.
+    prog0_.clear();
+    progk_.clear();
+    leaves_.clear();
+    const auto& nodes = tape->nodes();
+    for (int i = tape->num_vars(); i < tape->size(); ++i) {
+      const auto& nd = nodes[i];
+      if (nd.op == Op::kTime || nd.op == Op::kConst || nd.op == Op::kParam) {
+        leaves_.push_back(i);
+        continue;
+      }
+      Instr in{nd.op, static_cast<size_t>(i) * stride_,
+               nd.a >= 0 ? static_cast<size_t>(nd.a) * stride_ : 0,
+               nd.b >= 0 ? static_cast<size_t>(nd.b) * stride_ : 0, nd.c};
+      prog0_.push_back(in);
+      if (!tape->constant_series(i)) progk_.push_back(in);
+    }
   }
 
   int max_order() const { return stride_ - 1; }
@@ -110,71 +142,85 @@ class Series {
 
   // Taylor coefficients of all nodes to `order` about (t0, x0).
   void compute(const S& t0, const S* x0, int order) {
+    order_ = order;
+    const auto& nodes = tape_->nodes();
+    const auto& params = tape_->params();
+    const int nv = tape_->num_vars();
+    S* base = c_.data();
+    for (int v = 0; v < nv; ++v) base[static_cast<size_t>(v) * stride_] = x0[v];
+    for (int i : leaves_) {
+      const auto& nd = nodes[i];
+      S* w = base + static_cast<size_t>(i) * stride_;
+      if (nd.op == Op::kTime) {
+        w[0] = t0;
+        if (order > 0) w[1] = S(1);
+      } else {
+        w[0] = nd.op == Op::kParam ? params[nd.a] : nd.c;
+      }
+    }
+    for (const Instr& in : prog0_) run(in, base, 0);
+    for (int k = 0; k < order;) {
+      for (int v = 0; v < nv; ++v)
+        base[static_cast<size_t>(v) * stride_ + k + 1] =
+            base[static_cast<size_t>(tape_->deriv(v)) * stride_ + k] / S(k + 1);
+      ++k;
+      for (const Instr& in : progk_) run(in, base, k);
+    }
+  }
+
+ private:
+  struct Instr {
+    Op op;
+    size_t w, a, b;  // offsets of the node and its arguments in c_
+    S c;
+  };
+
+  static void run(const Instr& in, S* base, int k) {
     using std::cos;
     using std::exp;
     using std::log;
     using std::pow;
     using std::sin;
     using std::sqrt;
-    order_ = order;
-    const auto& nodes = tape_->nodes();
-    const int n = static_cast<int>(nodes.size());
-    const int nv = tape_->num_vars();
-    for (int i = 0; i < n; ++i) {
-      S* w = at(i);
-      const auto& nd = nodes[i];
-      if (nd.op == Op::kVar) {
-        w[0] = x0[nd.a];
-      } else if (nd.op == Op::kTime || nd.op == Op::kConst) {
-        for (int k = 0; k <= order; ++k) w[k] = S(0);
-        w[0] = nd.op == Op::kTime ? t0 : nd.c;
-        if (nd.op == Op::kTime && order > 0) w[1] = S(1);
-      }
-    }
-    for (int k = 0; k <= order; ++k) {
-      for (int i = nv; i < n; ++i) {
-        const auto& nd = nodes[i];
-        S* w = at(i);
-        const S* f = nd.a >= 0 ? at(nd.a) : nullptr;
-        switch (nd.op) {
-          case Op::kVar:
-          case Op::kTime:
-          case Op::kConst:
-            break;
-          case Op::kAdd: w[k] = f[k] + at(nd.b)[k]; break;
-          case Op::kSub: w[k] = f[k] - at(nd.b)[k]; break;
-          case Op::kMul: w[k] = detail::mul(f, at(nd.b), k); break;
-          case Op::kDiv: w[k] = detail::div(f, at(nd.b), w, k); break;
-          case Op::kAddC: w[k] = k == 0 ? f[0] + nd.c : f[k]; break;
-          case Op::kCSub: w[k] = k == 0 ? nd.c - f[0] : -f[k]; break;
-          case Op::kMulC: w[k] = nd.c * f[k]; break;
-          case Op::kCDiv: w[k] = detail::cdiv(nd.c, f, w, k); break;
-          case Op::kSqr: w[k] = detail::sqr(f, k); break;
-          case Op::kSqrt: w[k] = k == 0 ? S(sqrt(f[0])) : detail::sqrt(f, w, k); break;
-          case Op::kPow: w[k] = k == 0 ? S(pow(f[0], nd.c)) : detail::pow(f, w, nd.c, k); break;
-          case Op::kExp: w[k] = k == 0 ? S(exp(f[0])) : detail::exp(f, w, k); break;
-          case Op::kLog: w[k] = k == 0 ? S(log(f[0])) : detail::log(f, w, k); break;
-          case Op::kSin:
-            w[k] = k == 0 ? S(sin(f[0])) : detail::sin_from_cos(f, at(nd.b), k);
-            break;
-          case Op::kCos:
-            w[k] = k == 0 ? S(cos(f[0])) : -detail::sin_from_cos(f, at(nd.b), k);
-            break;
-        }
-      }
-      if (k < order) {
-        for (int v = 0; v < nv; ++v) at(v)[k + 1] = at(tape_->deriv(v))[k] / S(k + 1);
-      }
+    S* w = base + in.w;
+    const S* f = base + in.a;
+    const S* g = base + in.b;
+    switch (in.op) {
+      case Op::kVar:
+      case Op::kTime:
+      case Op::kConst:
+      case Op::kParam:
+        break;
+      case Op::kAdd: w[k] = f[k] + g[k]; break;
+      case Op::kSub: w[k] = f[k] - g[k]; break;
+      case Op::kMul: w[k] = detail::mul(f, g, k); break;
+      case Op::kDiv: w[k] = detail::div(f, g, w, k); break;
+      case Op::kAddC: w[k] = k == 0 ? f[0] + in.c : f[k]; break;
+      case Op::kCSub: w[k] = k == 0 ? in.c - f[0] : -f[k]; break;
+      case Op::kMulC: w[k] = in.c * f[k]; break;
+      case Op::kCDiv: w[k] = detail::cdiv(in.c, f, w, k); break;
+      case Op::kSqr: w[k] = detail::sqr(f, k); break;
+      case Op::kSqrt: w[k] = k == 0 ? S(sqrt(f[0])) : detail::sqrt(f, w, k); break;
+      case Op::kPow: w[k] = k == 0 ? S(pow(f[0], in.c)) : detail::pow(f, w, in.c, k); break;
+      case Op::kExp: w[k] = k == 0 ? S(exp(f[0])) : detail::exp(f, w, k); break;
+      case Op::kLog: w[k] = k == 0 ? S(log(f[0])) : detail::log(f, w, k); break;
+      case Op::kSin: w[k] = k == 0 ? S(sin(f[0])) : detail::sin_from_cos(f, g, k); break;
+      case Op::kCos: w[k] = k == 0 ? S(cos(f[0])) : -detail::sin_from_cos(f, g, k); break;
+      case Op::kAddP: w[k] = k == 0 ? f[0] + g[0] : f[k]; break;
+      case Op::kSubP: w[k] = k == 0 ? f[0] - g[0] : f[k]; break;
+      case Op::kPSub: w[k] = k == 0 ? g[0] - f[0] : -f[k]; break;
+      case Op::kMulP: w[k] = f[k] * g[0]; break;
+      case Op::kDivP: w[k] = f[k] / g[0]; break;
+      case Op::kPDiv: w[k] = detail::cdiv(g[0], f, w, k); break;
     }
   }
-
- private:
-  S* at(int n) { return &c_[static_cast<size_t>(n) * stride_]; }
 
   const Tape<S>* tape_ = nullptr;
   int stride_ = 1;
   int order_ = 0;
   std::vector<S> c_;
+  std::vector<Instr> prog0_, progk_;
+  std::vector<int> leaves_;
 };
 
 // Horner evaluation of sum_k c[k] tau^k, k = 0..order.

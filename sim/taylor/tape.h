@@ -39,7 +39,18 @@ enum class Op : std::uint8_t {
   kLog,    // log(a)
   kSin,    // sin(a); its partner cos(a) is node b
   kCos,    // cos(a); its partner sin(a) is node b
+  kParam,  // parameter number a: a constant whose value is set per step
+  kAddP,   // a + b, b a constant series (parameter or function of them)
+  kSubP,   // a - b, b a constant series
+  kPSub,   // b - a, b a constant series
+  kMulP,   // a * b, b a constant series
+  kDivP,   // a / b, b a constant series
+  kPDiv,   // b / a, b a constant series
 };
+
+// Whether the op's result has all coefficients of order >= 1 zero when its
+// arguments do: everything but the time variable and state variables.
+inline bool is_leaf_constant(Op op) { return op == Op::kConst || op == Op::kParam; }
 
 template <class S>
 struct Node {
@@ -55,6 +66,21 @@ class Tape {
   explicit Tape(int num_vars) : num_vars_(num_vars), derivs_(num_vars, -1) {
     for (int i = 0; i < num_vars; ++i) add(Op::kVar, i, -1, S(0));
   }
+
+  // A new parameter (initial value v); returns its node.
+  int new_param(const S& v) {
+    const int idx = static_cast<int>(params_.size());
+    params_.push_back(v);
+    const int node = add(Op::kParam, idx, -1, S(0));
+    param_nodes_.push_back(node);
+    return node;
+  }
+  int num_params() const { return static_cast<int>(params_.size()); }
+  const std::vector<S>& params() const { return params_; }
+  void set_param(int i, const S& v) { params_[i] = v; }
+
+  // Whether node n's series is constant (only order 0 nonzero).
+  bool constant_series(int n) const { return constant_[n]; }
 
   int num_vars() const { return num_vars_; }
   const std::vector<Node<S>>& nodes() const { return nodes_; }
@@ -86,6 +112,9 @@ class Tape {
     auto it = index_.find(key);
     if (it != index_.end()) return it->second;
     nodes_.push_back(Node<S>{op, a, b, c});
+    constant_.push_back(op == Op::kConst || op == Op::kParam ||
+                        (op != Op::kVar && op != Op::kTime && (a < 0 || constant_[a]) &&
+                         (b < 0 || constant_[b])));
     int idx = static_cast<int>(nodes_.size()) - 1;
     index_.emplace(key, idx);
     return idx;
@@ -100,6 +129,8 @@ class Tape {
     int s = static_cast<int>(nodes_.size());
     nodes_.push_back(Node<S>{Op::kSin, a, s + 1, S(0)});
     nodes_.push_back(Node<S>{Op::kCos, a, s, S(0)});
+    constant_.push_back(constant_[a]);
+    constant_.push_back(constant_[a]);
     index_.emplace(ks, s);
     return {s, s + 1};
   }
@@ -120,6 +151,9 @@ class Tape {
   std::vector<Node<S>> nodes_;
   std::vector<int> derivs_;
   std::vector<int> outputs_;
+  std::vector<S> params_;
+  std::vector<int> param_nodes_;
+  std::vector<bool> constant_;
   std::map<Key, int> index_;
   int time_node_ = -1;
 };
@@ -135,9 +169,12 @@ class Expr {
   Expr(Tape<S>* tape, int node) : tape_(tape), node_(node) {}
 
   static Expr var(Tape<S>* tape, int i) { return Expr(tape, i); }
+  static Expr param(Tape<S>* tape, const S& v) { return Expr(tape, tape->new_param(v)); }
   static Expr time(Tape<S>* tape) { return Expr(tape, tape->time_node()); }
 
   bool is_const() const { return tape_ == nullptr; }
+  // A node whose series is constant (a parameter or a function of them).
+  bool is_param() const { return tape_ != nullptr && tape_->constant_series(node_); }
   const S& value() const { return c_; }  // constants only
   Tape<S>* tape() const { return tape_; }
   int node() const { return node_; }
@@ -157,18 +194,24 @@ class Expr {
     if (a.is_const() && b.is_const()) return Expr(a.c_ + b.c_);
     if (a.is_const()) return a.c_ == S(0) ? b : b.unary(Op::kAddC, a.c_);
     if (b.is_const()) return b.c_ == S(0) ? a : a.unary(Op::kAddC, b.c_);
+    if (a.is_param() != b.is_param())
+      return a.is_param() ? binary(Op::kAddP, b, a) : binary(Op::kAddP, a, b);
     return binary(Op::kAdd, a, b);
   }
   friend Expr operator-(const Expr& a, const Expr& b) {
     if (a.is_const() && b.is_const()) return Expr(a.c_ - b.c_);
     if (a.is_const()) return b.unary(Op::kCSub, a.c_);
     if (b.is_const()) return b.c_ == S(0) ? a : a.unary(Op::kAddC, -b.c_);
+    if (a.is_param() != b.is_param())
+      return a.is_param() ? binary(Op::kPSub, b, a) : binary(Op::kSubP, a, b);
     return binary(Op::kSub, a, b);
   }
   friend Expr operator*(const Expr& a, const Expr& b) {
     if (a.is_const() && b.is_const()) return Expr(a.c_ * b.c_);
     if (a.is_const()) return scale(b, a.c_);
     if (b.is_const()) return scale(a, b.c_);
+    if (a.is_param() != b.is_param())
+      return a.is_param() ? binary(Op::kMulP, b, a) : binary(Op::kMulP, a, b);
     if (a.node_ == b.node_ && a.tape_ == b.tape_) return a.unary(Op::kSqr, S(0));
     return binary(Op::kMul, a, b);
   }
@@ -176,6 +219,8 @@ class Expr {
     if (a.is_const() && b.is_const()) return Expr(a.c_ / b.c_);
     if (b.is_const()) return scale(a, S(1) / b.c_);
     if (a.is_const()) return b.unary(Op::kCDiv, a.c_);
+    if (a.is_param() != b.is_param())
+      return a.is_param() ? binary(Op::kPDiv, b, a) : binary(Op::kDivP, a, b);
     return binary(Op::kDiv, a, b);
   }
 
