@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "atmosphere/fit.h"
 #include "atmosphere/standin.h"
 #include "atmosphere/table.h"
 #include "sim/frames.h"
@@ -17,9 +18,19 @@ FlightSetup prepare_flight(const Scenario& sc) {
   if (sc.vehicle.drag && sc.atmosphere.enabled) {
     const auto columns = atmosphere::read_table(sc.atmosphere.table);
     const double r_star = kMolarGas_J_molK / kMolarMassMars_kg_mol;
-    f.atmosphere = std::make_shared<atmosphere::Profile>(atmosphere::spline_profile(
-        columns.front(), sc.atmosphere.stride, sc.planet.mu_m3_s2, sc.planet.radius_m, r_star,
-        kGammaMarsAir));
+    if (sc.atmosphere.model == "spline") {
+      f.atmosphere = std::make_shared<atmosphere::Profile>(atmosphere::spline_profile(
+          columns.front(), sc.atmosphere.stride, sc.planet.mu_m3_s2, sc.planet.radius_m, r_star,
+          kGammaMarsAir));
+    } else {
+      atmosphere::FitOptions fo;
+      fo.temperature.max_deviation = sc.atmosphere.temperature_tol_K;
+      fo.temperature.max_std_dev = sc.atmosphere.temperature_tol_K / 10;
+      fo.ln_density.max_deviation = sc.atmosphere.density_tol;
+      fo.ln_density.max_std_dev = sc.atmosphere.density_tol / 10;
+      f.atmosphere = std::make_shared<atmosphere::Profile>(atmosphere::fit_profile(
+          columns.front(), fo, sc.planet.mu_m3_s2, sc.planet.radius_m, r_star, kGammaMarsAir));
+    }
     f.model.atmosphere = f.atmosphere.get();
   }
   f.x0 = launch_state(sc.launch, sc.planet, sc.vehicle.mass_kg);

@@ -205,6 +205,15 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
     if (!std::filesystem::exists(sc.atmosphere.table))
       rd.fail(*v, "atmosphere", "table", "no such file: " + sc.atmosphere.table);
   }
+  if (IniValue* v = rd.raw_opt("atmosphere", "model")) {
+    if (v->text != "fit" && v->text != "spline")
+      rd.fail(*v, "atmosphere", "model", "'" + v->text + "' is not fit or spline");
+    sc.atmosphere.model = v->text;
+  }
+  sc.atmosphere.temperature_tol_K = rd.opt("atmosphere", "temperature_tol_K", sc.atmosphere.temperature_tol_K);
+  rd.range(sc.atmosphere.temperature_tol_K, "atmosphere", "temperature_tol_K", 0, 1e3, true);
+  sc.atmosphere.density_tol = rd.opt("atmosphere", "density_tol", sc.atmosphere.density_tol);
+  rd.range(sc.atmosphere.density_tol, "atmosphere", "density_tol", 0, 10, true);
   const double stride = rd.opt("atmosphere", "stride", sc.atmosphere.stride);
   if (stride != std::floor(stride) || stride < 1 || stride > 1000)
     rd.bad("atmosphere", "stride", "must be a whole number from 1 to 1000");

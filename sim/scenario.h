@@ -55,7 +55,10 @@ struct IntegratorSpec {
 
 struct AtmosphereSpec {
   std::string table;  // path, resolved against the scenario's folder
-  int stride = 10;    // stand-in spline: every stride-th table row is a knot
+  std::string model = "fit";  // fit (piecewise least squares) or spline (stand-in)
+  int stride = 10;    // spline: every stride-th table row is a knot
+  double temperature_tol_K = 2.0;  // fit: largest deviation from the table
+  double density_tol = 0.02;       // fit: largest deviation of ln rho
   bool enabled = true;
 };
 

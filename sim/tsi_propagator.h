@@ -10,6 +10,8 @@
 #pragma once
 
 #include <array>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -140,7 +142,10 @@ class TsiPropagator : public Propagator<S> {
       S h = taylor::step_size(series_, order_, S(opt_.tolerance), opt_.rule, previous_step);
       if (!(h > S(0))) throw std::runtime_error("tsi: step size collapsed at t = " +
                                                 std::to_string(static_cast<double>(t)));
-      if (with_drag) h = std::min(h, drag_limited_step(tape, h));
+      if (with_drag) {
+        h = std::min(h, drag_limited_step(tape, h));
+        h = std::min(h, mach_limited_step(tape, regime));
+      }
       h = std::min(h, S(opt_.max_step_s));
       bool to_end = false;
       if (t + h >= t_end) { h = t_end - t; to_end = true; }
@@ -188,15 +193,35 @@ class TsiPropagator : public Propagator<S> {
   // converged yet: exp(ln rho(t)) over a step where ln rho changes by D has
   // its largest terms near order D, beyond the order of the step, while
   // drag is small beside gravity. So the drag acceleration's own series must
-  // meet the tolerance too: its truncation error, integrated over the step,
-  // within the velocity's allowance tol max(1, |v|).
+  // meet the tolerance too: its truncation error, integrated over the step
+  // (|D_p| h^(p+1)/(p+1)), within the velocity's allowance tol max(1, |v|).
   S drag_limited_step(const taylor::Tape<S>& tape, const S& h_state) const {
     using std::abs;
     using std::pow;
     const S* c = series_.coeffs(tape.output(3));
     S vmax(1);
     for (int i = 3; i < 6; ++i) vmax = std::max(vmax, S(abs(series_.var(i)[0])));
-    const S eps = S(opt_.tolerance) * vmax / h_state;
+    return jorba_zou_step(c, S(opt_.tolerance) * vmax * S(order_ + 1) / h_state);
+  }
+
+  // The Mach polynomial must hold over the step too, or a wild tail finds
+  // a knot crossing that is not there. (Altitude is |r| - R, as good as the
+  // position.) It need only stay well inside the distance to the segment's
+  // knots; near a knot, where the crossing time matters, sqrt(tol).
+  S mach_limited_step(const taylor::Tape<S>& tape, const Regime& regime) const {
+    using std::abs;
+    const S* c = series_.coeffs(tape.output(1));
+    S dist(HUGE_VAL);
+    if (regime.drag > 0) dist = std::min(dist, S(abs(c[0] - S(fm_.drag.lower(regime.drag)))));
+    if (fm_.drag.upper(regime.drag) > 0)
+      dist = std::min(dist, S(abs(S(fm_.drag.upper(regime.drag)) - c[0])));
+    const S eps = std::max(S(std::sqrt(opt_.tolerance)) * std::max(S(1), S(abs(c[0]))), S(0.1) * dist);
+    return jorba_zou_step(c, eps);
+  }
+
+  S jorba_zou_step(const S* c, const S& eps) const {
+    using std::abs;
+    using std::pow;
     const int p = order_;
     S h(HUGE_VAL);
     if (abs(c[p - 1]) > S(0)) h = std::min(h, S(pow(eps / abs(c[p - 1]), S(1) / S(p - 1))));

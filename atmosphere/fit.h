@@ -1,0 +1,53 @@
+// Piecewise-polynomial fits of a Mars-GRAM column (thesis 3.4.1): T(h) and
+// ln rho(h), each continuous in value and first derivative at its section
+// bounds, with as few sections as the accuracy criteria allow.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "atmosphere/profile.h"
+#include "atmosphere/table.h"
+
+namespace marsim::atmosphere {
+
+struct FitCriteria {
+  int max_degree = 8;            // thesis: 8 for temperature, 10 for ln rho
+  double max_deviation = 1.0;    // largest |fit - table| allowed
+  double max_std_dev = 0.1;      // standard deviation allowed (an order below)
+  int min_points = 12;           // fewest table rows in a section
+};
+
+struct FitOptions {
+  // Mars-GRAM gives its own density uncertainty (sigD) as about 2%: the
+  // fit may deviate by 2% at most, 0.2% in standard deviation.
+  FitCriteria temperature{8, 2.0, 0.2, 12};    // [K]
+  FitCriteria ln_density{10, 0.02, 0.002, 12};  // [ln(kg/m^3)]
+};
+
+struct FitSection {
+  double h_lo_km, h_hi_km;
+  int degree;
+  int points;
+  double std_dev;
+  double max_deviation;
+  ScaledPoly poly;  // in metres
+};
+
+struct FitReport {
+  std::vector<FitSection> temperature;
+  std::vector<FitSection> ln_density;
+  double max_rel_density_error = 0;   // max |rho_fit/rho_table - 1| over the rows
+  double max_temperature_error_K = 0; // max |T_fit - T_table|
+};
+
+// Fits one curve y(h) (h in km, ascending) with C1 continuity between sections.
+std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::vector<double>& y,
+                                  const FitCriteria& criteria);
+
+// Fits a column and builds the profile integrators use.
+Profile fit_profile(const Column& column, const FitOptions& options, double mu_m3_s2,
+                    double radius_m, double gas_constant_J_kgK, double gamma,
+                    FitReport* report = nullptr);
+
+}  // namespace marsim::atmosphere

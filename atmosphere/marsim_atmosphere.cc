@@ -1,0 +1,93 @@
+// marsim-atmosphere: fits of Mars-GRAM tables and point queries.
+//   marsim-atmosphere fit TABLE [--json PATH]
+//   marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "atmosphere/fit.h"
+#include "atmosphere/report.h"
+#include "atmosphere/table.h"
+
+using namespace marsim::atmosphere;
+
+namespace {
+
+constexpr double kMu = 4.282837e13, kRadius = 3396.0e3;
+constexpr double kRStar = 8.3144598 / 0.04334, kGamma = 1.35;
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: marsim-atmosphere fit TABLE [--json PATH] [--t-tol K] [--rho-tol X]\n"
+               "       marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]\n");
+  return 2;
+}
+
+bool number(const char* s, double& out) {
+  char* end = nullptr;
+  out = std::strtod(s, &end);
+  return end != s && *end == '\0' && std::isfinite(out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage();
+  const std::string mode = argv[1];
+  std::string table, json;
+  double height_km = NAN, lat = NAN, lon = NAN;
+  FitOptions opt;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](double& out) {
+      if (i + 1 >= argc || !number(argv[i + 1], out)) {
+        std::fprintf(stderr, "marsim-atmosphere: %s needs a number\n", a.c_str());
+        std::exit(2);
+      }
+      ++i;
+    };
+    if (a == "--json" && i + 1 < argc) json = argv[++i];
+    else if (a == "--table" && i + 1 < argc) table = argv[++i];
+    else if (a == "--height-km") value(height_km);
+    else if (a == "--lat") value(lat);
+    else if (a == "--lon") value(lon);
+    else if (a == "--t-tol") { value(opt.temperature.max_deviation); opt.temperature.max_std_dev = opt.temperature.max_deviation / 10; }
+    else if (a == "--rho-tol") { value(opt.ln_density.max_deviation); opt.ln_density.max_std_dev = opt.ln_density.max_deviation / 10; }
+    else if (mode == "fit" && table.empty() && a[0] != '-') table = a;
+    else { std::fprintf(stderr, "marsim-atmosphere: unknown argument %s\n", a.c_str()); return usage(); }
+  }
+  if (table.empty()) return usage();
+  try {
+    const auto columns = read_table(table);
+    if (mode == "fit") {
+      FitReport rep;
+      fit_profile(columns.front(), opt, kMu, kRadius, kRStar, kGamma, &rep);
+      print_report(std::cout, table, rep);
+      if (!json.empty()) {
+        std::ofstream out(json);
+        if (!out) { std::fprintf(stderr, "marsim-atmosphere: cannot write %s\n", json.c_str()); return 1; }
+        write_report_json(out, table, rep, opt);
+      }
+      return 0;
+    }
+    if (mode == "query") {
+      if (std::isnan(height_km)) return usage();
+      const Profile p = fit_profile(columns.front(), opt, kMu, kRadius, kRStar, kGamma);
+      double t, rho;
+      p.eval(height_km * 1e3, t, rho);
+      std::printf("height %.6g km MOLA: density %.6e kg/m^3, temperature %.4f K, pressure %.6e Pa, "
+                  "speed of sound %.4f m/s\n",
+                  height_km, rho, t, rho * kRStar * t, std::sqrt(kGamma * kRStar * t));
+      (void)lat;
+      (void)lon;
+      return 0;
+    }
+  } catch (const TableError& e) {
+    std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
+    return 2;
+  }
+  return usage();
+}
