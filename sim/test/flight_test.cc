@@ -9,6 +9,7 @@
 #include "sim/frames.h"
 #include "sim/rk_propagator.h"
 #include "sim/run.h"
+#include "sim/solve.h"
 #include "sim/tsi_propagator.h"
 
 namespace marsim {
@@ -198,6 +199,18 @@ TEST(Woolley, TsiEndsStepsOnKnotsAndBounds) {
   const RunResult r = run_flight(s, &count);
   EXPECT_GT(count.changes, 10);
   EXPECT_GE(r.flight.stats.event_steps, count.changes);
+}
+
+TEST(Solve, ThrustElevationReachesTheTargetApoapsis) {
+  FlightSetup s = woolley({"burn.eps_deg=-0.3"});
+  const SolveResult sol = solve_eps_for_apoapsis(s, 390.0);
+  // An independent flight at the solved angle reaches 390 km.
+  EXPECT_NEAR(apoapsis_for_eps(s, sol.eps_deg), 390.0, 1e-3);
+  EXPECT_NEAR(sol.apoapsis_km, 390.0, 1e-3);
+  // The apoapsis grows with the elevation, so a slightly higher angle overshoots.
+  EXPECT_GT(apoapsis_for_eps(s, sol.eps_deg + 1e-3), 390.0);
+  EXPECT_LT(apoapsis_for_eps(s, sol.eps_deg - 1e-3), 390.0);
+  EXPECT_LT(sol.simulations, 60);
 }
 
 TEST(Circularisation, DeltaVAndPropellant) {
