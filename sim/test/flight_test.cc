@@ -132,6 +132,27 @@ TEST(Woolley, TsiRkf78AndQuadReferenceAgreeOn60msLaunch) {
   EXPECT_NEAR(tsi.flight.coast_end.t, static_cast<double>(ref.coast_end.t), 1e-6);
 }
 
+TEST(Woolley, TsiAndRkf78AgreeThroughTheFittedAtmosphereAsThroughTheSpline) {
+  auto diff = [](const char* model) {
+    FlightSetup s = woolley({"launch.ground_speed_m_s=60", "launch.flight_path_deg=75",
+                             "integrator.tolerance=1e-14", std::string("atmosphere.model=") + model});
+    const RunResult tsi = run_flight(s);
+    s.scenario.integrator.method = "rkf78";
+    const RunResult rkf = run_flight(s);
+    double d = 0, n = 0;
+    for (int i = 0; i < 3; ++i) {
+      d += std::pow(tsi.flight.coast_end.x[i] - rkf.flight.coast_end.x[i], 2);
+      n += std::pow(rkf.flight.coast_end.x[i], 2);
+    }
+    return std::sqrt(d / n);
+  };
+  const double fitted = diff("fit"), spline = diff("spline");
+  std::printf("TSI - RKF78 at apoapsis, 1e-14: fitted atmosphere %.3e, stand-in spline %.3e\n",
+              fitted, spline);
+  EXPECT_LT(fitted, 1e-10);
+  EXPECT_LT(spline, 1e-10);
+}
+
 TEST(Woolley, QuadReferenceIsConverged) {
   // The reference at 1e-28 and 1e-32 agree far below what double reaches.
   FlightSetup s = woolley({});

@@ -1,0 +1,51 @@
+// Several fitted columns on a latitude-longitude grid, and the bilinear
+// blend of the four around a point: a blend of polynomials is again a
+// polynomial, so the blended profile serves a Taylor integrator as well.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "atmosphere/fit.h"
+#include "atmosphere/profile.h"
+#include "atmosphere/table.h"
+
+namespace marsim::atmosphere {
+
+struct GridOptions {
+  FitOptions fit;
+  double mu_m3_s2 = 4.282837e13;
+  double radius_m = 3396.0e3;
+  double gas_constant_J_kgK = 8.3144598 / 0.04334;
+  double gamma = 1.35;
+};
+
+class Grid {
+ public:
+  // Columns from one or several tables; throws TableError for a grid with a
+  // hole (a latitude-longitude pair with no column) or mismatched columns.
+  Grid(std::vector<Column> columns, const GridOptions& opt, const std::string& source);
+
+  const std::vector<double>& latitudes() const { return lats_; }
+  const std::vector<double>& longitudes() const { return lons_; }
+  const Profile& column(int ilat, int ilon) const { return profiles_[ilat * lons_.size() + ilon]; }
+  const FitReport& report(int ilat, int ilon) const { return reports_[ilat * lons_.size() + ilon]; }
+
+  struct Blend {
+    Profile profile;
+    bool clamped = false;  // the point was outside the grid and was clamped to its edge
+    double lat_used_deg = 0, lon_used_deg = 0;
+  };
+  // The bilinear blend at (lat, lon); outside the grid, clamped and said so.
+  Blend at(double lat_deg, double lon_deg) const;
+
+ private:
+  std::vector<double> lats_, lons_;
+  std::vector<Profile> profiles_;
+  std::vector<FitReport> reports_;
+};
+
+// sum_i w_i p_i as one profile over the union of the section bounds.
+Profile blend_profiles(const std::vector<const Profile*>& profiles, const std::vector<double>& weights);
+
+}  // namespace marsim::atmosphere
