@@ -17,6 +17,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(LCM REQUIRED)
 find_library(QUADMATH_LIBRARY NAMES quadmath libquadmath.so.0
              PATHS /usr/lib/gcc/x86_64-linux-gnu/12 /usr/lib/x86_64-linux-gnu)
 if(NOT QUADMATH_LIBRARY)
@@ -29,6 +31,7 @@ include(GoogleTest)
 # Where the shipped data lives, for tests and default scenario paths.
 set(MARSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+add_subdirectory(lcmtypes)
 add_subdirectory(atmosphere)
 add_subdirectory(sim)
 add_subdirectory(bench)

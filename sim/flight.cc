@@ -23,13 +23,18 @@ FlightSetup prepare_flight(const Scenario& sc) {
           columns.front(), sc.atmosphere.stride, sc.planet.mu_m3_s2, sc.planet.radius_m, r_star,
           kGammaMarsAir));
     } else {
-      atmosphere::FitOptions fo;
-      fo.temperature.max_deviation = sc.atmosphere.temperature_tol_K;
-      fo.temperature.max_std_dev = sc.atmosphere.temperature_tol_K / 10;
-      fo.ln_density.max_deviation = sc.atmosphere.density_tol;
-      fo.ln_density.max_std_dev = sc.atmosphere.density_tol / 10;
-      f.atmosphere = std::make_shared<atmosphere::Profile>(atmosphere::fit_profile(
-          columns.front(), fo, sc.planet.mu_m3_s2, sc.planet.radius_m, r_star, kGammaMarsAir));
+      atmosphere::GridOptions go;
+      go.fit.temperature.max_deviation = sc.atmosphere.temperature_tol_K;
+      go.fit.temperature.max_std_dev = sc.atmosphere.temperature_tol_K / 10;
+      go.fit.ln_density.max_deviation = sc.atmosphere.density_tol;
+      go.fit.ln_density.max_std_dev = sc.atmosphere.density_tol / 10;
+      go.mu_m3_s2 = sc.planet.mu_m3_s2;
+      go.radius_m = sc.planet.radius_m;
+      go.gas_constant_J_kgK = r_star;
+      go.gamma = kGammaMarsAir;
+      f.grid = std::make_shared<atmosphere::Grid>(columns, go, sc.atmosphere.table);
+      f.atmosphere = std::make_shared<atmosphere::Profile>(
+          f.grid->at(sc.launch.latitude_deg, sc.launch.longitude_deg).profile);
     }
     f.model.atmosphere = f.atmosphere.get();
   }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "atmosphere/grid.h"
 #include "atmosphere/profile.h"
 #include "sim/propagator.h"
 #include "sim/scenario.h"
@@ -16,7 +17,8 @@ namespace marsim {
 // initial state and the burn command.
 struct FlightSetup {
   Scenario scenario;
-  std::shared_ptr<atmosphere::Profile> atmosphere;
+  std::shared_ptr<atmosphere::Grid> grid;  // fitted columns (model = fit)
+  std::shared_ptr<atmosphere::Profile> atmosphere;  // at the launch site
   FlightModel model;
   State x0;
   ThrustCommand burn_command;

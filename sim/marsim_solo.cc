@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "atmosphere/table.h"
+#include "sim/framed.h"
 #include "sim/frames.h"
 #include "sim/rk_propagator.h"
 #include "sim/run.h"
@@ -86,7 +87,7 @@ void print_validation(const FlightSetup& s, const SolveResult& sol) {
 
 int main(int argc, char** argv) {
   std::string scenario_path, integrator, summary_json, trajectory_csv, compare, solve, target;
-  double tol = 0;
+  double tol = 0, frames_s = 0;
   std::vector<std::string> sets;
   po::options_description opts("marsim-solo SCENARIO [options]");
   opts.add_options()
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
       ("reference", "also run the float128 TSI reference and print the relative errors")
       ("solve", po::value(&solve), "solve for a variable: eps_deg")
       ("target", po::value(&target), "target of --solve: apoapsis_km=<km>")
-      ("no-wall-time", "write \"wall_s\": null so repeated runs compare byte for byte");
+      ("no-wall-time", "write \"wall_s\": null so repeated runs compare byte for byte")
+      ("frames", po::value(&frames_s), "fly in lockstep frames of this period [s], as the distributed run does");
   po::positional_options_description pos;
   pos.add("scenario", 1);
   po::variables_map vm;
@@ -160,7 +162,8 @@ int main(int argc, char** argv) {
       traj = std::make_unique<CsvTrajectory>(csv, setup);
       traj->start(setup.x0);
     }
-    run = run_flight(setup, traj.get());
+    if (frames_s > 0) run = run_framed(setup, frames_s, traj.get());
+    else run = run_flight(setup, traj.get());
     if (csv) std::fclose(csv);
     print_summary(setup, run);
     if (!summary_json.empty()) {

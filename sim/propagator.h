@@ -47,6 +47,12 @@ class StepObserver {
   virtual ~StepObserver() = default;
   // Called after every accepted step that ends at (t, x).
   virtual void on_step(const S& t, const StateT<S>& x) = 0;
+  // Taylor integrators: the step's polynomials, x_i(t0 + tau) = sum_j
+  // c[i][j] tau^j for tau in [0, h].
+  virtual void on_taylor_step(const S& t0, const S& h, int order,
+                              const std::array<const S*, kStateSize>& c) {
+    (void)t0; (void)h; (void)order; (void)c;
+  }
 };
 
 template <class S>

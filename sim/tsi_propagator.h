@@ -169,6 +169,11 @@ class TsiPropagator : public Propagator<S> {
       if (stop.at_altitude) check(0, stop.altitude_m, stop.altitude_direction, kAlt);
       if (stop.at_impact) check(0, stop.impact_altitude_m, -1, kImpact);
 
+      if (observer) {
+        std::array<const S*, kStateSize> c;
+        for (int i = 0; i < kStateSize; ++i) c[i] = series_.var(i);
+        observer->on_taylor_step(t, h, order_, c);
+      }
       for (int i = 0; i < kStateSize; ++i) x[i] = taylor::eval_poly(series_.var(i), order_, h);
       t = to_end ? t_end : t + h;
       previous_step = h;

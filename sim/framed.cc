@@ -1,0 +1,169 @@
+#include "sim/framed.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/frames.h"
+#include "sim/rk_propagator.h"
+#include "sim/tsi_propagator.h"
+
+namespace marsim {
+
+FrameCommand fixed_guidance(const Scenario& sc, double t_k, double period_s) {
+  FrameCommand c;
+  c.thrust.engine_on = t_k < sc.burn.duration_s;
+  c.thrust.mode = ThrustMode::kGimbal;
+  c.thrust.eps_rad = sc.burn.eps_deg * kDegToRad;
+  c.thrust.psi_rad = sc.burn.psi_deg * kDegToRad;
+  if (c.thrust.engine_on && sc.burn.duration_s < t_k + period_s) c.cutoff_t_s = sc.burn.duration_s;
+  return c;
+}
+
+class FrameIntegrator::Recorder : public StepObserver<double> {
+ public:
+  std::vector<TaylorStepRecord>* telemetry = nullptr;
+  StepObserver<double>* forward = nullptr;
+  void on_step(const double& t, const State& x) override {
+    if (forward) forward->on_step(t, x);
+  }
+  void on_taylor_step(const double& t0, const double& h, int order,
+                      const std::array<const double*, kStateSize>& c) override {
+    if (!telemetry) return;
+    TaylorStepRecord r;
+    r.t0_s = t0;
+    r.h_s = h;
+    r.order = order;
+    r.coefficients.reserve(kStateSize * (order + 1));
+    for (int i = 0; i < kStateSize; ++i)
+      r.coefficients.insert(r.coefficients.end(), c[i], c[i] + order + 1);
+    telemetry->push_back(std::move(r));
+  }
+};
+
+FrameIntegrator::FrameIntegrator(const FlightSetup& setup) : setup_(setup), model_(setup.model) {
+  const auto& ig = setup_.scenario.integrator;
+  if (ig.method == "tsi") {
+    TsiOptions o;
+    o.tolerance = ig.tolerance;
+    o.order = ig.order;
+    o.rule = ig.step_rule;
+    main_ = std::make_unique<TsiPropagator<double>>(model_, o);
+    if (ig.prephase_s > 0) {
+      RkOptions ro;
+      ro.tolerance = 1e-15;
+      prephase_ = make_rk_propagator("rkf78", model_, ro);
+    }
+  } else {
+    RkOptions ro;
+    ro.tolerance = ig.tolerance;
+    ro.fixed_step_s = ig.fixed_step_s;
+    ro.stop_at_knots = ig.rk_stop_at_knots;
+    main_ = make_rk_propagator(ig.method, model_, ro);
+  }
+  x_ = setup_.x0;
+}
+
+FrameIntegrator::~FrameIntegrator() = default;
+
+Stop<double> FrameIntegrator::propagate(const ThrustCommand& cmd, double t_end,
+                                        const StopRequest& base, Recorder* rec) {
+  StopRequest req = base;
+  req.t_end_s = t_end;
+  const double pre_end = setup_.scenario.integrator.prephase_s;
+  if (prephase_ && cmd.engine_on && t_ < pre_end) {
+    StopRequest pre = req;
+    pre.t_end_s = std::min(t_end, pre_end);
+    auto s = prephase_->propagate(cmd, t_, x_, pre, rec);
+    t_ = s.t;
+    x_ = s.x;
+    if (s.reason != StopReason::kTime || t_ >= t_end) return s;
+  }
+  return main_->propagate(cmd, t_, x_, req, rec);
+}
+
+void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
+                              const atmosphere::Profile* atm,
+                              std::vector<TaylorStepRecord>* telemetry,
+                              std::vector<FlightEvent>* events) {
+  if (ended()) return;
+  const auto wall0 = std::chrono::steady_clock::now();
+  model_.atmosphere = (model_.vehicle.drag && atm) ? atm : setup_.model.atmosphere;
+  Recorder rec;
+  rec.telemetry = telemetry;
+  rec.forward = observer_;
+  auto event = [&](const char* kind, const std::string& detail) {
+    if (events) events->push_back(FlightEvent{t_, kind, detail, x_});
+  };
+  const auto& sc = setup_.scenario;
+  while (!ended() && t_ < t_next) {
+    if (phase_ == FlightPhase::kBurn) {
+      // Cut-off: the command's, the engine off, or propellant exhaustion.
+      const double mdot = cmd.thrust.throttle * sc.vehicle.mass_flow_kg_s();
+      double cutoff = HUGE_VAL;
+      if (!cmd.thrust.engine_on) cutoff = t_;
+      if (cmd.cutoff_t_s >= 0) cutoff = std::min(cutoff, cmd.cutoff_t_s);
+      if (mdot > 0) cutoff = std::min(cutoff, t_ + (x_[6] - sc.vehicle.dry_mass_kg) / mdot);
+      if (cutoff > t_) {
+        StopRequest burn;
+        const auto s = propagate(cmd.thrust, std::min(t_next, cutoff), burn, &rec);
+        t_ = s.t;
+        x_ = s.x;
+        if (s.reason == StopReason::kImpact) {
+          result_.burnout = {t_, x_, s.reason};
+          result_.coast_end = result_.burnout;
+          phase_ = FlightPhase::kEnded;
+          event("impact", "the vehicle came down during the burn");
+          break;
+        }
+        if (t_ < cutoff) continue;  // frame end
+      }
+      result_.burnout = {t_, x_, StopReason::kTime};
+      phase_ = FlightPhase::kCoast;
+      char d[96];
+      std::snprintf(d, sizeof d, "mass %.6f kg", x_[6]);
+      event("burnout", d);
+    } else {
+      ThrustCommand off;
+      const double t_end = std::min(t_next, setup_.coast_stop.t_end_s);
+      const auto s = propagate(off, t_end, setup_.coast_stop, &rec);
+      t_ = s.t;
+      x_ = s.x;
+      if (s.reason == StopReason::kTime && t_ < setup_.coast_stop.t_end_s) continue;
+      result_.coast_end = {t_, x_, s.reason};
+      result_.circularisation = circularise(setup_, x_);
+      phase_ = FlightPhase::kEnded;
+      event(to_string(s.reason), "coast end");
+    }
+  }
+  wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+}
+
+RunResult FrameIntegrator::result() const {
+  RunResult r;
+  r.method = setup_.scenario.integrator.method;
+  r.tolerance = setup_.scenario.integrator.tolerance;
+  r.flight = result_;
+  r.flight.stats = main_->stats();
+  if (prephase_) r.flight.stats.add(prephase_->stats());
+  r.wall_s = wall_s_;
+  return r;
+}
+
+RunResult run_framed(const FlightSetup& setup, double period_s, StepObserver<double>* observer) {
+  FrameIntegrator fi(setup);
+  fi.set_observer(observer);
+  for (long k = 0; !fi.ended(); ++k) {
+    const double t_k = fi.t();
+    const FrameCommand cmd = fixed_guidance(setup.scenario, t_k, period_s);
+    std::shared_ptr<atmosphere::Profile> atm;
+    if (setup.grid) {
+      const Derived d = derive(t_k, fi.x(), setup.scenario.planet, nullptr);
+      atm = std::make_shared<atmosphere::Profile>(setup.grid->at(d.latitude_deg, d.longitude_deg).profile);
+    }
+    fi.advance(frame_time(k + 1, period_s), cmd, atm.get(), nullptr, nullptr);
+  }
+  return fi.result();
+}
+
+}  // namespace marsim
