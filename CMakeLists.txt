@@ -31,7 +31,9 @@ include(GoogleTest)
 # Where the shipped data lives, for tests and default scenario paths.
 set(MARSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_subdirectory(lcmtypes)
 add_subdirectory(atmosphere)
+add_subdirectory(lcmtypes)
 add_subdirectory(sim)
+add_subdirectory(guidance)
+add_subdirectory(logger)
 add_subdirectory(bench)

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "atmosphere/fit.h"
+#include "atmosphere/grid.h"
 #include "atmosphere/report.h"
 #include "atmosphere/table.h"
 
@@ -22,7 +23,8 @@ constexpr double kRStar = 8.3144598 / 0.04334, kGamma = 1.35;
 int usage() {
   std::fprintf(stderr,
                "usage: marsim-atmosphere fit TABLE [--json PATH] [--t-tol K] [--rho-tol X]\n"
-               "       marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]\n");
+               "       marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]\n"
+               "       marsim-atmosphere serve SCENARIO [--run-id N] [--lcm-url URL] [--timeout S]\n");
   return 2;
 }
 
@@ -34,9 +36,12 @@ bool number(const char* s, double& out) {
 
 }  // namespace
 
+int serve(int argc, char** argv);
+
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string mode = argv[1];
+  if (mode == "serve") return serve(argc - 1, argv + 1);
   std::string table, json;
   double height_km = NAN, lat = NAN, lon = NAN;
   FitOptions opt;
@@ -75,14 +80,17 @@ int main(int argc, char** argv) {
     }
     if (mode == "query") {
       if (std::isnan(height_km)) return usage();
-      const Profile p = fit_profile(columns.front(), opt, kMu, kRadius, kRStar, kGamma);
+      GridOptions go;
+      go.fit = opt;
+      const Grid grid(columns, go, table);
+      const auto blend = grid.at(std::isnan(lat) ? grid.latitudes().front() : lat,
+                                 std::isnan(lon) ? grid.longitudes().front() : lon);
       double t, rho;
-      p.eval(height_km * 1e3, t, rho);
+      blend.profile.eval(height_km * 1e3, t, rho);
       std::printf("height %.6g km MOLA: density %.6e kg/m^3, temperature %.4f K, pressure %.6e Pa, "
-                  "speed of sound %.4f m/s\n",
-                  height_km, rho, t, rho * kRStar * t, std::sqrt(kGamma * kRStar * t));
-      (void)lat;
-      (void)lon;
+                  "speed of sound %.4f m/s%s\n",
+                  height_km, rho, t, rho * kRStar * t, std::sqrt(kGamma * kRStar * t),
+                  blend.clamped ? " (outside the grid: clamped to its edge)" : "");
       return 0;
     }
   } catch (const TableError& e) {

@@ -15,5 +15,10 @@ add_custom_command(
 add_custom_target(marsim_lcmtypes_gen DEPENDS ${headers})
 add_library(marsim_lcmtypes INTERFACE)
 add_dependencies(marsim_lcmtypes marsim_lcmtypes_gen)
-target_include_directories(marsim_lcmtypes INTERFACE ${gen_dir})
+target_include_directories(marsim_lcmtypes SYSTEM INTERFACE ${gen_dir})
 target_link_libraries(marsim_lcmtypes INTERFACE LCM::lcm)
+
+# Transport helpers and codecs shared by the processes.
+add_library(marsim_net node.cc atmosphere_codec.cc participant.cc)
+target_include_directories(marsim_net PUBLIC ${MARSIM_SOURCE_DIR})
+target_link_libraries(marsim_net PUBLIC marsim_lcmtypes marsim_atmosphere)

@@ -1,14 +1,131 @@
 #!/usr/bin/env bash
-# Sets up (packages, build) and runs a scenario. Until the distributed run
-# lands, this runs marsim-solo: scripts/run.sh [SCENARIO] [marsim-solo options]
+# Sets up (packages, build) and runs a scenario through all processes:
+# atmosphere server, guidance computer, logger and the integrator (which is
+# the lockstep clock), talking over LCM.
+#
+#   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--rate R]
+#                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
+#                  [--drop-rate P]
+#
+# By default the processes run in a private network namespace with its own
+# loopback multicast route: no setup, and no traffic leaves the machine.
+# --lcm-url runs them on that URL in the current network instead.
+# Ctrl-C, or any process failing, stops every process this script started.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$here/build}"
-"$here/scripts/setup.sh" "$build" >/dev/null
-scenario="${1:-$here/scenarios/mars_woolley.ini}"
-[ $# -gt 0 ] && shift
-out="${OUT_DIR:-$here/out/$(basename "$scenario" .ini)}"
+
+if [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
+  "$here/scripts/setup.sh" "$build" >/dev/null
+fi
+
+scenario="$here/scenarios/mars_woolley.ini"
+out="" url="" rate=0 run_id="" timeout=5 drop=0
+sets=()
+if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --integrator) sets+=(--set "integrator.method=$2"); shift 2 ;;
+    --rate) rate="$2"; shift 2 ;;
+    --lcm-url) url="$2"; shift 2 ;;
+    --run-id) run_id="$2"; shift 2 ;;
+    --set) sets+=(--set "$2"); shift 2 ;;
+    --timeout) timeout="$2"; shift 2 ;;
+    --drop-rate) drop="$2"; shift 2 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+[ -f "$scenario" ] || { echo "run.sh: no such scenario: $scenario" >&2; exit 2; }
+scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
+name="$(basename "$scenario" .ini)"
+[ -n "$out" ] || out="$here/out/$name"
 mkdir -p "$out"
-"$build/sim/marsim-solo" "$scenario" --summary-json "$out/summary.json" \
-  --trajectory-csv "$out/trajectory.csv" "$@"
-echo "outputs: $out/summary.json $out/trajectory.csv"
+out="$(cd "$out" && pwd)"
+# The run id: given, or derived from what the run computes (so that a
+# repeated run is byte-for-byte comparable).
+if [ -z "$run_id" ]; then
+  run_id=$( (cat "$scenario"; printf '%s\n' "${sets[@]+"${sets[@]}"}") | cksum | cut -d' ' -f1)
+fi
+
+if [ -z "$url" ] && [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
+  # Re-run inside a private network namespace (as root, or as a user where
+  # the kernel allows unprivileged user namespaces).
+  args=("$scenario" --out "$out" --rate "$rate" --run-id "$run_id" --timeout "$timeout"
+        --drop-rate "$drop" "${sets[@]+"${sets[@]}"}")
+  if [ "$(id -u)" -eq 0 ]; then
+    exec env MARSIM_IN_NETNS=1 BUILD_DIR="$build" unshare -n -- "$0" "${args[@]}"
+  else
+    exec env MARSIM_IN_NETNS=1 BUILD_DIR="$build" unshare -rn -- "$0" "${args[@]}"
+  fi
+fi
+if [ "${MARSIM_IN_NETNS:-}" = 1 ]; then
+  ip link set lo up
+  ip link set lo multicast on
+  ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
+  url="udpm://239.255.76.67:7667?ttl=0"
+fi
+export LCM_DEFAULT_URL="$url"
+
+common=(--run-id "$run_id" --lcm-url "$url" --timeout "$timeout" --drop-rate "$drop")
+pids=()
+names=()
+cleanup() {
+  for p in "${pids[@]+"${pids[@]}"}"; do kill "$p" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+}
+trap 'cleanup; exit 130' INT TERM
+trap cleanup EXIT
+
+start() {  # start NAME CMD...
+  local n="$1"; shift
+  "$@" 2> >(sed "s/^/[$n] /" >&2) &
+  pids+=($!)
+  names+=("$n")
+}
+start logger "$build/logger/marsim-logger" --out "$out" "${common[@]}" --seed 4
+start atmosphere "$build/atmosphere/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
+start guidance "$build/guidance/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
+start integrator "$build/sim/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
+  --rate "$rate" --seed 1 --no-wall-time
+
+# Wait for all; the first failure stops the others.
+status=0
+failed=""
+alive=("${pids[@]}")
+while [ ${#alive[@]} -gt 0 ]; do
+  set +e
+  wait -n -p done_pid "${alive[@]}"
+  rc=$?
+  set -e
+  next=()
+  for p in "${alive[@]}"; do [ "$p" = "${done_pid:-}" ] || next+=("$p"); done
+  alive=("${next[@]+"${next[@]}"}")
+  for i in "${!pids[@]}"; do
+    if [ "${pids[$i]}" = "${done_pid:-}" ] && [ "$rc" -ne 0 ] && [ -z "$failed" ]; then
+      failed="${names[$i]}"
+      status=$rc
+      echo "run.sh: marsim-${names[$i]} exited with code $rc; stopping the run" >&2
+      for p in "${alive[@]+"${alive[@]}"}"; do kill "$p" 2>/dev/null || true; done
+    fi
+  done
+done
+trap - EXIT
+if [ "$status" -ne 0 ]; then
+  echo "run.sh: run $run_id failed ($failed); what was logged is in $out" >&2
+  exit "$status"
+fi
+if [ -f "$out/summary.json" ]; then
+  python3 - "$out/summary.json" <<'PY' 2>/dev/null || cat "$out/summary.json"
+import json, sys
+s = json.load(open(sys.argv[1]))
+b, a = s["burnout"], s.get("apoapsis", s.get("coast_end"))
+print(f"{s['scenario']}: {s['integrator']}, tolerance {s['tolerance']:g}")
+print(f"  burn-out  t = {b['t']:.3f} s  h = {b['altitude_km']:.3f} km  FPA = {b['flight_path_deg']:.4f} deg  m = {b['mass']:.3f} kg")
+print(f"  apoapsis  t = {a['t']:.3f} s  h = {a['altitude_km']:.3f} km")
+c = s["circularisation"]
+print(f"  circularisation dV {c['dv']:.4f} m/s, propellant {c['propellant']:.4f} kg")
+PY
+fi
+echo "outputs: $out/run.lcmlog $out/trajectory.csv $out/summary.json"

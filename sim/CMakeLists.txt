@@ -7,4 +7,7 @@ target_link_libraries(marsim_sim PUBLIC marsim_atmosphere Boost::headers ${QUADM
 add_executable(marsim-solo marsim_solo.cc)
 target_link_libraries(marsim-solo PRIVATE marsim_sim Boost::program_options)
 
+add_executable(marsim-integrator marsim_integrator.cc)
+target_link_libraries(marsim-integrator PRIVATE marsim_sim marsim_net Boost::program_options)
+
 add_subdirectory(test)

@@ -1,0 +1,14 @@
+// The atmosphere profile as an LCM message and back, exactly (doubles
+// travel bit for bit, and the receiver rebuilds the same regions).
+#pragma once
+
+#include "atmosphere/profile.h"
+#include "marsim/atmosphere_model_t.hpp"
+
+namespace marsim::net {
+
+atmosphere_model_t to_message(const atmosphere::Profile& p);
+// Throws std::invalid_argument for a message that is not a valid profile.
+atmosphere::Profile from_message(const atmosphere_model_t& m);
+
+}  // namespace marsim::net

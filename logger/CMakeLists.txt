@@ -1,0 +1,2 @@
+add_executable(marsim-logger marsim_logger.cc)
+target_link_libraries(marsim-logger PRIVATE marsim_net Boost::program_options)
