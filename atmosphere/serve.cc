@@ -95,7 +95,12 @@ int serve(int argc, char** argv) {
     }, false);
     net::ParticipantOptions po_;
     po_.timeout_s = timeout;
-    return net::run_participant(node, po_, [&](const frame_tick_t& t, bool) {
+    return net::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
+      // A resent tick: the logger may also lack the previous frame's answer.
+      if (!fresh) {
+        auto prev = sent.find(t.frame - 1);
+        if (prev != sent.end()) node.publish(net::kAtmosphere, prev->second);
+      }
       if (t.final) return;
       auto it = sent.find(t.frame);
       if (it == sent.end()) {

@@ -72,7 +72,13 @@ int main(int argc, char** argv) {
     net::Node node({"guidance", run_id, url, drop, seed});
     const bool replay = vm.count("replay") > 0;
     std::map<std::int64_t, guidance_command_t> sent;
-    auto answer = [&](const frame_tick_t& t, bool) {
+    auto answer = [&](const frame_tick_t& t, bool fresh) {
+      const char* channel = replay ? "MARSIM_COMMAND_REPLAY" : net::kCommand;
+      // A resent tick: the logger may also lack the previous frame's answer.
+      if (!fresh && !replay) {
+        auto prev = sent.find(t.frame - 1);
+        if (prev != sent.end()) node.publish(channel, prev->second);
+      }
       if (t.final) return;
       auto it = sent.find(t.frame);
       if (it == sent.end()) {
@@ -80,7 +86,7 @@ int main(int argc, char** argv) {
         it = sent.emplace(t.frame, to_message(t.run_id, t.frame, t.t_s, c)).first;
         if (sent.size() > 64) sent.erase(sent.begin());
       }
-      node.publish(replay ? "MARSIM_COMMAND_REPLAY" : net::kCommand, it->second);
+      node.publish(channel, it->second);
     };
     if (replay) {
       // No handshake: follow the log until its final tick (or silence).

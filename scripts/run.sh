@@ -71,16 +71,31 @@ export LCM_DEFAULT_URL="$url"
 common=(--run-id "$run_id" --lcm-url "$url" --timeout "$timeout" --drop-rate "$drop")
 pids=()
 names=()
+status_dir="$(mktemp -d)"
 cleanup() {
   for p in "${pids[@]+"${pids[@]}"}"; do kill "$p" 2>/dev/null || true; done
   wait 2>/dev/null || true
+  rm -rf "$status_dir"
 }
 trap 'cleanup; exit 130' INT TERM
 trap cleanup EXIT
 
-start() {  # start NAME CMD...
+start() {  # start NAME CMD...: runs CMD, its exit code lands in $status_dir/NAME
   local n="$1"; shift
-  "$@" 2> >(sed "s/^/[$n] /" >&2) &
+  (
+    set +e
+    "$@" 2> >(sed "s/^/[$n] /" >&2) &
+    child=$!
+    trap 'kill $child 2>/dev/null' TERM INT
+    wait $child
+    rc=$?
+    # Interrupted by our own trap: the child is still ending, wait for its code.
+    if [ "$rc" -gt 128 ] && kill -0 "$child" 2>/dev/null; then
+      wait $child
+      rc=$?
+    fi
+    echo "$rc" > "$status_dir/$n.tmp" && mv "$status_dir/$n.tmp" "$status_dir/$n"
+  ) &
   pids+=($!)
   names+=("$n")
 }
@@ -93,24 +108,24 @@ start integrator "$build/sim/marsim-integrator" "$scenario" "${sets[@]+"${sets[@
 # Wait for all; the first failure stops the others.
 status=0
 failed=""
-alive=("${pids[@]}")
-while [ ${#alive[@]} -gt 0 ]; do
-  set +e
-  wait -n -p done_pid "${alive[@]}"
-  rc=$?
-  set -e
-  next=()
-  for p in "${alive[@]}"; do [ "$p" = "${done_pid:-}" ] || next+=("$p"); done
-  alive=("${next[@]+"${next[@]}"}")
-  for i in "${!pids[@]}"; do
-    if [ "${pids[$i]}" = "${done_pid:-}" ] && [ "$rc" -ne 0 ] && [ -z "$failed" ]; then
-      failed="${names[$i]}"
+while true; do
+  done_count=0
+  for n in "${names[@]}"; do
+    [ -f "$status_dir/$n" ] || continue
+    done_count=$((done_count + 1))
+    rc=$(cat "$status_dir/$n")
+    if [ "$rc" -ne 0 ] && [ -z "$failed" ]; then
+      failed="$n"
       status=$rc
-      echo "run.sh: marsim-${names[$i]} exited with code $rc; stopping the run" >&2
-      for p in "${alive[@]+"${alive[@]}"}"; do kill "$p" 2>/dev/null || true; done
+      echo "run.sh: marsim-$n exited with code $rc; stopping the run" >&2
+      for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
     fi
   done
+  [ "$done_count" -eq ${#names[@]} ] && break
+  sleep 0.02
 done
+wait 2>/dev/null || true
+rm -rf "$status_dir"
 trap - EXIT
 if [ "$status" -ne 0 ]; then
   echo "run.sh: run $run_id failed ($failed); what was logged is in $out" >&2

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Killing any one process mid-run ends the run within 10 s with an error
+# naming it, leaves no process behind and a readable log.
+source "$(dirname "$0")/lib.sh"
+for victim in integrator guidance atmosphere logger; do
+  id=$((RANDOM + 1000))
+  "$runsh" "$woolley" --out "$tmp/$victim" --run-id "$id" --rate 100 > /dev/null 2> "$tmp/$victim.err" &
+  runner=$!
+  # Wait until the run is under way (frames are being logged).
+  for _ in $(seq 100); do
+    [ -s "$tmp/$victim/trajectory.csv" ] && [ "$(wc -l < "$tmp/$victim/trajectory.csv")" -gt 20 ] && break
+    sleep 0.1
+  done
+  pid=$(pgrep -f "marsim-$victim .*--run-id $id" | head -1)
+  [ -n "$pid" ] || fail "no marsim-$victim process for run $id"
+  killed_at=$(date +%s.%N)
+  kill -9 "$pid"
+  set +e
+  wait $runner
+  rc=$?
+  set -e
+  took=$(echo "$(date +%s.%N) - $killed_at" | bc)
+  [ "$rc" -ne 0 ] || fail "run survived killing marsim-$victim"
+  (( $(echo "$took < 10" | bc) )) || fail "killing marsim-$victim took $took s to end the run"
+  grep -q "$victim" "$tmp/$victim.err" || { cat "$tmp/$victim.err"; fail "the error does not name $victim"; }
+  sleep 0.2
+  if pgrep -f "marsim-.*--run-id $id" > /dev/null; then pgrep -af "marsim-.*--run-id $id"; fail "processes left behind after killing $victim"; fi
+  if [ "$victim" != logger ]; then
+    "$build/logger/marsim-log" check "$tmp/$victim/run.lcmlog" > "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after killing $victim"; }
+  else
+    # The logger itself died: what it wrote up to then still reads.
+    "$build/logger/marsim-log" check "$tmp/$victim/run.lcmlog" > "$tmp/check.txt" || grep -q "malformed 0" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after killing the logger"; }
+  fi
+  echo "killed marsim-$victim: run ended in $took s: $(grep -m1 -E 'no answer|no tick|exited with code' "$tmp/$victim.err")"
+done
+pass

@@ -1,0 +1,28 @@
+# Shared by the multi-process tests: every test runs inside a private
+# network namespace of its own, with a loopback multicast route, so no LCM
+# traffic leaves the machine and tests running at once never meet.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${BUILD_DIR:-$here/build}"
+export BUILD_DIR="$build"
+if [ "${MARSIM_TEST_NETNS:-}" != 1 ]; then
+  if [ "$(id -u)" -eq 0 ]; then
+    exec env MARSIM_TEST_NETNS=1 unshare -n -- bash "$0" "$@"
+  else
+    exec env MARSIM_TEST_NETNS=1 unshare -rn -- bash "$0" "$@"
+  fi
+fi
+ip link set lo up
+ip link set lo multicast on
+ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
+export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
+# run.sh, told to use this namespace's URL (it then starts no namespace of its own).
+export MARSIM_IN_NETNS=1
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+woolley="$here/scenarios/mars_woolley.ini"
+solo="$build/sim/marsim-solo"
+runsh="$here/scripts/run.sh"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+pass() { echo "1 passed, 0 failed"; }
