@@ -5,7 +5,7 @@
 #
 #   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--rate R]
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
-#                  [--drop-rate P]
+#                  [--period S] [--drop-rate P]
 #
 # By default the processes run in a private network namespace with its own
 # loopback multicast route: no setup, and no traffic leaves the machine.
@@ -20,7 +20,7 @@ if [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
 fi
 
 scenario="$here/scenarios/mars_woolley.ini"
-out="" url="" rate=0 run_id="" timeout=5 drop=0
+out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
 while [ $# -gt 0 ]; do
@@ -28,6 +28,7 @@ while [ $# -gt 0 ]; do
     --out) out="$2"; shift 2 ;;
     --integrator) sets+=(--set "integrator.method=$2"); shift 2 ;;
     --rate) rate="$2"; shift 2 ;;
+    --period) period="$2"; shift 2 ;;
     --lcm-url) url="$2"; shift 2 ;;
     --run-id) run_id="$2"; shift 2 ;;
     --set) sets+=(--set "$2"); shift 2 ;;
@@ -52,7 +53,7 @@ fi
 if [ -z "$url" ] && [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
   # Re-run inside a private network namespace (as root, or as a user where
   # the kernel allows unprivileged user namespaces).
-  args=("$scenario" --out "$out" --rate "$rate" --run-id "$run_id" --timeout "$timeout"
+  args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
         --drop-rate "$drop" "${sets[@]+"${sets[@]}"}")
   if [ "$(id -u)" -eq 0 ]; then
     exec env MARSIM_IN_NETNS=1 BUILD_DIR="$build" unshare -n -- "$0" "${args[@]}"
@@ -103,7 +104,7 @@ start logger "$build/logger/marsim-logger" --out "$out" "${common[@]}" --seed 4
 start atmosphere "$build/atmosphere/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
 start guidance "$build/guidance/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
 start integrator "$build/sim/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
-  --rate "$rate" --seed 1 --no-wall-time
+  --rate "$rate" --period "$period" --seed 1 --no-wall-time
 
 # Wait for all; the first failure stops the others.
 status=0

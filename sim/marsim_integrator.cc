@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -179,7 +180,9 @@ int main(int argc, char** argv) {
     run_summary_t summary_msg{};
     summary_msg.run_id = run_id;
     const double wall_start = net::now_s();
+    std::int64_t frames_done = 0;
     for (std::int64_t k = 0;; ++k) {
+      frames_done = k;
       const bool final = fi.ended();
       const double t_k = final ? fi.t() : frame_time(k, period);
       if (rate > 0) {
@@ -236,10 +239,13 @@ int main(int argc, char** argv) {
       if (final) break;
       // Integrate the frame.
       const FrameCommand cmd = from_message(commands.at(k));
-      const atmosphere::Profile atm = net::from_message(atmospheres.at(k));
+      // No sections: no atmosphere (vacuum, or drag off).
+      const atmosphere_model_t& am = atmospheres.at(k);
+      std::unique_ptr<atmosphere::Profile> atm;
+      if (am.n_sections > 0) atm = std::make_unique<atmosphere::Profile>(net::from_message(am));
       std::vector<TaylorStepRecord> tel;
       std::vector<FlightEvent> evs;
-      fi.advance(frame_time(k + 1, period), cmd, &atm, &tel, &evs);
+      fi.advance(frame_time(k + 1, period), cmd, atm.get(), &tel, &evs);
       commands.erase(k);
       atmospheres.erase(k);
       prev_telemetry.clear();
@@ -277,9 +283,10 @@ int main(int argc, char** argv) {
     }
     const RunResult r = fi.result();
     std::fprintf(stderr,
-                 "marsim-integrator: run %lld done: %ld steps, %.3f s wall; malformed %ld, dropped %ld, "
-                 "foreign %ld messages\n",
-                 static_cast<long long>(run_id), r.flight.stats.steps, net::now_s() - wall_start,
+                 "marsim-integrator: run %lld done: frames %lld, %.3f s wall, %ld steps; malformed %ld, "
+                 "dropped %ld, foreign %ld messages\n",
+                 static_cast<long long>(run_id), static_cast<long long>(frames_done),
+                 net::now_s() - wall_start, r.flight.stats.steps,
                  node.malformed(), node.dropped(), node.foreign());
     return 0;
   } catch (const std::exception& e) {

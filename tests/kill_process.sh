@@ -33,4 +33,28 @@ for victim in integrator guidance atmosphere logger; do
   fi
   echo "killed marsim-$victim: run ended in $took s: $(grep -m1 -E 'no answer|no tick|exited with code' "$tmp/$victim.err")"
 done
+# Without run.sh watching (processes spread over machines), the protocol
+# itself notices: the integrator aborts naming the silent participant, and
+# the abort ends every other process.
+id=$((RANDOM + 50000))
+common=(--run-id "$id" --timeout 3)
+"$build/logger/marsim-logger" --out "$tmp/bare" "${common[@]}" 2> "$tmp/bare_logger.err" & lp=$!
+"$build/atmosphere/marsim-atmosphere" serve "$woolley" "${common[@]}" 2> "$tmp/bare_atm.err" & ap=$!
+"$build/guidance/marsim-guidance" "$woolley" "${common[@]}" 2> "$tmp/bare_guid.err" & gp=$!
+"$build/sim/marsim-integrator" "$woolley" "${common[@]}" --rate 100 2> "$tmp/bare_int.err" & ip_=$!
+sleep 1.5
+kill -9 $gp
+killed_at=$(date +%s.%N)
+set +e
+wait $ip_; irc=$?
+wait $lp; lrc=$?
+wait $ap; arc=$?
+set -e
+took=$(echo "$(date +%s.%N) - $killed_at" | bc)
+[ "$irc" -eq 3 ] || { cat "$tmp/bare_int.err"; fail "integrator exit code $irc after guidance died"; }
+grep -q "no answer from guidance" "$tmp/bare_int.err" || { cat "$tmp/bare_int.err"; fail "the abort does not name guidance"; }
+[ "$lrc" -eq 3 ] && [ "$arc" -eq 3 ] || fail "logger ($lrc) and atmosphere ($arc) did not end on the abort"
+(( $(echo "$took < 10" | bc) )) || fail "the protocol took $took s to end the run"
+echo "protocol abort in $took s: $(grep -m1 'no answer' "$tmp/bare_int.err")"
+"$build/logger/marsim-log" check "$tmp/bare/run.lcmlog" > /dev/null || fail "log unreadable after the abort"
 pass
