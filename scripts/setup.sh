@@ -6,7 +6,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
 
 packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
-          libboost-program-options-dev libgtest-dev libbenchmark-dev iproute2)
+          libboost-program-options-dev libgtest-dev libbenchmark-dev iproute2 bc procps
+          util-linux)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
