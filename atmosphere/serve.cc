@@ -54,6 +54,7 @@ int serve(int argc, char** argv) {
     const std::int64_t checksum =
         setup.scenario.atmosphere.table.empty() ? 0 : net::file_checksum(setup.scenario.atmosphere.table);
     std::map<std::pair<double, double>, atmosphere_model_t> cache;
+    bool told_clamped = false;
     auto model_at = [&](double lat, double lon) -> atmosphere_model_t {
       atmosphere_model_t m{};
       bool clamped = false;
@@ -61,6 +62,13 @@ int serve(int argc, char** argv) {
       if (setup.grid) {
         auto b = setup.grid->at(lat, lon);
         clamped = b.clamped;
+        if (clamped && !told_clamped) {
+          std::fprintf(stderr,
+                       "marsim-atmosphere: lat %.4f, lon %.4f is outside the table's grid; using its "
+                       "edge at lat %.4f, lon %.4f (said once; every message carries clamped)\n",
+                       lat, lon, b.lat_used_deg, b.lon_used_deg);
+          told_clamped = true;
+        }
         lat_used = b.lat_used_deg;
         lon_used = b.lon_used_deg;
         auto it = cache.find({lat_used, lon_used});

@@ -4,3 +4,9 @@ target_compile_definitions(tsi_vs_rkf78 PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOUR
 
 add_executable(marsim-lcm-rtt lcm_rtt.cc)
 target_link_libraries(marsim-lcm-rtt PRIVATE marsim_net)
+
+if(benchmark_FOUND)
+  add_executable(atmosphere_bench atmosphere_bench.cc)
+  target_link_libraries(atmosphere_bench PRIVATE marsim_atmosphere benchmark::benchmark)
+  target_compile_definitions(atmosphere_bench PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")
+endif()

@@ -23,10 +23,25 @@ FrameCommand fixed_guidance(const Scenario& sc, double t_k, double period_s) {
 class FrameIntegrator::Recorder : public StepObserver<double> {
  public:
   std::vector<TaylorStepRecord>* telemetry = nullptr;
+  std::vector<FlightEvent>* events = nullptr;
   StepObserver<double>* forward = nullptr;
+  const FlightModel* model = nullptr;
+  int* section = nullptr;  // atmosphere region at the last step end
   void on_step(const double& t, const State& x) override {
     if (forward) forward->on_step(t, x);
+    if (!model || !model->atmosphere || !section) return;
+    // Steps end exactly on section bounds (TSI by its event polynomials,
+    // Runge-Kutta by locating them), so a change shows at a step end.
+    const double h = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - model->planet.radius_m;
+    const int now = model->atmosphere->index(h);
+    if (now != *section && events) {
+      char d[96];
+      std::snprintf(d, sizeof d, "atmosphere region %d -> %d at %.6f km", *section, now, h * 1e-3);
+      events->push_back(FlightEvent{t, "section", d, x});
+    }
+    *section = now;
   }
+
   void on_taylor_step(const double& t0, const double& h, int order,
                       const std::array<const double*, kStateSize>& c) override {
     if (!telemetry) return;
@@ -91,11 +106,23 @@ void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
   model_.atmosphere = (model_.vehicle.drag && atm) ? atm : setup_.model.atmosphere;
   Recorder rec;
   rec.telemetry = telemetry;
+  rec.events = events;
   rec.forward = observer_;
+  rec.model = &model_;
+  if (model_.atmosphere) {
+    if (section_ == kUnknownSection)
+      section_ = model_.atmosphere->index(
+          std::sqrt(x_[0] * x_[0] + x_[1] * x_[1] + x_[2] * x_[2]) - model_.planet.radius_m);
+    rec.section = &section_;
+  }
   auto event = [&](const char* kind, const std::string& detail) {
     if (events) events->push_back(FlightEvent{t_, kind, detail, x_});
   };
   const auto& sc = setup_.scenario;
+  if (t_ == 0.0 && phase_ == FlightPhase::kBurn && !lifted_off_) {
+    lifted_off_ = true;
+    event("liftoff", cmd.thrust.engine_on ? "engine on" : "engine off");
+  }
   while (!ended() && t_ < t_next) {
     if (phase_ == FlightPhase::kBurn) {
       // Cut-off: the command's, the engine off, or propellant exhaustion.
@@ -121,7 +148,9 @@ void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
       result_.burnout = {t_, x_, StopReason::kTime};
       phase_ = FlightPhase::kCoast;
       char d[96];
-      std::snprintf(d, sizeof d, "mass %.6f kg", x_[6]);
+      const bool exhausted = x_[6] <= sc.vehicle.dry_mass_kg + 1e-9;
+      std::snprintf(d, sizeof d, "%s, mass %.6f kg", exhausted ? "propellant exhausted" : "engine cut-off", x_[6]);
+      event("cutoff", d);
       event("burnout", d);
     } else {
       ThrustCommand off;
@@ -134,6 +163,11 @@ void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
       result_.circularisation = circularise(setup_, x_);
       phase_ = FlightPhase::kEnded;
       event(to_string(s.reason), "coast end");
+      char d[128];
+      std::snprintf(d, sizeof d, "dV %.6f m/s, propellant %.6f kg, plane change %.6f deg",
+                    result_.circularisation.dv_m_s, result_.circularisation.propellant_kg,
+                    result_.circularisation.plane_change_deg);
+      event("circularisation", d);
     }
   }
   wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -29,7 +29,7 @@ struct TaylorStepRecord {
 
 struct FlightEvent {
   double t_s = 0;
-  std::string kind;    // burnout, apoapsis, altitude, impact, end
+  std::string kind;    // liftoff, section, cutoff, burnout, apoapsis, altitude, impact, time, circularisation
   std::string detail;
   State x{};
 };
@@ -72,6 +72,9 @@ class FrameIntegrator {
   FlightResult<double> result_{};
   double wall_s_ = 0;
   StepObserver<double>* observer_ = nullptr;
+  static constexpr int kUnknownSection = -1000;
+  int section_ = kUnknownSection;
+  bool lifted_off_ = false;
 };
 
 // Start of frame k: k times the period (no accumulated rounding).
