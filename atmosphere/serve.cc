@@ -10,47 +10,28 @@
 #include "lcmtypes/atmosphere_codec.h"
 #include "lcmtypes/node.h"
 #include "lcmtypes/participant.h"
+#include "lcmtypes/process_options.h"
 #include "marsim/atmosphere_query_t.hpp"
 #include "marsim/atmosphere_reply_t.hpp"
 #include "sim/flight.h"
 
-namespace po = boost::program_options;
 using namespace marsim;
 
 int serve(int argc, char** argv) {
-  std::string scenario_path, url;
-  std::vector<std::string> sets;
-  std::int64_t run_id = 1;
-  double timeout = 5.0, drop = 0.0;
-  std::uint64_t seed = 3;
-  po::options_description opts("marsim-atmosphere serve SCENARIO [options]");
-  opts.add_options()("help,h", "this help")("scenario", po::value(&scenario_path), "scenario file")(
-      "set", po::value(&sets)->composing(), "override a key: section.key=value")(
-      "run-id", po::value(&run_id), "run identifier")("lcm-url", po::value(&url), "LCM URL")(
-      "timeout", po::value(&timeout), "give up when the integrator is silent this long [s]")(
-      "drop-rate", po::value(&drop), "test only: drop this fraction of received messages")(
-      "seed", po::value(&seed), "seed of the drop-rate generator");
-  po::positional_options_description pos;
-  pos.add("scenario", 1);
-  po::variables_map vm;
+  net::ProcessOptions o;
+  o.seed = 3;
+  if (int rc = net::parse_process_options(argc, argv, "marsim-atmosphere serve", {}, true, o); rc >= 0)
+    return rc;
   FlightSetup setup;
   try {
-    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
-    po::notify(vm);
-    if (vm.count("help") || scenario_path.empty()) {
-      std::cout << opts << "\n";
-      return vm.count("help") ? 0 : 2;
-    }
-    setup = prepare_flight(load_scenario(scenario_path, sets));
-    if (!setup.grid && setup.model.atmosphere == nullptr) {
-      // Vacuum or drag off: the server still answers, with the table's fit if any.
-    }
+    setup = prepare_flight(load_scenario(o.scenario, o.sets));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
     return 2;
   }
+  const std::int64_t run_id = o.run_id;
   try {
-    net::Node node({"atmosphere", run_id, url, drop, seed});
+    net::Node node(o.node("atmosphere"));
     const std::int64_t checksum =
         setup.scenario.atmosphere.table.empty() ? 0 : net::file_checksum(setup.scenario.atmosphere.table);
     std::map<std::pair<double, double>, atmosphere_model_t> cache;
@@ -102,7 +83,7 @@ int serve(int argc, char** argv) {
       node.publish(net::kAtmReply, r);
     }, false);
     net::ParticipantOptions po_;
-    po_.timeout_s = timeout;
+    po_.timeout_s = o.timeout_s;
     return net::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
       // A resent tick: the logger may also lack the previous frame's answer.
       if (!fresh) {

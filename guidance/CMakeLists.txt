@@ -1,2 +1,2 @@
 add_executable(marsim-guidance marsim_guidance.cc)
-target_link_libraries(marsim-guidance PRIVATE marsim_sim marsim_net Boost::program_options)
+target_link_libraries(marsim-guidance PRIVATE marsim_net_sim)

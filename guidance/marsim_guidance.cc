@@ -8,7 +8,9 @@
 #include <iostream>
 #include <map>
 
+#include "lcmtypes/command_codec.h"
 #include "lcmtypes/node.h"
+#include "lcmtypes/process_options.h"
 #include "lcmtypes/participant.h"
 #include "marsim/guidance_command_t.hpp"
 #include "sim/framed.h"
@@ -17,59 +19,23 @@
 namespace po = boost::program_options;
 using namespace marsim;
 
-namespace {
-
-guidance_command_t to_message(std::int64_t run_id, std::int64_t frame, double t, const FrameCommand& c) {
-  guidance_command_t m{};
-  m.run_id = run_id;
-  m.frame = frame;
-  m.t_s = t;
-  m.engine_on = c.thrust.engine_on;
-  m.cutoff_t_s = c.cutoff_t_s;
-  m.throttle = c.thrust.throttle;
-  m.mode = c.thrust.mode == ThrustMode::kAttitude ? guidance_command_t::MODE_ATTITUDE
-                                                  : guidance_command_t::MODE_GIMBAL;
-  m.eps_rad = c.thrust.eps_rad;
-  m.psi_rad = c.thrust.psi_rad;
-  m.pitch_rad = c.thrust.pitch_rad;
-  m.azimuth_rad = c.thrust.azimuth_rad;
-  return m;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  std::string scenario_path, url;
-  std::vector<std::string> sets;
-  std::int64_t run_id = 1;
-  double timeout = 5.0, drop = 0.0;
-  std::uint64_t seed = 2;
-  po::options_description opts("marsim-guidance SCENARIO [options]");
-  opts.add_options()("help,h", "this help")("scenario", po::value(&scenario_path), "scenario file")(
-      "set", po::value(&sets)->composing(), "override a key: section.key=value")(
-      "run-id", po::value(&run_id), "run identifier")("lcm-url", po::value(&url), "LCM URL")(
-      "timeout", po::value(&timeout), "give up when the integrator is silent this long [s]")(
-      "replay", "answer replayed ticks on MARSIM_COMMAND_REPLAY, take any run id")(
-      "drop-rate", po::value(&drop), "test only: drop this fraction of received messages")(
-      "seed", po::value(&seed), "seed of the drop-rate generator");
-  po::positional_options_description pos;
-  pos.add("scenario", 1);
-  po::variables_map vm;
+  net::ProcessOptions o;
+  o.seed = 2;
+  po::options_description extra("guidance");
+  extra.add_options()("replay", "answer replayed ticks on MARSIM_COMMAND_REPLAY, take any run id");
+  if (int rc = net::parse_process_options(argc, argv, "marsim-guidance", extra, true, o); rc >= 0) return rc;
   Scenario sc;
   try {
-    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
-    po::notify(vm);
-    if (vm.count("help") || scenario_path.empty()) {
-      std::cout << opts << "\n";
-      return vm.count("help") ? 0 : 2;
-    }
-    sc = load_scenario(scenario_path, sets);
+    sc = load_scenario(o.scenario, o.sets);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
     return 2;
   }
+  const double timeout = o.timeout_s;
+  const auto& vm = o.vm;
   try {
-    net::Node node({"guidance", run_id, url, drop, seed});
+    net::Node node(o.node("guidance"));
     const bool replay = vm.count("replay") > 0;
     std::map<std::int64_t, guidance_command_t> sent;
     auto answer = [&](const frame_tick_t& t, bool fresh) {
@@ -83,7 +49,7 @@ int main(int argc, char** argv) {
       auto it = sent.find(t.frame);
       if (it == sent.end()) {
         const FrameCommand c = fixed_guidance(sc, t.t_s, t.period_s);
-        it = sent.emplace(t.frame, to_message(t.run_id, t.frame, t.t_s, c)).first;
+        it = sent.emplace(t.frame, net::to_message(t.run_id, t.frame, t.t_s, c)).first;
         if (sent.size() > 64) sent.erase(sent.begin());
       }
       node.publish(channel, it->second);

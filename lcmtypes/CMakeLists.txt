@@ -19,9 +19,13 @@ target_include_directories(marsim_lcmtypes SYSTEM INTERFACE ${gen_dir})
 target_link_libraries(marsim_lcmtypes INTERFACE LCM::lcm)
 
 # Transport helpers and codecs shared by the processes.
-add_library(marsim_net node.cc atmosphere_codec.cc participant.cc)
+add_library(marsim_net node.cc atmosphere_codec.cc participant.cc process_options.cc)
 target_include_directories(marsim_net PUBLIC ${MARSIM_SOURCE_DIR})
-target_link_libraries(marsim_net PUBLIC marsim_lcmtypes marsim_atmosphere)
+target_link_libraries(marsim_net PUBLIC marsim_lcmtypes marsim_atmosphere Boost::program_options)
+
+# The command codec needs the sim library's frame command.
+add_library(marsim_net_sim command_codec.cc)
+target_link_libraries(marsim_net_sim PUBLIC marsim_net marsim_sim)
 
 add_executable(codec_test test/codec_test.cc)
 target_link_libraries(codec_test PRIVATE marsim_net GTest::gtest_main)

@@ -21,6 +21,7 @@
 
 #include "lcmtypes/node.h"
 #include "lcmtypes/participant.h"
+#include "lcmtypes/process_options.h"
 #include "marsim/atmosphere_model_t.hpp"
 #include "marsim/event_t.hpp"
 #include "marsim/frame_tick_t.hpp"
@@ -57,31 +58,21 @@ const char* phase_name(int p) { return p == 0 ? "burn" : p == 1 ? "coast" : "end
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir = ".", url;
-  std::int64_t run_id = 1;
-  double timeout = 5.0, drop = 0.0;
-  std::uint64_t seed = 4;
-  po::options_description opts("marsim-logger [options]");
-  opts.add_options()("help,h", "this help")("out", po::value(&out_dir), "output folder")(
-      "run-id", po::value(&run_id), "run identifier")("lcm-url", po::value(&url), "LCM URL")(
-      "timeout", po::value(&timeout), "give up when the integrator is silent this long [s]")(
-      "drop-rate", po::value(&drop), "test only: drop this fraction of received messages")(
-      "seed", po::value(&seed), "seed of the drop-rate generator");
-  po::variables_map vm;
+  net::ProcessOptions o;
+  o.seed = 4;
+  std::string out_dir = ".";
+  po::options_description extra("logger");
+  extra.add_options()("out", po::value(&out_dir), "output folder");
+  if (int rc = net::parse_process_options(argc, argv, "marsim-logger", extra, false, o); rc >= 0) return rc;
+  const std::int64_t run_id = o.run_id;
   try {
-    po::store(po::parse_command_line(argc, argv, opts), vm);
-    po::notify(vm);
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return 0;
-    }
     std::filesystem::create_directories(out_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-logger: %s\n", e.what());
     return 2;
   }
   try {
-    net::Node node({"logger", run_id, url, drop, seed});
+    net::Node node(o.node("logger"));
     lcm::LogFile log(out_dir + "/run.lcmlog", "w");
     std::FILE* csv = std::fopen((out_dir + "/trajectory.csv").c_str(), "w");
     if (!log.good() || !csv) {
@@ -192,7 +183,7 @@ int main(int argc, char** argv) {
       summary = s.summary_json;
     });
     net::ParticipantOptions popt;
-    popt.timeout_s = timeout;
+    popt.timeout_s = o.timeout_s;
     std::int64_t final_frame = -1;
     const int rc = net::run_participant(
         node, popt,

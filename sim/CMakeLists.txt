@@ -8,6 +8,6 @@ add_executable(marsim-solo marsim_solo.cc)
 target_link_libraries(marsim-solo PRIVATE marsim_sim Boost::program_options)
 
 add_executable(marsim-integrator marsim_integrator.cc)
-target_link_libraries(marsim-integrator PRIVATE marsim_sim marsim_net Boost::program_options)
+target_link_libraries(marsim-integrator PRIVATE marsim_net_sim)
 
 add_subdirectory(test)

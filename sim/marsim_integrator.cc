@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "lcmtypes/atmosphere_codec.h"
+#include "lcmtypes/command_codec.h"
 #include "lcmtypes/node.h"
+#include "lcmtypes/process_options.h"
 #include "marsim/abort_t.hpp"
 #include "marsim/atmosphere_model_t.hpp"
 #include "marsim/event_t.hpp"
@@ -61,59 +63,30 @@ vehicle_state_t state_message(std::int64_t run_id, std::int64_t frame, double t,
   return m;
 }
 
-FrameCommand from_message(const guidance_command_t& c) {
-  FrameCommand f;
-  f.thrust.engine_on = c.engine_on;
-  f.thrust.throttle = c.throttle;
-  f.thrust.mode = c.mode == guidance_command_t::MODE_ATTITUDE ? ThrustMode::kAttitude : ThrustMode::kGimbal;
-  f.thrust.eps_rad = c.eps_rad;
-  f.thrust.psi_rad = c.psi_rad;
-  f.thrust.pitch_rad = c.pitch_rad;
-  f.thrust.azimuth_rad = c.azimuth_rad;
-  f.cutoff_t_s = c.cutoff_t_s;
-  return f;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_path, url;
-  std::vector<std::string> sets;
-  std::int64_t run_id = 1;
-  double period = 2.0, rate = 0.0, timeout = 5.0, resend_ms = 20.0, drop = 0.0;
-  std::uint64_t seed = 1;
-  po::options_description opts("marsim-integrator SCENARIO [options]");
-  opts.add_options()("help,h", "this help")("scenario", po::value(&scenario_path), "scenario file")(
-      "set", po::value(&sets)->composing(), "override a key: section.key=value")(
-      "run-id", po::value(&run_id), "run identifier (all processes of a run share it)")(
-      "lcm-url", po::value(&url), "LCM URL (default: LCM_DEFAULT_URL)")(
-      "period", po::value(&period), "frame period [s] (the guidance period)")(
+  net::ProcessOptions o;
+  double period = 2.0, rate = 0.0, resend_ms = 20.0;
+  po::options_description extra("integrator");
+  extra.add_options()("period", po::value(&period), "frame period [s] (the guidance period)")(
       "rate", po::value(&rate), "pace frames at this multiple of real time (0: as fast as possible)")(
-      "timeout", po::value(&timeout), "abort when a participant is silent this long [s]")(
       "resend-ms", po::value(&resend_ms), "resend an unanswered tick after this long [ms]")(
-      "drop-rate", po::value(&drop), "test only: drop this fraction of received messages")(
-      "seed", po::value(&seed), "seed of the drop-rate generator")(
       "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)");
-  po::positional_options_description pos;
-  pos.add("scenario", 1);
-  po::variables_map vm;
+  if (int rc = net::parse_process_options(argc, argv, "marsim-integrator", extra, true, o); rc >= 0) return rc;
   FlightSetup setup;
   try {
-    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
-    po::notify(vm);
-    if (vm.count("help") || scenario_path.empty()) {
-      std::cout << opts << "\n";
-      return vm.count("help") ? 0 : kExitConfig;
-    }
     if (!(period > 0)) throw ConfigError("--period must be > 0");
-    setup = prepare_flight(load_scenario(scenario_path, sets));
+    setup = prepare_flight(load_scenario(o.scenario, o.sets));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-integrator: %s\n", e.what());
     return kExitConfig;
   }
-
+  const std::int64_t run_id = o.run_id;
+  const double timeout = o.timeout_s;
+  const auto& vm = o.vm;
   try {
-    net::Node node({"integrator", run_id, url, drop, seed});
+    net::Node node(o.node("integrator"));
     const std::vector<std::string> participants{"guidance", "atmosphere", "logger"};
     std::map<std::string, double> last_heard;
     std::set<std::string> ready;
@@ -238,7 +211,7 @@ int main(int argc, char** argv) {
       }
       if (final) break;
       // Integrate the frame.
-      const FrameCommand cmd = from_message(commands.at(k));
+      const FrameCommand cmd = net::from_message(commands.at(k));
       // No sections: no atmosphere (vacuum, or drag off).
       const atmosphere_model_t& am = atmospheres.at(k);
       std::unique_ptr<atmosphere::Profile> atm;
