@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "lcmtypes/command_codec.h"
 #include "lcmtypes/node.h"
 #include "lcmtypes/process_options.h"
 #include "lcmtypes/participant.h"
 #include "marsim/guidance_command_t.hpp"
+#include "guidance/guidance.h"
 #include "sim/framed.h"
 #include "sim/scenario.h"
 
@@ -33,6 +35,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double timeout = o.timeout_s;
+  std::unique_ptr<guidance::Guidance> gd;
+  try {
+    gd = std::make_unique<guidance::Guidance>(sc);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
+    return 2;
+  }
+  std::string failure;
   const auto& vm = o.vm;
   try {
     net::Node node(o.node("guidance"));
@@ -48,7 +58,10 @@ int main(int argc, char** argv) {
       if (t.final) return;
       auto it = sent.find(t.frame);
       if (it == sent.end()) {
-        const FrameCommand c = fixed_guidance(sc, t.t_s, t.period_s);
+        const State x{t.state.r_I[0], t.state.r_I[1], t.state.r_I[2], t.state.v_I[0],
+                      t.state.v_I[1], t.state.v_I[2], t.state.mass_kg};
+        const FrameCommand c = gd->command(t.t_s, t.period_s, x);
+        if (!gd->failure().empty()) failure = gd->failure();
         it = sent.emplace(t.frame, net::to_message(t.run_id, t.frame, t.t_s, c)).first;
         if (sent.size() > 64) sent.erase(sent.begin());
       }
@@ -68,7 +81,7 @@ int main(int argc, char** argv) {
     }
     net::ParticipantOptions po_;
     po_.timeout_s = timeout;
-    return net::run_participant(node, po_, answer);
+    return net::run_participant(node, po_, answer, [] { return true; }, [&] { return failure; });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
     return 1;

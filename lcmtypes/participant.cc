@@ -18,7 +18,8 @@ void send_ack(Node& node, std::int64_t frame, int status) {
 
 int run_participant(Node& node, const ParticipantOptions& opt,
                     const std::function<void(const frame_tick_t&, bool)>& on_tick,
-                    const std::function<bool()>& ready_to_ack_final) {
+                    const std::function<bool()>& ready_to_ack_final,
+                    const std::function<std::string()>& failure) {
   const std::string& me = node.options().name;
   std::int64_t newest = -2;
   double last_tick = now_s();
@@ -49,6 +50,15 @@ int run_participant(Node& node, const ParticipantOptions& opt,
     node.wait_until(now_s() + 0.05, [&] { return !abort_reason.empty(); });
     if (!abort_reason.empty()) {
       std::fprintf(stderr, "marsim-%s: run aborted by %s\n", me.c_str(), abort_reason.c_str());
+      return 3;
+    }
+    if (const std::string why = failure(); !why.empty()) {
+      abort_t a;
+      a.run_id = node.options().run_id;
+      a.participant = me;
+      a.reason = why;
+      for (int i = 0; i < 3; ++i) node.publish(kAbort, a);
+      std::fprintf(stderr, "marsim-%s: %s; ending the run\n", me.c_str(), why.c_str());
       return 3;
     }
     if (final_seen >= 0 && now_s() - final_seen > opt.linger_s) return 0;

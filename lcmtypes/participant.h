@@ -20,9 +20,11 @@ struct ParticipantOptions {
 // run (fresh: first time this frame is seen), acks the handshake and the
 // final tick itself. Returns the exit code: 0 at the end of the run, 3 on
 // an abort or a silent integrator.
+// failure(): a reason to abort the run (empty: all is well), polled.
 int run_participant(Node& node, const ParticipantOptions& opt,
                     const std::function<void(const frame_tick_t&, bool fresh)>& on_tick,
-                    const std::function<bool()>& ready_to_ack_final = [] { return true; });
+                    const std::function<bool()>& ready_to_ack_final = [] { return true; },
+                    const std::function<std::string()>& failure = [] { return std::string(); });
 
 void send_ack(Node& node, std::int64_t frame, int status = 0);
 

@@ -139,7 +139,7 @@ s = json.load(open(sys.argv[1]))
 b, a = s["burnout"], s.get("apoapsis", s.get("coast_end"))
 print(f"{s['scenario']}: {s['integrator']}, tolerance {s['tolerance']:g}")
 print(f"  burn-out  t = {b['t']:.3f} s  h = {b['altitude_km']:.3f} km  FPA = {b['flight_path_deg']:.4f} deg  m = {b['mass']:.3f} kg")
-print(f"  apoapsis  t = {a['t']:.3f} s  h = {a['altitude_km']:.3f} km")
+print(f"  {'apoapsis' if 'apoapsis' in s else 'coast end'}  t = {a['t']:.3f} s  h = {a['altitude_km']:.3f} km")
 c = s["circularisation"]
 print(f"  circularisation dV {c['dv']:.4f} m/s, propellant {c['propellant']:.4f} kg")
 PY

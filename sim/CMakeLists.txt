@@ -5,7 +5,7 @@ target_include_directories(marsim_sim PUBLIC ${MARSIM_SOURCE_DIR})
 target_link_libraries(marsim_sim PUBLIC marsim_atmosphere Boost::headers ${QUADMATH_LIBRARY})
 
 add_executable(marsim-solo marsim_solo.cc)
-target_link_libraries(marsim-solo PRIVATE marsim_sim Boost::program_options)
+target_link_libraries(marsim-solo PRIVATE marsim_sim marsim_guidance Boost::program_options)
 
 add_executable(marsim-integrator marsim_integrator.cc)
 target_link_libraries(marsim-integrator PRIVATE marsim_net_sim)

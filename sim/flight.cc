@@ -59,8 +59,16 @@ FlightSetup prepare_flight(const Scenario& sc) {
       break;
     }
     case CoastUntil::kTime: cs.t_end_s = sc.coast.time_s; break;
+    case CoastUntil::kDuration: break;  // set at burn-out (coast_stop_after)
   }
   return f;
+}
+
+StopRequest coast_stop_after(const FlightSetup& setup, double t_burnout) {
+  StopRequest s = setup.coast_stop;
+  if (setup.scenario.coast.until == CoastUntil::kDuration)
+    s.t_end_s = std::min(s.t_end_s, t_burnout + setup.scenario.coast.duration_s);
+  return s;
 }
 
 Circularisation circularise(const FlightSetup& setup, const State& x) {

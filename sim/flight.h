@@ -28,6 +28,9 @@ struct FlightSetup {
 
 FlightSetup prepare_flight(const Scenario& sc);
 
+// The coast's stop request once the burn ended at t_burnout.
+StopRequest coast_stop_after(const FlightSetup& setup, double t_burnout);
+
 template <class S>
 struct PhaseEnd {
   S t;
@@ -83,7 +86,7 @@ FlightResult<S> fly(const FlightSetup& setup, Propagator<S>& prop, Propagator<S>
   } else {
     ThrustCommand off;
     off.engine_on = false;
-    auto c = prop.propagate(off, b.t, b.x, setup.coast_stop, observer);
+    auto c = prop.propagate(off, b.t, b.x, coast_stop_after(setup, static_cast<double>(b.t)), observer);
     res.coast_end = {c.t, c.x, c.reason};
   }
   res.stats.add(prop.stats());

@@ -10,16 +10,6 @@
 
 namespace marsim {
 
-FrameCommand fixed_guidance(const Scenario& sc, double t_k, double period_s) {
-  FrameCommand c;
-  c.thrust.engine_on = t_k < sc.burn.duration_s;
-  c.thrust.mode = ThrustMode::kGimbal;
-  c.thrust.eps_rad = sc.burn.eps_deg * kDegToRad;
-  c.thrust.psi_rad = sc.burn.psi_deg * kDegToRad;
-  if (c.thrust.engine_on && sc.burn.duration_s < t_k + period_s) c.cutoff_t_s = sc.burn.duration_s;
-  return c;
-}
-
 class FrameIntegrator::Recorder : public StepObserver<double> {
  public:
   std::vector<TaylorStepRecord>* telemetry = nullptr;
@@ -154,11 +144,12 @@ void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
       event("burnout", d);
     } else {
       ThrustCommand off;
-      const double t_end = std::min(t_next, setup_.coast_stop.t_end_s);
-      const auto s = propagate(off, t_end, setup_.coast_stop, &rec);
+      const StopRequest stop = coast_stop_after(setup_, result_.burnout.t);
+      const double t_end = std::min(t_next, stop.t_end_s);
+      const auto s = propagate(off, t_end, stop, &rec);
       t_ = s.t;
       x_ = s.x;
-      if (s.reason == StopReason::kTime && t_ < setup_.coast_stop.t_end_s) continue;
+      if (s.reason == StopReason::kTime && t_ < stop.t_end_s) continue;
       result_.coast_end = {t_, x_, s.reason};
       result_.circularisation = circularise(setup_, x_);
       phase_ = FlightPhase::kEnded;
@@ -184,12 +175,13 @@ RunResult FrameIntegrator::result() const {
   return r;
 }
 
-RunResult run_framed(const FlightSetup& setup, double period_s, StepObserver<double>* observer) {
+RunResult run_framed(const FlightSetup& setup, double period_s, const GuidanceFunction& guidance,
+                     StepObserver<double>* observer) {
   FrameIntegrator fi(setup);
   fi.set_observer(observer);
   for (long k = 0; !fi.ended(); ++k) {
     const double t_k = fi.t();
-    const FrameCommand cmd = fixed_guidance(setup.scenario, t_k, period_s);
+    const FrameCommand cmd = guidance(t_k, period_s, fi.x());
     std::shared_ptr<atmosphere::Profile> atm;
     if (setup.grid) {
       const Derived d = derive(t_k, fi.x(), setup.scenario.planet, nullptr);

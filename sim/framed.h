@@ -6,6 +6,7 @@
 // so their results are identical to the bit.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,8 +37,8 @@ struct FlightEvent {
 
 enum class FlightPhase { kBurn = 0, kCoast = 1, kEnded = 2 };
 
-// The guidance computer's fixed mode: constant angles until the burn time.
-FrameCommand fixed_guidance(const Scenario& sc, double t_k, double period_s);
+// A guidance computer: the command for the frame starting at t_k.
+using GuidanceFunction = std::function<FrameCommand(double t_k, double period_s, const State& x)>;
 
 class FrameIntegrator {
  public:
@@ -82,7 +83,7 @@ inline double frame_time(long k, double period_s) { return static_cast<double>(k
 
 // The whole flight in frames of `period_s`, in one process (marsim-solo
 // --frames): guidance and atmosphere as the distributed run computes them.
-RunResult run_framed(const FlightSetup& setup, double period_s,
+RunResult run_framed(const FlightSetup& setup, double period_s, const GuidanceFunction& guidance,
                      StepObserver<double>* observer = nullptr);
 
 }  // namespace marsim

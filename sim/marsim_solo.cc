@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "atmosphere/table.h"
+#include "guidance/guidance.h"
 #include "sim/framed.h"
 #include "sim/frames.h"
 #include "sim/rk_propagator.h"
@@ -162,8 +163,19 @@ int main(int argc, char** argv) {
       traj = std::make_unique<CsvTrajectory>(csv, setup);
       traj->start(setup.x0);
     }
-    if (frames_s > 0) run = run_framed(setup, frames_s, traj.get());
-    else run = run_flight(setup, traj.get());
+    // Guidance other than fixed angles needs its polls: fly in frames.
+    if (frames_s <= 0 && setup.scenario.guidance.mode != GuidanceMode::kFixed)
+      frames_s = setup.scenario.guidance.period_s;
+    if (frames_s > 0) {
+      guidance::Guidance gd(setup.scenario);
+      run = run_framed(setup, frames_s, [&](double t, double p, const State& x) {
+        const FrameCommand c = gd.command(t, p, x);
+        if (!gd.failure().empty()) throw std::runtime_error("guidance: " + gd.failure());
+        return c;
+      }, traj.get());
+    } else {
+      run = run_flight(setup, traj.get());
+    }
     if (csv) std::fclose(csv);
     print_summary(setup, run);
     if (!summary_json.empty()) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 namespace marsim {
 namespace {
@@ -59,6 +60,7 @@ class Reader {
     throw ConfigError(ini_.name() + ": [" + s + "] " + k + ": " + what);
   }
   IniValue* raw_opt(const std::string& s, const std::string& k) { return ini_.find(s, k); }
+  IniValue& raw(const std::string& s, const std::string& k) { return ini_.get(s, k); }
 
  private:
   static std::string fmt(double x) {
@@ -76,7 +78,7 @@ constexpr double kInf = HUGE_VAL;
 
 Scenario parse_scenario(Ini& ini, const std::string& path) {
   static const std::set<std::string> known{"scenario", "planet", "vehicle", "launch", "burn",
-                                           "coast", "target", "integrator", "atmosphere", "reported"};
+                                           "coast", "target", "integrator", "atmosphere", "reported", "guidance"};
   Reader rd(ini);
   Scenario sc;
   sc.path = path;
@@ -114,9 +116,21 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   rd.range(l.longitude_deg, "launch", "longitude_deg", -360, 360);
   l.altitude_km = rd.req("launch", "altitude_km");
   rd.range(l.altitude_km, "launch", "altitude_km", -20, 1e5);
+  // Guidance first: closed-loop ascent points the thrust in the local
+  // vertical frame and may start at rest.
+  auto& gd = sc.guidance;
+  if (IniValue* v = rd.raw_opt("guidance", "mode")) {
+    if (v->text == "fixed") gd.mode = GuidanceMode::kFixed;
+    else if (v->text == "profile") gd.mode = GuidanceMode::kProfile;
+    else if (v->text == "ascent") gd.mode = GuidanceMode::kAscent;
+    else rd.fail(*v, "guidance", "mode", "'" + v->text + "' is not fixed, profile or ascent");
+  }
   l.ground_speed_m_s = rd.req("launch", "ground_speed_m_s");
-  rd.range(l.ground_speed_m_s, "launch", "ground_speed_m_s", 0, 1e5, true,
-           "must be > 0 (the trajectory frame needs a velocity direction)");
+  if (gd.mode == GuidanceMode::kAscent)
+    rd.range(l.ground_speed_m_s, "launch", "ground_speed_m_s", 0, 1e5, false, "must be >= 0");
+  else
+    rd.range(l.ground_speed_m_s, "launch", "ground_speed_m_s", 0, 1e5, true,
+             "must be > 0 (the trajectory frame needs a velocity direction)");
   l.flight_path_deg = rd.req("launch", "flight_path_deg");
   rd.range(l.flight_path_deg, "launch", "flight_path_deg", -90, 90);
   l.heading_deg = rd.req("launch", "heading_deg");
@@ -133,6 +147,8 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
     const std::string& u = v->text;
     if (u == "apoapsis") {
       sc.coast.until = CoastUntil::kApoapsis;
+    } else if (u.rfind("duration_s=", 0) == 0) {
+      // read below
     } else if (u.rfind("altitude_km=", 0) == 0 || u.rfind("time_s=", 0) == 0) {
       const bool alt = u[0] == 'a';
       IniValue num{u.substr(u.find('=') + 1), v->origin, true};
@@ -147,8 +163,15 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
       }
     } else {
       rd.fail(*v, "coast", "until",
-              "'" + u + "' is not one of apoapsis, altitude_km=<km>, time_s=<s>");
+              "'" + u + "' is not one of apoapsis, altitude_km=<km>, time_s=<s>, duration_s=<s>");
     }
+  }
+  if (IniValue* v = rd.raw_opt("coast", "until"); v && v->text.rfind("duration_s=", 0) == 0) {
+    IniValue num{v->text.substr(v->text.find('=') + 1), v->origin, true};
+    const double x = rd.number(num, "coast", "until");
+    if (!(x > 0)) rd.fail(*v, "coast", "until", "duration_s must be > 0");
+    sc.coast.until = CoastUntil::kDuration;
+    sc.coast.duration_s = x;
   }
   sc.coast.max_time_s = rd.opt("coast", "max_time_s", sc.coast.max_time_s);
   rd.range(sc.coast.max_time_s, "coast", "max_time_s", 0, 1e9, true);
@@ -220,6 +243,52 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   sc.atmosphere.stride = static_cast<int>(stride);
   if (sc.vehicle.drag && sc.atmosphere.enabled && sc.atmosphere.table.empty())
     throw ConfigError(path + ": [atmosphere] table: missing required key (drag is on)");
+
+  if (gd.mode == GuidanceMode::kProfile) {
+    IniValue& v = rd.raw("guidance", "profile");
+    // "t eps psi; t eps psi; ..." [s, deg, deg]
+    std::string text = v.text;
+    size_t start = 0;
+    while (start <= text.size()) {
+      const size_t end = text.find(';', start);
+      const std::string item = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      if (item.find_first_not_of(" \t") != std::string::npos) {
+        std::istringstream is(item);
+        ProfilePoint p{};
+        std::string extra;
+        if (!(is >> p.t_s >> p.eps_deg >> p.psi_deg) || (is >> extra))
+          rd.fail(v, "guidance", "profile", "'" + item + "' is not 't_s eps_deg psi_deg'");
+        if (!gd.profile.empty() && !(p.t_s > gd.profile.back().t_s))
+          rd.fail(v, "guidance", "profile", "times must increase (" + std::to_string(p.t_s) +
+                                                " s after " + std::to_string(gd.profile.back().t_s) + " s)");
+        gd.profile.push_back(p);
+      }
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+    if (gd.profile.empty()) rd.fail(v, "guidance", "profile", "is empty");
+  }
+  if (gd.mode == GuidanceMode::kAscent) {
+    gd.target_altitude_km = rd.req("guidance", "target_altitude_km");
+    rd.range(gd.target_altitude_km, "guidance", "target_altitude_km", 0, 1e5, true,
+             "must be above the surface (> 0 km)");
+    if (gd.target_altitude_km <= sc.launch.altitude_km)
+      rd.bad("guidance", "target_altitude_km", "must be above the launch altitude");
+    gd.target_radial_speed_m_s = rd.req("guidance", "target_radial_speed_m_s");
+    rd.range(gd.target_radial_speed_m_s, "guidance", "target_radial_speed_m_s", -1e4, 1e4);
+    gd.target_horizontal_speed_m_s = rd.req("guidance", "target_horizontal_speed_m_s");
+    rd.range(gd.target_horizontal_speed_m_s, "guidance", "target_horizontal_speed_m_s", 0, 1e5, true);
+    gd.t_go_initial_s = rd.opt("guidance", "t_go_initial_s", gd.t_go_initial_s);
+    rd.range(gd.t_go_initial_s, "guidance", "t_go_initial_s", 0, 1e6, true);
+    gd.k_b = rd.opt("guidance", "k_b_m_s3", gd.k_b);
+    rd.range(gd.k_b, "guidance", "k_b_m_s3", 0, 1e3);
+    gd.vertical_rise_s = rd.opt("guidance", "vertical_rise_s", gd.vertical_rise_s);
+    rd.range(gd.vertical_rise_s, "guidance", "vertical_rise_s", 0, 1e4);
+    gd.vertical_rise_speed_m_s = rd.opt("guidance", "vertical_rise_speed_m_s", gd.vertical_rise_speed_m_s);
+    rd.range(gd.vertical_rise_speed_m_s, "guidance", "vertical_rise_speed_m_s", 0, 1e4);
+  }
+  gd.period_s = rd.opt("guidance", "period_s", gd.period_s);
+  rd.range(gd.period_s, "guidance", "period_s", 0, 1e4, true);
 
   auto& rep = sc.reported;
   if (IniValue* v = rd.raw_opt("reported", "source")) rep.source = v->text;

@@ -28,12 +28,13 @@ struct BurnSpec {
   double psi_deg = 0.0;  // constant thrust azimuth
 };
 
-enum class CoastUntil { kApoapsis, kAltitude, kTime };
+enum class CoastUntil { kApoapsis, kAltitude, kTime, kDuration };
 
 struct CoastSpec {
   CoastUntil until = CoastUntil::kApoapsis;
   double altitude_km = 0.0;  // kAltitude
   double time_s = 0.0;       // kTime: coast end, seconds after lift-off
+  double duration_s = 0.0;   // kDuration: coast length after burn-out
   double max_time_s = 1e5;   // give up (escape) after this time since lift-off
 };
 
@@ -62,6 +63,28 @@ struct AtmosphereSpec {
   bool enabled = true;
 };
 
+enum class GuidanceMode { kFixed, kProfile, kAscent };
+
+struct ProfilePoint {
+  double t_s, eps_deg, psi_deg;
+};
+
+// [guidance]: how the thrust is pointed and when the engine stops
+// (../shared/spec/guidance.md).
+struct GuidanceSpec {
+  GuidanceMode mode = GuidanceMode::kFixed;
+  std::vector<ProfilePoint> profile;  // kProfile: increasing times
+  // kAscent: the target at cut-off, and the law's settings.
+  double target_altitude_km = 0.0;    // above the reference radius
+  double target_radial_speed_m_s = 0.0;
+  double target_horizontal_speed_m_s = 0.0;
+  double t_go_initial_s = 370.0;
+  double k_b = 0.3048;                // [m/s^3]
+  double vertical_rise_s = 10.0;
+  double vertical_rise_speed_m_s = 12.19;
+  double period_s = 2.0;              // the poll period
+};
+
 // Figures a publication reports for this case, to print beside ours.
 struct ReportedFigures {
   std::string source;
@@ -80,6 +103,7 @@ struct Scenario {
   TargetSpec target;
   IntegratorSpec integrator;
   AtmosphereSpec atmosphere;
+  GuidanceSpec guidance;
   ReportedFigures reported;
 };
 

@@ -1,0 +1,110 @@
+#include "guidance/guidance.h"
+
+#include <cmath>
+
+#include "sim/frames.h"
+
+namespace marsim::guidance {
+
+FrameCommand fixed_command(const Scenario& sc, double t_k, double period_s) {
+  FrameCommand c;
+  c.thrust.engine_on = t_k < sc.burn.duration_s;
+  c.thrust.mode = ThrustMode::kGimbal;
+  c.thrust.eps_rad = sc.burn.eps_deg * kDegToRad;
+  c.thrust.psi_rad = sc.burn.psi_deg * kDegToRad;
+  if (c.thrust.engine_on && sc.burn.duration_s < t_k + period_s) c.cutoff_t_s = sc.burn.duration_s;
+  return c;
+}
+
+Vec3<double> target_plane_normal(const LaunchSite& s, const Planet& p,
+                                 const std::optional<double>& inclination_deg) {
+  const State x0 = launch_state(s, p, 1.0);
+  const Vec3<double> r{x0[0], x0[1], x0[2]};
+  const Vec3<double> up = r / norm(r);
+  const double rho = std::sqrt(r.x * r.x + r.y * r.y);
+  const Vec3<double> east{-r.y / rho, r.x / rho, 0.0};
+  const Vec3<double> north = cross(up, east);
+  if (!inclination_deg) {
+    const double chi = s.heading_deg * kDegToRad;
+    const Vec3<double> d = north * std::cos(chi) + east * std::sin(chi);
+    const Vec3<double> n = cross(up, d);
+    return n / norm(n);
+  }
+  const double cos_lat = std::cos(s.latitude_deg * kDegToRad);
+  const double b = std::cos(*inclination_deg * kDegToRad) / cos_lat;
+  if (std::abs(b) > 1.0)
+    throw ConfigError("[target] inclination_deg: " + std::to_string(*inclination_deg) +
+                      " deg cannot be reached from latitude " + std::to_string(s.latitude_deg) + " deg");
+  const double a = -std::sqrt(1.0 - b * b);
+  return east * a + north * b;
+}
+
+Guidance::Guidance(const Scenario& sc) : sc_(sc) {
+  const auto& g = sc.guidance;
+  if (g.mode != GuidanceMode::kAscent) return;
+  config_.k_B = g.k_b;
+  config_.t_go_initial_s = g.t_go_initial_s;
+  config_.vertical_rise_s = g.vertical_rise_s;
+  config_.vertical_rise_speed_m_s = g.vertical_rise_speed_m_s;
+  target_.radius_m = sc.planet.radius_m + g.target_altitude_km * 1e3;
+  target_.radial_speed_m_s = g.target_radial_speed_m_s;
+  target_.horizontal_speed_m_s = g.target_horizontal_speed_m_s;
+  target_.out_of_plane = sc.target.inclination_deg.has_value();
+  target_.plane_normal = target_plane_normal(sc.launch, sc.planet, sc.target.inclination_deg);
+  // Reachable at all? The ideal speed change of the whole propellant must
+  // exceed the orbital speed to be gained.
+  const double v_e = kG0_m_s2 * sc.vehicle.isp_s;
+  const double dry = sc.vehicle.dry_mass_kg > 0 ? sc.vehicle.dry_mass_kg : 0.0;
+  const double dv_max = dry > 0 ? v_e * std::log(sc.vehicle.mass_kg / dry) : HUGE_VAL;
+  const double v_needed = std::hypot(target_.horizontal_speed_m_s, target_.radial_speed_m_s);
+  if (dv_max < v_needed)
+    throw ConfigError("[guidance] target: the vehicle's propellant gives at most " +
+                      std::to_string(dv_max) + " m/s, the target needs at least " +
+                      std::to_string(v_needed) + " m/s");
+}
+
+FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
+  const auto& g = sc_.guidance;
+  if (g.mode == GuidanceMode::kFixed) return fixed_command(sc_, t_k, period_s);
+  FrameCommand c;
+  if (g.mode == GuidanceMode::kProfile) {
+    c = fixed_command(sc_, t_k, period_s);
+    const auto& p = g.profile;
+    size_t i = 0;
+    while (i + 1 < p.size() && p[i + 1].t_s <= t_k) ++i;
+    double eps = p[i].eps_deg, psi = p[i].psi_deg;
+    if (i + 1 < p.size() && t_k > p[i].t_s) {
+      const double f = (t_k - p[i].t_s) / (p[i + 1].t_s - p[i].t_s);
+      eps += f * (p[i + 1].eps_deg - eps);
+      psi += f * (p[i + 1].psi_deg - psi);
+    }
+    c.thrust.eps_rad = eps * kDegToRad;
+    c.thrust.psi_rad = psi * kDegToRad;
+    return c;
+  }
+  // Closed loop.
+  const double mdot = sc_.vehicle.mass_flow_kg_s();
+  const double v_e = kG0_m_s2 * sc_.vehicle.isp_s;
+  last_ = ascent_poll(config_, target_, memory_, t_k, period_s, x, mdot, v_e, sc_.planet.mu_m3_s2);
+  // Out of reach: more burn time to go than propellant left, or a speed to
+  // gain beyond the second-order time-to-go form (|v_go| >= v_e).
+  const double t_prop = (x[6] - sc_.vehicle.dry_mass_kg) / mdot;
+  if (!std::isfinite(last_.t_go_s) ||
+      (last_.phase != AscentPhase::kVerticalRise && last_.engine_on &&
+       (last_.t_go_s > t_prop || last_.t_go_s >= 0.5 * x[6] / mdot))) {
+    failure_ = "the target is out of reach: time to go " + std::to_string(last_.t_go_s) +
+               " s, propellant for " + std::to_string(t_prop) + " s (t = " + std::to_string(t_k) + " s)";
+    c.thrust.engine_on = false;
+    return c;
+  }
+  c.thrust.engine_on = last_.engine_on && t_k < sc_.burn.duration_s;
+  c.thrust.mode = ThrustMode::kAttitude;
+  direction_to_attitude(Vec3<double>{x[0], x[1], x[2]}, last_.direction, c.thrust.pitch_rad,
+                        c.thrust.azimuth_rad);
+  c.cutoff_t_s = last_.cutoff_t_s;
+  if (c.thrust.engine_on && sc_.burn.duration_s < t_k + period_s)
+    c.cutoff_t_s = c.cutoff_t_s >= 0 ? std::min(c.cutoff_t_s, sc_.burn.duration_s) : sc_.burn.duration_s;
+  return c;
+}
+
+}  // namespace marsim::guidance

@@ -1,0 +1,42 @@
+// The guidance computer: fixed angles, a time profile of angles, or the
+// closed-loop ascent law; one command per poll (frame).
+#pragma once
+
+#include <string>
+
+#include "guidance/ascent.h"
+#include "sim/framed.h"
+#include "sim/scenario.h"
+
+namespace marsim::guidance {
+
+// The constant-angle command of the thesis.
+FrameCommand fixed_command(const Scenario& sc, double t_k, double period_s);
+
+class Guidance {
+ public:
+  // Throws ConfigError for a configuration that cannot fly (a target below
+  // the surface, or one the vehicle's propellant cannot reach).
+  explicit Guidance(const Scenario& sc);
+  FrameCommand command(double t_k, double period_s, const State& x);
+  const AscentMemory& memory() const { return memory_; }
+  const AscentCommand& last_ascent() const { return last_; }
+  // Why the guidance gave up in flight (empty while it flies).
+  const std::string& failure() const { return failure_; }
+
+ private:
+  Scenario sc_;
+  AscentConfig config_;
+  AscentTarget target_;
+  AscentMemory memory_;
+  AscentCommand last_;
+  std::string failure_;
+};
+
+// The target plane's normal for a launch site and inclination (the plane
+// through the site, heading north-east), or, without an inclination, the
+// plane of the launch heading.
+Vec3<double> target_plane_normal(const LaunchSite& site, const Planet& planet,
+                                 const std::optional<double>& inclination_deg);
+
+}  // namespace marsim::guidance
