@@ -9,9 +9,11 @@ namespace marsim::guidance {
 FrameCommand fixed_command(const Scenario& sc, double t_k, double period_s) {
   FrameCommand c;
   c.thrust.engine_on = t_k < sc.burn.duration_s;
-  c.thrust.mode = ThrustMode::kGimbal;
+  c.thrust.mode = sc.burn.mode;
   c.thrust.eps_rad = sc.burn.eps_deg * kDegToRad;
   c.thrust.psi_rad = sc.burn.psi_deg * kDegToRad;
+  c.thrust.pitch_rad = sc.burn.pitch_deg * kDegToRad;
+  c.thrust.azimuth_rad = sc.burn.azimuth_deg * kDegToRad;
   if (c.thrust.engine_on && sc.burn.duration_s < t_k + period_s) c.cutoff_t_s = sc.burn.duration_s;
   return c;
 }

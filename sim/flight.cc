@@ -40,7 +40,9 @@ FlightSetup prepare_flight(const Scenario& sc) {
   }
   f.x0 = launch_state(sc.launch, sc.planet, sc.vehicle.mass_kg);
   f.burn_command.engine_on = true;
-  f.burn_command.mode = ThrustMode::kGimbal;
+  f.burn_command.mode = sc.burn.mode;
+  f.burn_command.pitch_rad = sc.burn.pitch_deg * kDegToRad;
+  f.burn_command.azimuth_rad = sc.burn.azimuth_deg * kDegToRad;
   f.burn_command.eps_rad = sc.burn.eps_deg * kDegToRad;
   f.burn_command.psi_rad = sc.burn.psi_deg * kDegToRad;
   const double mdot = sc.vehicle.mass_flow_kg_s();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "atmosphere/grid.h"
 #include "atmosphere/profile.h"
@@ -45,8 +46,15 @@ struct Circularisation {
   double mass_after_kg = 0.0;
 };
 
+struct StageResult {
+  double dv_m_s = 0;     // v_e ln(m_start / m_end) of its burn
+  double t_burn_s = 0;   // how long it burnt
+  double t_separation_s = 0;
+};
+
 template <class S>
 struct FlightResult {
+  std::vector<StageResult> stages;  // multi-stage vehicles
   PhaseEnd<S> burnout;
   PhaseEnd<S> coast_end;  // the apoapsis (or altitude, time) of the coast
   Circularisation circularisation;

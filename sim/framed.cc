@@ -67,9 +67,18 @@ FrameIntegrator::FrameIntegrator(const FlightSetup& setup) : setup_(setup), mode
     main_ = make_rk_propagator(ig.method, model_, ro);
   }
   x_ = setup_.x0;
+  stage_start_mass_ = x_[6];
 }
 
 FrameIntegrator::~FrameIntegrator() = default;
+
+double FrameIntegrator::stage_end_mass() const {
+  const auto& sc = setup_.scenario;
+  if (sc.stages.empty()) return sc.vehicle.dry_mass_kg;
+  double m = sc.stages[stage_].dry_kg;
+  for (size_t j = stage_ + 1; j < sc.stages.size(); ++j) m += sc.stages[j].propellant_kg + sc.stages[j].dry_kg;
+  return m;
+}
 
 Stop<double> FrameIntegrator::propagate(const ThrustCommand& cmd, double t_end,
                                         const StopRequest& base, Recorder* rec) {
@@ -120,7 +129,8 @@ void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
       double cutoff = HUGE_VAL;
       if (!cmd.thrust.engine_on) cutoff = t_;
       if (cmd.cutoff_t_s >= 0) cutoff = std::min(cutoff, cmd.cutoff_t_s);
-      if (mdot > 0) cutoff = std::min(cutoff, t_ + (x_[6] - sc.vehicle.dry_mass_kg) / mdot);
+      const double m_end = stage_end_mass();
+      if (mdot > 0) cutoff = std::min(cutoff, t_ + (x_[6] - m_end) / mdot);
       if (cutoff > t_) {
         StopRequest burn;
         const auto s = propagate(cmd.thrust, std::min(t_next, cutoff), burn, &rec);
@@ -135,10 +145,26 @@ void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
         }
         if (t_ < cutoff) continue;  // frame end
       }
+      const bool exhausted = x_[6] <= m_end + 1e-9 * std::max(1.0, m_end);
+      if (!sc.stages.empty()) {
+        const double v_e = kG0_m_s2 * sc.vehicle.isp_s;
+        StageResult st{v_e * std::log(stage_start_mass_ / x_[6]), t_ - stage_start_t_, t_};
+        result_.stages.push_back(st);
+        if (exhausted && stage_ + 1 < static_cast<int>(sc.stages.size())) {
+          // Separation: the spent stage's dry mass goes.
+          x_[6] -= sc.stages[stage_].dry_kg;
+          ++stage_;
+          stage_start_t_ = t_;
+          stage_start_mass_ = x_[6];
+          char d[96];
+          std::snprintf(d, sizeof d, "stage %d separated, stage %d ignites, mass %.6f kg", stage_, stage_ + 1, x_[6]);
+          event("staging", d);
+          continue;
+        }
+      }
       result_.burnout = {t_, x_, StopReason::kTime};
       phase_ = FlightPhase::kCoast;
       char d[96];
-      const bool exhausted = x_[6] <= sc.vehicle.dry_mass_kg + 1e-9;
       std::snprintf(d, sizeof d, "%s, mass %.6f kg", exhausted ? "propellant exhausted" : "engine cut-off", x_[6]);
       event("cutoff", d);
       event("burnout", d);

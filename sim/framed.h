@@ -76,6 +76,9 @@ class FrameIntegrator {
   static constexpr int kUnknownSection = -1000;
   int section_ = kUnknownSection;
   bool lifted_off_ = false;
+  int stage_ = 0;
+  double stage_start_t_ = 0, stage_start_mass_ = 0;
+  double stage_end_mass() const;
 };
 
 // Start of frame k: k times the period (no accumulated rounding).

@@ -164,7 +164,8 @@ int main(int argc, char** argv) {
       traj->start(setup.x0);
     }
     // Guidance other than fixed angles needs its polls: fly in frames.
-    if (frames_s <= 0 && setup.scenario.guidance.mode != GuidanceMode::kFixed)
+    // So do staged vehicles (separation is a frame integrator event).
+    if (frames_s <= 0 && (setup.scenario.guidance.mode != GuidanceMode::kFixed || !setup.scenario.stages.empty()))
       frames_s = setup.scenario.guidance.period_s;
     if (frames_s > 0) {
       guidance::Guidance gd(setup.scenario);

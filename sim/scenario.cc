@@ -89,7 +89,7 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   if (sc.name.empty()) sc.name = std::filesystem::path(path).stem().string();
 
   sc.planet.mu_m3_s2 = rd.opt("planet", "mu_m3_s2", sc.planet.mu_m3_s2);
-  rd.range(sc.planet.mu_m3_s2, "planet", "mu_m3_s2", 0, kInf, true);
+  rd.range(sc.planet.mu_m3_s2, "planet", "mu_m3_s2", 0, kInf, false, "must be >= 0 (0: no gravity)");
   sc.planet.radius_m = rd.opt("planet", "radius_m", sc.planet.radius_m);
   rd.range(sc.planet.radius_m, "planet", "radius_m", 0, kInf, true);
   sc.planet.omega_rad_s = rd.opt("planet", "omega_rad_s", sc.planet.omega_rad_s);
@@ -100,9 +100,40 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   rd.range(veh.thrust_N, "vehicle", "thrust_N", 0, kInf, true, "must be > 0");
   veh.isp_s = rd.req("vehicle", "isp_s");
   rd.range(veh.isp_s, "vehicle", "isp_s", 0, kInf, true, "must be > 0");
-  veh.mass_kg = rd.req("vehicle", "mass_kg");
-  rd.range(veh.mass_kg, "vehicle", "mass_kg", 0, kInf, true, "must be > 0");
-  veh.dry_mass_kg = rd.opt("vehicle", "dry_mass_kg", 0.0);
+  // Stages: "stage_propellant_kg = a, b" and "stage_dry_kg = c, d".
+  auto list = [&](const std::string& key) {
+    std::vector<double> out;
+    IniValue* v = rd.raw_opt("vehicle", key);
+    if (!v) return out;
+    std::stringstream ss(v->text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      IniValue one{item, v->origin, true};
+      const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+      one.text = b == std::string::npos ? "" : item.substr(b, e - b + 1);
+      const double x = rd.number(one, "vehicle", key);
+      if (!(x > 0)) rd.fail(*v, "vehicle", key, "every stage's mass must be > 0");
+      out.push_back(x);
+    }
+    return out;
+  };
+  const auto stage_prop = list("stage_propellant_kg"), stage_dry = list("stage_dry_kg");
+  if (stage_prop.size() != stage_dry.size())
+    rd.bad("vehicle", "stage_dry_kg", "must list as many stages as stage_propellant_kg");
+  double stacked = 0;
+  for (size_t i = 0; i < stage_prop.size(); ++i) {
+    sc.stages.push_back({stage_prop[i], stage_dry[i]});
+    stacked += stage_prop[i] + stage_dry[i];
+  }
+  if (!sc.stages.empty() && !rd.raw_opt("vehicle", "mass_kg")) {
+    veh.mass_kg = stacked;
+  } else {
+    veh.mass_kg = rd.req("vehicle", "mass_kg");
+    rd.range(veh.mass_kg, "vehicle", "mass_kg", 0, kInf, true, "must be > 0");
+    if (!sc.stages.empty() && std::abs(veh.mass_kg - stacked) > 1e-9 * stacked)
+      rd.bad("vehicle", "mass_kg", "is not the sum of the stages' masses (" + std::to_string(stacked) + " kg)");
+  }
+  veh.dry_mass_kg = rd.opt("vehicle", "dry_mass_kg", sc.stages.empty() ? 0.0 : sc.stages.back().dry_kg);
   if (veh.dry_mass_kg < 0 || veh.dry_mass_kg >= veh.mass_kg)
     rd.bad("vehicle", "dry_mass_kg", "must be >= 0 and below mass_kg");
   veh.reference_area_m2 = rd.opt("vehicle", "reference_area_m2", veh.reference_area_m2);
@@ -126,7 +157,8 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
     else rd.fail(*v, "guidance", "mode", "'" + v->text + "' is not fixed, profile or ascent");
   }
   l.ground_speed_m_s = rd.req("launch", "ground_speed_m_s");
-  if (gd.mode == GuidanceMode::kAscent)
+  const IniValue* burn_mode = ini.has("burn", "mode") ? &ini.get("burn", "mode") : nullptr;
+  if (gd.mode == GuidanceMode::kAscent || (burn_mode && burn_mode->text == "attitude"))
     rd.range(l.ground_speed_m_s, "launch", "ground_speed_m_s", 0, 1e5, false, "must be >= 0");
   else
     rd.range(l.ground_speed_m_s, "launch", "ground_speed_m_s", 0, 1e5, true,
@@ -138,6 +170,15 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
 
   sc.burn.duration_s = rd.req("burn", "duration_s");
   rd.range(sc.burn.duration_s, "burn", "duration_s", 0, 1e6, false, "must be >= 0");
+  if (IniValue* v = rd.raw_opt("burn", "mode")) {
+    if (v->text == "gimbal") sc.burn.mode = ThrustMode::kGimbal;
+    else if (v->text == "attitude") sc.burn.mode = ThrustMode::kAttitude;
+    else rd.fail(*v, "burn", "mode", "'" + v->text + "' is not gimbal or attitude");
+  }
+  sc.burn.pitch_deg = rd.opt("burn", "pitch_deg", 90.0);
+  rd.range(sc.burn.pitch_deg, "burn", "pitch_deg", -90, 90);
+  sc.burn.azimuth_deg = rd.opt("burn", "azimuth_deg", 90.0);
+  rd.range(sc.burn.azimuth_deg, "burn", "azimuth_deg", -360, 360);
   sc.burn.eps_deg = rd.opt("burn", "eps_deg", 0.0);
   rd.range(sc.burn.eps_deg, "burn", "eps_deg", -90, 90);
   sc.burn.psi_deg = rd.opt("burn", "psi_deg", 0.0);

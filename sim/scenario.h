@@ -24,8 +24,18 @@ struct LaunchSite {
 
 struct BurnSpec {
   double duration_s = 0.0;
-  double eps_deg = 0.0;  // constant thrust elevation (gimbal mode)
-  double psi_deg = 0.0;  // constant thrust azimuth
+  ThrustMode mode = ThrustMode::kGimbal;
+  double eps_deg = 0.0;    // gimbal: constant thrust elevation
+  double psi_deg = 0.0;    // gimbal: constant thrust azimuth
+  double pitch_deg = 0.0;  // attitude: above the local horizontal
+  double azimuth_deg = 0.0;  // attitude: from north, clockwise
+};
+
+// One stage of a multi-stage vehicle: it burns its propellant, then drops
+// its dry mass (stage separation).
+struct StageSpec {
+  double propellant_kg = 0.0;
+  double dry_kg = 0.0;
 };
 
 enum class CoastUntil { kApoapsis, kAltitude, kTime, kDuration };
@@ -97,6 +107,7 @@ struct Scenario {
   std::string name;
   Planet planet;
   Vehicle vehicle;
+  std::vector<StageSpec> stages;  // empty: a single stage down to dry_mass_kg
   LaunchSite launch;
   BurnSpec burn;
   CoastSpec coast;

@@ -64,6 +64,18 @@ void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& 
     << ", \"propellant\": " << fmt17(f.circularisation.propellant_kg)
     << ", \"plane_change_deg\": " << fmt17(f.circularisation.plane_change_deg) << "},\n";
   o << "  \"ascent_propellant\": " << fmt17(m0 - f.burnout.x[6]) << ",\n";
+  {
+    const auto& x = f.coast_end.x;
+    o << "  \"final\": {\"t\": " << fmt17(f.coast_end.t) << ", \"speed\": "
+      << fmt17(std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5])) << "},\n";
+  }
+  if (!f.stages.empty()) {
+    o << "  \"stages\": [";
+    for (size_t i = 0; i < f.stages.size(); ++i)
+      o << (i ? ", " : "") << "{\"dv\": " << fmt17(f.stages[i].dv_m_s) << ", \"t_burn\": "
+        << fmt17(f.stages[i].t_burn_s) << "}";
+    o << "],\n";
+  }
   o << "  \"stats\": {\"steps\": " << f.stats.steps << ", \"rejected\": " << f.stats.rejected
     << ", \"rhs_evals\": " << f.stats.rhs_evals << ", \"event_steps\": " << f.stats.event_steps
     << ", \"wall_s\": " << (opt.wall_time ? fmt17(run.wall_s) : std::string("null")) << "}\n";

@@ -161,3 +161,44 @@ TEST(GuidanceConfig, UnreachableInFlightEndsWithAReason) {
 
 }  // namespace
 }  // namespace marsim::guidance
+
+namespace marsim::guidance {
+namespace {
+
+RunResult fly_staging(const char* name) {
+  FlightSetup s = prepare_flight(load_scenario(kDir + "/" + name));
+  Guidance g(s.scenario);
+  return run_framed(s, 2.0, [&](double t, double p, const State& x) { return g.command(t, p, x); });
+}
+
+double speed(const State& x) { return std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5]); }
+
+TEST(Staging, FinalSpeedsAgainstTsiolkovsky) {
+  const double v_e = kG0_m_s2 * 300;
+  const double m_p1 = 500000, m_d1 = m_p1 * (1 / 0.9 - 1);
+  const RunResult one = fly_staging("staging_one.ini");
+  const double want_one = v_e * std::log((m_p1 + m_d1) / m_d1);
+  EXPECT_NEAR(speed(one.flight.burnout.x) / want_one, 1.0, 1e-9);
+  EXPECT_NEAR(want_one, 6774.2, 0.05);  // the workshop's figure
+  ASSERT_EQ(one.flight.stages.size(), 1u);
+  EXPECT_NEAR(one.flight.stages[0].t_burn_s, m_p1 / 290.0, 1e-6);
+
+  const double m_p = 250000, m_d = 27777.7778;
+  const RunResult two = fly_staging("staging_two.ini");
+  const double dv1 = v_e * std::log((2 * m_p + 2 * m_d) / (m_p + 2 * m_d));
+  const double dv2 = v_e * std::log((m_p + m_d) / m_d);
+  EXPECT_NEAR(speed(two.flight.burnout.x) / (dv1 + dv2), 1.0, 1e-9);
+  EXPECT_NEAR(dv1 + dv2, 8533.0, 0.05);
+  ASSERT_EQ(two.flight.stages.size(), 2u);
+  EXPECT_NEAR(two.flight.stages[0].dv_m_s / dv1, 1.0, 1e-9);
+  EXPECT_NEAR(two.flight.stages[1].dv_m_s / dv2, 1.0, 1e-9);
+  EXPECT_NEAR(two.flight.stages[0].t_burn_s, m_p / 290.0, 1e-6);
+}
+
+TEST(Staging, StageMassesMustAddUp) {
+  EXPECT_THROW(load_scenario(kDir + "/staging_two.ini", {"vehicle.mass_kg=1000"}), ConfigError);
+  EXPECT_THROW(load_scenario(kDir + "/staging_two.ini", {"vehicle.stage_dry_kg=1"}), ConfigError);
+}
+
+}  // namespace
+}  // namespace marsim::guidance
