@@ -58,7 +58,10 @@ Guidance::Guidance(const Scenario& sc) : sc_(sc) {
   const double v_e = kG0_m_s2 * sc.vehicle.isp_s;
   const double dry = sc.vehicle.dry_mass_kg > 0 ? sc.vehicle.dry_mass_kg : 0.0;
   const double dv_max = dry > 0 ? v_e * std::log(sc.vehicle.mass_kg / dry) : HUGE_VAL;
-  const double v_needed = std::hypot(target_.horizontal_speed_m_s, target_.radial_speed_m_s);
+  // The launch site's own inertial speed (the planet's rotation) counts.
+  const State x0 = launch_state(sc.launch, sc.planet, sc.vehicle.mass_kg);
+  const double v_needed = std::max(0.0, std::hypot(target_.horizontal_speed_m_s, target_.radial_speed_m_s) -
+                                            std::sqrt(x0[3] * x0[3] + x0[4] * x0[4] + x0[5] * x0[5]));
   if (dv_max < v_needed)
     throw ConfigError("[guidance] target: the vehicle's propellant gives at most " +
                       std::to_string(dv_max) + " m/s, the target needs at least " +
@@ -88,12 +91,15 @@ FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
   const double mdot = sc_.vehicle.mass_flow_kg_s();
   const double v_e = kG0_m_s2 * sc_.vehicle.isp_s;
   last_ = ascent_poll(config_, target_, memory_, t_k, period_s, x, mdot, v_e, sc_.planet.mu_m3_s2);
-  // Out of reach: more burn time to go than propellant left, or a speed to
-  // gain beyond the second-order time-to-go form (|v_go| >= v_e).
+  // Out of reach: a speed to gain beyond the second-order time-to-go form
+  // (|v_go| >= v_e), or, in the last poll before the propellant runs out,
+  // more burn to go than the cut-off window allows. (Mid-burn t_go
+  // estimates run a little long and shrink as the target nears.)
   const double t_prop = (x[6] - sc_.vehicle.dry_mass_kg) / mdot;
   if (!std::isfinite(last_.t_go_s) ||
       (last_.phase != AscentPhase::kVerticalRise && last_.engine_on &&
-       (last_.t_go_s > t_prop || last_.t_go_s >= 0.5 * x[6] / mdot))) {
+       (last_.t_go_s >= 0.5 * x[6] / mdot ||
+        (t_prop < period_s && last_.t_go_s > t_prop + config_.cutoff_window_s)))) {
     failure_ = "the target is out of reach: time to go " + std::to_string(last_.t_go_s) +
                " s, propellant for " + std::to_string(t_prop) + " s (t = " + std::to_string(t_k) + " s)";
     c.thrust.engine_on = false;

@@ -34,5 +34,30 @@ solo="$build/sim/marsim-solo"
   echo
   echo "Benito's reported propellant (213.85 kg) does not follow from its inputs:"
   echo "T/(g0 Isp) times the burn time is 193.04 kg, which is what the model burns."
+  echo
+  echo "## Closed-loop guidance"
+  echo
+  echo "The Apollo lunar module's ascent (guidance every 2 s, cut-off by guidance):"
+  echo
+  echo '```'
+  echo "\$ build/sim/marsim-solo scenarios/lunar_ascent.ini"
+  "$solo" scenarios/lunar_ascent.ini | sed 's/wall [0-9.]* s/wall (varies)/'
+  echo '```'
+  echo
+  echo "The Woolley MAV flown by the same law towards a 45 deg transfer orbit, beside"
+  echo "the fixed-angle flight (both circularised at apoapsis, in-plane):"
+  echo
+  echo '```'
+  echo "\$ build/sim/marsim-solo scenarios/mars_guided.ini"
+  "$solo" scenarios/mars_guided.ini | sed 's/wall [0-9.]* s/wall (varies)/'
+  echo "\$ build/sim/marsim-solo scenarios/mars_woolley.ini"
+  "$solo" scenarios/mars_woolley.ini | sed 's/wall [0-9.]* s/wall (varies)/'
+  echo '```'
+  echo
+  echo "The guided flight does not reach its 390 km apoapsis yet: the law's position"
+  echo "term saturates (B is limited to [-k_B tau, 0] and this vehicle climbs faster"
+  echo "than the cut-off altitude it is given), so cut-off comes at 59 km instead of"
+  echo "40 km and the apoapsis is 419 km; its dV budget is therefore not comparable"
+  echo "yet (open in issue 5)."
 } > docs/validation.md
 echo "wrote docs/validation.md"
