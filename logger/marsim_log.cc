@@ -4,6 +4,8 @@
 //       rebuilds the trajectory between frames from the Taylor telemetry
 //       (dense output): each step must start where the one before ended and
 //       the last step of a frame must end on the next frame's logged state.
+//   marsim-log taylor RUN.lcmlog
+//       prints, per Taylor step and order k, the largest |c_k| h^k (CSV).
 //   marsim-log compare-replay RUN.lcmlog [--lcm-url URL] [--timeout S]
 //       listens for a replaying guidance computer's MARSIM_COMMAND_REPLAY and
 //       compares each command with the logged one of the same frame.
@@ -114,6 +116,33 @@ int check(const std::string& path) {
   return (missing == 0 && malformed == 0 && worst <= 1e-12) ? 0 : 1;
 }
 
+// Per Taylor step: start, size, order and, for every order k, the largest
+// |c_ik| h^k over the state (relative to the variable's size): how fast the
+// series falls off.
+int taylor(const std::string& path) {
+  lcm::LogFile log(path, "r");
+  if (!log.good()) {
+    std::fprintf(stderr, "marsim-log: cannot read %s\n", path.c_str());
+    return 2;
+  }
+  std::printf("t0_s,h_s,order,k,term\n");
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    if (e->channel != net::kTaylor) continue;
+    taylor_step_t s;
+    if (!decode(e, s)) continue;
+    const int p1 = s.order + 1;
+    for (int k = 0; k <= s.order; ++k) {
+      double m = 0;
+      for (int v = 0; v < s.n_vars; ++v) {
+        const double scale = std::max(1.0, std::abs(s.coefficients[v * p1]));
+        m = std::max(m, std::abs(s.coefficients[v * p1 + k]) * std::pow(s.h_s, k) / scale);
+      }
+      std::printf("%.9g,%.9g,%d,%d,%.6e\n", s.t0_s, s.h_s, s.order, k, m);
+    }
+  }
+  return 0;
+}
+
 int compare_replay(const std::string& path, const std::string& url, double timeout) {
   std::map<std::int64_t, std::vector<unsigned char>> logged;
   {
@@ -162,6 +191,7 @@ int main(int argc, char** argv) {
   }
   const std::string mode = argv[1], path = argv[2];
   if (mode == "check") return check(path);
+  if (mode == "taylor") return taylor(path);
   if (mode == "compare-replay") {
     std::string url;
     double timeout = 10;

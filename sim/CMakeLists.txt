@@ -1,5 +1,5 @@
 add_library(marsim_sim
-  flight.cc framed.cc frames.cc ini.cc rk_propagator.cc run.cc scenario.cc solve.cc summary.cc
+  flight.cc framed.cc frames.cc workshop.cc ini.cc rk_propagator.cc run.cc scenario.cc solve.cc summary.cc
   rk/tableau.cc)
 target_include_directories(marsim_sim PUBLIC ${MARSIM_SOURCE_DIR})
 target_link_libraries(marsim_sim PUBLIC marsim_atmosphere Boost::headers ${QUADMATH_LIBRARY})

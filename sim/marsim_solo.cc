@@ -17,6 +17,7 @@
 #include "sim/run.h"
 #include "sim/solve.h"
 #include "sim/summary.h"
+#include "sim/workshop.h"
 
 namespace po = boost::program_options;
 using namespace marsim;
@@ -124,6 +125,52 @@ int main(int argc, char** argv) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", tol);
     sets.push_back(std::string("integrator.tolerance=") + buf);
+  }
+
+  // The workshop's exercises (decay, shm) are scenarios of their own kind.
+  try {
+    Ini ini = Ini::parse_file(scenario_path);
+    for (const auto& o : sets) ini.set(o);
+    if (is_workshop_scenario(ini)) {
+      const WorkshopProblem p = parse_workshop(ini);
+      const auto rows = run_workshop(p);
+      double max_err = 0;
+      for (const auto& r : rows)
+        for (size_t i = 0; i < r.numeric.size(); ++i)
+          max_err = std::max(max_err, std::abs(r.numeric[i] - r.analytic[i]));
+      const auto& last = rows.back();
+      std::printf("%s: %s, %zu steps to t = %g\n", p.name.c_str(), p.method.c_str(), rows.size() - 1, last.t);
+      for (size_t i = 0; i < last.numeric.size(); ++i)
+        std::printf("  %s = %.15g (analytic %.15g, error %.3e)\n", i == 0 ? (p.kind == "decay" ? "N" : "x") : "v",
+                    last.numeric[i], last.analytic[i], last.numeric[i] - last.analytic[i]);
+      std::printf("  largest error along the way %.3e\n", max_err);
+      if (!trajectory_csv.empty()) {
+        std::FILE* f = std::fopen(trajectory_csv.c_str(), "w");
+        if (!f) { std::fprintf(stderr, "marsim-solo: cannot write %s\n", trajectory_csv.c_str()); return kExitFailure; }
+        std::fprintf(f, p.kind == "decay" ? "t,n,n_analytic\n" : "t,x,v,x_analytic,v_analytic\n");
+        for (const auto& r : rows) {
+          std::fprintf(f, "%.17g", r.t);
+          for (double v : r.numeric) std::fprintf(f, ",%.17g", v);
+          for (double v : r.analytic) std::fprintf(f, ",%.17g", v);
+          std::fprintf(f, "\n");
+        }
+        std::fclose(f);
+      }
+      if (!summary_json.empty()) {
+        std::ofstream out(summary_json);
+        out << "{\n  \"schema\": \"marsim.workshop.v1\",\n  \"scenario\": \"" << p.name << "\",\n  \"integrator\": \""
+            << p.method << "\",\n  \"steps\": " << rows.size() - 1 << ",\n  \"t_end\": " << fmt17(last.t)
+            << ",\n  \"final\": [";
+        for (size_t i = 0; i < last.numeric.size(); ++i) out << (i ? ", " : "") << fmt17(last.numeric[i]);
+        out << "],\n  \"analytic\": [";
+        for (size_t i = 0; i < last.analytic.size(); ++i) out << (i ? ", " : "") << fmt17(last.analytic[i]);
+        out << "],\n  \"max_error\": " << fmt17(max_err) << "\n}\n";
+      }
+      return 0;
+    }
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "marsim-solo: %s\n", e.what());
+    return kExitConfig;
   }
 
   FlightSetup setup;

@@ -82,6 +82,8 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   Reader rd(ini);
   Scenario sc;
   sc.path = path;
+  if (IniValue* v = rd.raw_opt("scenario", "problem"); v && v->text != "flight")
+    rd.fail(*v, "scenario", "problem", "'" + v->text + "' is not a flight (marsim-solo runs decay and shm)");
   for (const std::string s : {"vehicle", "launch", "burn"})
     if (!ini.has_section(s)) throw ConfigError(path + ": missing required section [" + s + "]");
 

@@ -94,14 +94,17 @@ void CsvTrajectory::start(const State& x0) {
 
 void CsvTrajectory::on_step(const double& t, const State& x) { row(t, x); }
 
+// The phase of the step that ended at a row: burning while the mass falls.
+
 void CsvTrajectory::row(double t, const State& x) {
   const Derived d = derive(t, x, setup_.scenario.planet, setup_.model.atmosphere);
   std::fprintf(f_, "%.17g", t);
   for (double v : x) std::fprintf(f_, ",%.17g", v);
+  const char* phase = t == 0.0 ? "launch" : x[6] < last_mass_ ? "burn" : "coast";
+  last_mass_ = x[6];
   std::fprintf(f_, ",%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%s\n", d.altitude_km,
                d.latitude_deg, d.longitude_deg, d.ground_speed_m_s, d.inertial_speed_m_s,
-               d.flight_path_deg, d.heading_deg, d.mach, d.dynamic_pressure_Pa,
-               t <= setup_.burn_end_s ? "burn" : "coast");
+               d.flight_path_deg, d.heading_deg, d.mach, d.dynamic_pressure_Pa, phase);
 }
 
 }  // namespace marsim

@@ -1,6 +1,7 @@
 // The run summary (schema "marsim.summary.v1") and the trajectory CSV.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -28,6 +29,7 @@ class CsvTrajectory : public StepObserver<double> {
   void row(double t, const State& x);
   std::FILE* f_;
   const FlightSetup& setup_;
+  double last_mass_ = HUGE_VAL;
 };
 
 std::string fmt17(double x);  // shortest round-trip form ("%.17g")
