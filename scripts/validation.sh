@@ -54,10 +54,14 @@ solo="$build/sim/marsim-solo"
   "$solo" scenarios/mars_woolley.ini | sed 's/wall [0-9.]* s/wall (varies)/'
   echo '```'
   echo
-  echo "The guided flight does not reach its 390 km apoapsis yet: the law's position"
-  echo "term saturates (B is limited to [-k_B tau, 0] and this vehicle climbs faster"
-  echo "than the cut-off altitude it is given), so cut-off comes at 59 km instead of"
-  echo "40 km and the apoapsis is 419 km; its dV budget is therefore not comparable"
-  echo "yet (open in issue 5)."
+  echo "Both reach 390 km MOLA. The guided flight's cut-off target had to be solved"
+  echo "over whole flights (\`--solve guidance.target_radial_speed_m_s\`): the law's"
+  echo "position term saturates for this vehicle (B limited to [-k_B tau, 0]), so"
+  echo "cut-off comes near 58 km whatever altitude is asked. It meets the 45 deg"
+  echo "plane to 0.01 deg; the fixed-angle flight ends at 47.05 deg. Its budget is"
+  echo "worse: 491.5 m/s and 11.72 kg to circularise against 277.6 m/s and 6.84 kg"
+  echo "(202.07 kg against 201.47 kg for the ascent), because it leaves the"
+  echo "atmosphere steeper (13.5 deg at cut-off against 9.1 deg) and slower. A 2 deg"
+  echo "plane change at apoapsis would add about 100 m/s to the fixed-angle flight."
 } > docs/validation.md
 echo "wrote docs/validation.md"

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       ("trajectory-csv", po::value(&trajectory_csv), "write one CSV row per step here")
       ("compare", po::value(&compare), "also run METHOD and compare the end states")
       ("reference", "also run the float128 TSI reference and print the relative errors")
-      ("solve", po::value(&solve), "solve for a variable: eps_deg")
+      ("solve", po::value(&solve), "solve for a variable: eps_deg, or any section.key of the scenario")
       ("target", po::value(&target), "target of --solve: apoapsis_km=<km>")
       ("no-wall-time", "write \"wall_s\": null so repeated runs compare byte for byte")
       ("frames", po::value(&frames_s), "fly in lockstep frames of this period [s], as the distributed run does");
@@ -186,9 +186,47 @@ int main(int argc, char** argv) {
 
   try {
     RunResult run;
-    if (!solve.empty()) {
-      if (solve != "eps_deg" || target.rfind("apoapsis_km=", 0) != 0) {
-        std::fprintf(stderr, "marsim-solo: --solve eps_deg --target apoapsis_km=<km> is the supported form\n");
+    if (!solve.empty() && solve != "eps_deg") {
+      // Any number of the scenario ("section.key"), e.g. a guidance target:
+      // each trial flies the scenario with that key set.
+      if (target.rfind("apoapsis_km=", 0) != 0 || solve.find('.') == std::string::npos) {
+        std::fprintf(stderr, "marsim-solo: --solve section.key --target apoapsis_km=<km>\n");
+        return kExitConfig;
+      }
+      const double km = std::stod(target.substr(target.find('=') + 1));
+      const std::string section = solve.substr(0, solve.find('.')), key = solve.substr(solve.find('.') + 1);
+      Ini ini = Ini::parse_file(scenario_path);
+      for (const auto& o : sets) ini.set(o);
+      const IniValue* v = ini.find(section, key);
+      if (!v) {
+        std::fprintf(stderr, "marsim-solo: --solve %s: the scenario has no such key\n", solve.c_str());
+        return kExitConfig;
+      }
+      const double x0 = std::stod(v->text);
+      auto fly = [&](double x) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "%.17g", x);
+        auto s2 = sets;
+        s2.push_back(solve + "=" + buf);
+        const FlightSetup fs = prepare_flight(load_scenario(scenario_path, s2));
+        guidance::Guidance gd(fs.scenario);
+        const bool framed = fs.scenario.guidance.mode != GuidanceMode::kFixed || !fs.scenario.stages.empty();
+        if (!framed) return run_flight(fs);
+        return run_framed(fs, fs.scenario.guidance.period_s,
+                          [&](double t, double p, const State& x) { return gd.command(t, p, x); });
+      };
+      const SolveResult sol = solve_for_apoapsis(
+          fly, [&](const RunResult& r) { return apoapsis_km(setup, r); }, x0,
+          std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, km);
+      std::printf("solved: %s = %.12g reaches apoapsis %.6f km MOLA (target %g km) with %d simulations\n",
+                  solve.c_str(), sol.value, sol.apoapsis_km, km, sol.simulations);
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%.17g", sol.value);
+      sets.push_back(solve + "=" + buf);
+      setup = prepare_flight(load_scenario(scenario_path, sets));
+    } else if (!solve.empty()) {
+      if (target.rfind("apoapsis_km=", 0) != 0) {
+        std::fprintf(stderr, "marsim-solo: --solve eps_deg --target apoapsis_km=<km>\n");
         return kExitConfig;
       }
       const double km = std::stod(target.substr(target.find('=') + 1));

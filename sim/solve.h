@@ -1,7 +1,10 @@
-// Targeting: the constant thrust elevation eps_T that makes a whole
+// Targeting: the value of one scenario input (the constant thrust elevation
+// eps_T, or any number, such as a guidance target) that makes a whole
 // simulated ascent reach a target apoapsis altitude, by a bracketing root
 // finder (TOMS 748) over whole simulations.
 #pragma once
+
+#include <functional>
 
 #include "sim/flight.h"
 #include "sim/run.h"
@@ -9,17 +12,25 @@
 namespace marsim {
 
 struct SolveResult {
-  double eps_deg = 0.0;
+  double value = 0.0;      // the solved input
+  double eps_deg = 0.0;    // (same, for --solve eps_deg)
   double apoapsis_km = 0.0;
   int simulations = 0;
   RunResult run;  // the flight at the solution
 };
 
-// Apoapsis altitude [km MOLA] of the flight with thrust elevation eps_deg;
-// -1e9 when the vehicle comes down during the burn, +1e9 when it escapes.
-double apoapsis_for_eps(const FlightSetup& base, double eps_deg, RunResult* run = nullptr);
+// Apoapsis altitude [km MOLA] a flight reached: -1e9 when the vehicle came
+// down, +1e9 when it never turned (escape, or the time limit).
+double apoapsis_km(const FlightSetup& setup, const RunResult& r);
 
-// Throws std::runtime_error when no bracket is found in [-10, 10] deg.
+// Finds x near x0 with apoapsis(fly(x)) = target_km. `step0` is the first
+// bracketing step; throws std::runtime_error without a bracket in [lo, hi].
+SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
+                               const std::function<double(const RunResult&)>& apoapsis, double x0,
+                               double step0, double lo, double hi, double target_km);
+
+// The thrust elevation (fixed-angle flights).
+double apoapsis_for_eps(const FlightSetup& base, double eps_deg, RunResult* run = nullptr);
 SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km);
 
 }  // namespace marsim

@@ -195,6 +195,24 @@ TEST(Staging, FinalSpeedsAgainstTsiolkovsky) {
   EXPECT_NEAR(two.flight.stages[0].t_burn_s, m_p / 290.0, 1e-6);
 }
 
+TEST(GuidedMars, ReachesTheTargetApoapsisAndInclination) {
+  FlightSetup s = prepare_flight(load_scenario(kDir + "/mars_guided.ini"));
+  Guidance g(s.scenario);
+  const RunResult r = run_framed(s, 2.0, [&](double t, double p, const State& x) { return g.command(t, p, x); });
+  ASSERT_EQ(r.flight.coast_end.reason, StopReason::kApoapsis);
+  const auto& a = r.flight.coast_end;
+  const double apo_km = (std::sqrt(a.x[0] * a.x[0] + a.x[1] * a.x[1] + a.x[2] * a.x[2]) - s.scenario.planet.radius_m) / 1e3;
+  const double inc = inclination_deg(a.x);
+  std::printf("guided Mars ascent: cut-off t = %.3f s, apoapsis %.4f km at t = %.2f s, inclination %.4f deg, "
+              "circularisation %.3f m/s (%.3f kg)\n", r.flight.burnout.t, apo_km, a.t, inc,
+              r.flight.circularisation.dv_m_s, r.flight.circularisation.propellant_kg);
+  EXPECT_NEAR(apo_km, 390.0, 1.0);
+  EXPECT_NEAR(inc, 45.0, 0.1);
+  // The guidance, not the propellant, ended the burn.
+  EXPECT_LT(r.flight.burnout.t, 142.5);
+  EXPECT_GT(r.flight.burnout.x[6], s.scenario.vehicle.dry_mass_kg);
+}
+
 TEST(Staging, StageMassesMustAddUp) {
   EXPECT_THROW(load_scenario(kDir + "/staging_two.ini", {"vehicle.mass_kg=1000"}), ConfigError);
   EXPECT_THROW(load_scenario(kDir + "/staging_two.ini", {"vehicle.stage_dry_kg=1"}), ConfigError);
