@@ -51,6 +51,12 @@ struct ThrustCommand {
   double psi_rad = 0.0;    // gimbal: thrust azimuth (right of velocity positive)
   double pitch_rad = 0.0;  // attitude: above local horizontal
   double azimuth_rad = 0.0;  // attitude: from north, clockwise
+  // Attitude dynamics: the vehicle turns with constant angular acceleration,
+  // pitch(t) = pitch + r (t - t_ref) + a/2 (t - t_ref)^2, likewise azimuth.
+  bool turning = false;
+  double t_ref_s = 0.0;
+  double pitch_rate = 0.0, pitch_accel = 0.0;      // [rad/s], [rad/s^2]
+  double azimuth_rate = 0.0, azimuth_accel = 0.0;  // [rad/s], [rad/s^2]
 };
 
 struct FlightModel {
@@ -82,6 +88,8 @@ struct ThrustCoeffsT {
   C thrust_N = C(0);     // throttle x thrust
   C mdot_kg_s = C(0);    // throttle x mass flow
   C u1 = C(0), u2 = C(0), u3 = C(0);  // direction weights, see thrust_coeffs()
+  // Turning attitude: pitch = p0 + p1 d + p2 d^2, azimuth likewise, d = t - t_ref.
+  C p0 = C(0), p1 = C(0), p2 = C(0), a0 = C(0), a1 = C(0), a2 = C(0), t_ref = C(0);
 };
 
 inline DragCoeffsT<double> drag_coeffs(const DragTable& t, int segment) {
@@ -100,6 +108,15 @@ inline ThrustCoeffsT<double> thrust_coeffs(const Vehicle& v, const ThrustCommand
   t.u1 = std::cos(b) * std::cos(a);
   t.u2 = std::sin(b) * std::cos(a);
   t.u3 = std::sin(a);
+  if (c.turning) {
+    t.p0 = c.pitch_rad;
+    t.p1 = c.pitch_rate;
+    t.p2 = 0.5 * c.pitch_accel;
+    t.a0 = c.azimuth_rad;
+    t.a1 = c.azimuth_rate;
+    t.a2 = 0.5 * c.azimuth_accel;
+    t.t_ref = c.t_ref_s;
+  }
   return t;
 }
 
@@ -138,7 +155,7 @@ template <class S, class Inputs>
 Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Inputs& in,
                           const S& t, const S* x, S* dxdt) {
   using std::sqrt;
-  (void)t;
+  (void)t;  // used by turning attitudes only
   const Vec3<S> r{x[0], x[1], x[2]};
   const Vec3<S> v{x[3], x[4], x[5]};
   const S m = x[6];
@@ -193,7 +210,17 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Input
       const Vec3<S> up = r / r_norm;
       const Vec3<S> east{-r.y / rho_xy, r.x / rho_xy, S(0)};
       const Vec3<S> north = cross(up, east);
-      u = north * S(th.u1) + east * S(th.u2) + up * S(th.u3);
+      if (cmd.turning) {
+        using std::cos;
+        using std::sin;
+        const S d = t - S(th.t_ref);
+        const S pitch = S(th.p0) + d * (S(th.p1) + S(th.p2) * d);
+        const S az = S(th.a0) + d * (S(th.a1) + S(th.a2) * d);
+        const S cp = cos(pitch);
+        u = north * (cp * cos(az)) + east * (cp * sin(az)) + up * sin(pitch);
+      } else {
+        u = north * S(th.u1) + east * S(th.u2) + up * S(th.u3);
+      }
     }
     a = a + u * accel;
     mdot = -S(th.mdot_kg_s);

@@ -72,6 +72,36 @@ FrameIntegrator::FrameIntegrator(const FlightSetup& setup) : setup_(setup), mode
 
 FrameIntegrator::~FrameIntegrator() = default;
 
+// Over the frame the vehicle turns from its attitude to the commanded one
+// with constant angular acceleration per axis, reaching it at the frame's
+// end: alpha = 2 ((theta_cmd - theta)/dt - omega)/dt (guidance.md, 7).
+ThrustCommand FrameIntegrator::turn(const ThrustCommand& cmd, double t_next) {
+  if (!setup_.scenario.guidance.attitude_dynamics || cmd.mode != ThrustMode::kAttitude) return cmd;
+  if (!has_attitude_) {  // at rest on the pad, pointing as first commanded
+    has_attitude_ = true;
+    pitch_ = cmd.pitch_rad;
+    azimuth_ = cmd.azimuth_rad;
+  }
+  const double dt = t_next - t_;
+  double d_az = cmd.azimuth_rad - azimuth_;
+  d_az = std::remainder(d_az, 2 * kPi);  // the short way round
+  ThrustCommand c = cmd;
+  c.turning = true;
+  c.t_ref_s = t_;
+  c.pitch_rad = pitch_;
+  c.pitch_rate = pitch_rate_;
+  c.pitch_accel = 2 * ((cmd.pitch_rad - pitch_) / dt - pitch_rate_) / dt;
+  c.azimuth_rad = azimuth_;
+  c.azimuth_rate = azimuth_rate_;
+  c.azimuth_accel = 2 * (d_az / dt - azimuth_rate_) / dt;
+  // At the frame's end: the commanded attitude, the rates gained.
+  pitch_ = cmd.pitch_rad;
+  azimuth_ = azimuth_ + d_az;
+  pitch_rate_ += c.pitch_accel * dt;
+  azimuth_rate_ += c.azimuth_accel * dt;
+  return c;
+}
+
 double FrameIntegrator::stage_end_mass() const {
   const auto& sc = setup_.scenario;
   if (sc.stages.empty()) return sc.vehicle.dry_mass_kg;
@@ -118,6 +148,7 @@ void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
     if (events) events->push_back(FlightEvent{t_, kind, detail, x_});
   };
   const auto& sc = setup_.scenario;
+  const ThrustCommand thrust = turn(cmd.thrust, t_next);
   if (t_ == 0.0 && phase_ == FlightPhase::kBurn && !lifted_off_) {
     lifted_off_ = true;
     event("liftoff", cmd.thrust.engine_on ? "engine on" : "engine off");
@@ -133,7 +164,7 @@ void FrameIntegrator::advance(double t_next, const FrameCommand& cmd,
       if (mdot > 0) cutoff = std::min(cutoff, t_ + (x_[6] - m_end) / mdot);
       if (cutoff > t_) {
         StopRequest burn;
-        const auto s = propagate(cmd.thrust, std::min(t_next, cutoff), burn, &rec);
+        const auto s = propagate(thrust, std::min(t_next, cutoff), burn, &rec);
         t_ = s.t;
         x_ = s.x;
         if (s.reason == StopReason::kImpact) {

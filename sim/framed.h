@@ -76,6 +76,10 @@ class FrameIntegrator {
   static constexpr int kUnknownSection = -1000;
   int section_ = kUnknownSection;
   bool lifted_off_ = false;
+  // Attitude dynamics (attitude-mode commands): angles and rates at t_.
+  bool has_attitude_ = false;
+  double pitch_ = 0, pitch_rate_ = 0, azimuth_ = 0, azimuth_rate_ = 0;
+  ThrustCommand turn(const ThrustCommand& cmd, double t_next);
   int stage_ = 0;
   double stage_start_t_ = 0, stage_start_mass_ = 0;
   double stage_end_mass() const;

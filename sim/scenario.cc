@@ -330,6 +330,7 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
     gd.vertical_rise_speed_m_s = rd.opt("guidance", "vertical_rise_speed_m_s", gd.vertical_rise_speed_m_s);
     rd.range(gd.vertical_rise_speed_m_s, "guidance", "vertical_rise_speed_m_s", 0, 1e4);
   }
+  gd.attitude_dynamics = rd.flag("guidance", "attitude_dynamics", false);
   gd.period_s = rd.opt("guidance", "period_s", gd.period_s);
   rd.range(gd.period_s, "guidance", "period_s", 0, 1e4, true);
 

@@ -93,6 +93,9 @@ struct GuidanceSpec {
   double vertical_rise_s = 10.0;
   double vertical_rise_speed_m_s = 12.19;
   double period_s = 2.0;              // the poll period
+  // The vehicle turns to a commanded attitude with constant angular
+  // acceleration over the poll (guidance.md, 7); off: it points at once.
+  bool attitude_dynamics = false;
 };
 
 // Figures a publication reports for this case, to print beside ours.

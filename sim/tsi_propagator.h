@@ -40,9 +40,10 @@ struct TapeShape {
   int temperature_degree = 0;
   int density_degree = 0;
   bool uses_inv_r = false;
+  bool turning = false;
   bool operator<(const TapeShape& o) const {
-    return std::tie(engine_on, mode, temperature_degree, density_degree, uses_inv_r) <
-           std::tie(o.engine_on, o.mode, o.temperature_degree, o.density_degree, o.uses_inv_r);
+    return std::tie(engine_on, mode, temperature_degree, density_degree, uses_inv_r, turning) <
+           std::tie(o.engine_on, o.mode, o.temperature_degree, o.density_degree, o.uses_inv_r, o.turning);
   }
 };
 
@@ -51,7 +52,8 @@ struct TapeShape {
 template <class S>
 void append_param_values(std::vector<S>& out, const atmosphere::Region& reg,
                          const DragCoeffsT<double>& drag, const ThrustCoeffsT<double>& th) {
-  for (double v : {th.thrust_N, th.mdot_kg_s, th.u1, th.u2, th.u3, drag.c0, drag.c1})
+  for (double v : {th.thrust_N, th.mdot_kg_s, th.u1, th.u2, th.u3, drag.c0, drag.c1, th.p0, th.p1,
+                   th.p2, th.a0, th.a1, th.a2, th.t_ref})
     out.push_back(S(v));
   for (const auto* poly : {&reg.temperature_K, &reg.ln_density}) {
     out.push_back(S(poly->mid_m));
@@ -72,7 +74,8 @@ struct ParamInputs {
   ParamInputs(taylor::Tape<S>* tape, const TapeShape& shape) {
     auto p = [&]() { return E::param(tape, S(0)); };
     for (E* e : {&thrust_c.thrust_N, &thrust_c.mdot_kg_s, &thrust_c.u1, &thrust_c.u2,
-                 &thrust_c.u3, &drag_c.c0, &drag_c.c1})
+                 &thrust_c.u3, &drag_c.c0, &drag_c.c1, &thrust_c.p0, &thrust_c.p1, &thrust_c.p2,
+                 &thrust_c.a0, &thrust_c.a1, &thrust_c.a2, &thrust_c.t_ref})
       *e = p();
     region.temperature_K.degree = shape.temperature_degree;
     region.ln_density.degree = shape.density_degree;
@@ -103,6 +106,7 @@ std::unique_ptr<taylor::Tape<S>> record_flight_tape(const FlightModel& fm, const
   ThrustCommand cmd;
   cmd.engine_on = shape.engine_on;
   cmd.mode = shape.mode;
+  cmd.turning = shape.turning;
   const E t = E::time(tape.get());
   Observables<E> obs = flight_rhs<E>(fm, cmd, in, t, x.data(), dx.data());
   for (int i = 0; i < kStateSize; ++i) tape->set_deriv(i, dx[i].node_on(tape.get()));
@@ -265,7 +269,7 @@ class TsiPropagator : public Propagator<S> {
     const atmosphere::Region& reg =
         with_drag ? fm_.atmosphere->region(regime.atmosphere) : kNoAtmosphere;
     TapeShape shape{cmd.engine_on, cmd.mode, reg.temperature_K.degree, reg.ln_density.degree,
-                    reg.uses_inv_r};
+                    reg.uses_inv_r, cmd.turning && cmd.engine_on && cmd.mode == ThrustMode::kAttitude};
     auto it = tapes_.find(shape);
     if (it == tapes_.end()) it = tapes_.emplace(shape, record_flight_tape<S>(fm_, shape)).first;
     taylor::Tape<S>& tape = *it->second;

@@ -94,6 +94,45 @@ TEST(Thrust, GimbalAnglesPointAsTheSpecSays) {
   EXPECT_NEAR(right.z, -10.0 * std::sin(0.3), 1e-12);  // south is -z here
 }
 
+TEST(Thrust, TurningAttitudeReachesTheCommandAtTheFrameEnd) {
+  // Constant angular acceleration from pitch 90 deg at rest to 80 deg in
+  // dt = 2 s: alpha = 2 (theta_cmd - theta)/dt^2 (guidance.md, 7).
+  FlightModel fm;
+  fm.planet.omega_rad_s = 0;
+  fm.planet.mu_m3_s2 = 0;
+  fm.vehicle.thrust_N = 1000;
+  fm.vehicle.isp_s = 300;
+  ThrustCommand c;
+  c.engine_on = true;
+  c.mode = ThrustMode::kAttitude;
+  c.turning = true;
+  c.t_ref_s = 10.0;
+  c.pitch_rad = 90 * kDegToRad;
+  c.azimuth_rad = 90 * kDegToRad;
+  c.pitch_accel = 2 * ((80 - 90) * kDegToRad) / 4.0;
+  const State x{fm.planet.radius_m, 0, 0, 0, 0, 0, 100.0};
+  State dx;
+  flight_rhs<double>(fm, c, 12.0, x.data(), dx.data());
+  // Up is +x, east is +y here: pitch 80 deg above the horizon, eastward.
+  EXPECT_NEAR(std::atan2(dx[3], dx[4]) * kRadToDeg, 80.0, 1e-12);
+  flight_rhs<double>(fm, c, 11.0, x.data(), dx.data());
+  EXPECT_NEAR(std::atan2(dx[3], dx[4]) * kRadToDeg, 87.5, 1e-12);  // a quarter of the way at half time
+  // TSI expands the time-dependent direction (sin, cos of a polynomial in t)
+  // and agrees with Dormand-Prince over the frame.
+  TsiOptions o;
+  o.tolerance = 1e-14;
+  TsiPropagator<double> tsi(fm, o);
+  RkOptions ro;
+  ro.tolerance = 1e-14;
+  auto dp = make_rk_propagator("dopri87", fm, ro);
+  StopRequest stop;
+  stop.t_end_s = 12.0;
+  stop.at_impact = false;
+  const auto a = tsi.propagate(c, 10.0, x, stop, nullptr);
+  const auto b = dp->propagate(c, 10.0, x, stop, nullptr);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(a.x[i], b.x[i], 1e-9 * std::max(1.0, std::abs(b.x[i]))) << i;
+}
+
 FlightSetup woolley(const std::vector<std::string>& sets) {
   return prepare_flight(load_scenario(kWoolley, sets));
 }
