@@ -58,8 +58,8 @@ R = 1731.1
 set output "../fig2_4_lunar_rise.png"
 set title "Lunar ascent, first 16 s: vertical rise and pitch-over (workshop fig. 2.4), 2 s markers"
 set xlabel "downrange [m]"; set ylabel "altitude [m]"
-plot "lunar.csv" every ::1 using ($1<=16 ? R*1e6*atan2($3,$2) : 1/0):($1<=16 ? $9*1e3 : 1/0) with lines lw 2 title "trajectory", \
-     "lunar.csv" every ::1 using ((abs($1/2-floor($1/2+0.5))<1e-6 && $1<=16) ? R*1e6*atan2($3,$2) : 1/0):($9*1e3) with points pt 7 ps 1.5 title "every 2 s"
+plot "lunar.csv" every ::1 using ($1<=16 ? R*1e3*atan2($3,$2) : 1/0):($1<=16 ? $9*1e3 : 1/0) with lines lw 2 title "trajectory", \
+     "lunar.csv" every ::1 using ((abs($1/2-floor($1/2+0.5))<1e-6 && $1<=16) ? R*1e3*atan2($3,$2) : 1/0):($9*1e3) with points pt 7 ps 1.5 title "every 2 s"
 
 set output "../fig2_5_lunar_burn.png"
 set title "Lunar ascent: altitude against downrange over the burn (workshop fig. 2.5)"

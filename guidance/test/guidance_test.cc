@@ -213,6 +213,21 @@ TEST(GuidedMars, ReachesTheTargetApoapsisAndInclination) {
   EXPECT_GT(r.flight.burnout.x[6], s.scenario.vehicle.dry_mass_kg);
 }
 
+TEST(Profile, InterpolatesTheAnglesLinearlyInTime) {
+  const Scenario sc = load_scenario(kDir + "/mars_woolley.ini",
+                                    {"guidance.mode=profile", "guidance.profile=0 -0.2 0; 50 -1.2 0.5; 100 -1.2 1.5"});
+  Guidance g(sc);
+  const State x{};
+  auto eps = [&](double t) { return g.command(t, 2.0, x).thrust.eps_rad * kRadToDeg; };
+  auto psi = [&](double t) { return g.command(t, 2.0, x).thrust.psi_rad * kRadToDeg; };
+  EXPECT_NEAR(eps(0), -0.2, 1e-12);
+  EXPECT_NEAR(eps(25), -0.7, 1e-12);
+  EXPECT_NEAR(psi(75), 1.0, 1e-12);
+  EXPECT_NEAR(eps(120), -1.2, 1e-12);  // held after the last point
+  EXPECT_TRUE(g.command(100, 2.0, x).thrust.engine_on);
+  EXPECT_FALSE(g.command(144, 2.0, x).thrust.engine_on);  // past the burn time
+}
+
 TEST(Staging, StageMassesMustAddUp) {
   EXPECT_THROW(load_scenario(kDir + "/staging_two.ini", {"vehicle.mass_kg=1000"}), ConfigError);
   EXPECT_THROW(load_scenario(kDir + "/staging_two.ini", {"vehicle.stage_dry_kg=1"}), ConfigError);

@@ -126,6 +126,27 @@ TEST(MarsimSolo, ExitsWithCode2OnBadScenario) {
   EXPECT_EQ(run(kDir + "/mars_woolley.ini --integrator nope"), 2);
 }
 
+TEST(MarsimSolo, WorkshopExercisesAgainstTheirAnalyticSolutions) {
+  const std::string tmp = ::testing::TempDir() + "marsim_ws_" + std::to_string(::getpid()) + ".json";
+  auto max_error = [&](const std::string& scenario, const std::string& method) {
+    EXPECT_EQ(run(kDir + "/" + scenario + " --integrator " + method + " --summary-json " + tmp), 0);
+    const std::string j = read(tmp);
+    const auto at = j.find("\"max_error\": ");
+    EXPECT_NE(at, std::string::npos) << j;
+    return std::stod(j.substr(at + 13));
+  };
+  // Decay over 500 yr in 20-yr steps: Euler is off by percents, RK4 by 1e-6, TSI exact.
+  EXPECT_GT(max_error("decay.ini", "euler"), 1e-2);
+  EXPECT_LT(max_error("decay.ini", "rk4"), 5e-6);
+  EXPECT_LT(max_error("decay.ini", "tsi"), 1e-14);
+  // Harmonic motion over 20 s in 0.1 s steps.
+  EXPECT_GT(max_error("shm.ini", "euler"), 0.5);
+  EXPECT_LT(max_error("shm.ini", "rk4"), 5e-5);
+  EXPECT_LT(max_error("shm.ini", "tsi"), 1e-13);
+  std::remove(tmp.c_str());
+  EXPECT_EQ(run(kDir + "/decay.ini --set decay.half_life=-1"), 2);
+}
+
 TEST(MarsimSolo, SameScenarioTwiceGivesIdenticalSummaryAndCsv) {
   const std::string tmp = ::testing::TempDir() + "marsim_det_" + std::to_string(::getpid());
   for (const char* method : {"tsi", "rkf78"}) {
