@@ -24,7 +24,8 @@ int usage() {
   std::fprintf(stderr,
                "usage: marsim-atmosphere fit TABLE [--json PATH] [--t-tol K] [--rho-tol X]\n"
                "       marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]\n"
-               "       marsim-atmosphere serve SCENARIO [--run-id N] [--lcm-url URL] [--timeout S]\n");
+               "       marsim-atmosphere serve SCENARIO [--run-id N] [--lcm-url URL] [--timeout S]\n"
+               "       marsim-atmosphere ask --height-km H [--lat D --lon D] [--lcm-url URL]\n");
   return 2;
 }
 
@@ -37,11 +38,13 @@ bool number(const char* s, double& out) {
 }  // namespace
 
 int serve(int argc, char** argv);
+int ask(int argc, char** argv);
 
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string mode = argv[1];
   if (mode == "serve") return serve(argc - 1, argv + 1);
+  if (mode == "ask") return ask(argc - 1, argv + 1);
   std::string table, json;
   double height_km = NAN, lat = NAN, lon = NAN;
   FitOptions opt;

@@ -17,6 +17,50 @@
 
 using namespace marsim;
 
+// marsim-atmosphere ask: one point query to a running server over LCM.
+int ask(int argc, char** argv) {
+  double h = NAN, lat = 0, lon = 0, wait_s = 3;
+  std::string url;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    const double v = std::atof(argv[i + 1]);
+    if (a == "--height-km") h = v;
+    else if (a == "--lat") lat = v;
+    else if (a == "--lon") lon = v;
+    else if (a == "--wait") wait_s = v;
+    else if (a == "--lcm-url") url = argv[i + 1];
+    else { std::fprintf(stderr, "marsim-atmosphere ask: unknown argument %s\n", a.c_str()); return 2; }
+  }
+  if (std::isnan(h)) {
+    std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--lcm-url URL]\n");
+    return 2;
+  }
+  net::Node node({"ask", 0, url, 0.0, 1});
+  atmosphere_query_t q{};
+  q.request_id = static_cast<std::int64_t>(net::now_s() * 1e6);
+  q.height_km = h;
+  q.latitude_deg = lat;
+  q.longitude_deg = lon;
+  bool got = false;
+  atmosphere_reply_t reply{};
+  node.subscribe<atmosphere_reply_t>(net::kAtmReply, [&](const atmosphere_reply_t& r, const lcm::ReceiveBuffer&) {
+    if (r.request_id == q.request_id) { reply = r; got = true; }
+  }, false);
+  const double end = net::now_s() + wait_s;
+  while (!got && net::now_s() < end) {
+    node.publish(net::kAtmQuery, q);  // resent: udpm may drop it
+    node.wait_until(std::min(end, net::now_s() + 0.2), [&] { return got; });
+  }
+  if (!got) {
+    std::fprintf(stderr, "marsim-atmosphere ask: no server answered within %.1f s\n", wait_s);
+    return 3;
+  }
+  std::printf("height %.6g km MOLA: density %.6e kg/m^3, temperature %.4f K, pressure %.6e Pa, "
+              "speed of sound %.4f m/s%s\n", h, reply.density_kg_m3, reply.temperature_K, reply.pressure_Pa,
+              reply.speed_of_sound_m_s, reply.clamped ? " (outside the grid: clamped to its edge)" : "");
+  return 0;
+}
+
 int serve(int argc, char** argv) {
   net::ProcessOptions o;
   o.seed = 3;
