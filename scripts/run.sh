@@ -55,11 +55,14 @@ if [ -z "$url" ] && [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
   # the kernel allows unprivileged user namespaces).
   args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
         --drop-rate "$drop" "${sets[@]+"${sets[@]}"}")
-  if [ "$(id -u)" -eq 0 ]; then
-    exec env MARSIM_IN_NETNS=1 BUILD_DIR="$build" unshare -n -- "$0" "${args[@]}"
-  else
-    exec env MARSIM_IN_NETNS=1 BUILD_DIR="$build" unshare -rn -- "$0" "${args[@]}"
+  ns=(unshare -n)
+  [ "$(id -u)" -eq 0 ] || ns=(unshare -rn)
+  if ! "${ns[@]}" true 2>/dev/null; then
+    echo "run.sh: cannot make a private network namespace here (${ns[*]} is not permitted);" >&2
+    echo "        run as root, or pass --lcm-url URL to run on a network with a multicast route" >&2
+    exit 2
   fi
+  exec env MARSIM_IN_NETNS=1 BUILD_DIR="$build" "${ns[@]}" -- "$0" "${args[@]}"
 fi
 if [ "${MARSIM_IN_NETNS:-}" = 1 ]; then
   ip link set lo up
