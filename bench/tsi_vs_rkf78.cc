@@ -1,4 +1,4 @@
-// TSI against Boost.Odeint's RKF78 on the full Woolley ascent (burn and
+// TSI against Boost.Odeint's RKF78 (and Dormand-Prince 8(7)) on the full Woolley ascent (burn and
 // coast to apoapsis), on the thesis launch (ground speed 1e-5 km/s, FPA 89
 // deg) and a 60 m/s, 75 deg launch, tolerances 1e-6 to 1e-15: steps,
 // evaluations, wall time (best of repeated batches), end-state error against
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
                                        "launch.flight_path_deg=" + std::to_string(l.fpa)});
     FlightSetup base = prepare_flight(sc);
     const auto ref = run_reference(base, 1e-30);
-    for (const char* method : {"tsi", "rkf78"}) {
+    for (const char* method : {"tsi", "rkf78", "dopri87"}) {
       for (int e = 6; e <= 15; ++e) {
         FlightSetup s = base;
         s.scenario.integrator.method = method;
@@ -104,14 +104,19 @@ int main(int argc, char** argv) {
       if (r.launch == "60ms_75deg" && r.method == m) b = std::min(b, r.error);
     return b;
   };
-  const double matched = std::max(best_error("tsi"), best_error("rkf78"));
-  auto fastest_within = [&](const char* m) {
+  auto fastest_within = [&](const char* m, double matched) {
     double t = HUGE_VAL;
     for (const auto& r : rows)
       if (r.launch == "60ms_75deg" && r.method == m && r.error <= matched) t = std::min(t, r.wall_s);
     return t;
   };
-  const double ratio = fastest_within("rkf78") / fastest_within("tsi");
+  // For reference: against Dormand-Prince 8(7), whose error estimate has no
+  // blind spot on this problem (docs/tsi.md).
+  const double matched_dp = std::max(best_error("tsi"), best_error("dopri87"));
+  std::printf("tsi_vs_dopri87_speedup_at_matched_error: %.3f (error %.3e)\n",
+              fastest_within("dopri87", matched_dp) / fastest_within("tsi", matched_dp), matched_dp);
+  const double matched = std::max(best_error("tsi"), best_error("rkf78"));
+  const double ratio = fastest_within("rkf78", matched) / fastest_within("tsi", matched);
   if (matched > 1e-9)
     std::printf("note: the tightest error both reach (%.3e) is looser than 1e-9\n", matched);
   std::printf("tsi_vs_rkf78_speedup_at_matched_error: %.3f (error %.3e)\n", ratio, matched);
