@@ -81,7 +81,7 @@ cleanup() {
   wait 2>/dev/null || true
   rm -rf "$status_dir"
 }
-trap 'cleanup; exit 130' INT TERM
+trap 'echo "run.sh: interrupted; stopping every process of run $run_id (what was logged is in $out)" >&2; cleanup; exit 130' INT TERM
 trap cleanup EXIT
 
 start() {  # start NAME CMD...: runs CMD, its exit code lands in $status_dir/NAME
