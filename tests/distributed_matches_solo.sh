@@ -14,4 +14,10 @@ for method in tsi rkf78; do
   [ "$lines" -gt 700 ] || fail "$method: trajectory.csv has $lines lines"
 done
 grep -q "Taylor steps chained, largest relative mismatch 0.000e+00" "$tmp/check_tsi.txt" || { cat "$tmp/check_tsi.txt"; fail "dense output"; }
+# Closed-loop guidance polled in the guidance process; a staged vehicle.
+for name in lunar_ascent staging_two; do
+  "$runsh" "$here/scenarios/$name.ini" --out "$tmp/$name" > /dev/null 2> "$tmp/$name.err" || { cat "$tmp/$name.err"; fail "run.sh failed ($name)"; }
+  "$solo" "$here/scenarios/$name.ini" --no-wall-time --summary-json "$tmp/solo_$name.json" > /dev/null
+  cmp "$tmp/solo_$name.json" "$tmp/$name/summary.json" || fail "$name: summary.json differs from marsim-solo"
+done
 pass

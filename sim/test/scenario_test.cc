@@ -126,6 +126,23 @@ TEST(MarsimSolo, ExitsWithCode2OnBadScenario) {
   EXPECT_EQ(run(kDir + "/mars_woolley.ini --integrator nope"), 2);
 }
 
+TEST(MarsimSolo, CorruptAtmosphereTableIsAConfigurationError) {
+  // A copy of the shipped table with one density made negative.
+  const std::string table = ::testing::TempDir() + "marsim_bad_table_" + std::to_string(::getpid()) + ".txt";
+  std::string text = read(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt");
+  const auto at = text.find("1.394E-02");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 9, "-1.39E-02");
+  std::ofstream(table) << text;
+  const std::string err = ::testing::TempDir() + "marsim_bad_table.err";
+  const int rc = std::system((std::string(MARSIM_SOLO) + " " + kDir + "/mars_woolley.ini --set atmosphere.table=" +
+                              table + " > /dev/null 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(read(err).find(table + ":3: column Denkgm3: density must be > 0"), std::string::npos) << read(err);
+  std::remove(table.c_str());
+  std::remove(err.c_str());
+}
+
 TEST(MarsimSolo, WorkshopExercisesAgainstTheirAnalyticSolutions) {
   const std::string tmp = ::testing::TempDir() + "marsim_ws_" + std::to_string(::getpid()) + ".json";
   auto max_error = [&](const std::string& scenario, const std::string& method) {
