@@ -11,7 +11,15 @@
 namespace marsim {
 
 enum class StopReason { kTime, kApoapsis, kAltitude, kImpact };
-const char* to_string(StopReason r);
+inline const char* to_string(StopReason r) {
+  switch (r) {
+    case StopReason::kTime: return "time";
+    case StopReason::kApoapsis: return "apoapsis";
+    case StopReason::kAltitude: return "altitude";
+    case StopReason::kImpact: return "impact";
+  }
+  return "?";
+}
 
 struct StopRequest {
   double t_end_s = HUGE_VAL;

@@ -282,14 +282,4 @@ std::unique_ptr<Propagator<double>> make_rk_propagator(const std::string& method
   throw std::invalid_argument("unknown Runge-Kutta method '" + method + "'");
 }
 
-const char* to_string(StopReason r) {
-  switch (r) {
-    case StopReason::kTime: return "time";
-    case StopReason::kApoapsis: return "apoapsis";
-    case StopReason::kAltitude: return "altitude";
-    case StopReason::kImpact: return "impact";
-  }
-  return "?";
-}
-
 }  // namespace marsim
