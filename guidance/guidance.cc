@@ -83,8 +83,15 @@ FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
       eps += f * (p[i + 1].eps_deg - eps);
       psi += f * (p[i + 1].psi_deg - psi);
     }
-    c.thrust.eps_rad = eps * kDegToRad;
-    c.thrust.psi_rad = psi * kDegToRad;
+    if (g.profile_mode == ThrustMode::kAttitude) {
+      c.thrust.mode = ThrustMode::kAttitude;
+      c.thrust.pitch_rad = eps * kDegToRad;
+      c.thrust.azimuth_rad = psi * kDegToRad;
+    } else {
+      c.thrust.mode = ThrustMode::kGimbal;
+      c.thrust.eps_rad = eps * kDegToRad;
+      c.thrust.psi_rad = psi * kDegToRad;
+    }
     return c;
   }
   // Closed loop.

@@ -160,7 +160,9 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   }
   l.ground_speed_m_s = rd.req("launch", "ground_speed_m_s");
   const IniValue* burn_mode = ini.has("burn", "mode") ? &ini.get("burn", "mode") : nullptr;
-  if (gd.mode == GuidanceMode::kAscent || (burn_mode && burn_mode->text == "attitude"))
+  const IniValue* profile_mode = ini.has("guidance", "profile_mode") ? &ini.get("guidance", "profile_mode") : nullptr;
+  if (gd.mode == GuidanceMode::kAscent || (burn_mode && burn_mode->text == "attitude") ||
+      (profile_mode && profile_mode->text == "attitude"))
     rd.range(l.ground_speed_m_s, "launch", "ground_speed_m_s", 0, 1e5, false, "must be >= 0");
   else
     rd.range(l.ground_speed_m_s, "launch", "ground_speed_m_s", 0, 1e5, true,
@@ -310,6 +312,11 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
       start = end + 1;
     }
     if (gd.profile.empty()) rd.fail(v, "guidance", "profile", "is empty");
+    if (IniValue* m = rd.raw_opt("guidance", "profile_mode")) {
+      if (m->text == "gimbal") gd.profile_mode = ThrustMode::kGimbal;
+      else if (m->text == "attitude") gd.profile_mode = ThrustMode::kAttitude;
+      else rd.fail(*m, "guidance", "profile_mode", "'" + m->text + "' is not gimbal or attitude");
+    }
   }
   if (gd.mode == GuidanceMode::kAscent) {
     gd.target_altitude_km = rd.req("guidance", "target_altitude_km");

@@ -75,6 +75,8 @@ struct AtmosphereSpec {
 
 enum class GuidanceMode { kFixed, kProfile, kAscent };
 
+// A row of a profile: gimbal angles (eps, psi) or, in attitude mode,
+// pitch and azimuth [deg].
 struct ProfilePoint {
   double t_s, eps_deg, psi_deg;
 };
@@ -84,6 +86,7 @@ struct ProfilePoint {
 struct GuidanceSpec {
   GuidanceMode mode = GuidanceMode::kFixed;
   std::vector<ProfilePoint> profile;  // kProfile: increasing times
+  ThrustMode profile_mode = ThrustMode::kGimbal;  // the table's angles: eps, psi or pitch, azimuth
   // kAscent: the target at cut-off, and the law's settings.
   double target_altitude_km = 0.0;    // above the reference radius
   double target_radial_speed_m_s = 0.0;

@@ -226,6 +226,15 @@ TEST(Profile, InterpolatesTheAnglesLinearlyInTime) {
   EXPECT_NEAR(eps(120), -1.2, 1e-12);  // held after the last point
   EXPECT_TRUE(g.command(100, 2.0, x).thrust.engine_on);
   EXPECT_FALSE(g.command(144, 2.0, x).thrust.engine_on);  // past the burn time
+  // The same table as attitudes: pitch and azimuth.
+  const Scenario sa = load_scenario(kDir + "/mars_woolley.ini",
+                                    {"guidance.mode=profile", "guidance.profile_mode=attitude",
+                                     "guidance.profile=0 90 90; 20 70 80"});
+  Guidance ga(sa);
+  const FrameCommand c = ga.command(10, 2.0, x);
+  EXPECT_EQ(c.thrust.mode, ThrustMode::kAttitude);
+  EXPECT_NEAR(c.thrust.pitch_rad * kRadToDeg, 80.0, 1e-12);
+  EXPECT_NEAR(c.thrust.azimuth_rad * kRadToDeg, 85.0, 1e-12);
 }
 
 TEST(Staging, StageMassesMustAddUp) {
