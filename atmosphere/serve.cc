@@ -88,10 +88,16 @@ int serve(int argc, char** argv) {
         auto b = setup.grid->at(lat, lon);
         clamped = b.clamped;
         if (clamped && !told_clamped) {
-          std::fprintf(stderr,
-                       "marsim-atmosphere: lat %.4f, lon %.4f is outside the table's grid; using its "
-                       "edge at lat %.4f, lon %.4f (said once; every message carries clamped)\n",
-                       lat, lon, b.lat_used_deg, b.lon_used_deg);
+          if (setup.grid->latitudes().size() == 1 && setup.grid->longitudes().size() == 1)
+            std::fprintf(stderr,
+                         "marsim-atmosphere: the table is one column (lat %.4f, lon %.4f); it stands for "
+                         "the atmosphere everywhere (every message says clamped)\n",
+                         b.lat_used_deg, b.lon_used_deg);
+          else
+            std::fprintf(stderr,
+                         "marsim-atmosphere: lat %.4f, lon %.4f is outside the table's grid; using its "
+                         "edge at lat %.4f, lon %.4f (said once; every message carries clamped)\n",
+                         lat, lon, b.lat_used_deg, b.lon_used_deg);
           told_clamped = true;
         }
         lat_used = b.lat_used_deg;

@@ -40,6 +40,10 @@ while [ $# -gt 0 ]; do
 done
 [ -f "$scenario" ] || { echo "run.sh: no such scenario: $scenario" >&2; exit 2; }
 scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
+# One clear error for a bad scenario, before any process starts.
+if [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
+  "$build/sim/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --check || exit 2
+fi
 name="$(basename "$scenario" .ini)"
 [ -n "$out" ] || out="$here/out/$name"
 mkdir -p "$out"

@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
       ("solve", po::value(&solve), "solve for a variable: eps_deg, or any section.key of the scenario")
       ("target", po::value(&target), "target of --solve: apoapsis_km=<km>")
       ("no-wall-time", "write \"wall_s\": null so repeated runs compare byte for byte")
+      ("check", "only read and check the scenario (and its table); exit 0 or 2")
       ("frames", po::value(&frames_s), "fly in lockstep frames of this period [s], as the distributed run does");
   po::positional_options_description pos;
   pos.add("scenario", 1);
@@ -184,6 +185,15 @@ int main(int argc, char** argv) {
     return kExitConfig;
   }
 
+  if (vm.count("check")) {
+    try {
+      guidance::Guidance gd(setup.scenario);  // the guidance's own checks
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "marsim-solo: %s\n", e.what());
+      return kExitConfig;
+    }
+    return 0;
+  }
   try {
     RunResult run;
     if (!solve.empty() && solve != "eps_deg") {
