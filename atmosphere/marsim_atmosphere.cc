@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   if (mode == "serve") return serve(argc - 1, argv + 1);
   if (mode == "ask") return ask(argc - 1, argv + 1);
   std::string table, json;
+  std::vector<std::string> tables;
   double height_km = NAN, lat = NAN, lon = NAN;
   FitOptions opt;
   for (int i = 2; i < argc; ++i) {
@@ -64,20 +65,34 @@ int main(int argc, char** argv) {
     else if (a == "--lon") value(lon);
     else if (a == "--t-tol") { value(opt.temperature.max_deviation); opt.temperature.max_std_dev = opt.temperature.max_deviation / 10; }
     else if (a == "--rho-tol") { value(opt.ln_density.max_deviation); opt.ln_density.max_std_dev = opt.ln_density.max_deviation / 10; }
-    else if (mode == "fit" && table.empty() && a[0] != '-') table = a;
+    else if (mode == "fit" && a[0] != '-') { if (table.empty()) table = a; tables.push_back(a); }
     else { std::fprintf(stderr, "marsim-atmosphere: unknown argument %s\n", a.c_str()); return usage(); }
   }
   if (table.empty()) return usage();
   try {
-    const auto columns = read_table(table);
+    if (tables.empty()) tables.push_back(table);
+    std::vector<Column> columns;
+    for (const auto& t : tables) {
+      auto c = read_table(t);
+      columns.insert(columns.end(), c.begin(), c.end());
+    }
     if (mode == "fit") {
-      FitReport rep;
-      fit_profile(columns.front(), opt, kMu, kRadius, kRStar, kGamma, &rep);
-      print_report(std::cout, table, rep);
+      // Checks the grid (no holes), then reports every column's fit.
+      GridOptions go;
+      go.fit = opt;
+      const Grid grid(columns, go, table);
+      for (size_t i = 0; i < grid.latitudes().size(); ++i)
+        for (size_t j = 0; j < grid.longitudes().size(); ++j) {
+          char name[160];
+          std::snprintf(name, sizeof name, "%s, column at lat %.4f, lon %.4f", table.c_str(),
+                        grid.latitudes()[i], grid.longitudes()[j]);
+          print_report(std::cout, name, grid.report(i, j));
+        }
       if (!json.empty()) {
         std::ofstream out(json);
         if (!out) { std::fprintf(stderr, "marsim-atmosphere: cannot write %s\n", json.c_str()); return 1; }
-        write_report_json(out, table, rep, opt);
+        // The JSON reports the first column (the shipped tables have one).
+        write_report_json(out, table, grid.report(0, 0), opt);
       }
       return 0;
     }

@@ -16,7 +16,12 @@ FlightSetup prepare_flight(const Scenario& sc) {
   f.model.planet = sc.planet;
   f.model.vehicle = sc.vehicle;
   if (sc.vehicle.drag && sc.atmosphere.enabled) {
-    const auto columns = atmosphere::read_table(sc.atmosphere.table);
+    // Every table's columns, one grid.
+    std::vector<atmosphere::Column> columns;
+    for (const auto& t : sc.atmosphere.tables) {
+      auto c = atmosphere::read_table(t);
+      columns.insert(columns.end(), c.begin(), c.end());
+    }
     const double r_star = kMolarGas_J_molK / kMolarMassMars_kg_mol;
     if (sc.atmosphere.model == "spline") {
       f.atmosphere = std::make_shared<atmosphere::Profile>(atmosphere::spline_profile(

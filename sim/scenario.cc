@@ -267,11 +267,18 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
 
   sc.atmosphere.enabled = rd.flag("atmosphere", "enabled", true);
   if (IniValue* v = rd.raw_opt("atmosphere", "table")) {
-    std::filesystem::path p(v->text);
-    if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
-    sc.atmosphere.table = p.lexically_normal().string();
-    if (!std::filesystem::exists(sc.atmosphere.table))
-      rd.fail(*v, "atmosphere", "table", "no such file: " + sc.atmosphere.table);
+    std::stringstream list(v->text);
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+      if (b == std::string::npos) rd.fail(*v, "atmosphere", "table", "an empty file name in the list");
+      std::filesystem::path p(item.substr(b, e - b + 1));
+      if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+      const std::string file = p.lexically_normal().string();
+      if (!std::filesystem::exists(file)) rd.fail(*v, "atmosphere", "table", "no such file: " + file);
+      sc.atmosphere.tables.push_back(file);
+    }
+    if (!sc.atmosphere.tables.empty()) sc.atmosphere.table = sc.atmosphere.tables.front();
   }
   if (IniValue* v = rd.raw_opt("atmosphere", "model")) {
     if (v->text != "fit" && v->text != "spline")

@@ -65,7 +65,8 @@ struct IntegratorSpec {
 };
 
 struct AtmosphereSpec {
-  std::string table;  // path, resolved against the scenario's folder
+  std::string table;  // the first table's path, resolved against the scenario's folder
+  std::vector<std::string> tables;  // every table ("a.txt, b.txt"): their columns form one grid
   std::string model = "fit";  // fit (piecewise least squares) or spline (stand-in)
   int stride = 10;    // spline: every stride-th table row is a knot
   double temperature_tol_K = 2.0;  // fit: largest deviation from the table

@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
 
 #include "sim/flight.h"
 #include "sim/frames.h"
@@ -190,6 +194,32 @@ TEST(Woolley, TsiAndRkf78AgreeThroughTheFittedAtmosphereAsThroughTheSpline) {
               fitted, spline);
   EXPECT_LT(fitted, 1e-10);
   EXPECT_LT(spline, 1e-10);
+}
+
+TEST(Atmosphere, TablesInSeveralFilesFormOneGrid) {
+  // The shipped column copied to latitudes 10 and 30 in two files: a grid of
+  // two identical columns, so the blend at any latitude is the column itself.
+  const std::string src = std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt";
+  std::ifstream in(src);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::vector<std::string> files;
+  for (const char* lat : {"10.00", "30.00"}) {
+    std::string t = text;
+    for (size_t at = t.find("  18.44  "); at != std::string::npos; at = t.find("  18.44  ", at + 1))
+      t.replace(at + 2, 5, lat);
+    files.push_back(::testing::TempDir() + "marsim_grid_" + lat + "_" + std::to_string(::getpid()) + ".txt");
+    std::ofstream(files.back()) << t;
+  }
+  FlightSetup two = woolley({"atmosphere.table=" + files[0] + ", " + files[1], "launch.latitude_deg=20"});
+  ASSERT_TRUE(two.grid);
+  EXPECT_EQ(two.grid->latitudes().size(), 2u);
+  FlightSetup one = woolley({"launch.latitude_deg=20"});
+  const RunResult a = run_flight(two), b = run_flight(one);
+  EXPECT_NEAR(a.flight.coast_end.t, b.flight.coast_end.t, 1e-6);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.flight.coast_end.x[i], b.flight.coast_end.x[i], 1e-3);
+  for (const auto& f : files) std::remove(f.c_str());
 }
 
 TEST(Woolley, QuadReferenceIsConverged) {
