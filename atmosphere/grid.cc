@@ -110,10 +110,17 @@ Grid::Blend Grid::at(double lat, double lon) const {
   double fi, fj;
   b.lat_used_deg = locate(lats_, lat, b.clamped, i, fi);
   b.lon_used_deg = locate(lons_, lon, b.clamped, j, fj);
+  auto cached = blends_.find({b.lat_used_deg, b.lon_used_deg});
+  if (cached != blends_.end()) {
+    b.profile = cached->second;
+    return b;
+  }
   const int i1 = lats_.size() > 1 ? i + 1 : i, j1 = lons_.size() > 1 ? j + 1 : j;
   std::vector<const Profile*> ps{&column(i, j), &column(i, j1), &column(i1, j), &column(i1, j1)};
   std::vector<double> w{(1 - fi) * (1 - fj), (1 - fi) * fj, fi * (1 - fj), fi * fj};
-  b.profile = blend_profiles(ps, w);
+  b.profile = std::make_shared<const Profile>(blend_profiles(ps, w));
+  if (blends_.size() > 4096) blends_.clear();
+  blends_.emplace(std::make_pair(b.lat_used_deg, b.lon_used_deg), b.profile);
   return b;
 }
 

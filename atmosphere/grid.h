@@ -3,6 +3,8 @@
 // polynomial, so the blended profile serves a Taylor integrator as well.
 #pragma once
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,17 +34,21 @@ class Grid {
   const FitReport& report(int ilat, int ilon) const { return reports_[ilat * lons_.size() + ilon]; }
 
   struct Blend {
-    Profile profile;
+    std::shared_ptr<const Profile> profile;
     bool clamped = false;  // the point was outside the grid and was clamped to its edge
     double lat_used_deg = 0, lon_used_deg = 0;
   };
   // The bilinear blend at (lat, lon); outside the grid, clamped and said so.
+  // Blends are kept by the point they were taken at (a one-column table, or
+  // a vehicle outside the grid, asks for the same blend every frame); not
+  // thread-safe.
   Blend at(double lat_deg, double lon_deg) const;
 
  private:
   std::vector<double> lats_, lons_;
   std::vector<Profile> profiles_;
   std::vector<FitReport> reports_;
+  mutable std::map<std::pair<double, double>, std::shared_ptr<const Profile>> blends_;
 };
 
 // sum_i w_i p_i as one profile over the union of the section bounds.

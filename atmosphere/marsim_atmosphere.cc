@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
       const auto blend = grid.at(std::isnan(lat) ? grid.latitudes().front() : lat,
                                  std::isnan(lon) ? grid.longitudes().front() : lon);
       double t, rho;
-      blend.profile.eval(height_km * 1e3, t, rho);
+      blend.profile->eval(height_km * 1e3, t, rho);
       std::printf("height %.6g km MOLA: density %.6e kg/m^3, temperature %.4f K, pressure %.6e Pa, "
                   "speed of sound %.4f m/s%s\n",
                   height_km, rho, t, rho * kRStar * t, std::sqrt(kGamma * kRStar * t),

@@ -104,7 +104,7 @@ int serve(int argc, char** argv) {
         lon_used = b.lon_used_deg;
         auto it = cache.find({lat_used, lon_used});
         if (it != cache.end()) return it->second;
-        m = net::to_message(b.profile);
+        m = net::to_message(*b.profile);
       } else if (setup.atmosphere) {
         m = net::to_message(*setup.atmosphere);
       }

@@ -59,4 +59,14 @@ atmosphere::Profile from_message(const atmosphere_model_t& m) {
   return p;
 }
 
+bool same_profile(const atmosphere_model_t& a, const atmosphere_model_t& b) {
+  return a.table_checksum == b.table_checksum && a.latitude_deg == b.latitude_deg &&
+         a.longitude_deg == b.longitude_deg && a.clamped == b.clamped && a.mu_m3_s2 == b.mu_m3_s2 &&
+         a.radius_m == b.radius_m && a.gas_constant_J_kgK == b.gas_constant_J_kgK && a.gamma == b.gamma &&
+         a.h_lo_m == b.h_lo_m && a.h_hi_m == b.h_hi_m && a.t_mid_m == b.t_mid_m &&
+         a.t_half_m == b.t_half_m && a.t_degree == b.t_degree && a.ln_rho_mid_m == b.ln_rho_mid_m &&
+         a.ln_rho_half_m == b.ln_rho_half_m && a.ln_rho_degree == b.ln_rho_degree &&
+         a.coefficients == b.coefficients;
+}
+
 }  // namespace marsim::net

@@ -11,4 +11,8 @@ atmosphere_model_t to_message(const atmosphere::Profile& p);
 // Throws std::invalid_argument for a message that is not a valid profile.
 atmosphere::Profile from_message(const atmosphere_model_t& m);
 
+// The same profile (every field but run id and frame): the integrator then
+// keeps the one it rebuilt.
+bool same_profile(const atmosphere_model_t& a, const atmosphere_model_t& b);
+
 }  // namespace marsim::net

@@ -35,6 +35,12 @@ bool decode(const lcm::LogEvent* e, M& m) {
   return m.decode(e->data, 0, e->datalen) >= 0;
 }
 
+template <class M>
+bool decodes(const lcm::LogEvent* e) {
+  M m;
+  return decode(e, m);
+}
+
 double poly(const double* c, int order, double tau) {
   double s = c[order];
   for (int k = order - 1; k >= 0; --k) s = s * tau + c[k];
@@ -64,18 +70,13 @@ int check(const std::string& path) {
       ok = decode(e, s);
       if (ok) steps[s.frame].push_back(s);
     } else if (e->channel == net::kCommand) {
-      guidance_command_t c;
-      ok = decode(e, c);
+      ok = decodes<guidance_command_t>(e);
     } else if (e->channel == net::kAtmosphere) {
-      atmosphere_model_t a;
-      ok = decode(e, a);
+      ok = decodes<atmosphere_model_t>(e);
     } else if (e->channel == net::kEvent) {
-      event_t v;
-      ok = decode(e, v);
+      ok = decodes<event_t>(e);
     } else if (e->channel == net::kSummary) {
-      run_summary_t s;
-      ok = decode(e, s);
-      summary = ok;
+      summary = ok = decodes<run_summary_t>(e);
     }
     if (!ok) ++malformed;
   }

@@ -38,8 +38,7 @@ FlightSetup prepare_flight(const Scenario& sc) {
       go.gas_constant_J_kgK = r_star;
       go.gamma = kGammaMarsAir;
       f.grid = std::make_shared<atmosphere::Grid>(columns, go, sc.atmosphere.table);
-      f.atmosphere = std::make_shared<atmosphere::Profile>(
-          f.grid->at(sc.launch.latitude_deg, sc.launch.longitude_deg).profile);
+      f.atmosphere = f.grid->at(sc.launch.latitude_deg, sc.launch.longitude_deg).profile;
     }
     f.model.atmosphere = f.atmosphere.get();
   }

@@ -19,7 +19,7 @@ namespace marsim {
 struct FlightSetup {
   Scenario scenario;
   std::shared_ptr<atmosphere::Grid> grid;  // fitted columns (model = fit)
-  std::shared_ptr<atmosphere::Profile> atmosphere;  // at the launch site
+  std::shared_ptr<const atmosphere::Profile> atmosphere;  // at the launch site
   FlightModel model;
   State x0;
   ThrustCommand burn_command;

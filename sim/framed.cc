@@ -239,10 +239,10 @@ RunResult run_framed(const FlightSetup& setup, double period_s, const GuidanceFu
   for (long k = 0; !fi.ended(); ++k) {
     const double t_k = fi.t();
     const FrameCommand cmd = guidance(t_k, period_s, fi.x());
-    std::shared_ptr<atmosphere::Profile> atm;
+    std::shared_ptr<const atmosphere::Profile> atm;
     if (setup.grid) {
       const Derived d = derive(t_k, fi.x(), setup.scenario.planet, nullptr);
-      atm = std::make_shared<atmosphere::Profile>(setup.grid->at(d.latitude_deg, d.longitude_deg).profile);
+      atm = setup.grid->at(d.latitude_deg, d.longitude_deg).profile;
     }
     fi.advance(frame_time(k + 1, period_s), cmd, atm.get(), nullptr, nullptr);
   }

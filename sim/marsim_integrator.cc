@@ -148,6 +148,9 @@ int main(int argc, char** argv) {
     }
 
     FrameIntegrator fi(setup);
+    std::unique_ptr<atmosphere::Profile> atm;
+    atmosphere_model_t last_atm_msg{};
+    bool have_atm_msg = false;
     std::vector<taylor_step_t> prev_telemetry;
     std::vector<event_t> prev_events;
     run_summary_t summary_msg{};
@@ -212,10 +215,15 @@ int main(int argc, char** argv) {
       if (final) break;
       // Integrate the frame.
       const FrameCommand cmd = net::from_message(commands.at(k));
-      // No sections: no atmosphere (vacuum, or drag off).
+      // No sections: no atmosphere (vacuum, or drag off). A profile like the
+      // last frame's is not rebuilt.
       const atmosphere_model_t& am = atmospheres.at(k);
-      std::unique_ptr<atmosphere::Profile> atm;
-      if (am.n_sections > 0) atm = std::make_unique<atmosphere::Profile>(net::from_message(am));
+      if (!have_atm_msg || !net::same_profile(am, last_atm_msg)) {
+        atm.reset();
+        if (am.n_sections > 0) atm = std::make_unique<atmosphere::Profile>(net::from_message(am));
+        last_atm_msg = am;
+        have_atm_msg = true;
+      }
       std::vector<TaylorStepRecord> tel;
       std::vector<FlightEvent> evs;
       fi.advance(frame_time(k + 1, period), cmd, atm.get(), &tel, &evs);

@@ -74,7 +74,7 @@ void print_validation(const FlightSetup& s, const SolveResult& sol) {
     if (given) std::printf("  %-32s %14.4f %14.4f\n", name, *given, computed);
     else std::printf("  %-32s %14s %14.4f\n", name, "-", computed);
   };
-  row("thrust elevation eps_T [deg]", rep.eps_deg, sol.eps_deg);
+  row("thrust elevation eps_T [deg]", rep.eps_deg, sol.value);
   row("thrust azimuth psi_T [deg]", rep.psi_deg, s.scenario.burn.psi_deg);
   row("propellant [kg]", rep.propellant_kg, s.scenario.vehicle.mass_kg - f.burnout.x[6]);
   std::printf("  %-32s %14s %14.4f\n", "  T/(g0 Isp) x burn time [kg]", "", mdot_prop);
@@ -218,12 +218,7 @@ int main(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "%.17g", x);
         auto s2 = sets;
         s2.push_back(solve + "=" + buf);
-        const FlightSetup fs = prepare_flight(load_scenario(scenario_path, s2));
-        guidance::Guidance gd(fs.scenario);
-        const bool framed = fs.scenario.guidance.mode != GuidanceMode::kFixed || !fs.scenario.stages.empty();
-        if (!framed) return run_flight(fs);
-        return run_framed(fs, fs.scenario.guidance.period_s,
-                          [&](double t, double p, const State& x) { return gd.command(t, p, x); });
+        return guidance::fly_scenario(prepare_flight(load_scenario(scenario_path, s2)));
       };
       const SolveResult sol = solve_for_apoapsis(
           fly, [&](const RunResult& r) { return apoapsis_km(setup, r); }, x0,
@@ -241,10 +236,10 @@ int main(int argc, char** argv) {
       }
       const double km = std::stod(target.substr(target.find('=') + 1));
       SolveResult sol = solve_eps_for_apoapsis(setup, km);
-      setup.scenario.burn.eps_deg = sol.eps_deg;
-      setup.burn_command.eps_rad = sol.eps_deg * kDegToRad;
+      setup.scenario.burn.eps_deg = sol.value;
+      setup.burn_command.eps_rad = sol.value * kDegToRad;
       std::printf("solved: eps_T = %.12f deg reaches apoapsis %.6f km MOLA (target %g km)\n",
-                  sol.eps_deg, sol.apoapsis_km, km);
+                  sol.value, sol.apoapsis_km, km);
       print_validation(setup, sol);
     }
     std::FILE* csv = nullptr;
@@ -258,20 +253,7 @@ int main(int argc, char** argv) {
       traj = std::make_unique<CsvTrajectory>(csv, setup);
       traj->start(setup.x0);
     }
-    // Guidance other than fixed angles needs its polls: fly in frames.
-    // So do staged vehicles (separation is a frame integrator event).
-    if (frames_s <= 0 && (setup.scenario.guidance.mode != GuidanceMode::kFixed || !setup.scenario.stages.empty()))
-      frames_s = setup.scenario.guidance.period_s;
-    if (frames_s > 0) {
-      guidance::Guidance gd(setup.scenario);
-      run = run_framed(setup, frames_s, [&](double t, double p, const State& x) {
-        const FrameCommand c = gd.command(t, p, x);
-        if (!gd.failure().empty()) throw std::runtime_error("guidance: " + gd.failure());
-        return c;
-      }, traj.get());
-    } else {
-      run = run_flight(setup, traj.get());
-    }
+    run = guidance::fly_scenario(setup, frames_s, traj.get());
     if (csv) std::fclose(csv);
     print_summary(setup, run);
     if (!summary_json.empty()) {

@@ -66,7 +66,7 @@ SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
     const double ea = f(root.first), eb = f(root.second);
     a = std::abs(ea) < std::abs(eb) ? root.first : root.second;
   }
-  out.value = out.eps_deg = a;
+  out.value = a;
   out.run = fly(a);
   ++out.simulations;
   out.apoapsis_km = apoapsis(out.run);

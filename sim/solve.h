@@ -13,7 +13,6 @@ namespace marsim {
 
 struct SolveResult {
   double value = 0.0;      // the solved input
-  double eps_deg = 0.0;    // (same, for --solve eps_deg)
   double apoapsis_km = 0.0;
   int simulations = 0;
   RunResult run;  // the flight at the solution

@@ -10,9 +10,6 @@
 #pragma once
 
 #include <array>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -138,9 +135,17 @@ class TsiPropagator : public Propagator<S> {
     Regime regime = settle_regime(cmd, t, x);
     S previous_step(0);
     const bool with_drag = fm_.atmosphere != nullptr && fm_.vehicle.drag;
+    // The command and the atmosphere hold for the whole call: the tape and
+    // its parameters change only with the regime.
+    taylor::Tape<S>* tape_ptr = &tape_for(cmd, regime);
+    Regime tape_regime = regime;
     while (true) {
       if (t >= t_end) return {t, x, StopReason::kTime};
-      taylor::Tape<S>& tape = tape_for(cmd, regime);
+      if (!(regime == tape_regime)) {
+        tape_ptr = &tape_for(cmd, regime);
+        tape_regime = regime;
+      }
+      taylor::Tape<S>& tape = *tape_ptr;
       series_.compute(t, x.data(), order_);
       this->stats_.rhs_evals += order_ + 1;
       S h = taylor::step_size(series_, order_, S(opt_.tolerance), opt_.rule, previous_step);

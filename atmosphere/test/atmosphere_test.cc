@@ -229,21 +229,21 @@ TEST(Grid, BilinearBlendOfKnownCorners) {
       want_l += w[c] * (std::log(cols[c].density_kg_m3[0]) + (std::log(cols[c].density_kg_m3[1]) - std::log(cols[c].density_kg_m3[0])) * h_km);
     }
     double t, rho;
-    b.profile.eval(h_km * 1e3, t, rho);
+    b.profile->eval(h_km * 1e3, t, rho);
     EXPECT_NEAR(t, want_t, 1e-9) << h_km;
     EXPECT_NEAR(std::log(rho), want_l, 1e-9) << h_km;
   }
   // At a corner the blend is that column.
   const auto corner = g.at(20, 10);
   double t, rho;
-  corner.profile.eval(50e3, t, rho);
+  corner.profile->eval(50e3, t, rho);
   EXPECT_NEAR(t, 210 - 0.2 * 50, 1e-9);
   // Outside: clamped to the edge, and said so.
   const auto out = g.at(30, -5);
   EXPECT_TRUE(out.clamped);
   EXPECT_EQ(out.lat_used_deg, 20);
   EXPECT_EQ(out.lon_used_deg, 0);
-  out.profile.eval(50e3, t, rho);
+  out.profile->eval(50e3, t, rho);
   EXPECT_NEAR(t, 180 - 0.8 * 50, 1e-9);
 }
 

@@ -165,11 +165,7 @@ TEST(GuidanceConfig, UnreachableInFlightEndsWithAReason) {
 namespace marsim::guidance {
 namespace {
 
-RunResult fly_staging(const char* name) {
-  FlightSetup s = prepare_flight(load_scenario(kDir + "/" + name));
-  Guidance g(s.scenario);
-  return run_framed(s, 2.0, [&](double t, double p, const State& x) { return g.command(t, p, x); });
-}
+RunResult fly_staging(const char* name) { return fly_scenario(prepare_flight(load_scenario(kDir + "/" + name))); }
 
 double speed(const State& x) { return std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5]); }
 
@@ -197,8 +193,7 @@ TEST(Staging, FinalSpeedsAgainstTsiolkovsky) {
 
 TEST(GuidedMars, ReachesTheTargetApoapsisAndInclination) {
   FlightSetup s = prepare_flight(load_scenario(kDir + "/mars_guided.ini"));
-  Guidance g(s.scenario);
-  const RunResult r = run_framed(s, 2.0, [&](double t, double p, const State& x) { return g.command(t, p, x); });
+  const RunResult r = fly_scenario(s);
   ASSERT_EQ(r.flight.coast_end.reason, StopReason::kApoapsis);
   const auto& a = r.flight.coast_end;
   const double apo_km = (std::sqrt(a.x[0] * a.x[0] + a.x[1] * a.x[1] + a.x[2] * a.x[2]) - s.scenario.planet.radius_m) / 1e3;

@@ -14,7 +14,7 @@ namespace {
 TEST(AtmosphereMessage, RoundTripsThroughEncodeAndDecode) {
   const auto cols = atmosphere::read_table(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt");
   const atmosphere::Grid grid(cols, atmosphere::GridOptions{}, "shipped");
-  const atmosphere::Profile p = grid.at(18.44, 77.45).profile;
+  const atmosphere::Profile p = *grid.at(18.44, 77.45).profile;
   atmosphere_model_t m = to_message(p);
   m.run_id = 42;
   m.frame = 7;
@@ -34,6 +34,12 @@ TEST(AtmosphereMessage, RoundTripsThroughEncodeAndDecode) {
   std::vector<unsigned char> again(back.getEncodedSize());
   back.encode(again.data(), 0, static_cast<int>(again.size()));
   EXPECT_EQ(again, buf);
+  EXPECT_TRUE(same_profile(back, m));
+  atmosphere_model_t other = back;
+  other.frame = 8;  // frames differ, the profile is the same
+  EXPECT_TRUE(same_profile(other, m));
+  other.coefficients[3] *= 1 + 1e-15;
+  EXPECT_FALSE(same_profile(other, m));
   // The rebuilt profile is the sent one, evaluated anywhere.
   const atmosphere::Profile q = from_message(back);
   ASSERT_EQ(q.num_sections(), p.num_sections());
@@ -51,7 +57,7 @@ TEST(AtmosphereMessage, RejectsMalformedContents) {
   EXPECT_THROW(from_message(m), std::invalid_argument);  // no sections
   const auto cols = atmosphere::read_table(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt");
   const atmosphere::Grid grid(cols, atmosphere::GridOptions{}, "shipped");
-  m = to_message(grid.at(0, 0).profile);
+  m = to_message(*grid.at(0, 0).profile);
   m.coefficients.resize(3);
   m.n_coefficients = 3;
   EXPECT_THROW(from_message(m), std::invalid_argument);  // too few coefficients

@@ -56,6 +56,22 @@ TEST(KeplerCoast, TsiConservesEnergyAndAngularMomentumOverTenOrbits) {
   EXPECT_LT(tsi.stats().steps, 400);
 }
 
+TEST(Drag, CoefficientThroughTheKnotsOfTheSpec) {
+  // (M, C_D) = (0, 0.2), (0.5, 0.2), (1.0, 0.4), (1.3, 0.57), (2.5, 0.4),
+  // (4.0, 0.3), constant beyond (model.md).
+  const DragTable d;
+  const double knots[][2] = {{0, 0.2}, {0.5, 0.2}, {1.0, 0.4}, {1.3, 0.57}, {2.5, 0.4}, {4.0, 0.3}};
+  for (const auto& k : knots) EXPECT_NEAR(d.eval(k[0]), k[1], 1e-15) << k[0];
+  EXPECT_NEAR(d.eval(0.75), 0.3, 1e-15);   // halfway between 0.5 and 1.0
+  EXPECT_NEAR(d.eval(1.9), 0.485, 1e-15);  // halfway between 1.3 and 2.5
+  EXPECT_EQ(d.eval(9.0), 0.3);
+  // Continuous at every knot: both segments meet there.
+  for (int j = 1; j < DragTable::kKnots; ++j) {
+    const double m = d.mach[j];
+    EXPECT_NEAR(d.c0(j - 1) + d.c1(j - 1) * m, d.c0(j) + d.c1(j) * m, 1e-15) << m;
+  }
+}
+
 TEST(Launch, ConversionGivesTheRequestedGroundVelocity) {
   LaunchSite s{20.0, 74.5, -0.6, 60.0, 75.0, 45.0};
   Planet p;
@@ -295,11 +311,11 @@ TEST(Solve, ThrustElevationReachesTheTargetApoapsis) {
   FlightSetup s = woolley({"burn.eps_deg=-0.3"});
   const SolveResult sol = solve_eps_for_apoapsis(s, 390.0);
   // An independent flight at the solved angle reaches 390 km.
-  EXPECT_NEAR(apoapsis_for_eps(s, sol.eps_deg), 390.0, 1e-3);
+  EXPECT_NEAR(apoapsis_for_eps(s, sol.value), 390.0, 1e-3);
   EXPECT_NEAR(sol.apoapsis_km, 390.0, 1e-3);
   // The apoapsis grows with the elevation, so a slightly higher angle overshoots.
-  EXPECT_GT(apoapsis_for_eps(s, sol.eps_deg + 1e-3), 390.0);
-  EXPECT_LT(apoapsis_for_eps(s, sol.eps_deg - 1e-3), 390.0);
+  EXPECT_GT(apoapsis_for_eps(s, sol.value + 1e-3), 390.0);
+  EXPECT_LT(apoapsis_for_eps(s, sol.value - 1e-3), 390.0);
   EXPECT_LT(sol.simulations, 60);
 }
 
