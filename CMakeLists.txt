@@ -19,6 +19,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(LCM REQUIRED)
+include(MarsimLayers)
 find_library(QUADMATH_LIBRARY NAMES quadmath libquadmath.so.0
              PATHS /usr/lib/gcc/x86_64-linux-gnu/12 /usr/lib/x86_64-linux-gnu)
 if(NOT QUADMATH_LIBRARY)
@@ -30,11 +31,15 @@ include(GoogleTest)
 
 # Where the shipped data lives, for tests and default scenario paths.
 set(MARSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# Every executable in one place: build/bin.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-add_subdirectory(atmosphere)
+# The layers, lowest first (docs/architecture.md).
 add_subdirectory(lcmtypes)
+add_subdirectory(lockstep)
+add_subdirectory(atmosphere)
 add_subdirectory(sim)
 add_subdirectory(guidance)
-add_subdirectory(logger)
+add_subdirectory(apps)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -1,9 +1,6 @@
-add_library(marsim_atmosphere table.cc standin.cc fit.cc grid.cc report.cc)
-target_include_directories(marsim_atmosphere PUBLIC ${MARSIM_SOURCE_DIR})
-target_link_libraries(marsim_atmosphere PUBLIC Eigen3::Eigen)
-
-# The tool and server process (serve needs the scenario reader and LCM).
-add_executable(marsim-atmosphere marsim_atmosphere.cc serve.cc)
-target_link_libraries(marsim-atmosphere PRIVATE marsim_atmosphere marsim_sim marsim_net)
-
+# The atmosphere: Mars-GRAM tables, piecewise-polynomial fits, the stand-in
+# spline, grids of columns. Pure: no LCM, no flight.
+marsim_library(marsim_atmosphere atmosphere SOURCES table.cc standin.cc fit.cc grid.cc report.cc
+               DEPENDS Eigen3::Eigen)
 add_subdirectory(test)
+add_subdirectory(lcm)

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "lcmtypes/node.h"
+#include "lockstep/node.h"
 #include "marsim/frame_ack_t.hpp"
 
 using namespace marsim;

@@ -15,9 +15,9 @@ ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0" MARSIM_IN_NETNS=1 BUILD_DIR="$build"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
 
-"$build/bench/marsim-lcm-rtt" pong & pong=$!
+"$build/bin/marsim-lcm-rtt" pong & pong=$!
 sleep 0.2
-"$build/bench/marsim-lcm-rtt" ping 2000
+"$build/bin/marsim-lcm-rtt" ping 2000
 wait $pong
 
 for i in 1 2 3; do

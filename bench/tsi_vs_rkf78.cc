@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/flight.h"
-#include "sim/run.h"
+#include "sim/flight/setup.h"
+#include "sim/flight/run.h"
 
 using namespace marsim;
 

@@ -5,8 +5,8 @@
 // commanded inside the last poll. Pure functions; no LCM.
 #pragma once
 
-#include "sim/flight_model.h"
-#include "sim/vec3.h"
+#include "sim/model/flight_model.h"
+#include "sim/model/vec3.h"
 
 namespace marsim::guidance {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/frames.h"
+#include "sim/model/reference_frames.h"
 
 namespace marsim::guidance {
 

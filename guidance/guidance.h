@@ -5,8 +5,8 @@
 #include <string>
 
 #include "guidance/ascent.h"
-#include "sim/framed.h"
-#include "sim/scenario.h"
+#include "sim/flight/sequencer.h"
+#include "sim/scenario/scenario.h"
 
 namespace marsim::guidance {
 

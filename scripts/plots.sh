@@ -15,7 +15,7 @@ fi
 mkdir -p "$out/data"
 out="$(cd "$out" && pwd)"
 d="$out/data"
-solo="$build/sim/marsim-solo"
+solo="$build/bin/marsim-solo"
 sc="$here/scenarios"
 
 for m in euler rk4; do
@@ -27,7 +27,7 @@ done
 "$solo" "$sc/staging_one.ini" --trajectory-csv "$d/staging_one.csv" > /dev/null
 "$solo" "$sc/staging_two.ini" --trajectory-csv "$d/staging_two.csv" > /dev/null
 "$here/scripts/run.sh" "$sc/mars_woolley.ini" --out "$d/woolley_run" > /dev/null 2>&1
-"$build/logger/marsim-log" taylor "$d/woolley_run/run.lcmlog" > "$d/taylor.csv"
+"$build/bin/marsim-log" taylor "$d/woolley_run/run.lcmlog" > "$d/taylor.csv"
 
 cd "$d"
 gnuplot <<'GP'

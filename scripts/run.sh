@@ -42,7 +42,7 @@ done
 scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 # One clear error for a bad scenario, before any process starts.
 if [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
-  "$build/sim/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --check || exit 2
+  "$build/bin/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --check || exit 2
 fi
 name="$(basename "$scenario" .ini)"
 [ -n "$out" ] || out="$here/out/$name"
@@ -107,10 +107,10 @@ start() {  # start NAME CMD...: runs CMD, its exit code lands in $status_dir/NAM
   pids+=($!)
   names+=("$n")
 }
-start logger "$build/logger/marsim-logger" --out "$out" "${common[@]}" --seed 4
-start atmosphere "$build/atmosphere/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
-start guidance "$build/guidance/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
-start integrator "$build/sim/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
+start logger "$build/bin/marsim-logger" --out "$out" "${common[@]}" --seed 4
+start atmosphere "$build/bin/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
+start guidance "$build/bin/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
+start integrator "$build/bin/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
   --rate "$rate" --period "$period" --seed 1 --no-wall-time
 
 # Wait for all; the first failure stops the others.

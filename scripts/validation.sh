@@ -7,7 +7,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$here/build}"
 "$here/scripts/setup.sh" "$build" >/dev/null
 cd "$here"
-solo="$build/sim/marsim-solo"
+solo="$build/bin/marsim-solo"
 {
   echo "# Validation against the MAV thesis (tables 7.2 and 7.3)"
   echo
@@ -27,7 +27,7 @@ solo="$build/sim/marsim-solo"
     echo "## $1"
     echo
     echo '```'
-    echo "\$ build/sim/marsim-solo scenarios/$1.ini --solve eps_deg --target apoapsis_km=$2"
+    echo "\$ build/bin/marsim-solo scenarios/$1.ini --solve eps_deg --target apoapsis_km=$2"
     "$solo" "scenarios/$1.ini" --solve eps_deg --target "apoapsis_km=$2" | sed 's/wall [0-9.]* s/wall (varies)/'
     echo '```'
   done
@@ -40,7 +40,7 @@ solo="$build/sim/marsim-solo"
   echo "The Apollo lunar module's ascent (guidance every 2 s, cut-off by guidance):"
   echo
   echo '```'
-  echo "\$ build/sim/marsim-solo scenarios/lunar_ascent.ini"
+  echo "\$ build/bin/marsim-solo scenarios/lunar_ascent.ini"
   "$solo" scenarios/lunar_ascent.ini | sed 's/wall [0-9.]* s/wall (varies)/'
   echo '```'
   echo
@@ -48,9 +48,9 @@ solo="$build/sim/marsim-solo"
   echo "the fixed-angle flight (both circularised at apoapsis, in-plane):"
   echo
   echo '```'
-  echo "\$ build/sim/marsim-solo scenarios/mars_guided.ini"
+  echo "\$ build/bin/marsim-solo scenarios/mars_guided.ini"
   "$solo" scenarios/mars_guided.ini | sed 's/wall [0-9.]* s/wall (varies)/'
-  echo "\$ build/sim/marsim-solo scenarios/mars_woolley.ini"
+  echo "\$ build/bin/marsim-solo scenarios/mars_woolley.ini"
   "$solo" scenarios/mars_woolley.ini | sed 's/wall [0-9.]* s/wall (varies)/'
   echo '```'
   echo

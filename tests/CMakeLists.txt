@@ -8,4 +8,4 @@ foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_on
 endforeach()
 
 add_executable(marsim-inject inject.cc)
-target_link_libraries(marsim-inject PRIVATE marsim_net)
+target_link_libraries(marsim-inject PRIVATE marsim_lockstep)

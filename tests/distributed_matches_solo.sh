@@ -9,7 +9,7 @@ for method in tsi rkf78; do
   "$solo" "$woolley" --integrator "$method" --frames 2 --no-wall-time --summary-json "$tmp/solo_$method.json" > /dev/null
   cmp "$tmp/solo_$method.json" "$tmp/$method/summary.json" || fail "$method: summary.json differs from marsim-solo --frames 2"
   grep -q '"apoapsis"' "$tmp/$method/summary.json" || fail "$method: no apoapsis in the summary"
-  "$build/logger/marsim-log" check "$tmp/$method/run.lcmlog" > "$tmp/check_$method.txt" || { cat "$tmp/check_$method.txt"; fail "$method: log check"; }
+  "$build/bin/marsim-log" check "$tmp/$method/run.lcmlog" > "$tmp/check_$method.txt" || { cat "$tmp/check_$method.txt"; fail "$method: log check"; }
   lines=$(wc -l < "$tmp/$method/trajectory.csv")
   [ "$lines" -gt 700 ] || fail "$method: trajectory.csv has $lines lines"
 done

@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "lcmtypes/node.h"
+#include "lockstep/node.h"
 #include "marsim/frame_ack_t.hpp"
 #include "marsim/frame_tick_t.hpp"
 #include "marsim/guidance_command_t.hpp"

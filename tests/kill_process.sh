@@ -26,10 +26,10 @@ for victim in integrator guidance atmosphere logger; do
   sleep 0.2
   if pgrep -f "marsim-.*--run-id $id" > /dev/null; then pgrep -af "marsim-.*--run-id $id"; fail "processes left behind after killing $victim"; fi
   if [ "$victim" != logger ]; then
-    "$build/logger/marsim-log" check "$tmp/$victim/run.lcmlog" > "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after killing $victim"; }
+    "$build/bin/marsim-log" check "$tmp/$victim/run.lcmlog" > "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after killing $victim"; }
   else
     # The logger itself died: what it wrote up to then still reads.
-    "$build/logger/marsim-log" check "$tmp/$victim/run.lcmlog" > "$tmp/check.txt" || grep -q "malformed 0" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after killing the logger"; }
+    "$build/bin/marsim-log" check "$tmp/$victim/run.lcmlog" > "$tmp/check.txt" || grep -q "malformed 0" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after killing the logger"; }
   fi
   echo "killed marsim-$victim: run ended in $took s: $(grep -m1 -E 'no answer|no tick|exited with code' "$tmp/$victim.err")"
 done
@@ -38,10 +38,10 @@ done
 # the abort ends every other process.
 id=$((RANDOM + 50000))
 common=(--run-id "$id" --timeout 3)
-"$build/logger/marsim-logger" --out "$tmp/bare" "${common[@]}" 2> "$tmp/bare_logger.err" & lp=$!
-"$build/atmosphere/marsim-atmosphere" serve "$woolley" "${common[@]}" 2> "$tmp/bare_atm.err" & ap=$!
-"$build/guidance/marsim-guidance" "$woolley" "${common[@]}" 2> "$tmp/bare_guid.err" & gp=$!
-"$build/sim/marsim-integrator" "$woolley" "${common[@]}" --rate 100 2> "$tmp/bare_int.err" & ip_=$!
+"$build/bin/marsim-logger" --out "$tmp/bare" "${common[@]}" 2> "$tmp/bare_logger.err" & lp=$!
+"$build/bin/marsim-atmosphere" serve "$woolley" "${common[@]}" 2> "$tmp/bare_atm.err" & ap=$!
+"$build/bin/marsim-guidance" "$woolley" "${common[@]}" 2> "$tmp/bare_guid.err" & gp=$!
+"$build/bin/marsim-integrator" "$woolley" "${common[@]}" --rate 100 2> "$tmp/bare_int.err" & ip_=$!
 sleep 1.5
 kill -9 $gp
 killed_at=$(date +%s.%N)
@@ -56,5 +56,5 @@ grep -q "no answer from guidance" "$tmp/bare_int.err" || { cat "$tmp/bare_int.er
 [ "$lrc" -eq 3 ] && [ "$arc" -eq 3 ] || fail "logger ($lrc) and atmosphere ($arc) did not end on the abort"
 (( $(echo "$took < 10" | bc) )) || fail "the protocol took $took s to end the run"
 echo "protocol abort in $took s: $(grep -m1 'no answer' "$tmp/bare_int.err")"
-"$build/logger/marsim-log" check "$tmp/bare/run.lcmlog" > /dev/null || fail "log unreadable after the abort"
+"$build/bin/marsim-log" check "$tmp/bare/run.lcmlog" > /dev/null || fail "log unreadable after the abort"
 pass

@@ -21,7 +21,7 @@ export MARSIM_IN_NETNS=1
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 woolley="$here/scenarios/mars_woolley.ini"
-solo="$build/sim/marsim-solo"
+solo="$build/bin/marsim-solo"
 runsh="$here/scripts/run.sh"
 
 fail() { echo "FAIL: $*" >&2; exit 1; }

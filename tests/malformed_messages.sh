@@ -3,7 +3,7 @@
 # noise) are counted and ignored: the run completes with the clean result.
 source "$(dirname "$0")/lib.sh"
 "$runsh" "$woolley" --out "$tmp/clean" > /dev/null 2> "$tmp/clean.err" || { cat "$tmp/clean.err"; fail "clean run"; }
-"$build/tests/marsim-inject" 8 > "$tmp/inject.out" &
+"$build/bin/marsim-inject" 8 > "$tmp/inject.out" &
 inj=$!
 sleep 0.3
 "$runsh" "$woolley" --out "$tmp/noisy" --rate 400 > /dev/null 2> "$tmp/noisy.err" || { cat "$tmp/noisy.err"; fail "run under malformed messages failed"; }

@@ -3,9 +3,9 @@
 # fed by it, publishes commands identical to the logged ones.
 source "$(dirname "$0")/lib.sh"
 "$runsh" "$woolley" --out "$tmp/run" > /dev/null 2> "$tmp/run.err" || { cat "$tmp/run.err"; fail "run failed"; }
-"$build/logger/marsim-log" compare-replay "$tmp/run/run.lcmlog" --timeout 20 > "$tmp/compare.txt" &
+"$build/bin/marsim-log" compare-replay "$tmp/run/run.lcmlog" --timeout 20 > "$tmp/compare.txt" &
 cmp_pid=$!
-"$build/guidance/marsim-guidance" "$woolley" --replay --timeout 20 &
+"$build/bin/marsim-guidance" "$woolley" --replay --timeout 20 &
 g_pid=$!
 sleep 0.5
 # Simulation-time timestamps: 1404 s of flight at 200x is about 7 s.

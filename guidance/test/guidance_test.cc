@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "guidance/guidance.h"
-#include "sim/frames.h"
+#include "sim/model/reference_frames.h"
 
 namespace marsim::guidance {
 namespace {

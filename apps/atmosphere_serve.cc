@@ -1,0 +1,158 @@
+// marsim-atmosphere serve: the atmosphere server of a distributed run. Loads
+// and fits the scenario's table once; each frame publishes the profile at the
+// vehicle's position (the bilinear blend of the grid); answers point queries.
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "atmosphere/lcm/atmosphere_codec.h"
+#include "lockstep/node.h"
+#include "lockstep/participant.h"
+#include "lockstep/process_options.h"
+#include "marsim/atmosphere_query_t.hpp"
+#include "marsim/atmosphere_reply_t.hpp"
+#include "sim/flight/setup.h"
+
+using namespace marsim;
+
+// marsim-atmosphere ask: one point query to a running server over LCM.
+int ask(int argc, char** argv) {
+  double h = NAN, lat = 0, lon = 0, wait_s = 3;
+  std::string url;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    const double v = std::atof(argv[i + 1]);
+    if (a == "--height-km") h = v;
+    else if (a == "--lat") lat = v;
+    else if (a == "--lon") lon = v;
+    else if (a == "--wait") wait_s = v;
+    else if (a == "--lcm-url") url = argv[i + 1];
+    else { std::fprintf(stderr, "marsim-atmosphere ask: unknown argument %s\n", a.c_str()); return 2; }
+  }
+  if (std::isnan(h)) {
+    std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--lcm-url URL]\n");
+    return 2;
+  }
+  net::Node node({"ask", 0, url, 0.0, 1});
+  atmosphere_query_t q{};
+  q.request_id = static_cast<std::int64_t>(net::now_s() * 1e6);
+  q.height_km = h;
+  q.latitude_deg = lat;
+  q.longitude_deg = lon;
+  bool got = false;
+  atmosphere_reply_t reply{};
+  node.subscribe<atmosphere_reply_t>(net::kAtmReply, [&](const atmosphere_reply_t& r, const lcm::ReceiveBuffer&) {
+    if (r.request_id == q.request_id) { reply = r; got = true; }
+  }, false);
+  const double end = net::now_s() + wait_s;
+  while (!got && net::now_s() < end) {
+    node.publish(net::kAtmQuery, q);  // resent: udpm may drop it
+    node.wait_until(std::min(end, net::now_s() + 0.2), [&] { return got; });
+  }
+  if (!got) {
+    std::fprintf(stderr, "marsim-atmosphere ask: no server answered within %.1f s\n", wait_s);
+    return 3;
+  }
+  std::printf("height %.6g km MOLA: density %.6e kg/m^3, temperature %.4f K, pressure %.6e Pa, "
+              "speed of sound %.4f m/s%s\n", h, reply.density_kg_m3, reply.temperature_K, reply.pressure_Pa,
+              reply.speed_of_sound_m_s, reply.clamped ? " (outside the grid: clamped to its edge)" : "");
+  return 0;
+}
+
+int serve(int argc, char** argv) {
+  net::ProcessOptions o;
+  o.seed = 3;
+  if (int rc = net::parse_process_options(argc, argv, "marsim-atmosphere serve", {}, true, o); rc >= 0)
+    return rc;
+  FlightSetup setup;
+  try {
+    setup = prepare_flight(load_scenario(o.scenario, o.sets));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
+    return 2;
+  }
+  const std::int64_t run_id = o.run_id;
+  try {
+    net::Node node(o.node("atmosphere"));
+    const std::int64_t checksum =
+        setup.scenario.atmosphere.table.empty() ? 0 : net::file_checksum(setup.scenario.atmosphere.table);
+    std::map<std::pair<double, double>, atmosphere_model_t> cache;
+    bool told_clamped = false;
+    auto model_at = [&](double lat, double lon) -> atmosphere_model_t {
+      atmosphere_model_t m{};
+      bool clamped = false;
+      double lat_used = lat, lon_used = lon;
+      if (setup.grid) {
+        auto b = setup.grid->at(lat, lon);
+        clamped = b.clamped;
+        if (clamped && !told_clamped) {
+          if (setup.grid->latitudes().size() == 1 && setup.grid->longitudes().size() == 1)
+            std::fprintf(stderr,
+                         "marsim-atmosphere: the table is one column (lat %.4f, lon %.4f); it stands for "
+                         "the atmosphere everywhere (every message says clamped)\n",
+                         b.lat_used_deg, b.lon_used_deg);
+          else
+            std::fprintf(stderr,
+                         "marsim-atmosphere: lat %.4f, lon %.4f is outside the table's grid; using its "
+                         "edge at lat %.4f, lon %.4f (said once; every message carries clamped)\n",
+                         lat, lon, b.lat_used_deg, b.lon_used_deg);
+          told_clamped = true;
+        }
+        lat_used = b.lat_used_deg;
+        lon_used = b.lon_used_deg;
+        auto it = cache.find({lat_used, lon_used});
+        if (it != cache.end()) return it->second;
+        m = net::to_message(*b.profile);
+      } else if (setup.atmosphere) {
+        m = net::to_message(*setup.atmosphere);
+      }
+      m.table_checksum = checksum;
+      m.latitude_deg = lat_used;
+      m.longitude_deg = lon_used;
+      m.clamped = clamped;
+      if (setup.grid) {
+        if (cache.size() > 1024) cache.clear();
+        cache.emplace(std::make_pair(lat_used, lon_used), m);
+      }
+      return m;
+    };
+    std::map<std::int64_t, atmosphere_model_t> sent;
+    node.subscribe<atmosphere_query_t>(net::kAtmQuery, [&](const atmosphere_query_t& q, const lcm::ReceiveBuffer&) {
+      atmosphere_reply_t r{};
+      r.request_id = q.request_id;
+      const atmosphere_model_t m = model_at(q.latitude_deg, q.longitude_deg);
+      if (m.n_sections > 0) {
+        const atmosphere::Profile p = net::from_message(m);
+        p.eval(q.height_km * 1e3, r.temperature_K, r.density_kg_m3);
+        r.pressure_Pa = r.density_kg_m3 * p.gas_constant_J_kgK * r.temperature_K;
+        r.speed_of_sound_m_s = std::sqrt(p.gamma * p.gas_constant_J_kgK * r.temperature_K);
+      }
+      r.clamped = m.clamped;
+      node.publish(net::kAtmReply, r);
+    }, false);
+    net::ParticipantOptions po_;
+    po_.timeout_s = o.timeout_s;
+    return net::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
+      // A resent tick: the logger may also lack the previous frame's answer.
+      if (!fresh) {
+        auto prev = sent.find(t.frame - 1);
+        if (prev != sent.end()) node.publish(net::kAtmosphere, prev->second);
+      }
+      if (t.final) return;
+      auto it = sent.find(t.frame);
+      if (it == sent.end()) {
+        atmosphere_model_t m = model_at(t.state.latitude_deg, t.state.longitude_deg);
+        m.run_id = run_id;
+        m.frame = t.frame;
+        it = sent.emplace(t.frame, m).first;
+        if (sent.size() > 64) sent.erase(sent.begin());
+      }
+      node.publish(net::kAtmosphere, it->second);
+    });
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
+    return 1;
+  }
+}

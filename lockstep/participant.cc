@@ -1,0 +1,83 @@
+#include "lockstep/participant.h"
+
+#include <cstdio>
+
+#include "marsim/abort_t.hpp"
+#include "marsim/frame_ack_t.hpp"
+
+namespace marsim::net {
+
+void send_ack(Node& node, std::int64_t frame, int status) {
+  frame_ack_t a;
+  a.run_id = node.options().run_id;
+  a.frame = frame;
+  a.participant = node.options().name;
+  a.status = status;
+  node.publish(kAck, a);
+}
+
+int run_participant(Node& node, const ParticipantOptions& opt,
+                    const std::function<void(const frame_tick_t&, bool)>& on_tick,
+                    const std::function<bool()>& ready_to_ack_final,
+                    const std::function<std::string()>& failure) {
+  const std::string& me = node.options().name;
+  std::int64_t newest = -2;
+  double last_tick = now_s();
+  double final_seen = -1;
+  std::string abort_reason;
+  std::int64_t final_frame = -1;
+  node.subscribe<abort_t>(kAbort, [&](const abort_t& a, const lcm::ReceiveBuffer&) {
+    if (a.participant != me) abort_reason = a.participant + ": " + a.reason;
+  });
+  node.subscribe<frame_tick_t>(kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
+    last_tick = now_s();
+    if (t.frame < 0) {
+      send_ack(node, -1);
+      return;
+    }
+    const bool fresh = t.frame > newest;
+    if (fresh) newest = t.frame;
+    on_tick(t, fresh);
+    if (t.final) {
+      final_frame = t.frame;
+      if (ready_to_ack_final()) {
+        send_ack(node, t.frame);
+        final_seen = now_s();
+      }
+    }
+  });
+  while (true) {
+    node.wait_until(now_s() + 0.05, [&] { return !abort_reason.empty(); });
+    if (!abort_reason.empty()) {
+      std::fprintf(stderr, "marsim-%s: run aborted by %s\n", me.c_str(), abort_reason.c_str());
+      return 3;
+    }
+    if (const std::string why = failure(); !why.empty()) {
+      abort_t a;
+      a.run_id = node.options().run_id;
+      a.participant = me;
+      a.reason = why;
+      for (int i = 0; i < 3; ++i) node.publish(kAbort, a);
+      std::fprintf(stderr, "marsim-%s: %s; ending the run\n", me.c_str(), why.c_str());
+      return 3;
+    }
+    if (final_seen >= 0 && now_s() - final_seen > opt.linger_s) return 0;
+    if (final_frame >= 0 && final_seen < 0 && ready_to_ack_final()) {
+      send_ack(node, final_frame);
+      final_seen = now_s();
+    }
+    if (now_s() - last_tick > opt.timeout_s) {
+      abort_t a;
+      a.run_id = node.options().run_id;
+      a.participant = me;
+      char why[120];
+      std::snprintf(why, sizeof why, "no tick from the integrator for %.1f s", opt.timeout_s);
+      a.reason = why;
+      for (int i = 0; i < 3; ++i) node.publish(kAbort, a);
+      std::fprintf(stderr, "marsim-%s: %s; giving up\n", me.c_str(), why);
+      return 3;
+    }
+  }
+}
+
+}  // namespace marsim::net

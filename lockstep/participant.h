@@ -1,0 +1,31 @@
+// What guidance, atmosphere server and logger share: answering the
+// integrator's ticks, the start-up handshake, exiting at the end or on an
+// abort, and giving up when the integrator falls silent.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "lockstep/node.h"
+#include "marsim/frame_tick_t.hpp"
+
+namespace marsim::net {
+
+struct ParticipantOptions {
+  double timeout_s = 5.0;  // give up when no tick arrives for this long
+  double linger_s = 0.5;   // after the final tick, keep answering resends this long
+};
+
+// Runs the participant's loop: on_tick(tick, fresh) for every tick of the
+// run (fresh: first time this frame is seen), acks the handshake and the
+// final tick itself. Returns the exit code: 0 at the end of the run, 3 on
+// an abort or a silent integrator.
+// failure(): a reason to abort the run (empty: all is well), polled.
+int run_participant(Node& node, const ParticipantOptions& opt,
+                    const std::function<void(const frame_tick_t&, bool fresh)>& on_tick,
+                    const std::function<bool()>& ready_to_ack_final = [] { return true; },
+                    const std::function<std::string()>& failure = [] { return std::string(); });
+
+void send_ack(Node& node, std::int64_t frame, int status = 0);
+
+}  // namespace marsim::net

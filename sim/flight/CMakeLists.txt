@@ -1,0 +1,6 @@
+# A scenario made ready and flown: setup, the flight sequencer (burn,
+# staging, coast, circularisation in frames), runs by method, summary,
+# targeting.
+marsim_library(marsim_flight sim/flight SOURCES setup.cc sequencer.cc run.cc summary.cc solve.cc
+               DEPENDS marsim_scenario marsim_propagators marsim_atmosphere ${QUADMATH_LIBRARY})
+marsim_gtest(flight_test test/flight_test.cc DEPENDS marsim_flight)

@@ -1,0 +1,35 @@
+// Targeting: the value of one scenario input (the constant thrust elevation
+// eps_T, or any number, such as a guidance target) that makes a whole
+// simulated ascent reach a target apoapsis altitude, by a bracketing root
+// finder (TOMS 748) over whole simulations.
+#pragma once
+
+#include <functional>
+
+#include "sim/flight/setup.h"
+#include "sim/flight/run.h"
+
+namespace marsim {
+
+struct SolveResult {
+  double value = 0.0;      // the solved input
+  double apoapsis_km = 0.0;
+  int simulations = 0;
+  RunResult run;  // the flight at the solution
+};
+
+// Apoapsis altitude [km MOLA] a flight reached: -1e9 when the vehicle came
+// down, +1e9 when it never turned (escape, or the time limit).
+double apoapsis_km(const FlightSetup& setup, const RunResult& r);
+
+// Finds x near x0 with apoapsis(fly(x)) = target_km. `step0` is the first
+// bracketing step; throws std::runtime_error without a bracket in [lo, hi].
+SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
+                               const std::function<double(const RunResult&)>& apoapsis, double x0,
+                               double step0, double lo, double hi, double target_km);
+
+// The thrust elevation (fixed-angle flights).
+double apoapsis_for_eps(const FlightSetup& base, double eps_deg, RunResult* run = nullptr);
+SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km);
+
+}  // namespace marsim

@@ -1,0 +1,37 @@
+// The run summary (schema "marsim.summary.v1") and the trajectory CSV.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+#include "sim/flight/setup.h"
+#include "sim/flight/run.h"
+
+namespace marsim {
+
+struct SummaryOptions {
+  bool wall_time = true;  // false: "wall_s": null, so runs compare byte for byte
+};
+
+void write_summary_json(std::ostream& out, const FlightSetup& setup, const RunResult& run,
+                        const SummaryOptions& opt = {});
+
+// One row per accepted step: time, inertial state, derived quantities, phase.
+class CsvTrajectory : public StepObserver<double> {
+ public:
+  CsvTrajectory(std::FILE* f, const FlightSetup& setup);
+  void start(const State& x0);
+  void on_step(const double& t, const State& x) override;
+
+ private:
+  void row(double t, const State& x);
+  std::FILE* f_;
+  const FlightSetup& setup_;
+  double last_mass_ = HUGE_VAL;
+};
+
+std::string fmt17(double x);  // shortest round-trip form ("%.17g")
+
+}  // namespace marsim

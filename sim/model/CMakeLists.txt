@@ -1,0 +1,3 @@
+# The flight model: constants, drag, the equations of motion (one template
+# over the scalar), launch conversion and derived outputs.
+marsim_library(marsim_model sim/model SOURCES reference_frames.cc DEPENDS marsim_atmosphere)

@@ -1,0 +1,249 @@
+// The 3DOF point-mass flight model (model.md), written once as a template
+// over the scalar type: double and float128 for evaluation, taylor::Expr for
+// recording the tape the Taylor integrator expands.
+//
+// State x = (r_I [m], v_I [m/s], m [kg]) in the inertial Mars-centred frame I.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "atmosphere/profile.h"
+#include "sim/model/constants.h"
+#include "sim/model/drag.h"
+#include "sim/model/vec3.h"
+
+namespace marsim {
+
+inline constexpr int kStateSize = 7;
+template <class S>
+using StateT = std::array<S, kStateSize>;
+using State = StateT<double>;
+
+struct Planet {
+  double mu_m3_s2 = kMuMars_m3_s2;
+  double radius_m = kRadiusMola_m;
+  double omega_rad_s = kOmegaMars_rad_s;
+};
+
+struct Vehicle {
+  double thrust_N = 0.0;
+  double isp_s = 0.0;
+  double mass_kg = 0.0;      // lift-off mass
+  double dry_mass_kg = 0.0;  // the engine stops when the mass reaches it
+  double reference_area_m2 = kAreaMav_m2;
+  bool drag = true;
+
+  double mass_flow_kg_s() const { return thrust_N / (kG0_m_s2 * isp_s); }
+};
+
+// How the thrust is pointed (model.md, Frames).
+enum class ThrustMode {
+  kGimbal,    // eps_T, psi_T relative to the trajectory frame B of V_G
+  kAttitude,  // pitch above the local horizontal, azimuth from north
+};
+
+struct ThrustCommand {
+  bool engine_on = false;
+  double throttle = 1.0;  // scales thrust and mass flow together
+  ThrustMode mode = ThrustMode::kGimbal;
+  double eps_rad = 0.0;    // gimbal: thrust elevation (up positive)
+  double psi_rad = 0.0;    // gimbal: thrust azimuth (right of velocity positive)
+  double pitch_rad = 0.0;  // attitude: above local horizontal
+  double azimuth_rad = 0.0;  // attitude: from north, clockwise
+  // Attitude dynamics: the vehicle turns with constant angular acceleration,
+  // pitch(t) = pitch + r (t - t_ref) + a/2 (t - t_ref)^2, likewise azimuth.
+  bool turning = false;
+  double t_ref_s = 0.0;
+  double pitch_rate = 0.0, pitch_accel = 0.0;      // [rad/s], [rad/s^2]
+  double azimuth_rate = 0.0, azimuth_accel = 0.0;  // [rad/s], [rad/s^2]
+};
+
+struct FlightModel {
+  Planet planet;
+  Vehicle vehicle;
+  const atmosphere::Profile* atmosphere = nullptr;  // null: vacuum
+  DragTable drag;
+};
+
+// The pieces of the model that are only piecewise smooth: the atmosphere
+// region (-1 below, n above, else section) and the C_D segment in Mach.
+struct Regime {
+  int atmosphere = 0;
+  int drag = 0;
+  bool operator==(const Regime& o) const {
+    return atmosphere == o.atmosphere && drag == o.drag;
+  }
+};
+
+// The numbers the equations of motion take from the regime and the command.
+// C is double for evaluation, the Taylor recording scalar when they are tape
+// parameters (so one tape serves every regime and command of its shape).
+template <class C>
+struct DragCoeffsT {
+  C c0 = C(0), c1 = C(0);  // C_D = c0 + c1 M
+};
+template <class C>
+struct ThrustCoeffsT {
+  C thrust_N = C(0);     // throttle x thrust
+  C mdot_kg_s = C(0);    // throttle x mass flow
+  C u1 = C(0), u2 = C(0), u3 = C(0);  // direction weights, see thrust_coeffs()
+  // Turning attitude: pitch = p0 + p1 d + p2 d^2, azimuth likewise, d = t - t_ref.
+  C p0 = C(0), p1 = C(0), p2 = C(0), a0 = C(0), a1 = C(0), a2 = C(0), t_ref = C(0);
+};
+
+inline DragCoeffsT<double> drag_coeffs(const DragTable& t, int segment) {
+  return {t.c0(segment), t.c1(segment)};
+}
+// Gimbal: u = u1 x_B + u2 y_B - u3 z_B with (cos psi cos eps, sin psi cos
+// eps, sin eps); attitude: u = u1 north + u2 east + u3 up with (cos theta
+// cos A, cos theta sin A, sin theta).
+inline ThrustCoeffsT<double> thrust_coeffs(const Vehicle& v, const ThrustCommand& c) {
+  ThrustCoeffsT<double> t;
+  if (!c.engine_on) return t;
+  t.thrust_N = c.throttle * v.thrust_N;
+  t.mdot_kg_s = c.throttle * v.mass_flow_kg_s();
+  const double a = c.mode == ThrustMode::kGimbal ? c.eps_rad : c.pitch_rad;
+  const double b = c.mode == ThrustMode::kGimbal ? c.psi_rad : c.azimuth_rad;
+  t.u1 = std::cos(b) * std::cos(a);
+  t.u2 = std::sin(b) * std::cos(a);
+  t.u3 = std::sin(a);
+  if (c.turning) {
+    t.p0 = c.pitch_rad;
+    t.p1 = c.pitch_rate;
+    t.p2 = 0.5 * c.pitch_accel;
+    t.a0 = c.azimuth_rad;
+    t.a1 = c.azimuth_rate;
+    t.a2 = 0.5 * c.azimuth_accel;
+    t.t_ref = c.t_ref_s;
+  }
+  return t;
+}
+
+// Looks the regime up by value (for evaluation at a point).
+template <class S>
+struct ValueInputs {
+  const FlightModel* model;
+  ThrustCoeffsT<double> thrust_coeffs;
+  Regime chosen{};
+  ValueInputs(const FlightModel& fm, const ThrustCommand& cmd)
+      : model(&fm), thrust_coeffs(marsim::thrust_coeffs(fm.vehicle, cmd)) {}
+  const atmosphere::Region& atmosphere(const S& h_m) {
+    chosen.atmosphere = model->atmosphere->index(static_cast<double>(h_m));
+    return model->atmosphere->region(chosen.atmosphere);
+  }
+  DragCoeffsT<double> drag(const S& mach) {
+    chosen.drag = model->drag.segment(static_cast<double>(mach));
+    return drag_coeffs(model->drag, chosen.drag);
+  }
+  const ThrustCoeffsT<double>& thrust() const { return thrust_coeffs; }
+};
+
+// Quantities whose zeros end steps or phases.
+template <class S>
+struct Observables {
+  S altitude_m;  // |r| - R
+  S mach;        // 0 without drag (vacuum or drag off)
+  S r_dot_v;     // r . v [m^2/s]: zero at apoapsis and periapsis
+  S drag_accel;  // |drag acceleration| [m/s^2]
+};
+
+// dx/dt for state x at time t. `in` supplies the atmosphere region, the
+// C_D segment and the thrust (see ValueInputs); cmd gives the shape only
+// (engine on or off, direction mode).
+template <class S, class Inputs>
+Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Inputs& in,
+                          const S& t, const S* x, S* dxdt) {
+  using std::sqrt;
+  (void)t;  // used by turning attitudes only
+  const Vec3<S> r{x[0], x[1], x[2]};
+  const Vec3<S> v{x[3], x[4], x[5]};
+  const S m = x[6];
+
+  const S r2 = dot(r, r);
+  const S r_norm = sqrt(r2);
+  const S mu_over_r3 = S(fm.planet.mu_m3_s2) / (r2 * r_norm);
+  Vec3<S> a = r * (-mu_over_r3);
+
+  // Ground-relative velocity V_G = v - Omega x r, Omega = (0, 0, w).
+  const S w(fm.planet.omega_rad_s);
+  const Vec3<S> vg{v.x + w * r.y, v.y - w * r.x, v.z};
+  const S vg2 = dot(vg, vg);
+
+  Observables<S> obs{r_norm - S(fm.planet.radius_m), S(0), dot(r, v), S(0)};
+  // The atmosphere acts on the flight only through drag.
+  const bool with_drag = fm.atmosphere != nullptr && fm.vehicle.drag;
+  const bool need_vg_norm = with_drag || (cmd.engine_on && cmd.mode == ThrustMode::kGimbal);
+  S vg_norm(0);
+  if (need_vg_norm) vg_norm = sqrt(vg2);
+
+  if (with_drag) {
+    const auto& region = in.atmosphere(obs.altitude_m);
+    S temp_K, rho;
+    region.eval(obs.altitude_m, r_norm, temp_K, rho);
+    const S sound = sqrt(S(fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK) * temp_K);
+    obs.mach = vg_norm / sound;
+    const auto cd_coeffs = in.drag(obs.mach);
+    const S cd = S(cd_coeffs.c0) + S(cd_coeffs.c1) * obs.mach;
+    // D/m x_B = 0.5 rho S C_D |V_G| V_G / m
+    const S k = S(-0.5 * fm.vehicle.reference_area_m2) * rho * cd * vg_norm / m;
+    a = a + vg * k;
+    obs.drag_accel = -k * vg_norm;
+  }
+
+  S mdot(0);
+  if (cmd.engine_on) {
+    const auto& th = in.thrust();
+    const S accel = S(th.thrust_N) / m;
+    Vec3<S> u;
+    if (cmd.mode == ThrustMode::kGimbal) {
+      // x_B = V_G/|V_G|, y_B = (V_G x r)/|V_G x r|, z_B = x_B x y_B.
+      const Vec3<S> n = cross(vg, r);
+      const S n_norm = sqrt(dot(n, n));
+      const Vec3<S> xb = vg / vg_norm;
+      const Vec3<S> yb = n / n_norm;
+      const Vec3<S> zb = cross(xb, yb);
+      u = xb * S(th.u1) + yb * S(th.u2) - zb * S(th.u3);
+    } else {
+      // NED at the vehicle: north, east, up from r.
+      const S rho_xy = sqrt(r.x * r.x + r.y * r.y);
+      const Vec3<S> up = r / r_norm;
+      const Vec3<S> east{-r.y / rho_xy, r.x / rho_xy, S(0)};
+      const Vec3<S> north = cross(up, east);
+      if (cmd.turning) {
+        using std::cos;
+        using std::sin;
+        const S d = t - S(th.t_ref);
+        const S pitch = S(th.p0) + d * (S(th.p1) + S(th.p2) * d);
+        const S az = S(th.a0) + d * (S(th.a1) + S(th.a2) * d);
+        const S cp = cos(pitch);
+        u = north * (cp * cos(az)) + east * (cp * sin(az)) + up * sin(pitch);
+      } else {
+        u = north * S(th.u1) + east * S(th.u2) + up * S(th.u3);
+      }
+    }
+    a = a + u * accel;
+    mdot = -S(th.mdot_kg_s);
+  }
+
+  dxdt[0] = v.x;
+  dxdt[1] = v.y;
+  dxdt[2] = v.z;
+  dxdt[3] = a.x;
+  dxdt[4] = a.y;
+  dxdt[5] = a.z;
+  dxdt[6] = mdot;
+  return obs;
+}
+
+// Convenience: dx/dt at a point, regime chosen by value.
+template <class S>
+Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, const S& t,
+                          const S* x, S* dxdt, Regime* regime = nullptr) {
+  ValueInputs<S> in(fm, cmd);
+  auto obs = flight_rhs(fm, cmd, in, t, x, dxdt);
+  if (regime) *regime = in.chosen;
+  return obs;
+}
+
+}  // namespace marsim

@@ -1,0 +1,285 @@
+#include "sim/propagators/rk_propagator.h"
+
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/rk/stepper.h"
+
+namespace marsim {
+namespace {
+
+using rk::Vec;
+using V7 = Vec<kStateSize>;
+
+struct Rhs {
+  const FlightModel* fm;
+  const ThrustCommand* cmd;
+  long* evals;
+  void operator()(const V7& x, V7& dxdt, double t) {
+    ++*evals;
+    flight_rhs<double>(*fm, *cmd, t, x.data(), dxdt.data());
+  }
+};
+
+double altitude_m(const FlightModel& fm, const V7& x) {
+  return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - fm.planet.radius_m;
+}
+
+double mach_of(const FlightModel& fm, const V7& x) {
+  double temp, rho;
+  fm.atmosphere->eval(altitude_m(fm, x), temp, rho);
+  const double w = fm.planet.omega_rad_s;
+  const double gx = x[3] + w * x[1], gy = x[4] - w * x[0], gz = x[5];
+  return std::sqrt(gx * gx + gy * gy + gz * gz) /
+         std::sqrt(fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK * temp);
+}
+
+// The regime by value (atmosphere region, C_D segment) at a state.
+Regime regime_at(const FlightModel& fm, const V7& x) {
+  if (!fm.atmosphere || !fm.vehicle.drag) return {};
+  return {fm.atmosphere->index(altitude_m(fm, x)), fm.drag.segment(mach_of(fm, x))};
+}
+
+// The stop functions of a request at a state: zero on the event.
+struct StopFunctions {
+  const FlightModel* fm;
+  const StopRequest* req;
+  double apo(const V7& x) const { return x[0] * x[3] + x[1] * x[4] + x[2] * x[5]; }
+  double alt(const V7& x) const {
+    return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - fm->planet.radius_m;
+  }
+  // Which stop (if any) the step from x0 to x1 crosses.
+  bool crossed(const V7& x0, const V7& x1, StopReason& reason) const {
+    if (req->at_apoapsis && apo(x0) > 0.0 && apo(x1) <= 0.0) { reason = StopReason::kApoapsis; return true; }
+    if (req->at_altitude) {
+      const double g0 = alt(x0) - req->altitude_m, g1 = alt(x1) - req->altitude_m;
+      const int d = req->altitude_direction;
+      if ((d >= 0 && g0 < 0.0 && g1 >= 0.0) || (d <= 0 && g0 > 0.0 && g1 <= 0.0)) {
+        reason = StopReason::kAltitude;
+        return true;
+      }
+    }
+    if (req->at_impact && alt(x0) > req->impact_altitude_m && alt(x1) <= req->impact_altitude_m) {
+      reason = StopReason::kImpact;
+      return true;
+    }
+    return false;
+  }
+  double value(const V7& x, StopReason r) const {
+    switch (r) {
+      case StopReason::kApoapsis: return apo(x);
+      case StopReason::kAltitude: return alt(x) - req->altitude_m;
+      case StopReason::kImpact: return alt(x) - req->impact_altitude_m;
+      default: return 0.0;
+    }
+  }
+};
+
+// Shared driver: subclasses take an adaptive (or fixed) step and a plain
+// step of a given size (for locating stops).
+class RkPropagatorBase : public Propagator<double> {
+ public:
+  RkPropagatorBase(const FlightModel& fm, const RkOptions& opt) : fm_(fm), opt_(opt) {}
+
+  Stop<double> propagate(const ThrustCommand& cmd, const double& t0, const State& x0,
+                         const StopRequest& stop, StepObserver<double>* observer) override {
+    Rhs f{&fm_, &cmd, &stats_.rhs_evals};
+    StopFunctions sf{&fm_, &stop};
+    double t = t0;
+    V7 x = x0;
+    if (!(dt_ > 0.0)) dt_ = initial_step();
+    while (true) {
+      if (t >= stop.t_end_s) return {t, x, StopReason::kTime};
+      const double remaining = stop.t_end_s - t;
+      const bool clamp = dt_ >= remaining;
+      double h = clamp ? remaining : dt_;
+      const V7 x_start = x;
+      const double t_start = t;
+      if (!attempt(f, t, x, h)) {  // rejected: h holds the next try
+        ++stats_.rejected;
+        dt_ = h;
+        if (!(dt_ > 1e-14 * std::max(1.0, std::abs(t))))
+          throw std::runtime_error(name() + ": step size underflow at t = " + std::to_string(t));
+        continue;
+      }
+      // attempt() advanced t and x and proposed the next step in h.
+      if (clamp) t = stop.t_end_s;
+      if (!clamp || h > dt_) dt_ = h;
+      ++stats_.steps;
+      if (opt_.stop_at_knots && fm_.atmosphere && fm_.vehicle.drag) end_at_knot(f, t_start, x_start, t, x);
+      StopReason reason;
+      if (sf.crossed(x_start, x, reason)) {
+        auto g = [&](const V7& y) { return sf.value(y, reason); };
+        locate(f, g, t_start, x_start, t - t_start, t, x);
+        ++stats_.event_steps;
+        if (observer) observer->on_step(t, x);
+        return {t, x, reason};
+      }
+      if (observer) observer->on_step(t, x);
+    }
+  }
+
+ protected:
+  // Takes a step of size h from (t, x); on success advances t, x and sets h
+  // to the proposed next step; on rejection leaves t, x and sets h to retry.
+  virtual bool attempt(Rhs& f, double& t, V7& x, double& h) = 0;
+  // Plain step of size h from (t, x) into out.
+  virtual void plain_step(Rhs& f, double t, const V7& x, double h, V7& out) = 0;
+  virtual double initial_step() const { return opt_.initial_step_s; }
+
+  const FlightModel& fm_;
+  RkOptions opt_;
+  double dt_ = 0.0;
+
+ private:
+  // Illinois regula falsi on the step size from the step start: the
+  // smallest step that ends on g's far side. g(x0) and g(x) differ in sign.
+  template <class G>
+  void locate(Rhs& f, const G& g, double t0, const V7& x0, double h, double& t, V7& x) {
+    double a = 0.0, b = h;
+    double ga = g(x0), gb = g(x);
+    V7 xb = x, xm;
+    int side = 0;
+    for (int it = 0; it < 80; ++it) {
+      if (b - a <= 4e-16 * std::max(1.0, std::abs(t0 + b))) break;
+      double m = (a * gb - b * ga) / (gb - ga);
+      if (!(m > a && m < b)) m = 0.5 * (a + b);
+      plain_step(f, t0, x0, m, xm);
+      const double gm = g(xm);
+      if (gm == 0.0) { b = m; xb = xm; break; }
+      if ((gm > 0.0) == (ga > 0.0)) {
+        a = m; ga = gm;
+        if (side == -1) gb *= 0.5;
+        side = -1;
+      } else {
+        b = m; gb = gm; xb = xm;
+        if (side == +1) ga *= 0.5;
+        side = +1;
+      }
+    }
+    t = t0 + b;
+    x = xb;
+  }
+
+  // Ends the step from (t0, x0) to (t, x) at the first C_D knot or
+  // atmosphere section bound it crosses, where the model's derivatives jump.
+  void end_at_knot(Rhs& f, double t0, const V7& x0, double& t, V7& x) {
+    const Regime r0 = regime_at(fm_, x0), r1 = regime_at(fm_, x);
+    if (r0 == r1) return;
+    double best_t = t;
+    V7 best_x = x;
+    if (r1.atmosphere != r0.atmosphere) {
+      const auto& atm = *fm_.atmosphere;
+      const double bound = r1.atmosphere > r0.atmosphere ? atm.upper(r0.atmosphere) : atm.lower(r0.atmosphere);
+      auto g = [&](const V7& y) { return altitude_m(fm_, y) - bound; };
+      double tt = t;
+      V7 xx = x;
+      locate(f, g, t0, x0, t - t0, tt, xx);
+      if (tt < best_t) { best_t = tt; best_x = xx; }
+    }
+    if (r1.drag != r0.drag) {
+      const double knot = r1.drag > r0.drag ? fm_.drag.upper(r0.drag) : fm_.drag.lower(r0.drag);
+      auto g = [&](const V7& y) { return mach_of(fm_, y) - knot; };
+      double tt = t;
+      V7 xx = x;
+      locate(f, g, t0, x0, t - t0, tt, xx);
+      if (tt < best_t) { best_t = tt; best_x = xx; }
+    }
+    t = best_t;
+    x = best_x;
+    ++stats_.event_steps;
+  }
+};
+
+class GenericRk : public RkPropagatorBase {
+ public:
+  GenericRk(const FlightModel& fm, const RkOptions& opt, const rk::Tableau& tb)
+      : RkPropagatorBase(fm, opt), stepper_(tb) {}
+  std::string name() const override { return stepper_.tableau().name; }
+
+ protected:
+  bool attempt(Rhs& f, double& t, V7& x, double& h) override {
+    const auto& tb = stepper_.tableau();
+    V7 out;
+    if (!tb.embedded()) {
+      stepper_.step(f, t, x, h, out, nullptr);
+      x = out;
+      t += h;
+      h = opt_.fixed_step_s;
+      return true;
+    }
+    V7 err;
+    stepper_.step(f, t, x, h, out, &err);
+    const double e = rk::error_norm(err, x, stepper_.first_stage(), h, opt_.tolerance, opt_.tolerance);
+    const double next = rk::next_step(h, e, tb.error_order);
+    if (e > 1.0) { h = next; return false; }
+    x = out;
+    t += h;
+    h = next;
+    return true;
+  }
+  void plain_step(Rhs& f, double t, const V7& x, double h, V7& out) override {
+    stepper_.step(f, t, x, h, out, nullptr);
+  }
+  double initial_step() const override {
+    return stepper_.tableau().embedded() ? opt_.initial_step_s : opt_.fixed_step_s;
+  }
+
+ private:
+  rk::Stepper<kStateSize> stepper_;
+};
+
+// Odeint's steppers copy members it leaves uninitialised until first use.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+class OdeintRkf78 : public RkPropagatorBase {
+ public:
+  using ErrorStepper = boost::numeric::odeint::runge_kutta_fehlberg78<V7>;
+  using Controlled = boost::numeric::odeint::controlled_runge_kutta<ErrorStepper>;
+  OdeintRkf78(const FlightModel& fm, const RkOptions& opt)
+      : RkPropagatorBase(fm, opt),
+        controlled_(boost::numeric::odeint::make_controlled(opt.tolerance, opt.tolerance,
+                                                            ErrorStepper())) {}
+  std::string name() const override { return "rkf78"; }
+
+ protected:
+  bool attempt(Rhs& f, double& t, V7& x, double& h) override {
+    auto sys = [&f](const V7& xx, V7& dd, double tt) { f(xx, dd, tt); };
+    const auto res = controlled_.try_step(sys, x, t, h);
+    return res == boost::numeric::odeint::success;
+  }
+  void plain_step(Rhs& f, double t, const V7& x, double h, V7& out) override {
+    auto sys = [&f](const V7& xx, V7& dd, double tt) { f(xx, dd, tt); };
+    plain_.do_step(sys, x, t, out, h);
+  }
+
+ private:
+  Controlled controlled_;
+  ErrorStepper plain_;
+};
+#pragma GCC diagnostic pop
+
+}  // namespace
+
+bool is_rk_method(const std::string& m) {
+  return m == "euler" || m == "rk4" || m == "rkf45" || m == "rkf56" || m == "dopri87" ||
+         m == "rkf78";
+}
+
+std::unique_ptr<Propagator<double>> make_rk_propagator(const std::string& method,
+                                                       const FlightModel& fm,
+                                                       const RkOptions& opt) {
+  if (method == "rkf78") return std::make_unique<OdeintRkf78>(fm, opt);
+  if (method == "euler") return std::make_unique<GenericRk>(fm, opt, rk::euler());
+  if (method == "rk4") return std::make_unique<GenericRk>(fm, opt, rk::rk4());
+  if (method == "rkf45") return std::make_unique<GenericRk>(fm, opt, rk::rkf45());
+  if (method == "rkf56") return std::make_unique<GenericRk>(fm, opt, rk::rkf56());
+  if (method == "dopri87") return std::make_unique<GenericRk>(fm, opt, rk::dopri87());
+  throw std::invalid_argument("unknown Runge-Kutta method '" + method + "'");
+}
+
+}  // namespace marsim

@@ -1,0 +1,33 @@
+// Runge-Kutta integration of the flight model: the embedded pairs (RKF45,
+// RKF56, Dormand-Prince 8(7)) and fixed-step RK4 and Euler on the generic
+// stepper, RKF78 on Boost.Odeint's controlled stepper. The model is
+// evaluated pointwise (regime by value); phase stops are located by
+// re-stepping from the start of the step that crossed them.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "sim/propagators/propagator.h"
+#include "sim/rk/tableau.h"
+
+namespace marsim {
+
+struct RkOptions {
+  double tolerance = 1e-12;      // absolute and relative (embedded pairs)
+  double fixed_step_s = 0.1;     // RK4 and Euler
+  double initial_step_s = 1e-3;  // first attempt of the adaptive methods
+  // End steps at C_D knots and atmosphere section bounds, where the model's
+  // derivatives jump (an embedded pair's error estimate does not see the
+  // kink, so crossing it silently costs accuracy).
+  bool stop_at_knots = true;
+};
+
+// method: euler, rk4, rkf45, rkf56, dopri87, rkf78.
+std::unique_ptr<Propagator<double>> make_rk_propagator(const std::string& method,
+                                                       const FlightModel& fm,
+                                                       const RkOptions& opt);
+
+bool is_rk_method(const std::string& method);
+
+}  // namespace marsim

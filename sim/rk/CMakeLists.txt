@@ -1,0 +1,2 @@
+# Runge-Kutta tableaux and the generic explicit stepper. Generic: knows no model.
+marsim_library(marsim_rk sim/rk SOURCES tableau.cc)

@@ -1,0 +1,187 @@
+// Every rejection of bad scenario input names the file, line and key; the
+// tool exits with code 2. And a run is deterministic: the same scenario twice
+// gives byte-identical summary and CSV.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "sim/scenario/scenario.h"
+
+namespace marsim {
+namespace {
+
+const std::string kDir = std::string(MARSIM_SOURCE_DIR) + "/scenarios";
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Writes the Woolley scenario with one line replaced (or text appended)
+// into a temporary file next to the real one, so that the table path
+// resolves; *line is the line number of the replaced (or first appended) text.
+std::string variant(const std::string& from, const std::string& to, int* line) {
+  std::string text = read(kDir + "/mars_woolley.ini");
+  size_t at = text.size();
+  if (!from.empty()) {
+    at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  } else {
+    text += to;
+  }
+  *line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const std::string path = kDir + "/.test_variant_" + std::to_string(::getpid()) + ".ini";
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string error_of(const std::string& path, const std::vector<std::string>& sets = {}) {
+  try {
+    load_scenario(path, sets);
+  } catch (const ConfigError& e) {
+    std::remove(path.c_str());
+    return e.what();
+  }
+  std::remove(path.c_str());
+  return "";
+}
+
+struct Bad {
+  std::string from, to;
+  int line_offset;  // from the replaced line to the one the error names
+  std::string expect;
+};
+
+TEST(Scenario, ShippedScenariosLoad) {
+  for (const char* name : {"mars_woolley.ini", "mars_benito.ini"}) {
+    const Scenario s = load_scenario(kDir + "/" + name);
+    EXPECT_GT(s.vehicle.thrust_N, 0);
+  }
+  const Scenario w = load_scenario(kDir + "/mars_woolley.ini");
+  EXPECT_EQ(w.vehicle.isp_s, 256);
+  EXPECT_EQ(w.launch.longitude_deg, 74.5);
+  EXPECT_EQ(w.coast.until, CoastUntil::kApoapsis);
+  EXPECT_EQ(*w.target.apoapsis_km, 390);
+}
+
+TEST(Scenario, RejectsBadInputNamingFileLineAndKey) {
+  const std::vector<Bad> cases = {
+      {"isp_s = 256", "isp_s = 0", 0, "[vehicle] isp_s: 0 must be > 0"},
+      {"mass_kg = 267.4", "mass_kg = -5", 0, "[vehicle] mass_kg: -5 must be > 0"},
+      {"latitude_deg = 0", "latitude_deg = 100", 0, "[launch] latitude_deg: 100 must be in [-90, 90]"},
+      {"thrust_N = 3560", "thrust_N = 3.5.6", 0, "[vehicle] thrust_N: '3.5.6' is not a number"},
+      {"thrust_N = 3560", "thrust_N = abc", 0, "[vehicle] thrust_N: 'abc' is not a number"},
+      {"thrust_N = 3560", "thrust_N = 3560\nthrust_newtons = 3560", 1, "[vehicle] thrust_newtons: unknown key"},
+      {"thrust_N = 3560", "", -1, "[vehicle] thrust_N: missing required key"},
+      {"duration_s = 142.5", "duration_s = 142.5\nduration_s = 100", 1, "[burn] duration_s: duplicate key"},
+      {"drag = on", "drag = maybe", 0, "[vehicle] drag: 'maybe' is not on/off"},
+      {"until = apoapsis", "until = forever", 0, "[coast] until: 'forever' is not one of"},
+      {"method = tsi", "method = rk9", 0, "[integrator] method: 'rk9' is not one of"},
+      {"tolerance = 1e-12", "tolerance = 0", 0, "[integrator] tolerance: 0 must be in"},
+      {"", "\n[vehical]\nx = 1\n", 1, "[vehical]: unknown section"},
+      {"heading_deg = 90", "heading_deg 90", 0, "expected 'key = value'"},
+      {"table = ../data/mars-gram/MarsGRAMNominal.txt", "table = nowhere.txt", 0, "[atmosphere] table: no such file"},
+      {"apoapsis_km = 390", "apoapsis_km = -3", 0, "[target] apoapsis_km: -3 must be above the surface"},
+      {"tolerance = 1e-12", "tolerance = 1e-12\norder = 7.5", 1, "[integrator] order: must be 'auto' or a whole number"},
+  };
+  for (const auto& c : cases) {
+    int line = 0;
+    const std::string path = variant(c.from, c.to, &line);
+    const std::string want = path + ":" + std::to_string(line + c.line_offset) + ": " + c.expect;
+    const std::string msg = error_of(path);
+    EXPECT_EQ(msg.substr(0, want.size()), want);
+  }
+}
+
+TEST(Scenario, SetOverridesAndItsErrorsNameTheOption) {
+  const Scenario s = load_scenario(kDir + "/mars_woolley.ini", {"burn.eps_deg=-0.5", "integrator.method=rkf78"});
+  EXPECT_EQ(s.burn.eps_deg, -0.5);
+  EXPECT_EQ(s.integrator.method, "rkf78");
+  try {
+    load_scenario(kDir + "/mars_woolley.ini", {"vehicle.isp_s=-1"});
+    FAIL() << "accepted a negative Isp";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set vehicle.isp_s=-1: [vehicle] isp_s: -1 must be > 0"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_scenario(kDir + "/mars_woolley.ini", {"vehicle.colour=red"}), ConfigError);
+  EXPECT_THROW(load_scenario(kDir + "/mars_woolley.ini", {"nodot=1"}), ConfigError);
+}
+
+int run(const std::string& args) {
+  const int rc = std::system((std::string(MARSIM_SOLO) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(MarsimSolo, ExitsWithCode2OnBadScenario) {
+  EXPECT_EQ(run(kDir + "/mars_woolley.ini --set vehicle.isp_s=0"), 2);
+  EXPECT_EQ(run(kDir + "/does_not_exist.ini"), 2);
+  EXPECT_EQ(run(kDir + "/mars_woolley.ini --integrator nope"), 2);
+}
+
+TEST(MarsimSolo, CorruptAtmosphereTableIsAConfigurationError) {
+  // A copy of the shipped table with one density made negative.
+  const std::string table = ::testing::TempDir() + "marsim_bad_table_" + std::to_string(::getpid()) + ".txt";
+  std::string text = read(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt");
+  const auto at = text.find("1.394E-02");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 9, "-1.39E-02");
+  std::ofstream(table) << text;
+  const std::string err = ::testing::TempDir() + "marsim_bad_table.err";
+  const int rc = std::system((std::string(MARSIM_SOLO) + " " + kDir + "/mars_woolley.ini --set atmosphere.table=" +
+                              table + " > /dev/null 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(read(err).find(table + ":3: column Denkgm3: density must be > 0"), std::string::npos) << read(err);
+  std::remove(table.c_str());
+  std::remove(err.c_str());
+}
+
+TEST(MarsimSolo, WorkshopExercisesAgainstTheirAnalyticSolutions) {
+  const std::string tmp = ::testing::TempDir() + "marsim_ws_" + std::to_string(::getpid()) + ".json";
+  auto max_error = [&](const std::string& scenario, const std::string& method) {
+    EXPECT_EQ(run(kDir + "/" + scenario + " --integrator " + method + " --summary-json " + tmp), 0);
+    const std::string j = read(tmp);
+    const auto at = j.find("\"max_error\": ");
+    EXPECT_NE(at, std::string::npos) << j;
+    return std::stod(j.substr(at + 13));
+  };
+  // Decay over 500 yr in 20-yr steps: Euler is off by percents, RK4 by 1e-6, TSI exact.
+  EXPECT_GT(max_error("decay.ini", "euler"), 1e-2);
+  EXPECT_LT(max_error("decay.ini", "rk4"), 5e-6);
+  EXPECT_LT(max_error("decay.ini", "tsi"), 1e-14);
+  // Harmonic motion over 20 s in 0.1 s steps.
+  EXPECT_GT(max_error("shm.ini", "euler"), 0.5);
+  EXPECT_LT(max_error("shm.ini", "rk4"), 5e-5);
+  EXPECT_LT(max_error("shm.ini", "tsi"), 1e-13);
+  std::remove(tmp.c_str());
+  EXPECT_EQ(run(kDir + "/decay.ini --set decay.half_life=-1"), 2);
+}
+
+TEST(MarsimSolo, SameScenarioTwiceGivesIdenticalSummaryAndCsv) {
+  const std::string tmp = ::testing::TempDir() + "marsim_det_" + std::to_string(::getpid());
+  for (const char* method : {"tsi", "rkf78"}) {
+    for (int i = 0; i < 2; ++i) {
+      const std::string a = tmp + "_" + std::to_string(i);
+      ASSERT_EQ(run(kDir + "/mars_woolley.ini --integrator " + method + " --no-wall-time --summary-json " +
+                    a + ".json --trajectory-csv " + a + ".csv"),
+                0);
+    }
+    const std::string j0 = read(tmp + "_0.json"), j1 = read(tmp + "_1.json");
+    const std::string c0 = read(tmp + "_0.csv"), c1 = read(tmp + "_1.csv");
+    EXPECT_FALSE(j0.empty());
+    EXPECT_NE(j0.find("\"schema\": \"marsim.summary.v1\""), std::string::npos);
+    EXPECT_GT(c0.size(), 1000u);
+    EXPECT_EQ(j0, j1) << method;
+    EXPECT_EQ(c0, c1) << method;
+  }
+}
+
+}  // namespace
+}  // namespace marsim
