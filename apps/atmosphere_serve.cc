@@ -35,21 +35,21 @@ int ask(int argc, char** argv) {
     std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--lcm-url URL]\n");
     return 2;
   }
-  net::Node node({"ask", 0, url, 0.0, 1});
+  lockstep::Node node({"ask", 0, url, 0.0, 1});
   atmosphere_query_t q{};
-  q.request_id = static_cast<std::int64_t>(net::now_s() * 1e6);
+  q.request_id = static_cast<std::int64_t>(lockstep::now_s() * 1e6);
   q.height_km = h;
   q.latitude_deg = lat;
   q.longitude_deg = lon;
   bool got = false;
   atmosphere_reply_t reply{};
-  node.subscribe<atmosphere_reply_t>(net::kAtmReply, [&](const atmosphere_reply_t& r, const lcm::ReceiveBuffer&) {
+  node.subscribe<atmosphere_reply_t>(lockstep::kAtmReply, [&](const atmosphere_reply_t& r, const lcm::ReceiveBuffer&) {
     if (r.request_id == q.request_id) { reply = r; got = true; }
   }, false);
-  const double end = net::now_s() + wait_s;
-  while (!got && net::now_s() < end) {
-    node.publish(net::kAtmQuery, q);  // resent: udpm may drop it
-    node.wait_until(std::min(end, net::now_s() + 0.2), [&] { return got; });
+  const double end = lockstep::now_s() + wait_s;
+  while (!got && lockstep::now_s() < end) {
+    node.publish(lockstep::kAtmQuery, q);  // resent: udpm may drop it
+    node.wait_until(std::min(end, lockstep::now_s() + 0.2), [&] { return got; });
   }
   if (!got) {
     std::fprintf(stderr, "marsim-atmosphere ask: no server answered within %.1f s\n", wait_s);
@@ -62,9 +62,9 @@ int ask(int argc, char** argv) {
 }
 
 int serve(int argc, char** argv) {
-  net::ProcessOptions o;
+  lockstep::ProcessOptions o;
   o.seed = 3;
-  if (int rc = net::parse_process_options(argc, argv, "marsim-atmosphere serve", {}, true, o); rc >= 0)
+  if (int rc = lockstep::parse_process_options(argc, argv, "marsim-atmosphere serve", {}, true, o); rc >= 0)
     return rc;
   FlightSetup setup;
   try {
@@ -75,9 +75,9 @@ int serve(int argc, char** argv) {
   }
   const std::int64_t run_id = o.run_id;
   try {
-    net::Node node(o.node("atmosphere"));
+    lockstep::Node node(o.node("atmosphere"));
     const std::int64_t checksum =
-        setup.scenario.atmosphere.table.empty() ? 0 : net::file_checksum(setup.scenario.atmosphere.table);
+        setup.scenario.atmosphere.table.empty() ? 0 : lockstep::file_checksum(setup.scenario.atmosphere.table);
     std::map<std::pair<double, double>, atmosphere_model_t> cache;
     bool told_clamped = false;
     auto model_at = [&](double lat, double lon) -> atmosphere_model_t {
@@ -118,8 +118,8 @@ int serve(int argc, char** argv) {
       }
       return m;
     };
-    std::map<std::int64_t, atmosphere_model_t> sent;
-    node.subscribe<atmosphere_query_t>(net::kAtmQuery, [&](const atmosphere_query_t& q, const lcm::ReceiveBuffer&) {
+    lockstep::AnswerCache<atmosphere_model_t> sent;
+    node.subscribe<atmosphere_query_t>(lockstep::kAtmQuery, [&](const atmosphere_query_t& q, const lcm::ReceiveBuffer&) {
       atmosphere_reply_t r{};
       r.request_id = q.request_id;
       const atmosphere_model_t m = model_at(q.latitude_deg, q.longitude_deg);
@@ -130,26 +130,17 @@ int serve(int argc, char** argv) {
         r.speed_of_sound_m_s = std::sqrt(p.gamma * p.gas_constant_J_kgK * r.temperature_K);
       }
       r.clamped = m.clamped;
-      node.publish(net::kAtmReply, r);
+      node.publish(lockstep::kAtmReply, r);
     }, false);
-    net::ParticipantOptions po_;
+    lockstep::ParticipantOptions po_;
     po_.timeout_s = o.timeout_s;
-    return net::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
-      // A resent tick: the logger may also lack the previous frame's answer.
-      if (!fresh) {
-        auto prev = sent.find(t.frame - 1);
-        if (prev != sent.end()) node.publish(net::kAtmosphere, prev->second);
-      }
-      if (t.final) return;
-      auto it = sent.find(t.frame);
-      if (it == sent.end()) {
+    return lockstep::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
+      lockstep::answer_tick<atmosphere_model_t>(node, lockstep::kAtmosphere, sent, t, fresh, [&] {
         atmosphere_model_t m = model_at(t.state.latitude_deg, t.state.longitude_deg);
         m.run_id = run_id;
         m.frame = t.frame;
-        it = sent.emplace(t.frame, m).first;
-        if (sent.size() > 64) sent.erase(sent.begin());
-      }
-      node.publish(net::kAtmosphere, it->second);
+        return m;
+      });
     });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());

@@ -61,21 +61,21 @@ int check(const std::string& path) {
   while (const lcm::LogEvent* e = log.readNextEvent()) {
     ++per_channel[e->channel];
     bool ok = true;
-    if (e->channel == net::kTick) {
+    if (e->channel == lockstep::kTick) {
       frame_tick_t t;
       ok = decode(e, t);
       if (ok) ticks[t.frame] = t;
-    } else if (e->channel == net::kTaylor) {
+    } else if (e->channel == lockstep::kTaylor) {
       taylor_step_t s;
       ok = decode(e, s);
       if (ok) steps[s.frame].push_back(s);
-    } else if (e->channel == net::kCommand) {
+    } else if (e->channel == lockstep::kCommand) {
       ok = decodes<guidance_command_t>(e);
-    } else if (e->channel == net::kAtmosphere) {
+    } else if (e->channel == lockstep::kAtmosphere) {
       ok = decodes<atmosphere_model_t>(e);
-    } else if (e->channel == net::kEvent) {
+    } else if (e->channel == lockstep::kEvent) {
       ok = decodes<event_t>(e);
-    } else if (e->channel == net::kSummary) {
+    } else if (e->channel == lockstep::kSummary) {
       summary = ok = decodes<run_summary_t>(e);
     }
     if (!ok) ++malformed;
@@ -128,7 +128,7 @@ int taylor(const std::string& path) {
   }
   std::printf("t0_s,h_s,order,k,term\n");
   while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel != net::kTaylor) continue;
+    if (e->channel != lockstep::kTaylor) continue;
     taylor_step_t s;
     if (!decode(e, s)) continue;
     const int p1 = s.order + 1;
@@ -153,19 +153,19 @@ int compare_replay(const std::string& path, const std::string& url, double timeo
       return 2;
     }
     while (const lcm::LogEvent* e = log.readNextEvent()) {
-      if (e->channel != net::kCommand) continue;
+      if (e->channel != lockstep::kCommand) continue;
       guidance_command_t c;
       if (!decode(e, c)) continue;
       const auto* d = static_cast<const unsigned char*>(e->data);
       logged[c.frame] = std::vector<unsigned char>(d, d + e->datalen);
     }
   }
-  net::Node node({"compare", 0, url, 0.0, 1});
+  lockstep::Node node({"compare", 0, url, 0.0, 1});
   long same = 0, differ = 0;
   bool final_seen = false;
-  double last = net::now_s();
+  double last = lockstep::now_s();
   node.subscribe<guidance_command_t>("MARSIM_COMMAND_REPLAY", [&](const guidance_command_t& c, const lcm::ReceiveBuffer& rb) {
-    last = net::now_s();
+    last = lockstep::now_s();
     auto it = logged.find(c.frame);
     if (it == logged.end()) { ++differ; return; }
     const bool eq = it->second.size() == static_cast<size_t>(rb.data_size) &&
@@ -173,12 +173,12 @@ int compare_replay(const std::string& path, const std::string& url, double timeo
     (eq ? same : differ)++;
     if (!eq) std::fprintf(stderr, "frame %lld: replayed command differs from the logged one\n", static_cast<long long>(c.frame));
   }, false);
-  node.subscribe<frame_tick_t>(net::kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
-    last = net::now_s();
+  node.subscribe<frame_tick_t>(lockstep::kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
+    last = lockstep::now_s();
     if (t.final) final_seen = true;
   }, false);
-  while (!final_seen && net::now_s() - last < timeout) node.wait_until(net::now_s() + 0.1, [&] { return final_seen; });
-  node.wait_until(net::now_s() + 0.3, [] { return false; });
+  while (!final_seen && lockstep::now_s() - last < timeout) node.wait_until(lockstep::now_s() + 0.1, [&] { return final_seen; });
+  node.wait_until(lockstep::now_s() + 0.3, [] { return false; });
   std::printf("replayed commands: %ld identical, %ld different, of %zu logged\n", same, differ, logged.size());
   return differ == 0 && same > 0 ? 0 : 1;
 }

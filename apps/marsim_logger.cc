@@ -58,12 +58,12 @@ const char* phase_name(int p) { return p == 0 ? "burn" : p == 1 ? "coast" : "end
 }  // namespace
 
 int main(int argc, char** argv) {
-  net::ProcessOptions o;
+  lockstep::ProcessOptions o;
   o.seed = 4;
   std::string out_dir = ".";
   po::options_description extra("logger");
   extra.add_options()("out", po::value(&out_dir), "output folder");
-  if (int rc = net::parse_process_options(argc, argv, "marsim-logger", extra, false, o); rc >= 0) return rc;
+  if (int rc = lockstep::parse_process_options(argc, argv, "marsim-logger", extra, false, o); rc >= 0) return rc;
   const std::int64_t run_id = o.run_id;
   try {
     std::filesystem::create_directories(out_dir);
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    net::Node node(o.node("logger"));
+    lockstep::Node node(o.node("logger"));
     lcm::LogFile log(out_dir + "/run.lcmlog", "w");
     std::FILE* csv = std::fopen((out_dir + "/trajectory.csv").c_str(), "w");
     if (!log.good() || !csv) {
@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
       if (summary_written) return;
       write(last.tick_raw);
       csv_row(last.tick);
-      Raw s{net::kSummary, {}, last.tick.t_s};
+      Raw s{lockstep::kSummary, {}, last.tick.t_s};
       run_summary_t m;
       m.run_id = run_id;
       m.summary_json = summary;
@@ -157,35 +157,35 @@ int main(int argc, char** argv) {
       summary_written = true;
     };
 
-    node.subscribe<guidance_command_t>(net::kCommand, [&](const guidance_command_t& c, const lcm::ReceiveBuffer& rb) {
+    node.subscribe<guidance_command_t>(lockstep::kCommand, [&](const guidance_command_t& c, const lcm::ReceiveBuffer& rb) {
       if (c.frame <= written) return;
       Frame& f = frames[c.frame];
-      if (!f.has_command) { f.command = raw(net::kCommand, rb, c.t_s); f.has_command = true; }
+      if (!f.has_command) { f.command = raw(lockstep::kCommand, rb, c.t_s); f.has_command = true; }
     });
-    node.subscribe<atmosphere_model_t>(net::kAtmosphere, [&](const atmosphere_model_t& a, const lcm::ReceiveBuffer& rb) {
+    node.subscribe<atmosphere_model_t>(lockstep::kAtmosphere, [&](const atmosphere_model_t& a, const lcm::ReceiveBuffer& rb) {
       if (a.frame <= written) return;
       Frame& f = frames[a.frame];
       if (!f.has_atmosphere) {
         const double t = f.has_tick ? f.tick.t_s : 0.0;
-        f.atmosphere = raw(net::kAtmosphere, rb, t);
+        f.atmosphere = raw(lockstep::kAtmosphere, rb, t);
         f.has_atmosphere = true;
       }
     });
-    node.subscribe<taylor_step_t>(net::kTaylor, [&](const taylor_step_t& s, const lcm::ReceiveBuffer& rb) {
+    node.subscribe<taylor_step_t>(lockstep::kTaylor, [&](const taylor_step_t& s, const lcm::ReceiveBuffer& rb) {
       if (s.frame <= written) return;
-      frames[s.frame].telemetry.emplace(s.index, raw(net::kTaylor, rb, s.t0_s));
+      frames[s.frame].telemetry.emplace(s.index, raw(lockstep::kTaylor, rb, s.t0_s));
     });
-    node.subscribe<event_t>(net::kEvent, [&](const event_t& e, const lcm::ReceiveBuffer& rb) {
+    node.subscribe<event_t>(lockstep::kEvent, [&](const event_t& e, const lcm::ReceiveBuffer& rb) {
       if (e.frame <= written) return;
-      frames[e.frame].events.emplace(e.index, raw(net::kEvent, rb, e.t_s));
+      frames[e.frame].events.emplace(e.index, raw(lockstep::kEvent, rb, e.t_s));
     });
-    node.subscribe<run_summary_t>(net::kSummary, [&](const run_summary_t& s, const lcm::ReceiveBuffer&) {
+    node.subscribe<run_summary_t>(lockstep::kSummary, [&](const run_summary_t& s, const lcm::ReceiveBuffer&) {
       summary = s.summary_json;
     });
-    net::ParticipantOptions popt;
+    lockstep::ParticipantOptions popt;
     popt.timeout_s = o.timeout_s;
     std::int64_t final_frame = -1;
-    const int rc = net::run_participant(
+    const int rc = lockstep::run_participant(
         node, popt,
         [&](const frame_tick_t& t, bool) {
           if (t.frame > written) {
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
               f.has_tick = true;
               // The tick came through the participant's own subscription;
               // re-encode it (identical bytes: LCM encoding is canonical).
-              Raw r{net::kTick, std::vector<unsigned char>(t.getEncodedSize()), t.t_s};
+              Raw r{lockstep::kTick, std::vector<unsigned char>(t.getEncodedSize()), t.t_s};
               t.encode(r.bytes.data(), 0, static_cast<int>(r.bytes.size()));
               f.tick_raw = r;
             }
@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
           flush_ready();
           if (t.final) final_frame = t.frame;
           // Acknowledge frame k once frame k-1 is written.
-          if (!t.final && written >= t.frame - 1) net::send_ack(node, t.frame);
+          if (!t.final && written >= t.frame - 1) lockstep::send_ack(node, t.frame);
         },
         [&]() {
           if (final_frame < 0 || written < final_frame - 1 || summary.empty()) return false;

@@ -19,14 +19,14 @@ using namespace marsim;
 int main(int argc, char** argv) {
   if (argc < 2) return 2;
   const std::string mode = argv[1];
-  net::Node node({mode, 0, "", 0.0, 1});
+  lockstep::Node node({mode, 0, "", 0.0, 1});
   if (mode == "pong") {
     bool quit = false;
     node.subscribe<frame_ack_t>("MARSIM_PING", [&](const frame_ack_t& m, const lcm::ReceiveBuffer&) {
       if (m.frame < 0) quit = true;
       node.publish("MARSIM_PONG", m);
     }, false);
-    while (!quit) node.wait_until(net::now_s() + 1.0, [&] { return quit; });
+    while (!quit) node.wait_until(lockstep::now_s() + 1.0, [&] { return quit; });
     return 0;
   }
   const int n = argc > 2 ? std::atoi(argv[2]) : 1000;
@@ -37,10 +37,10 @@ int main(int argc, char** argv) {
   m.participant = "ping";
   for (int i = 0; i < n + 50; ++i) {
     m.frame = i;
-    const double t0 = net::now_s();
+    const double t0 = lockstep::now_s();
     node.publish("MARSIM_PING", m);
     if (!node.wait_until(t0 + 0.5, [&] { return got == i; })) continue;
-    if (i >= 50) rtt.push_back((net::now_s() - t0) * 1e6);  // after warm-up
+    if (i >= 50) rtt.push_back((lockstep::now_s() - t0) * 1e6);  // after warm-up
   }
   m.frame = -1;
   for (int i = 0; i < 3; ++i) node.publish("MARSIM_PING", m);

@@ -1,5 +1,6 @@
 # The lockstep protocol over LCM (docs/lockstep.md): the node, the clock,
 # the participants' loop, their answer cache, the abort, the shared command
 # line. Knows messages and frames, no physics.
-marsim_library(marsim_lockstep lockstep SOURCES node.cc participant.cc process_options.cc
+marsim_library(marsim_lockstep lockstep SOURCES node.cc participant.cc process_options.cc clock.cc abort.cc
                DEPENDS marsim_lcmtypes Boost::program_options)
+marsim_gtest(answer_cache_test test/answer_cache_test.cc DEPENDS marsim_lockstep)

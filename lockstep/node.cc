@@ -5,7 +5,7 @@
 #include <chrono>
 #include <fstream>
 
-namespace marsim::net {
+namespace marsim::lockstep {
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -60,4 +60,4 @@ std::int64_t file_checksum(const std::string& path) {
   return static_cast<std::int64_t>(h);
 }
 
-}  // namespace marsim::net
+}  // namespace marsim::lockstep

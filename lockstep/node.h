@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace marsim::net {
+namespace marsim::lockstep {
 
 // Channel names of a run.
 inline const char* const kTick = "MARSIM_TICK";
@@ -111,4 +111,4 @@ class Node {
 // FNV-1a of a file's bytes (the atmosphere table's checksum).
 std::int64_t file_checksum(const std::string& path);
 
-}  // namespace marsim::net
+}  // namespace marsim::lockstep

@@ -2,10 +2,11 @@
 
 #include <cstdio>
 
+#include "lockstep/abort.h"
 #include "marsim/abort_t.hpp"
 #include "marsim/frame_ack_t.hpp"
 
-namespace marsim::net {
+namespace marsim::lockstep {
 
 void send_ack(Node& node, std::int64_t frame, int status) {
   frame_ack_t a;
@@ -53,12 +54,7 @@ int run_participant(Node& node, const ParticipantOptions& opt,
       return 3;
     }
     if (const std::string why = failure(); !why.empty()) {
-      abort_t a;
-      a.run_id = node.options().run_id;
-      a.participant = me;
-      a.reason = why;
-      for (int i = 0; i < 3; ++i) node.publish(kAbort, a);
-      std::fprintf(stderr, "marsim-%s: %s; ending the run\n", me.c_str(), why.c_str());
+      publish_abort(node, why, "ending the run");
       return 3;
     }
     if (final_seen >= 0 && now_s() - final_seen > opt.linger_s) return 0;
@@ -67,17 +63,12 @@ int run_participant(Node& node, const ParticipantOptions& opt,
       final_seen = now_s();
     }
     if (now_s() - last_tick > opt.timeout_s) {
-      abort_t a;
-      a.run_id = node.options().run_id;
-      a.participant = me;
       char why[120];
       std::snprintf(why, sizeof why, "no tick from the integrator for %.1f s", opt.timeout_s);
-      a.reason = why;
-      for (int i = 0; i < 3; ++i) node.publish(kAbort, a);
-      std::fprintf(stderr, "marsim-%s: %s; giving up\n", me.c_str(), why);
+      publish_abort(node, why, "giving up");
       return 3;
     }
   }
 }
 
-}  // namespace marsim::net
+}  // namespace marsim::lockstep

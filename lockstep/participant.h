@@ -6,10 +6,11 @@
 #include <functional>
 #include <string>
 
+#include "lockstep/answer_cache.h"
 #include "lockstep/node.h"
 #include "marsim/frame_tick_t.hpp"
 
-namespace marsim::net {
+namespace marsim::lockstep {
 
 struct ParticipantOptions {
   double timeout_s = 5.0;  // give up when no tick arrives for this long
@@ -28,4 +29,18 @@ int run_participant(Node& node, const ParticipantOptions& opt,
 
 void send_ack(Node& node, std::int64_t frame, int status = 0);
 
-}  // namespace marsim::net
+// A participant's answer to a tick on `channel`: made once per frame by
+// make() and kept in `cache`, so a resent tick gets the same answer. On a
+// resent tick (not fresh) the previous frame's answer goes out again first
+// when resend_previous (the logger may lack it). The final tick wants none.
+template <class Msg>
+void answer_tick(Node& node, const std::string& channel, AnswerCache<Msg>& cache,
+                 const frame_tick_t& tick, bool fresh, const std::function<Msg()>& make,
+                 bool resend_previous = true) {
+  if (!fresh && resend_previous)
+    if (const Msg* prev = cache.find(tick.frame - 1)) node.publish(channel, *prev);
+  if (tick.final) return;
+  node.publish(channel, cache.answer(tick.frame, make));
+}
+
+}  // namespace marsim::lockstep

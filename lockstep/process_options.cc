@@ -5,7 +5,7 @@
 
 namespace po = boost::program_options;
 
-namespace marsim::net {
+namespace marsim::lockstep {
 
 int parse_process_options(int argc, char** argv, const std::string& program,
                           po::options_description extra, bool needs_scenario, ProcessOptions& o) {
@@ -40,4 +40,4 @@ int parse_process_options(int argc, char** argv, const std::string& program,
   return -1;
 }
 
-}  // namespace marsim::net
+}  // namespace marsim::lockstep

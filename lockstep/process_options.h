@@ -10,7 +10,7 @@
 
 #include "lockstep/node.h"
 
-namespace marsim::net {
+namespace marsim::lockstep {
 
 struct ProcessOptions {
   std::string scenario;
@@ -32,4 +32,4 @@ int parse_process_options(int argc, char** argv, const std::string& program,
                           boost::program_options::options_description extra, bool needs_scenario,
                           ProcessOptions& out);
 
-}  // namespace marsim::net
+}  // namespace marsim::lockstep

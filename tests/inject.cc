@@ -30,9 +30,9 @@ int main(int argc, char** argv) {
   wrong_fingerprint[0] ^= 0xff;
   std::vector<unsigned char> noise(64);
   for (size_t i = 0; i < noise.size(); ++i) noise[i] = static_cast<unsigned char>(i * 37 + 11);
-  const char* channels[] = {marsim::net::kTick, marsim::net::kAck, marsim::net::kCommand,
-                            marsim::net::kAtmosphere, marsim::net::kTaylor, marsim::net::kEvent,
-                            marsim::net::kSummary, marsim::net::kAbort};
+  const char* channels[] = {marsim::lockstep::kTick, marsim::lockstep::kAck, marsim::lockstep::kCommand,
+                            marsim::lockstep::kAtmosphere, marsim::lockstep::kTaylor, marsim::lockstep::kEvent,
+                            marsim::lockstep::kSummary, marsim::lockstep::kAbort};
   long sent = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {

@@ -1,0 +1,53 @@
+#include "sim/lcm/flight_messages.h"
+
+#include "sim/model/reference_frames.h"
+
+namespace marsim::net {
+
+vehicle_state_t to_message(double t_s, const State& x, const FlightSetup& s, FlightPhase phase) {
+  const Derived d = derive(t_s, x, s.scenario.planet, s.model.atmosphere);
+  vehicle_state_t m{};
+  m.t_s = t_s;
+  for (int i = 0; i < 3; ++i) {
+    m.r_I[i] = x[i];
+    m.v_I[i] = x[i + 3];
+  }
+  m.mass_kg = x[6];
+  m.altitude_km = d.altitude_km;
+  m.latitude_deg = d.latitude_deg;
+  m.longitude_deg = d.longitude_deg;
+  m.ground_speed_m_s = d.ground_speed_m_s;
+  m.inertial_speed_m_s = d.inertial_speed_m_s;
+  m.flight_path_deg = d.flight_path_deg;
+  m.heading_deg = d.heading_deg;
+  m.mach = d.mach;
+  m.dynamic_pressure_Pa = d.dynamic_pressure_Pa;
+  m.phase = static_cast<int8_t>(phase);
+  return m;
+}
+
+taylor_step_t to_message(const TaylorStepRecord& step) {
+  taylor_step_t m{};
+  m.t0_s = step.t0_s;
+  m.h_s = step.h_s;
+  m.order = step.order;
+  m.n_vars = kStateSize;
+  m.coefficients = step.coefficients;
+  m.n_coefficients = static_cast<int32_t>(m.coefficients.size());
+  return m;
+}
+
+event_t to_message(const FlightEvent& e) {
+  event_t m{};
+  m.t_s = e.t_s;
+  m.kind = e.kind;
+  m.detail = e.detail;
+  for (int j = 0; j < 3; ++j) {
+    m.r_I[j] = e.x[j];
+    m.v_I[j] = e.x[j + 3];
+  }
+  m.mass_kg = e.x[6];
+  return m;
+}
+
+}  // namespace marsim::net
