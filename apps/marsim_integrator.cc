@@ -60,7 +60,7 @@ class Flight : public lockstep::ClockWork {
   long steps() const { return sequencer_.result().flight.stats.steps; }
 
  private:
-  FrameIntegrator sequencer_;
+  FlightSequencer<double> sequencer_;
   bool wall_time_;
   std::unique_ptr<atmosphere::Profile> atm_;
   atmosphere_model_t last_atm_msg_{};

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "atmosphere/table.h"
+#include "guidance/fly.h"
 #include "guidance/guidance.h"
 #include "sim/flight/sequencer.h"
 #include "sim/model/reference_frames.h"

@@ -69,19 +69,6 @@ Guidance::Guidance(const Scenario& sc) : sc_(sc) {
                       std::to_string(v_needed) + " m/s");
 }
 
-RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<double>* observer) {
-  const Scenario& sc = setup.scenario;
-  if (frames_s <= 0 && (sc.guidance.mode != GuidanceMode::kFixed || !sc.stages.empty()))
-    frames_s = sc.guidance.period_s;
-  if (frames_s <= 0) return run_flight(setup, observer);
-  Guidance g(sc);
-  return run_framed(setup, frames_s, [&](double t, double p, const State& x) {
-    const FrameCommand c = g.command(t, p, x);
-    if (!g.failure().empty()) throw std::runtime_error("guidance: " + g.failure());
-    return c;
-  }, observer);
-}
-
 FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
   const auto& g = sc_.guidance;
   if (g.mode == GuidanceMode::kFixed) return fixed_command(sc_, t_k, period_s);

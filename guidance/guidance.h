@@ -33,13 +33,6 @@ class Guidance {
   std::string failure_;
 };
 
-// Flies a scenario as marsim-solo does: in frames of `frames_s` (or of the
-// guidance period when the guidance must be polled or the vehicle stages),
-// else in one propagation per phase. Throws std::runtime_error when the
-// guidance finds its target out of reach in flight.
-RunResult fly_scenario(const FlightSetup& setup, double frames_s = 0.0,
-                       StepObserver<double>* observer = nullptr);
-
 // The target plane's normal for a launch site and inclination (the plane
 // through the site, heading north-east), or, without an inclination, the
 // plane of the launch heading.

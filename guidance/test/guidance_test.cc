@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "guidance/fly.h"
 #include "guidance/guidance.h"
 #include "sim/model/reference_frames.h"
 

@@ -1,48 +1,20 @@
 #include "sim/flight/run.h"
 
-#include <chrono>
-
-#include "sim/propagators/rk_propagator.h"
-#include "sim/propagators/tsi_propagator.h"
+#include <cmath>
 
 namespace marsim {
 
 RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer) {
-  const auto& ig = setup.scenario.integrator;
-  RunResult out;
-  out.method = ig.method;
-  out.tolerance = ig.tolerance;
-  const auto start = std::chrono::steady_clock::now();
-  if (ig.method == "tsi") {
-    TsiOptions o;
-    o.tolerance = ig.tolerance;
-    o.order = ig.order;
-    o.rule = ig.step_rule;
-    TsiPropagator<double> tsi(setup.model, o);
-    std::unique_ptr<Propagator<double>> pre;
-    if (ig.prephase_s > 0) {
-      RkOptions ro;
-      ro.tolerance = 1e-15;
-      pre = make_rk_propagator("rkf78", setup.model, ro);
-    }
-    out.flight = fly<double>(setup, tsi, pre.get(), ig.prephase_s, observer);
-  } else {
-    RkOptions ro;
-    ro.tolerance = ig.tolerance;
-    ro.fixed_step_s = ig.fixed_step_s;
-    ro.stop_at_knots = ig.rk_stop_at_knots;
-    auto rk = make_rk_propagator(ig.method, setup.model, ro);
-    out.flight = fly<double>(setup, *rk, nullptr, 0.0, observer);
-  }
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  FlightSequencer<double> fs(setup);
+  fs.set_observer(observer);
+  fs.advance(HUGE_VAL, unframed_command(setup), nullptr, nullptr, nullptr);
+  return fs.result();
 }
 
 FlightResult<quad> run_reference(const FlightSetup& setup, double tolerance) {
-  TsiOptions o;
-  o.tolerance = tolerance;
-  TsiPropagator<quad> tsi(setup.model, o);
-  return fly<quad>(setup, tsi, nullptr, 0.0, nullptr);
+  FlightSequencer<quad> fs(setup, reference_spec(tolerance));
+  fs.advance(HUGE_VAL, unframed_command(setup), nullptr, nullptr, nullptr);
+  return fs.flight_result();
 }
 
 }  // namespace marsim

@@ -1,26 +1,12 @@
-// Running a prepared flight with a named method: the integrators' factory,
-// the float128 reference, and the summary of a run.
+// Flying a prepared flight in one frame with no end: with the scenario's
+// method, or as the float128 TSI reference.
 #pragma once
 
-#include <boost/multiprecision/float128.hpp>
-#include <memory>
-#include <string>
-
-#include "sim/flight/setup.h"
+#include "sim/flight/sequencer.h"
 
 namespace marsim {
 
-using quad = boost::multiprecision::float128;
-
-struct RunResult {
-  std::string method;
-  double tolerance = 0.0;
-  FlightResult<double> flight;
-  double wall_s = 0.0;
-};
-
-// Method "tsi" or any Runge-Kutta name; tolerance and TSI options from the
-// scenario's [integrator].
+// The scenario's method, tolerance and TSI options ([integrator]).
 RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer = nullptr);
 
 // TSI in quad precision (float128) at `tolerance`: the accuracy reference.

@@ -1,9 +1,12 @@
-// Flight in frames: the lockstep run's unit of work. Each frame the guidance
-// command and the atmosphere for the vehicle's position are fixed; the
-// integrator advances the state across the frame, through the burn,
-// cut-off and coast, and reports the Taylor steps and events on the way.
-// marsim-solo --frames and the distributed marsim-integrator both run this,
-// so their results are identical to the bit.
+// The flight sequencer: the one piece of code that flies a flight, phase by
+// phase (burn, staging, cut-off, coast, circularisation), over any scalar
+// (double, or float128 for the reference). Time is cut into lockstep
+// frames: each frame the guidance command and the atmosphere for the
+// vehicle's position are fixed, and the sequencer advances the state across
+// the frame, reporting the Taylor steps and events on the way. An unframed
+// flight is one frame with no end (run_flight); marsim-solo --frames and
+// the distributed marsim-integrator fly frames of the guidance period, so
+// their results are identical to the bit.
 #pragma once
 
 #include <functional>
@@ -13,10 +16,11 @@
 
 #include "atmosphere/profile.h"
 #include "sim/flight/setup.h"
-#include "sim/flight/run.h"
+#include "sim/propagators/make_propagator.h"
 
 namespace marsim {
 
+// The command of a lockstep frame.
 struct FrameCommand {
   ThrustCommand thrust;     // engine on at the frame start, direction, throttle
   double cutoff_t_s = -1;   // engine cut-off inside the frame; < 0: none
@@ -30,63 +34,83 @@ struct TaylorStepRecord {
 
 struct FlightEvent {
   double t_s = 0;
-  std::string kind;    // liftoff, section, cutoff, burnout, apoapsis, altitude, impact, time, circularisation
+  std::string kind;  // liftoff, section, staging, cutoff, burnout, impact, apoapsis, altitude, time, circularisation
   std::string detail;
   State x{};
 };
 
 enum class FlightPhase { kBurn = 0, kCoast = 1, kEnded = 2 };
 
-// A guidance computer: the command for the frame starting at t_k.
-using GuidanceFunction = std::function<FrameCommand(double t_k, double period_s, const State& x)>;
+// A flight and how long it took.
+struct RunResult {
+  std::string method;
+  double tolerance = 0.0;
+  FlightResult<double> flight;
+  double wall_s = 0.0;
+};
 
-class FrameIntegrator {
+template <class S>
+class FlightSequencer {
  public:
-  explicit FrameIntegrator(const FlightSetup& setup);
-  ~FrameIntegrator();
+  // Flies setup with the integrator `spec` (the scenario's by default).
+  explicit FlightSequencer(const FlightSetup& setup);
+  FlightSequencer(const FlightSetup& setup, const IntegratorSpec& spec);
+  ~FlightSequencer();
 
   // Advances from (t, x) to t_next (or the end of the flight) under cmd in
   // atmosphere atm (null: the setup's own). Appends what happened.
   void advance(double t_next, const FrameCommand& cmd, const atmosphere::Profile* atm,
                std::vector<TaylorStepRecord>* telemetry, std::vector<FlightEvent>* events);
 
-  double t() const { return t_; }
-  const State& x() const { return x_; }
+  const S& t() const { return t_; }
+  const StateT<S>& x() const { return x_; }
   FlightPhase phase() const { return phase_; }
   bool ended() const { return phase_ == FlightPhase::kEnded; }
   // Burn-out, coast end, circularisation, statistics (valid once ended).
-  RunResult result() const;
+  FlightResult<S> flight_result() const;
+  RunResult result() const;  // double only
   const FlightSetup& setup() const { return setup_; }
-  void set_observer(StepObserver<double>* o) { observer_ = o; }
+  void set_observer(StepObserver<S>* o) { observer_ = o; }
 
  private:
   class Recorder;
-  Stop<double> propagate(const ThrustCommand& cmd, double t_end, const StopRequest& base,
-                         Recorder* rec);
+  Stop<S> propagate(const ThrustCommand& cmd, double t_end, const StopRequest& base, Recorder* rec);
+  ThrustCommand turn(const ThrustCommand& cmd, double t_next);
+  double stage_end_mass() const;
+  void event(std::vector<FlightEvent>* events, const char* kind, const std::string& detail) const;
 
   FlightSetup setup_;
+  IntegratorSpec spec_;
   FlightModel model_;  // setup_.model with the frame's atmosphere
-  std::unique_ptr<Propagator<double>> main_, prephase_;
-  double t_ = 0;
-  State x_{};
+  Propagators<S> props_;
+  S t_ = S(0);
+  StateT<S> x_{};
   FlightPhase phase_ = FlightPhase::kBurn;
-  FlightResult<double> result_{};
+  FlightResult<S> result_{};
   double wall_s_ = 0;
-  StepObserver<double>* observer_ = nullptr;
+  StepObserver<S>* observer_ = nullptr;
   static constexpr int kUnknownSection = -1000;
   int section_ = kUnknownSection;
   bool lifted_off_ = false;
   // Attitude dynamics (attitude-mode commands): angles and rates at t_.
   bool has_attitude_ = false;
   double pitch_ = 0, pitch_rate_ = 0, azimuth_ = 0, azimuth_rate_ = 0;
-  ThrustCommand turn(const ThrustCommand& cmd, double t_next);
   int stage_ = 0;
-  double stage_start_t_ = 0, stage_start_mass_ = 0;
-  double stage_end_mass() const;
+  S stage_start_t_ = S(0), stage_start_mass_ = S(0);
 };
+
+extern template class FlightSequencer<double>;
+extern template class FlightSequencer<quad>;
 
 // Start of frame k: k times the period (no accumulated rounding).
 inline double frame_time(long k, double period_s) { return static_cast<double>(k) * period_s; }
+
+// The command of an unframed flight: the scenario's burn until its
+// duration, in one frame with no end.
+FrameCommand unframed_command(const FlightSetup& setup);
+
+// A guidance computer: the command for the frame starting at t_k.
+using GuidanceFunction = std::function<FrameCommand(double t_k, double period_s, const State& x)>;
 
 // The whole flight in frames of `period_s`, in one process (marsim-solo
 // --frames): guidance and atmosphere as the distributed run computes them.

@@ -2,7 +2,6 @@
 // flown with any propagator.
 #pragma once
 
-#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,44 +63,5 @@ struct FlightResult {
 // The impulsive burn to the circular orbit at x (with the plane change to
 // the target inclination when asked), its propellant by Tsiolkovsky.
 Circularisation circularise(const FlightSetup& setup, const State& x);
-
-// Flies burn and coast with `prop`; `prephase` (if given) flies the first
-// prephase seconds of the burn.
-template <class S>
-FlightResult<S> fly(const FlightSetup& setup, Propagator<S>& prop, Propagator<S>* prephase,
-                    double prephase_s, StepObserver<S>* observer) {
-  FlightResult<S> res;
-  StateT<S> x;
-  for (int i = 0; i < kStateSize; ++i) x[i] = S(setup.x0[i]);
-  S t(0);
-  StopRequest burn_stop;
-  burn_stop.t_end_s = setup.burn_end_s;
-  prop.reset_stats();
-  if (prephase && prephase_s > 0 && setup.burn_end_s > 0) {
-    prephase->reset_stats();
-    StopRequest pre = burn_stop;
-    pre.t_end_s = std::min(prephase_s, setup.burn_end_s);
-    auto s = prephase->propagate(setup.burn_command, t, x, pre, observer);
-    t = s.t;
-    x = s.x;
-    res.stats.add(prephase->stats());
-  }
-  Stop<S> b{t, x, StopReason::kTime};
-  if (t < S(setup.burn_end_s)) b = prop.propagate(setup.burn_command, t, x, burn_stop, observer);
-  res.burnout = {b.t, b.x, b.reason};
-  if (b.reason == StopReason::kImpact) {
-    res.coast_end = res.burnout;
-  } else {
-    ThrustCommand off;
-    off.engine_on = false;
-    auto c = prop.propagate(off, b.t, b.x, coast_stop_after(setup, static_cast<double>(b.t)), observer);
-    res.coast_end = {c.t, c.x, c.reason};
-  }
-  res.stats.add(prop.stats());
-  State xe;
-  for (int i = 0; i < kStateSize; ++i) xe[i] = static_cast<double>(res.coast_end.x[i]);
-  res.circularisation = circularise(setup, xe);
-  return res;
-}
 
 }  // namespace marsim

@@ -10,7 +10,7 @@
 #include "sim/model/flight_model.h"
 #include "sim/model/reference_frames.h"
 #include "sim/scenario/ini.h"
-#include "sim/taylor/step_control.h"
+#include "sim/propagators/make_propagator.h"
 
 namespace marsim {
 
@@ -44,16 +44,6 @@ struct TargetSpec {
   std::optional<double> apoapsis_km;
   std::optional<double> inclination_deg;
   bool plane_change = true;  // circularisation turns the plane to the inclination
-};
-
-struct IntegratorSpec {
-  std::string method = "tsi";  // tsi, rkf45, rkf56, rkf78, dopri87, rk4, euler
-  double tolerance = 1e-12;
-  int order = 0;  // TSI: 0 = from the tolerance
-  taylor::StepRule step_rule = taylor::StepRule::kJorbaZou;
-  double fixed_step_s = 0.1;  // rk4, euler
-  double prephase_s = 0.0;    // TSI: first seconds by RKF78 at 1e-15 (thesis)
-  bool rk_stop_at_knots = true;  // Runge-Kutta: end steps at C_D knots, section bounds
 };
 
 struct AtmosphereSpec {
