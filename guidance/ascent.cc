@@ -106,7 +106,7 @@ AscentCommand ascent_poll(const AscentConfig& cfg, const AscentTarget& tg, Ascen
   if (t_go < cfg.position_control_off_s) mem.phase = AscentPhase::kNoPositionControl;
   const bool position = mem.phase == AscentPhase::kMainBurn;
   double A, B;
-  linear_steering(rn, rdot, tg.radius_m, tg.radial_speed_m_s, t_go, tau, -cfg.k_B * tau, position, A, B);
+  linear_steering(rn, rdot, tg.radius_m, tg.radial_speed_m_s, t_go, tau, -cfg.k_b_m_s3 * tau, position, A, B);
   c.A = A;
   c.B = B;
   // Evaluated at the middle of the poll period.

@@ -19,7 +19,7 @@ struct AscentTarget {
 };
 
 struct AscentConfig {
-  double k_B = 0.3048;            // B limited to [-k_B tau, 0] [m/s^3]
+  double k_b_m_s3 = 0.3048;       // B limited to [-k_b tau, 0] [m/s^3]
   double vertical_rise_s = 10;    // at least this long straight up
   double vertical_rise_speed_m_s = 12.19;  // and until rdot exceeds this
   double t_go_initial_s = 370;

@@ -45,7 +45,7 @@ Vec3<double> target_plane_normal(const LaunchSite& s, const Planet& p,
 Guidance::Guidance(const Scenario& sc) : sc_(sc) {
   const auto& g = sc.guidance;
   if (g.mode != GuidanceMode::kAscent) return;
-  config_.k_B = g.k_b;
+  config_.k_b_m_s3 = g.k_b_m_s3;
   config_.t_go_initial_s = g.t_go_initial_s;
   config_.vertical_rise_s = g.vertical_rise_s;
   config_.vertical_rise_speed_m_s = g.vertical_rise_speed_m_s;
@@ -78,11 +78,11 @@ FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
     const auto& p = g.profile;
     size_t i = 0;
     while (i + 1 < p.size() && p[i + 1].t_s <= t_k) ++i;
-    double eps = p[i].eps_deg, psi = p[i].psi_deg;
+    double eps = p[i].elevation_deg, psi = p[i].azimuth_deg;
     if (i + 1 < p.size() && t_k > p[i].t_s) {
       const double f = (t_k - p[i].t_s) / (p[i + 1].t_s - p[i].t_s);
-      eps += f * (p[i + 1].eps_deg - eps);
-      psi += f * (p[i + 1].psi_deg - psi);
+      eps += f * (p[i + 1].elevation_deg - eps);
+      psi += f * (p[i + 1].azimuth_deg - psi);
     }
     if (g.profile_mode == ThrustMode::kAttitude) {
       c.thrust.mode = ThrustMode::kAttitude;

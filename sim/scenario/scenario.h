@@ -58,10 +58,11 @@ struct AtmosphereSpec {
 
 enum class GuidanceMode { kFixed, kProfile, kAscent };
 
-// A row of a profile: gimbal angles (eps, psi) or, in attitude mode,
-// pitch and azimuth [deg].
+// A row of a profile [s, deg, deg]: in gimbal mode the thrust elevation
+// eps_T and azimuth psi_T in the trajectory frame B; in attitude mode the
+// pitch above the local horizontal and the azimuth from north.
 struct ProfilePoint {
-  double t_s, eps_deg, psi_deg;
+  double t_s, elevation_deg, azimuth_deg;
 };
 
 // [guidance]: how the thrust is pointed and when the engine stops
@@ -75,7 +76,7 @@ struct GuidanceSpec {
   double target_radial_speed_m_s = 0.0;
   double target_horizontal_speed_m_s = 0.0;
   double t_go_initial_s = 370.0;
-  double k_b = 0.3048;                // [m/s^3]
+  double k_b_m_s3 = 0.3048;           // the position term's limit: B in [-k_b tau, 0]
   double vertical_rise_s = 10.0;
   double vertical_rise_speed_m_s = 12.19;
   double period_s = 2.0;              // the poll period

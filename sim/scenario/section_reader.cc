@@ -1,0 +1,114 @@
+#include "sim/scenario/section_reader.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace marsim {
+namespace {
+
+std::string fmt(double x) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+std::string SectionReader::one_of(const std::vector<std::string>& names) {
+  std::string s;
+  if (names.size() > 3) {
+    s = "one of ";
+    for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+    return s;
+  }
+  for (size_t i = 0; i < names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return s;
+}
+
+void SectionReader::fail(const IniValue& v, const std::string& key, const std::string& what) const {
+  throw ConfigError(v.origin + ": [" + section_ + "] " + key + ": " + what);
+}
+
+void SectionReader::bad(const std::string& key, const std::string& what) {
+  if (IniValue* v = raw(key)) fail(*v, key, v->text + " " + what);
+  throw ConfigError(ini_.name() + ": [" + section_ + "] " + key + ": " + what);
+}
+
+double SectionReader::parse_number(const IniValue& v, const std::string& key, const std::string* text) const {
+  const std::string& t = text ? *text : v.text;
+  const char* b = t.c_str();
+  char* e = nullptr;
+  errno = 0;
+  const double x = std::strtod(b, &e);
+  if (t.empty() || e == b || *e != '\0' || errno == ERANGE || !std::isfinite(x))
+    fail(v, key, "'" + t + "' is not a number");
+  return x;
+}
+
+void SectionReader::check(double x, const std::string& key, const Range& r) {
+  const bool ok = (r.strict_lo ? x > r.lo : x >= r.lo) && x <= r.hi;
+  if (!ok)
+    bad(key, r.why ? r.why
+                   : "must be in " + std::string(r.strict_lo ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) + "]");
+}
+
+double SectionReader::required(const std::string& key, const Range& r) {
+  const double x = parse_number(raw_required(key), key);
+  check(x, key, r);
+  return x;
+}
+
+double SectionReader::number(const std::string& key, double def, const Range& r) {
+  IniValue* v = raw(key);
+  const double x = v ? parse_number(*v, key) : def;
+  check(x, key, r);
+  return x;
+}
+
+std::optional<double> SectionReader::maybe(const std::string& key, const Range& r) {
+  IniValue* v = raw(key);
+  if (!v) return std::nullopt;
+  const double x = parse_number(*v, key);
+  check(x, key, r);
+  return x;
+}
+
+int SectionReader::whole(const std::string& key, int def, int lo, int hi) {
+  const double x = number(key, def);
+  if (x != std::floor(x) || x < lo || x > hi)
+    bad(key, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return static_cast<int>(x);
+}
+
+bool SectionReader::flag(const std::string& key, bool def) {
+  IniValue* v = raw(key);
+  if (!v) return def;
+  if (v->text == "on" || v->text == "true" || v->text == "yes" || v->text == "1") return true;
+  if (v->text == "off" || v->text == "false" || v->text == "no" || v->text == "0") return false;
+  fail(*v, key, "'" + v->text + "' is not on/off");
+}
+
+std::vector<std::string> SectionReader::list(const std::string& key) {
+  std::vector<std::string> out;
+  IniValue* v = raw(key);
+  if (!v) return out;
+  std::stringstream ss(v->text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item = trim(item);
+    if (item.empty()) fail(*v, key, "an empty item in the list");
+    out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace marsim
