@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "sim/model/flight_model.h"
 
@@ -30,6 +31,70 @@ struct StopRequest {
   bool at_impact = true;             // altitude falls through impact_altitude_m
   double impact_altitude_m = -1e4;
 };
+
+// The model's observables (flight_model.h, Observables) a propagator
+// watches; the TSI tape records them, in this order, beside the derivatives.
+enum class Observable : int {
+  kAltitude = 0,   // |r| - R [m]
+  kMach = 1,       // [-], 0 without drag
+  kRadialRate = 2, // r . v [m^2/s]: falls through zero at apoapsis
+  kDragAccel = 3,  // |drag acceleration| [m/s^2]
+};
+inline constexpr int kNumObservables = 4;
+
+template <class S>
+const S& observable(const Observables<S>& o, Observable which) {
+  switch (which) {
+    case Observable::kAltitude: return o.altitude_m;
+    case Observable::kMach: return o.mach;
+    case Observable::kRadialRate: return o.r_dot_v;
+    case Observable::kDragAccel: break;
+  }
+  return o.drag_accel;
+}
+
+// A zero of (quantity - level), crossed in `direction` (+1 rising, -1
+// falling, 0 either), that ends a step. Its outcome: the model moves to
+// its next smooth piece (the regime changes by regime_step), or the
+// propagation stops with `stop`.
+struct Event {
+  Observable quantity;
+  double level;
+  int direction;
+  bool stops;             // true: stop with `stop`; false: step the regime
+  StopReason stop = StopReason::kTime;
+  Regime regime_step{};   // e.g. {+1, 0}: into the next atmosphere section
+};
+
+// Whether g0 -> g1 (values of quantity - level at a step's ends) crosses
+// the event's zero in its direction.
+inline bool crosses(const Event& e, double g0, double g1) {
+  return (e.direction >= 0 && g0 < 0.0 && g1 >= 0.0) || (e.direction <= 0 && g0 > 0.0 && g1 <= 0.0);
+}
+
+// The stop events of a request, in the order they are checked: apoapsis,
+// altitude, impact.
+inline std::vector<Event> stop_events(const StopRequest& req) {
+  std::vector<Event> ev;
+  if (req.at_apoapsis) ev.push_back({Observable::kRadialRate, 0.0, -1, true, StopReason::kApoapsis});
+  if (req.at_altitude) ev.push_back({Observable::kAltitude, req.altitude_m, req.altitude_direction, true, StopReason::kAltitude});
+  if (req.at_impact) ev.push_back({Observable::kAltitude, req.impact_altitude_m, -1, true, StopReason::kImpact});
+  return ev;
+}
+
+// The bounds of the model's current smooth piece (atmosphere section, C_D
+// segment), in the order they are checked: section below, above, Mach knot
+// below, above. Empty without drag.
+inline std::vector<Event> regime_events(const FlightModel& fm, const Regime& regime) {
+  std::vector<Event> ev;
+  if (fm.atmosphere == nullptr || !fm.vehicle.drag) return ev;
+  const auto& atm = *fm.atmosphere;
+  if (regime.atmosphere >= 0) ev.push_back({Observable::kAltitude, atm.lower(regime.atmosphere), -1, false, StopReason::kTime, {-1, 0}});
+  if (regime.atmosphere < atm.num_sections()) ev.push_back({Observable::kAltitude, atm.upper(regime.atmosphere), +1, false, StopReason::kTime, {+1, 0}});
+  if (regime.drag > 0) ev.push_back({Observable::kMach, fm.drag.lower(regime.drag), -1, false, StopReason::kTime, {0, -1}});
+  if (fm.drag.upper(regime.drag) > 0) ev.push_back({Observable::kMach, fm.drag.upper(regime.drag), +1, false, StopReason::kTime, {0, +1}});
+  return ev;
+}
 
 template <class S>
 struct Stop {

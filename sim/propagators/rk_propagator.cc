@@ -43,38 +43,22 @@ Regime regime_at(const FlightModel& fm, const V7& x) {
   return {fm.atmosphere->index(altitude_m(fm, x)), fm.drag.segment(mach_of(fm, x))};
 }
 
-// The stop functions of a request at a state: zero on the event.
+// The stop events of a request, evaluated at states: zero on the event.
 struct StopFunctions {
   const FlightModel* fm;
-  const StopRequest* req;
-  double apo(const V7& x) const { return x[0] * x[3] + x[1] * x[4] + x[2] * x[5]; }
-  double alt(const V7& x) const {
-    return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - fm->planet.radius_m;
+  std::vector<Event> events;
+  double value(const V7& x, const Event& e) const {
+    switch (e.quantity) {
+      case Observable::kRadialRate: return x[0] * x[3] + x[1] * x[4] + x[2] * x[5] - e.level;
+      case Observable::kAltitude: return altitude_m(*fm, x) - e.level;
+      default: throw std::logic_error("Runge-Kutta stops watch altitude and r.v only");
+    }
   }
-  // Which stop (if any) the step from x0 to x1 crosses.
-  bool crossed(const V7& x0, const V7& x1, StopReason& reason) const {
-    if (req->at_apoapsis && apo(x0) > 0.0 && apo(x1) <= 0.0) { reason = StopReason::kApoapsis; return true; }
-    if (req->at_altitude) {
-      const double g0 = alt(x0) - req->altitude_m, g1 = alt(x1) - req->altitude_m;
-      const int d = req->altitude_direction;
-      if ((d >= 0 && g0 < 0.0 && g1 >= 0.0) || (d <= 0 && g0 > 0.0 && g1 <= 0.0)) {
-        reason = StopReason::kAltitude;
-        return true;
-      }
-    }
-    if (req->at_impact && alt(x0) > req->impact_altitude_m && alt(x1) <= req->impact_altitude_m) {
-      reason = StopReason::kImpact;
-      return true;
-    }
-    return false;
-  }
-  double value(const V7& x, StopReason r) const {
-    switch (r) {
-      case StopReason::kApoapsis: return apo(x);
-      case StopReason::kAltitude: return alt(x) - req->altitude_m;
-      case StopReason::kImpact: return alt(x) - req->impact_altitude_m;
-      default: return 0.0;
-    }
+  // The first stop (in the request's order) the step from x0 to x1 crosses.
+  const Event* crossed(const V7& x0, const V7& x1) const {
+    for (const Event& e : events)
+      if (crosses(e, value(x0, e), value(x1, e))) return &e;
+    return nullptr;
   }
 };
 
@@ -87,7 +71,7 @@ class RkPropagatorBase : public Propagator<double> {
   Stop<double> propagate(const ThrustCommand& cmd, const double& t0, const State& x0,
                          const StopRequest& stop, StepObserver<double>* observer) override {
     Rhs f{&fm_, &cmd, &stats_.rhs_evals};
-    StopFunctions sf{&fm_, &stop};
+    const StopFunctions sf{&fm_, stop_events(stop)};
     double t = t0;
     V7 x = x0;
     if (!(dt_ > 0.0)) dt_ = initial_step();
@@ -110,13 +94,12 @@ class RkPropagatorBase : public Propagator<double> {
       if (!clamp || h > dt_) dt_ = h;
       ++stats_.steps;
       if (opt_.stop_at_knots && fm_.atmosphere && fm_.vehicle.drag) end_at_knot(f, t_start, x_start, t, x);
-      StopReason reason;
-      if (sf.crossed(x_start, x, reason)) {
-        auto g = [&](const V7& y) { return sf.value(y, reason); };
+      if (const Event* e = sf.crossed(x_start, x)) {
+        auto g = [&](const V7& y) { return sf.value(y, *e); };
         locate(f, g, t_start, x_start, t - t_start, t, x);
         ++stats_.event_steps;
         if (observer) observer->on_step(t, x);
-        return {t, x, reason};
+        return {t, x, e->stop};
       }
       if (observer) observer->on_step(t, x);
     }

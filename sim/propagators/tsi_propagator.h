@@ -1,12 +1,14 @@
 // Taylor-series integration of the flight model.
 //
-// The model (flight_model.h) is recorded once per regime (atmosphere section,
-// C_D segment, command) as a tape of elementary operations; each step runs
-// the recurrences over it to order p, picks the step from the last
-// coefficients, and shortens the step to the first zero of any event
-// polynomial: a section bound or C_D knot of the current regime (the model
-// is only piecewise smooth there), or a phase stop (apoapsis, altitude,
-// impact). The new state is the Taylor polynomial at the step end.
+// The model (flight_model.h) is recorded once per tape shape (engine on or
+// off, direction mode, the atmosphere section's polynomial degrees; see
+// TapeShape) as a tape of elementary operations; the regime's coefficients
+// and the command are tape parameters. Each step runs the recurrences over
+// the tape to order p, picks the step from the last coefficients, and
+// shortens the step to the first zero of any event's polynomial (Event,
+// propagator.h): a section bound or C_D knot of the current regime (the
+// model is only piecewise smooth there), or a phase stop (apoapsis,
+// altitude, impact). The new state is the Taylor polynomial at the step end.
 #pragma once
 
 #include <array>
@@ -91,8 +93,8 @@ struct ParamInputs {
   const ThrustCoeffsT<E>& thrust() const { return thrust_c; }
 };
 
-// Records the flight model for one tape shape. Outputs: 0 altitude, 1 Mach,
-// 2 r.v.
+// Records the flight model for one tape shape; its outputs are the
+// Observables, numbered as the Observable enum.
 template <class S>
 std::unique_ptr<taylor::Tape<S>> record_flight_tape(const FlightModel& fm, const TapeShape& shape) {
   using E = taylor::Expr<S>;
@@ -107,10 +109,10 @@ std::unique_ptr<taylor::Tape<S>> record_flight_tape(const FlightModel& fm, const
   const E t = E::time(tape.get());
   Observables<E> obs = flight_rhs<E>(fm, cmd, in, t, x.data(), dx.data());
   for (int i = 0; i < kStateSize; ++i) tape->set_deriv(i, dx[i].node_on(tape.get()));
-  tape->add_output(obs.altitude_m.node_on(tape.get()));
-  tape->add_output(obs.mach.node_on(tape.get()));
-  tape->add_output(obs.r_dot_v.node_on(tape.get()));
-  tape->add_output(obs.drag_accel.node_on(tape.get()));
+  for (int i = 0; i < kNumObservables; ++i) {
+    const int out = tape->add_output(observable(obs, static_cast<Observable>(i)).node_on(tape.get()));
+    if (out != i) throw std::logic_error("record_flight_tape: outputs out of Observable order");
+  }
   return tape;
 }
 
@@ -139,6 +141,8 @@ class TsiPropagator : public Propagator<S> {
     // its parameters change only with the regime.
     taylor::Tape<S>* tape_ptr = &tape_for(cmd, regime);
     Regime tape_regime = regime;
+    const std::vector<Event> stops = stop_events(stop);
+    std::vector<Event> events = events_for(regime, stops);
     while (true) {
       if (t >= t_end) return {t, x, StopReason::kTime};
       if (!(regime == tape_regime)) {
@@ -159,24 +163,17 @@ class TsiPropagator : public Propagator<S> {
       bool to_end = false;
       if (t + h >= t_end) { h = t_end - t; to_end = true; }
 
-      // Events, nearest first.
-      enum Kind { kNone, kAtmDown, kAtmUp, kDragDown, kDragUp, kApo, kAlt, kImpact };
-      Kind hit = kNone;
-      auto check = [&](int out, double offset, int dir, Kind kind) {
-        auto tau = taylor::first_crossing(series_.coeffs(tape.output(out)), order_, S(offset),
-                                          dir, h);
-        if (tau && *tau <= h) { h = *tau; hit = kind; to_end = false; }
-      };
-      if (with_drag) {
-        const auto& atm = *fm_.atmosphere;
-        if (regime.atmosphere >= 0) check(0, atm.lower(regime.atmosphere), -1, kAtmDown);
-        if (regime.atmosphere < atm.num_sections()) check(0, atm.upper(regime.atmosphere), +1, kAtmUp);
-        if (regime.drag > 0) check(1, fm_.drag.lower(regime.drag), -1, kDragDown);
-        if (fm_.drag.upper(regime.drag) > 0) check(1, fm_.drag.upper(regime.drag), +1, kDragUp);
+      // The nearest event ends the step (a later one at the same time wins).
+      const Event* hit = nullptr;
+      for (const Event& e : events) {
+        auto tau = taylor::first_crossing(series_.coeffs(tape.output(static_cast<int>(e.quantity))), order_,
+                                          S(e.level), e.direction, h);
+        if (tau && *tau <= h) {
+          h = *tau;
+          hit = &e;
+          to_end = false;
+        }
       }
-      if (stop.at_apoapsis) check(2, 0.0, -1, kApo);
-      if (stop.at_altitude) check(0, stop.altitude_m, stop.altitude_direction, kAlt);
-      if (stop.at_impact) check(0, stop.impact_altitude_m, -1, kImpact);
 
       if (observer) {
         std::array<const S*, kStateSize> c;
@@ -187,22 +184,25 @@ class TsiPropagator : public Propagator<S> {
       t = to_end ? t_end : t + h;
       previous_step = h;
       ++this->stats_.steps;
-      if (hit != kNone) ++this->stats_.event_steps;
+      if (hit) ++this->stats_.event_steps;
       if (observer) observer->on_step(t, x);
-      switch (hit) {
-        case kAtmDown: --regime.atmosphere; break;
-        case kAtmUp: ++regime.atmosphere; break;
-        case kDragDown: --regime.drag; break;
-        case kDragUp: ++regime.drag; break;
-        case kApo: return {t, x, StopReason::kApoapsis};
-        case kAlt: return {t, x, StopReason::kAltitude};
-        case kImpact: return {t, x, StopReason::kImpact};
-        case kNone: break;
+      if (hit && hit->stops) return {t, x, hit->stop};
+      if (hit) {
+        regime.atmosphere += hit->regime_step.atmosphere;
+        regime.drag += hit->regime_step.drag;
+        events = events_for(regime, stops);
       }
     }
   }
 
  private:
+  // The current regime's bounds, then the request's stops.
+  std::vector<Event> events_for(const Regime& regime, const std::vector<Event>& stops) const {
+    std::vector<Event> ev = regime_events(fm_, regime);
+    ev.insert(ev.end(), stops.begin(), stops.end());
+    return ev;
+  }
+
   // The state's coefficients do not show a drag series that has not
   // converged yet: exp(ln rho(t)) over a step where ln rho changes by D has
   // its largest terms near order D, beyond the order of the step, while
@@ -212,7 +212,7 @@ class TsiPropagator : public Propagator<S> {
   S drag_limited_step(const taylor::Tape<S>& tape, const S& h_state) const {
     using std::abs;
     using std::pow;
-    const S* c = series_.coeffs(tape.output(3));
+    const S* c = series_.coeffs(tape.output(static_cast<int>(Observable::kDragAccel)));
     S vmax(1);
     for (int i = 3; i < 6; ++i) vmax = std::max(vmax, S(abs(series_.var(i)[0])));
     return jorba_zou_step(c, S(opt_.tolerance) * vmax * S(order_ + 1) / h_state);
@@ -224,7 +224,7 @@ class TsiPropagator : public Propagator<S> {
   // knots; near a knot, where the crossing time matters, sqrt(tol).
   S mach_limited_step(const taylor::Tape<S>& tape, const Regime& regime) const {
     using std::abs;
-    const S* c = series_.coeffs(tape.output(1));
+    const S* c = series_.coeffs(tape.output(static_cast<int>(Observable::kMach)));
     S dist(HUGE_VAL);
     if (regime.drag > 0) dist = std::min(dist, S(abs(c[0] - S(fm_.drag.lower(regime.drag)))));
     if (fm_.drag.upper(regime.drag) > 0)
@@ -252,8 +252,8 @@ class TsiPropagator : public Propagator<S> {
     if (fm_.atmosphere == nullptr || !fm_.vehicle.drag) return regime;
     taylor::Tape<S>& tape = tape_for(cmd, regime);
     series_.compute(t, x.data(), 1);
-    const S* alt = series_.coeffs(tape.output(0));
-    const S* mach = series_.coeffs(tape.output(1));
+    const S* alt = series_.coeffs(tape.output(static_cast<int>(Observable::kAltitude)));
+    const S* mach = series_.coeffs(tape.output(static_cast<int>(Observable::kMach)));
     const auto& atm = *fm_.atmosphere;
     auto near = [](const S& v, double b) {
       using std::abs;
