@@ -9,181 +9,14 @@
 //   marsim-log compare-replay RUN.lcmlog [--lcm-url URL] [--timeout S]
 //       listens for a replaying guidance computer's MARSIM_COMMAND_REPLAY and
 //       compares each command with the logged one of the same frame.
-#include <lcm/lcm-cpp.hpp>
-
-#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
-#include <map>
 #include <string>
-#include <vector>
 
-#include "lockstep/node.h"
-#include "marsim/atmosphere_model_t.hpp"
-#include "marsim/event_t.hpp"
-#include "marsim/frame_tick_t.hpp"
-#include "marsim/guidance_command_t.hpp"
-#include "marsim/run_summary_t.hpp"
-#include "marsim/taylor_step_t.hpp"
+#include "logger/log_tools.h"
 
 using namespace marsim;
-
-namespace {
-
-template <class M>
-bool decode(const lcm::LogEvent* e, M& m) {
-  return m.decode(e->data, 0, e->datalen) >= 0;
-}
-
-template <class M>
-bool decodes(const lcm::LogEvent* e) {
-  M m;
-  return decode(e, m);
-}
-
-double poly(const double* c, int order, double tau) {
-  double s = c[order];
-  for (int k = order - 1; k >= 0; --k) s = s * tau + c[k];
-  return s;
-}
-
-int check(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) {
-    std::fprintf(stderr, "marsim-log: cannot read %s\n", path.c_str());
-    return 2;
-  }
-  std::map<std::string, long> per_channel;
-  long malformed = 0;
-  std::map<std::int64_t, frame_tick_t> ticks;
-  std::map<std::int64_t, std::vector<taylor_step_t>> steps;
-  bool summary = false;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    ++per_channel[e->channel];
-    bool ok = true;
-    if (e->channel == lockstep::kTick) {
-      frame_tick_t t;
-      ok = decode(e, t);
-      if (ok) ticks[t.frame] = t;
-    } else if (e->channel == lockstep::kTaylor) {
-      taylor_step_t s;
-      ok = decode(e, s);
-      if (ok) steps[s.frame].push_back(s);
-    } else if (e->channel == lockstep::kCommand) {
-      ok = decodes<guidance_command_t>(e);
-    } else if (e->channel == lockstep::kAtmosphere) {
-      ok = decodes<atmosphere_model_t>(e);
-    } else if (e->channel == lockstep::kEvent) {
-      ok = decodes<event_t>(e);
-    } else if (e->channel == lockstep::kSummary) {
-      summary = ok = decodes<run_summary_t>(e);
-    }
-    if (!ok) ++malformed;
-  }
-  for (const auto& [ch, n] : per_channel) std::printf("%-20s %8ld messages\n", ch.c_str(), n);
-  long missing = 0;
-  const std::int64_t last = ticks.empty() ? -1 : ticks.rbegin()->first;
-  for (std::int64_t k = 0; k <= last; ++k) missing += ticks.count(k) == 0;
-  // Dense output: chain the polynomials.
-  double worst = 0;
-  long checked = 0;
-  for (const auto& [k, list] : steps) {
-    for (size_t i = 0; i < list.size(); ++i) {
-      const auto& s = list[i];
-      const int p1 = s.order + 1;
-      std::vector<double> end(s.n_vars);
-      for (int v = 0; v < s.n_vars; ++v) end[v] = poly(&s.coefficients[v * p1], s.order, s.h_s);
-      const double* next = nullptr;
-      std::vector<double> next_state;
-      if (i + 1 < list.size()) {
-        next_state.resize(s.n_vars);
-        const int q1 = list[i + 1].order + 1;
-        for (int v = 0; v < s.n_vars; ++v) next_state[v] = list[i + 1].coefficients[v * q1];
-        next = next_state.data();
-      } else if (ticks.count(k + 1)) {
-        const auto& st = ticks[k + 1].state;
-        next_state = {st.r_I[0], st.r_I[1], st.r_I[2], st.v_I[0], st.v_I[1], st.v_I[2], st.mass_kg};
-        next = next_state.data();
-      }
-      if (!next) continue;
-      for (int v = 0; v < s.n_vars; ++v)
-        worst = std::max(worst, std::abs(end[v] - next[v]) / std::max(1.0, std::abs(next[v])));
-      ++checked;
-    }
-  }
-  std::printf("frames 0..%lld, missing %ld, malformed %ld, summary %s\n", static_cast<long long>(last),
-              missing, malformed, summary ? "present" : "absent");
-  std::printf("dense output: %ld Taylor steps chained, largest relative mismatch %.3e\n", checked, worst);
-  return (missing == 0 && malformed == 0 && worst <= 1e-12) ? 0 : 1;
-}
-
-// Per Taylor step: start, size, order and, for every order k, the largest
-// |c_ik| h^k over the state (relative to the variable's size): how fast the
-// series falls off.
-int taylor(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) {
-    std::fprintf(stderr, "marsim-log: cannot read %s\n", path.c_str());
-    return 2;
-  }
-  std::printf("t0_s,h_s,order,k,term\n");
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel != lockstep::kTaylor) continue;
-    taylor_step_t s;
-    if (!decode(e, s)) continue;
-    const int p1 = s.order + 1;
-    for (int k = 0; k <= s.order; ++k) {
-      double m = 0;
-      for (int v = 0; v < s.n_vars; ++v) {
-        const double scale = std::max(1.0, std::abs(s.coefficients[v * p1]));
-        m = std::max(m, std::abs(s.coefficients[v * p1 + k]) * std::pow(s.h_s, k) / scale);
-      }
-      std::printf("%.9g,%.9g,%d,%d,%.6e\n", s.t0_s, s.h_s, s.order, k, m);
-    }
-  }
-  return 0;
-}
-
-int compare_replay(const std::string& path, const std::string& url, double timeout) {
-  std::map<std::int64_t, std::vector<unsigned char>> logged;
-  {
-    lcm::LogFile log(path, "r");
-    if (!log.good()) {
-      std::fprintf(stderr, "marsim-log: cannot read %s\n", path.c_str());
-      return 2;
-    }
-    while (const lcm::LogEvent* e = log.readNextEvent()) {
-      if (e->channel != lockstep::kCommand) continue;
-      guidance_command_t c;
-      if (!decode(e, c)) continue;
-      const auto* d = static_cast<const unsigned char*>(e->data);
-      logged[c.frame] = std::vector<unsigned char>(d, d + e->datalen);
-    }
-  }
-  lockstep::Node node({"compare", 0, url, 0.0, 1});
-  long same = 0, differ = 0;
-  bool final_seen = false;
-  double last = lockstep::now_s();
-  node.subscribe<guidance_command_t>("MARSIM_COMMAND_REPLAY", [&](const guidance_command_t& c, const lcm::ReceiveBuffer& rb) {
-    last = lockstep::now_s();
-    auto it = logged.find(c.frame);
-    if (it == logged.end()) { ++differ; return; }
-    const bool eq = it->second.size() == static_cast<size_t>(rb.data_size) &&
-                    std::memcmp(it->second.data(), rb.data, rb.data_size) == 0;
-    (eq ? same : differ)++;
-    if (!eq) std::fprintf(stderr, "frame %lld: replayed command differs from the logged one\n", static_cast<long long>(c.frame));
-  }, false);
-  node.subscribe<frame_tick_t>(lockstep::kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
-    last = lockstep::now_s();
-    if (t.final) final_seen = true;
-  }, false);
-  while (!final_seen && lockstep::now_s() - last < timeout) node.wait_until(lockstep::now_s() + 0.1, [&] { return final_seen; });
-  node.wait_until(lockstep::now_s() + 0.3, [] { return false; });
-  std::printf("replayed commands: %ld identical, %ld different, of %zu logged\n", same, differ, logged.size());
-  return differ == 0 && same > 0 ? 0 : 1;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -191,8 +24,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string mode = argv[1], path = argv[2];
-  if (mode == "check") return check(path);
-  if (mode == "taylor") return taylor(path);
+  if (mode == "check") return logger::check_log(path);
+  if (mode == "taylor") return logger::taylor_sizes(path);
   if (mode == "compare-replay") {
     std::string url;
     double timeout = 10;
@@ -200,7 +33,7 @@ int main(int argc, char** argv) {
       if (!std::strcmp(argv[i], "--lcm-url")) url = argv[i + 1];
       else if (!std::strcmp(argv[i], "--timeout")) timeout = std::atof(argv[i + 1]);
     }
-    return compare_replay(path, url, timeout);
+    return logger::compare_replay(path, url, timeout);
   }
   std::fprintf(stderr, "marsim-log: unknown mode %s\n", mode.c_str());
   return 2;

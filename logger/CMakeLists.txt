@@ -1,0 +1,4 @@
+# The record of a run: assembling frames into the event log, and reading
+# logs back (check, Taylor coefficients, replay comparison).
+marsim_library(marsim_logger logger SOURCES frame_log.cc log_tools.cc DEPENDS marsim_lockstep)
+marsim_gtest(frame_log_test test/frame_log_test.cc DEPENDS marsim_logger)
