@@ -12,13 +12,15 @@
 #include "atmosphere/grid.h"
 #include "atmosphere/report.h"
 #include "atmosphere/table.h"
+#include "sim/model/constants.h"
 
 using namespace marsim::atmosphere;
 
 namespace {
 
-constexpr double kMu = 4.282837e13, kRadius = 3396.0e3;
-constexpr double kRStar = 8.3144598 / 0.04334, kGamma = 1.35;
+// Mars (the flight model's defaults, sim/model/constants.h).
+constexpr double kMu = marsim::kMuMars_m3_s2, kRadius = marsim::kRadiusMola_m;
+constexpr double kRStar = marsim::kGasConstantMars_J_kgK, kGamma = marsim::kGammaMarsAir;
 
 int usage() {
   std::fprintf(stderr,

@@ -130,13 +130,9 @@ AscentCommand ascent_poll(const AscentConfig& cfg, const AscentTarget& tg, Ascen
 
 void direction_to_attitude(const Vec3<double>& r, const Vec3<double>& u, double& pitch,
                            double& azimuth) {
-  const double rn = norm(r);
-  const Vec3<double> up = r / rn;
-  const double rho = std::sqrt(r.x * r.x + r.y * r.y);
-  const Vec3<double> east{-r.y / rho, r.x / rho, 0.0};
-  const Vec3<double> north = cross(up, east);
-  pitch = std::asin(std::clamp(dot(u, up), -1.0, 1.0));
-  azimuth = std::atan2(dot(u, east), dot(u, north));
+  const LocalBasis<double> b = local_basis(r, norm(r));
+  pitch = std::asin(std::clamp(dot(u, b.up), -1.0, 1.0));
+  azimuth = std::atan2(dot(u, b.east), dot(u, b.north));
 }
 
 }  // namespace marsim::guidance

@@ -23,10 +23,10 @@ Vec3<double> target_plane_normal(const LaunchSite& s, const Planet& p,
                                  const std::optional<double>& inclination_deg) {
   const State x0 = launch_state(s, p, 1.0);
   const Vec3<double> r{x0[0], x0[1], x0[2]};
-  const Vec3<double> up = r / norm(r);
-  const double rho = std::sqrt(r.x * r.x + r.y * r.y);
-  const Vec3<double> east{-r.y / rho, r.x / rho, 0.0};
-  const Vec3<double> north = cross(up, east);
+  const LocalBasis<double> nev = local_basis(r, norm(r));
+  const Vec3<double>& up = nev.up;
+  const Vec3<double>& east = nev.east;
+  const Vec3<double>& north = nev.north;
   if (!inclination_deg) {
     const double chi = s.heading_deg * kDegToRad;
     const Vec3<double> d = north * std::cos(chi) + east * std::sin(chi);

@@ -22,7 +22,7 @@ FlightSetup prepare_flight(const Scenario& sc) {
       auto c = atmosphere::read_table(t);
       columns.insert(columns.end(), c.begin(), c.end());
     }
-    const double r_star = kMolarGas_J_molK / kMolarMassMars_kg_mol;
+    const double r_star = kGasConstantMars_J_kgK;
     if (sc.atmosphere.model == "spline") {
       f.atmosphere = std::make_shared<atmosphere::Profile>(atmosphere::spline_profile(
           columns.front(), sc.atmosphere.stride, sc.planet.mu_m3_s2, sc.planet.radius_m, r_star,

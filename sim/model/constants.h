@@ -15,6 +15,7 @@ inline constexpr double kG0_m_s2 = 9.80665;             // standard gravity
 inline constexpr double kGammaMarsAir = 1.35;           // ratio of specific heats
 inline constexpr double kMolarGas_J_molK = 8.3144598;   // R_a
 inline constexpr double kMolarMassMars_kg_mol = 0.04334;// M_a
+inline constexpr double kGasConstantMars_J_kgK = kMolarGas_J_molK / kMolarMassMars_kg_mol;  // R_a / M_a
 inline constexpr double kAreaMav_m2 = 0.09079;          // 340 mm diameter
 inline constexpr double kMuMoon_m3_s2 = 4.902778e12;
 inline constexpr double kRadiusMoonSite_m = 1731.1e3;

@@ -11,6 +11,7 @@
 #include "atmosphere/profile.h"
 #include "sim/model/constants.h"
 #include "sim/model/drag.h"
+#include "sim/model/local_basis.h"
 #include "sim/model/vec3.h"
 
 namespace marsim {
@@ -205,11 +206,11 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Input
       const Vec3<S> zb = cross(xb, yb);
       u = xb * S(th.u1) + yb * S(th.u2) - zb * S(th.u3);
     } else {
-      // NED at the vehicle: north, east, up from r.
-      const S rho_xy = sqrt(r.x * r.x + r.y * r.y);
-      const Vec3<S> up = r / r_norm;
-      const Vec3<S> east{-r.y / rho_xy, r.x / rho_xy, S(0)};
-      const Vec3<S> north = cross(up, east);
+      // North, east, up at the vehicle, from r.
+      const LocalBasis<S> nev = local_basis(r, r_norm);
+      const Vec3<S>& north = nev.north;
+      const Vec3<S>& east = nev.east;
+      const Vec3<S>& up = nev.up;
       if (cmd.turning) {
         using std::cos;
         using std::sin;

@@ -11,12 +11,11 @@ State launch_state(const LaunchSite& s, const Planet& p, double mass_kg) {
   const double rad = p.radius_m + s.altitude_km * 1e3;
   const Vec3<double> r{rad * std::cos(d) * std::cos(tau), rad * std::cos(d) * std::sin(tau),
                        rad * std::sin(d)};
-  const Vec3<double> north{-std::sin(d) * std::cos(tau), -std::sin(d) * std::sin(tau), std::cos(d)};
-  const Vec3<double> east{-std::sin(tau), std::cos(tau), 0.0};
+  const LocalBasis<double> b = local_basis_at(d, tau);
   const Vec3<double> down = r * (-1.0 / rad);
   const double v = s.ground_speed_m_s;
-  const Vec3<double> vg = north * (v * std::cos(g) * std::cos(chi)) +
-                          east * (v * std::cos(g) * std::sin(chi)) + down * (-v * std::sin(g));
+  const Vec3<double> vg = b.north * (v * std::cos(g) * std::cos(chi)) +
+                          b.east * (v * std::cos(g) * std::sin(chi)) + down * (-v * std::sin(g));
   const Vec3<double> omega_x_r{-p.omega_rad_s * r.y, p.omega_rad_s * r.x, 0.0};
   const Vec3<double> v0 = vg + omega_x_r;
   return {r.x, r.y, r.z, v0.x, v0.y, v0.z, mass_kg};
@@ -43,9 +42,8 @@ Derived derive(double t, const State& x, const Planet& p, const atmosphere::Prof
   d.inertial_speed_m_s = norm(v);
   d.flight_path_deg = vgn > 0 ? std::asin(std::clamp(dot(r, vg) / (rn * vgn), -1.0, 1.0)) * kRadToDeg : 0.0;
   const double lam = std::atan2(r.y, r.x), del = std::asin(r.z / rn);
-  const Vec3<double> north{-std::sin(del) * std::cos(lam), -std::sin(del) * std::sin(lam), std::cos(del)};
-  const Vec3<double> east{-std::sin(lam), std::cos(lam), 0.0};
-  double chi = std::atan2(dot(vg, east), dot(vg, north)) * kRadToDeg;
+  const LocalBasis<double> b = local_basis_at(del, lam);
+  double chi = std::atan2(dot(vg, b.east), dot(vg, b.north)) * kRadToDeg;
   if (chi < 0) chi += 360.0;
   d.heading_deg = chi;
   d.radial_speed_m_s = dot(v, r) / rn;
