@@ -1,7 +1,7 @@
 // The atmosphere as integrators see it: a vertical profile made of sections,
 // each a polynomial for T(h) and one for ln rho(h) in a scaled altitude, plus
 // the isothermal hydrostatic extension above the top and constant values
-// below the bottom (model.md, Atmosphere). A Taylor integrator expands these
+// below the bottom (docs/model.md, Atmosphere). A Taylor integrator expands these
 // polynomials exactly and ends its steps at the section bounds; Runge-Kutta
 // methods evaluate them pointwise. Builders: the stand-in spline (standin.h)
 // and the least-squares fits of the atmosphere server.

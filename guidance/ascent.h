@@ -1,5 +1,5 @@
 // Closed-loop ascent guidance, the Apollo "linear guidance concept"
-// (../shared/spec/guidance.md): time to go from the rocket equation, radial
+// (docs/guidance.md): time to go from the rocket equation, radial
 // (and out-of-plane) steering with a thrust acceleration linear in time over
 // the mass-depleting vehicle, position control dropped near the end, cut-off
 // commanded inside the last poll. Pure functions; no LCM.
@@ -65,7 +65,7 @@ AscentCommand ascent_poll(const AscentConfig& cfg, const AscentTarget& target, A
                           double v_e_m_s, double mu_m3_s2);
 
 // An inertial direction as pitch above the local horizontal and azimuth from
-// north at position r (the attitude thrust mode of model.md).
+// north at position r (the attitude thrust mode of docs/model.md).
 void direction_to_attitude(const Vec3<double>& r, const Vec3<double>& u, double& pitch_rad,
                            double& azimuth_rad);
 

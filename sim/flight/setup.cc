@@ -79,16 +79,16 @@ StopRequest coast_stop_after(const FlightSetup& setup, double t_burnout) {
 
 Circularisation circularise(const FlightSetup& setup, const State& x) {
   const auto& sc = setup.scenario;
-  const Vec3<double> r{x[0], x[1], x[2]}, v{x[3], x[4], x[5]};
-  const double rn = norm(r);
-  const double v_r = dot(v, r) / rn;
-  const double v_h = norm(v - r * (v_r / rn));
+  const Vec3<double> r_I{x[0], x[1], x[2]}, v_I{x[3], x[4], x[5]};
+  const double rn = norm(r_I);
+  const double v_r = dot(v_I, r_I) / rn;
+  const double v_h = norm(v_I - r_I * (v_r / rn));
   const double v2 = std::sqrt(sc.planet.mu_m3_s2 / rn);
   Circularisation c;
   if (sc.target.inclination_deg && sc.target.plane_change)
     c.plane_change_deg = *sc.target.inclination_deg - inclination_deg(x);
   const double di = c.plane_change_deg * kDegToRad;
-  // |v_target - v| with v_target horizontal, turned by di from v's plane.
+  // |v_target - v_I| with v_target horizontal, turned by di from v_I's plane.
   c.dv_m_s = std::sqrt(std::max(0.0, v_r * v_r + v_h * v_h + v2 * v2 - 2.0 * v_h * v2 * std::cos(di)));
   c.propellant_kg = x[6] * (1.0 - std::exp(-c.dv_m_s / (kG0_m_s2 * sc.vehicle.isp_s)));
   c.mass_after_kg = x[6] - c.propellant_kg;

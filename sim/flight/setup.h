@@ -1,4 +1,4 @@
-// The phases of an ascent (model.md, Phases): burn, coast, circularisation,
+// The phases of an ascent (docs/model.md, Phases): burn, coast, circularisation,
 // flown with any propagator.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Physical constants of the flight model (../shared/spec/model.md, Constants).
+// Physical constants of the flight model (docs/model.md, Constants).
 // Every value is a default a scenario file may override.
 #pragma once
 

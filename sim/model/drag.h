@@ -1,4 +1,4 @@
-// Drag coefficient C_D(M), piecewise linear in Mach (model.md, Drag).
+// Drag coefficient C_D(M), piecewise linear in Mach (docs/model.md, Drag).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// The 3DOF point-mass flight model (model.md), written once as a template
+// The 3DOF point-mass flight model (docs/model.md), written once as a template
 // over the scalar type: double and float128 for evaluation, taylor::Expr for
 // recording the tape the Taylor integrator expands.
 //
@@ -38,7 +38,7 @@ struct Vehicle {
   double mass_flow_kg_s() const { return thrust_N / (kG0_m_s2 * isp_s); }
 };
 
-// How the thrust is pointed (model.md, Frames).
+// How the thrust is pointed (docs/model.md, Frames).
 enum class ThrustMode {
   kGimbal,    // eps_T, psi_T relative to the trajectory frame B of V_G
   kAttitude,  // pitch above the local horizontal, azimuth from north
@@ -157,21 +157,21 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Input
                           const S& t, const S* x, S* dxdt) {
   using std::sqrt;
   (void)t;  // used by turning attitudes only
-  const Vec3<S> r{x[0], x[1], x[2]};
-  const Vec3<S> v{x[3], x[4], x[5]};
+  const Vec3<S> r_I{x[0], x[1], x[2]};
+  const Vec3<S> v_I{x[3], x[4], x[5]};
   const S m = x[6];
 
-  const S r2 = dot(r, r);
+  const S r2 = dot(r_I, r_I);
   const S r_norm = sqrt(r2);
   const S mu_over_r3 = S(fm.planet.mu_m3_s2) / (r2 * r_norm);
-  Vec3<S> a = r * (-mu_over_r3);
+  Vec3<S> a_I = r_I * (-mu_over_r3);
 
-  // Ground-relative velocity V_G = v - Omega x r, Omega = (0, 0, w).
+  // Ground-relative velocity V_G = v_I - Omega x r_I, Omega = (0, 0, w).
   const S w(fm.planet.omega_rad_s);
-  const Vec3<S> vg{v.x + w * r.y, v.y - w * r.x, v.z};
-  const S vg2 = dot(vg, vg);
+  const Vec3<S> vg_I{v_I.x + w * r_I.y, v_I.y - w * r_I.x, v_I.z};
+  const S vg2 = dot(vg_I, vg_I);
 
-  Observables<S> obs{r_norm - S(fm.planet.radius_m), S(0), dot(r, v), S(0)};
+  Observables<S> obs{r_norm - S(fm.planet.radius_m), S(0), dot(r_I, v_I), S(0)};
   // The atmosphere acts on the flight only through drag.
   const bool with_drag = fm.atmosphere != nullptr && fm.vehicle.drag;
   const bool need_vg_norm = with_drag || (cmd.engine_on && cmd.mode == ThrustMode::kGimbal);
@@ -188,7 +188,7 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Input
     const S cd = S(cd_coeffs.c0) + S(cd_coeffs.c1) * obs.mach;
     // D/m x_B = 0.5 rho S C_D |V_G| V_G / m
     const S k = S(-0.5 * fm.vehicle.reference_area_m2) * rho * cd * vg_norm / m;
-    a = a + vg * k;
+    a_I = a_I + vg_I * k;
     obs.drag_accel = -k * vg_norm;
   }
 
@@ -196,18 +196,18 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Input
   if (cmd.engine_on) {
     const auto& th = in.thrust();
     const S accel = S(th.thrust_N) / m;
-    Vec3<S> u;
+    Vec3<S> u_I;
     if (cmd.mode == ThrustMode::kGimbal) {
-      // x_B = V_G/|V_G|, y_B = (V_G x r)/|V_G x r|, z_B = x_B x y_B.
-      const Vec3<S> n = cross(vg, r);
-      const S n_norm = sqrt(dot(n, n));
-      const Vec3<S> xb = vg / vg_norm;
-      const Vec3<S> yb = n / n_norm;
-      const Vec3<S> zb = cross(xb, yb);
-      u = xb * S(th.u1) + yb * S(th.u2) - zb * S(th.u3);
+      // x_B = V_G/|V_G|, y_B = (V_G x r_I)/|V_G x r_I|, z_B = x_B x y_B.
+      const Vec3<S> n_I = cross(vg_I, r_I);
+      const S n_norm = sqrt(dot(n_I, n_I));
+      const Vec3<S> x_B = vg_I / vg_norm;
+      const Vec3<S> y_B = n_I / n_norm;
+      const Vec3<S> z_B = cross(x_B, y_B);
+      u_I = x_B * S(th.u1) + y_B * S(th.u2) - z_B * S(th.u3);
     } else {
-      // North, east, up at the vehicle, from r.
-      const LocalBasis<S> nev = local_basis(r, r_norm);
+      // North, east, up at the vehicle, from r_I.
+      const LocalBasis<S> nev = local_basis(r_I, r_norm);
       const Vec3<S>& north = nev.north;
       const Vec3<S>& east = nev.east;
       const Vec3<S>& up = nev.up;
@@ -218,21 +218,21 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Input
         const S pitch = S(th.p0) + d * (S(th.p1) + S(th.p2) * d);
         const S az = S(th.a0) + d * (S(th.a1) + S(th.a2) * d);
         const S cp = cos(pitch);
-        u = north * (cp * cos(az)) + east * (cp * sin(az)) + up * sin(pitch);
+        u_I = north * (cp * cos(az)) + east * (cp * sin(az)) + up * sin(pitch);
       } else {
-        u = north * S(th.u1) + east * S(th.u2) + up * S(th.u3);
+        u_I = north * S(th.u1) + east * S(th.u2) + up * S(th.u3);
       }
     }
-    a = a + u * accel;
+    a_I = a_I + u_I * accel;
     mdot = -S(th.mdot_kg_s);
   }
 
-  dxdt[0] = v.x;
-  dxdt[1] = v.y;
-  dxdt[2] = v.z;
-  dxdt[3] = a.x;
-  dxdt[4] = a.y;
-  dxdt[5] = a.z;
+  dxdt[0] = v_I.x;
+  dxdt[1] = v_I.y;
+  dxdt[2] = v_I.z;
+  dxdt[3] = a_I.x;
+  dxdt[4] = a_I.y;
+  dxdt[5] = a_I.z;
   dxdt[6] = mdot;
   return obs;
 }

@@ -26,29 +26,29 @@ Vec3<double> ground_velocity(const State& x, const Planet& p) {
 }
 
 Derived derive(double t, const State& x, const Planet& p, const atmosphere::Profile* atm) {
-  const Vec3<double> r{x[0], x[1], x[2]}, v{x[3], x[4], x[5]};
-  const double rn = norm(r);
-  const Vec3<double> vg = ground_velocity(x, p);
-  const double vgn = norm(vg);
+  const Vec3<double> r_I{x[0], x[1], x[2]}, v_I{x[3], x[4], x[5]};
+  const double rn = norm(r_I);
+  const Vec3<double> vg_I = ground_velocity(x, p);
+  const double vgn = norm(vg_I);
   Derived d{};
   d.altitude_km = (rn - p.radius_m) * 1e-3;
-  d.latitude_deg = std::asin(r.z / rn) * kRadToDeg;
+  d.latitude_deg = std::asin(r_I.z / rn) * kRadToDeg;
   // Rotating frame: (x_R, y_R) = Tz(Omega t)(x, y).
   const double th = p.omega_rad_s * t;
-  const double xr = std::cos(th) * r.x + std::sin(th) * r.y;
-  const double yr = -std::sin(th) * r.x + std::cos(th) * r.y;
+  const double xr = std::cos(th) * r_I.x + std::sin(th) * r_I.y;
+  const double yr = -std::sin(th) * r_I.x + std::cos(th) * r_I.y;
   d.longitude_deg = std::atan2(yr, xr) * kRadToDeg;
   d.ground_speed_m_s = vgn;
-  d.inertial_speed_m_s = norm(v);
-  d.flight_path_deg = vgn > 0 ? std::asin(std::clamp(dot(r, vg) / (rn * vgn), -1.0, 1.0)) * kRadToDeg : 0.0;
-  const double lam = std::atan2(r.y, r.x), del = std::asin(r.z / rn);
+  d.inertial_speed_m_s = norm(v_I);
+  d.flight_path_deg = vgn > 0 ? std::asin(std::clamp(dot(r_I, vg_I) / (rn * vgn), -1.0, 1.0)) * kRadToDeg : 0.0;
+  const double lam = std::atan2(r_I.y, r_I.x), del = std::asin(r_I.z / rn);
   const LocalBasis<double> b = local_basis_at(del, lam);
-  double chi = std::atan2(dot(vg, b.east), dot(vg, b.north)) * kRadToDeg;
+  double chi = std::atan2(dot(vg_I, b.east), dot(vg_I, b.north)) * kRadToDeg;
   if (chi < 0) chi += 360.0;
   d.heading_deg = chi;
-  d.radial_speed_m_s = dot(v, r) / rn;
-  const Vec3<double> vh = v - r * (d.radial_speed_m_s / rn);
-  d.horizontal_speed_m_s = norm(vh);
+  d.radial_speed_m_s = dot(v_I, r_I) / rn;
+  const Vec3<double> vh_I = v_I - r_I * (d.radial_speed_m_s / rn);
+  d.horizontal_speed_m_s = norm(vh_I);
   if (atm) {
     double temp, rho;
     atm->eval(rn - p.radius_m, temp, rho);

@@ -1,4 +1,4 @@
-// Launch conversion and derived outputs (model.md, Launch conditions and
+// Launch conversion and derived outputs (docs/model.md, Launch conditions and
 // Derived outputs). Pure functions on double states.
 #pragma once
 
@@ -7,7 +7,7 @@
 
 namespace marsim {
 
-// Launch conditions (model.md, Launch conditions).
+// Launch conditions (docs/model.md, Launch conditions).
 struct LaunchSite {
   double latitude_deg = 0.0;
   double longitude_deg = 0.0;  // rotating frame

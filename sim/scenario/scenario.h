@@ -66,7 +66,7 @@ struct ProfilePoint {
 };
 
 // [guidance]: how the thrust is pointed and when the engine stops
-// (../shared/spec/guidance.md).
+// (docs/guidance.md).
 struct GuidanceSpec {
   GuidanceMode mode = GuidanceMode::kFixed;
   std::vector<ProfilePoint> profile;  // kProfile: increasing times
@@ -81,7 +81,7 @@ struct GuidanceSpec {
   double vertical_rise_speed_m_s = 12.19;
   double period_s = 2.0;              // the poll period
   // The vehicle turns to a commanded attitude with constant angular
-  // acceleration over the poll (guidance.md, 7); off: it points at once.
+  // acceleration over the poll (docs/guidance.md, Attitude dynamics); off: it points at once.
   bool attitude_dynamics = false;
 };
 

@@ -1,7 +1,8 @@
-// A Taylor integrator for any system recorded on a tape (heyoka style:
-// step() returns the step taken and the order used). The flight model's
-// propagator (sim/tsi_propagator.h) adds regimes and events on top of the
-// same pieces.
+// A Taylor integrator for any system recorded on a tape: step() takes one
+// step and returns its size and the order used (there are no events here,
+// so unlike heyoka's step() there is no outcome to report). The flight
+// model's propagator (sim/propagators/tsi_propagator.h) adds regimes and
+// events on top of the same pieces.
 #pragma once
 
 #include <vector>

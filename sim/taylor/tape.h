@@ -48,10 +48,6 @@ enum class Op : std::uint8_t {
   kPDiv,   // b / a, b a constant series
 };
 
-// Whether the op's result has all coefficients of order >= 1 zero when its
-// arguments do: everything but the time variable and state variables.
-inline bool is_leaf_constant(Op op) { return op == Op::kConst || op == Op::kParam; }
-
 template <class S>
 struct Node {
   Op op;

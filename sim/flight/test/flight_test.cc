@@ -58,7 +58,7 @@ TEST(KeplerCoast, TsiConservesEnergyAndAngularMomentumOverTenOrbits) {
 
 TEST(Drag, CoefficientThroughTheKnotsOfTheSpec) {
   // (M, C_D) = (0, 0.2), (0.5, 0.2), (1.0, 0.4), (1.3, 0.57), (2.5, 0.4),
-  // (4.0, 0.3), constant beyond (model.md).
+  // (4.0, 0.3), constant beyond (docs/model.md).
   const DragTable d;
   const double knots[][2] = {{0, 0.2}, {0.5, 0.2}, {1.0, 0.4}, {1.3, 0.57}, {2.5, 0.4}, {4.0, 0.3}};
   for (const auto& k : knots) EXPECT_NEAR(d.eval(k[0]), k[1], 1e-15) << k[0];
@@ -116,7 +116,7 @@ TEST(Thrust, GimbalAnglesPointAsTheSpecSays) {
 
 TEST(Thrust, TurningAttitudeReachesTheCommandAtTheFrameEnd) {
   // Constant angular acceleration from pitch 90 deg at rest to 80 deg in
-  // dt = 2 s: alpha = 2 (theta_cmd - theta)/dt^2 (guidance.md, 7).
+  // dt = 2 s: alpha = 2 (theta_cmd - theta)/dt^2 (docs/guidance.md, Attitude dynamics).
   FlightModel fm;
   fm.planet.omega_rad_s = 0;
   fm.planet.mu_m3_s2 = 0;
