@@ -38,3 +38,5 @@ add_subdirectory(guidance)
 add_subdirectory(logger)
 add_subdirectory(bench)
 add_subdirectory(tests)
+# Python types and log reader (docs/python.md).
+add_subdirectory(python)

@@ -8,6 +8,8 @@ build="${1:-$here/build}"
 packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
           libboost-program-options-dev libgtest-dev libbenchmark-dev iproute2 bc procps
           util-linux)
+# Python log reader (python/marsim_log.py).
+packages+=(python3-numpy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
