@@ -5,7 +5,7 @@
 #
 #   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--rate R]
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
-#                  [--period S] [--drop-rate P]
+#                  [--period S] [--drop-rate P] [--view] [--view-port P]
 #
 # By default the processes run in a private network namespace with its own
 # loopback multicast route: no setup, and no traffic leaves the machine.
@@ -21,6 +21,7 @@ fi
 
 scenario="$here/scenarios/mars_woolley.ini"
 out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2
+view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
 while [ $# -gt 0 ]; do
@@ -34,6 +35,8 @@ while [ $# -gt 0 ]; do
     --set) sets+=(--set "$2"); shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
     --drop-rate) drop="$2"; shift 2 ;;
+    --view) view=1; shift ;;
+    --view-port) view=1; view_port="$2"; shift 2 ;;
     -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
@@ -65,6 +68,9 @@ if [ -z "$url" ] && [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
     echo "run.sh: cannot make a private network namespace here (${ns[*]} is not permitted);" >&2
     echo "        run as root, or pass --lcm-url URL to run on a network with a multicast route" >&2
     exit 2
+  fi
+  if [ -n "$view" ]; then  # serve the page out here, relayed from inside the namespace
+    source "$here/view/run_view.sh"; view_outer "$view_port" env MARSIM_IN_NETNS=1 BUILD_DIR="$build" "${ns[@]}" -- "$0" "${args[@]}"; exit $?
   fi
   exec env MARSIM_IN_NETNS=1 BUILD_DIR="$build" "${ns[@]}" -- "$0" "${args[@]}"
 fi
@@ -107,6 +113,8 @@ start() {  # start NAME CMD...: runs CMD, its exit code lands in $status_dir/NAM
   pids+=($!)
   names+=("$n")
 }
+# The live view (--view, or relaying for the run.sh outside this namespace).
+if [ -n "$view" ] || [ -n "${MARSIM_VIEW_SOCKET:-}" ]; then source "$here/view/run_view.sh"; view_inner "$url" "$view_port" || exit 1; fi
 start logger "$build/logger/marsim-logger" --out "$out" "${common[@]}" --seed 4
 start atmosphere "$build/atmosphere/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
 start guidance "$build/guidance/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
@@ -152,3 +160,4 @@ print(f"  circularisation dV {c['dv']:.4f} m/s, propellant {c['propellant']:.4f}
 PY
 fi
 echo "outputs: $out/run.lcmlog $out/trajectory.csv $out/summary.json"
+if [ -n "${view_pid:-}${view_relay_pid:-}" ]; then view_finish; fi

@@ -8,8 +8,9 @@ build="${1:-$here/build}"
 packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
           libboost-program-options-dev libgtest-dev libbenchmark-dev iproute2 bc procps
           util-linux)
-# Python log reader (python/marsim_log.py).
-packages+=(python3-numpy)
+# Python log reader (python/marsim_log.py); the live view's browser test (Chromium).
+packages+=(python3-numpy chromium)
+command -v npm >/dev/null || packages+=(npm)  # three.js for the live view (below)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -22,5 +23,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
+# The live view's JavaScript: three.js (MIT) from the npm registry into view/node_modules.
+if [ ! -f "$here/view/node_modules/three/package.json" ]; then
+  (cd "$here/view" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+fi
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$(nproc)"

@@ -1,0 +1,325 @@
+// marsim view: Mars and the trajectory in 3D from the integrator's Taylor
+// telemetry (dense output: each step's polynomials at several points), with
+// live plots, the phase and the events. Data: server-sent events from
+// marsim-view (/events), each a JSON array of items (run, tick, step,
+// command, event, summary, abort).
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { Line2 } from 'three/addons/lines/Line2.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
+
+const BURN = new THREE.Color(0x00e5ff), COAST = new THREE.Color(0xffd400);
+const $ = (id) => document.getElementById(id);
+
+// ------------------------------------------------------------------ state
+let run = null;
+function newRun(id, source) {
+  run = { id, source, R: 3396.0, steps: new Map(), ticks: [], commands: [], events: [],
+          cutoffT: null, final: false, summary: null, abort: null, dirty: true };
+  $('runid').textContent = id === null ? '' : `run ${id}`;
+  $('source').textContent = source || '';
+  $('eventlist').innerHTML = '';
+}
+newRun(null, '');
+
+// What the browser test (tests/view_browser.sh) reads.
+window.marsimView = { items: 0, ticks: 0, steps: 0, points: 0, events: 0, drawnPoints: 0, final: false,
+                      renders: 0, webgl: false };
+
+function handle(it) {
+  switch (it.type) {
+    case 'run': newRun(it.run_id, it.source); break;
+    case 'tick':
+      run.ticks.push(it);
+      if (it.frame === 0 && it.alt_km !== undefined) run.R = Math.hypot(...it.r) / 1000 - it.alt_km;
+      if (it.final) run.final = true;
+      if (it.phase >= 1 && run.cutoffT === null) run.cutoffT = it.t;  // refined by the cut-off event
+      break;
+    case 'step': run.steps.set(it.frame * 100000 + it.index, it); break;
+    case 'command': run.commands.push(it); break;
+    case 'event':
+      run.events.push(it);
+      if ((it.kind === 'cutoff' || it.kind === 'burnout') && (run.cutoffT === null || it.t < run.cutoffT))
+        run.cutoffT = it.t;
+      addEvent(it);
+      break;
+    case 'summary': run.summary = it.summary; break;
+    case 'abort': run.abort = it; break;
+  }
+  run.dirty = true;
+}
+
+function addEvent(e) {
+  const li = document.createElement('li');
+  li.className = e.kind;
+  li.innerHTML = `<span class="t">${e.t.toFixed(3)} s</span><span class="k"></span><span class="d"></span>`;
+  li.querySelector('.k').textContent = e.kind;
+  li.querySelector('.d').textContent = e.detail;
+  $('eventlist').appendChild(li);
+}
+
+function connect() {
+  const es = new EventSource('/events');
+  es.onmessage = (m) => {
+    const items = JSON.parse(m.data);
+    for (const it of items) handle(it);
+    window.marsimView.items += items.length;
+  };
+  es.onerror = () => { $('source').textContent = 'connection lost; retrying'; };
+}
+
+// ------------------------------------------------------------------ scene
+const holder = $('scene');
+const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+window.marsimView.webgl = !!renderer.getContext();
+renderer.setPixelRatio(window.devicePixelRatio);
+holder.appendChild(renderer.domElement);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0x05070d);
+const camera = new THREE.PerspectiveCamera(40, 1, 5, 1e6);
+camera.up.set(0, 0, 1);  // frame I's z axis (Mars's spin axis) up
+camera.position.set(9000, 3000, 4000);
+const controls = new OrbitControls(camera, renderer.domElement);
+let autoFrame = true;
+controls.addEventListener('start', () => { autoFrame = false; });
+$('reframe').onclick = () => { autoFrame = true; run.dirty = true; };
+$('exag').onchange = () => { run.dirty = true; autoFrame = true; };
+
+scene.add(new THREE.AmbientLight(0xffffff, 0.55));
+const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+scene.add(sun);
+
+let mars = null, grid = null;
+function buildMars(R) {
+  if (mars) { scene.remove(mars); scene.remove(grid); }
+  mars = new THREE.Mesh(new THREE.SphereGeometry(R, 128, 96),
+                        new THREE.MeshStandardMaterial({ color: 0xa4492a, roughness: 0.95 }));
+  mars.rotation.x = Math.PI / 2;  // sphere poles on z
+  scene.add(mars);
+  // Latitude and longitude lines every 15 deg, just above the surface.
+  const v = [], r = R * 1.0015;
+  for (let lat = -75; lat <= 75; lat += 15)
+    for (let lon = 0; lon < 360; lon += 3) {
+      for (const l of [lon, lon + 3]) {
+        const a = lat * Math.PI / 180, b = l * Math.PI / 180;
+        v.push(r * Math.cos(a) * Math.cos(b), r * Math.cos(a) * Math.sin(b), r * Math.sin(a));
+      }
+    }
+  for (let lon = 0; lon < 360; lon += 15)
+    for (let lat = -90; lat < 90; lat += 3) {
+      for (const l of [lat, lat + 3]) {
+        const a = l * Math.PI / 180, b = lon * Math.PI / 180;
+        v.push(r * Math.cos(a) * Math.cos(b), r * Math.cos(a) * Math.sin(b), r * Math.sin(a));
+      }
+    }
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(v, 3));
+  grid = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: 0xd27a4f, transparent: true, opacity: 0.35 }));
+  scene.add(grid);
+}
+let builtR = null;
+
+const pathMat = new LineMaterial({ linewidth: 3.5, vertexColors: true, worldUnits: false });
+let path = null;
+const craft = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 12), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+craft.visible = false;
+scene.add(craft);
+const site = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 12), new THREE.MeshBasicMaterial({ color: 0xff5050 }));
+site.visible = false;
+scene.add(site);
+
+function display(x, y, z, k, R) {  // km, altitude magnified k times
+  const r = Math.hypot(x, y, z) / 1000;
+  const f = (R + k * (r - R)) / r / 1000;
+  return [x * f, y * f, z * f];
+}
+
+function sortedSteps() {
+  return [...run.steps.values()].sort((a, b) => a.t0 - b.t0);
+}
+
+function rebuildPath() {
+  const k = Number($('exag').value), R = run.R;
+  const pos = [], col = [];
+  for (const s of sortedSteps()) {
+    for (const p of s.pts) {
+      const d = display(p[1], p[2], p[3], k, R);
+      pos.push(d[0], d[1], d[2]);
+      const c = run.cutoffT !== null && p[0] > run.cutoffT + 1e-9 ? COAST : BURN;
+      col.push(c.r, c.g, c.b);
+    }
+  }
+  window.marsimView.drawnPoints = pos.length / 3;
+  if (path) { scene.remove(path); path.geometry.dispose(); path = null; }
+  if (pos.length >= 6) {
+    const g = new LineGeometry();
+    g.setPositions(pos);
+    g.setColors(col);
+    path = new Line2(g, pathMat);
+    path.computeLineDistances();
+    scene.add(path);
+    const n = pos.length;
+    craft.position.set(pos[n - 3], pos[n - 2], pos[n - 1]);
+    site.position.set(pos[0], pos[1], pos[2]);
+    craft.visible = site.visible = true;
+    if (autoFrame) frame(pos);
+  }
+}
+
+function frame(pos) {
+  const n = pos.length / 3;
+  const c = new THREE.Vector3();
+  for (let i = 0; i < n; i++) c.add(new THREE.Vector3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
+  c.divideScalar(n);
+  let ext = 0;
+  for (let i = 0; i < n; i++) ext = Math.max(ext, c.distanceTo(new THREE.Vector3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])));
+  const first = new THREE.Vector3(pos[0], pos[1], pos[2]), last = new THREE.Vector3(pos[3 * n - 3], pos[3 * n - 2], pos[3 * n - 1]);
+  let normal = new THREE.Vector3().crossVectors(first, last);
+  if (normal.length() < 1e-6 * first.length() * last.length()) normal.crossVectors(first, new THREE.Vector3(0, 0, 1));
+  normal.normalize();
+  const out = c.clone().normalize();
+  // From above the path and off its plane, so that height above the ground shows.
+  const a = 50 * Math.PI / 180;
+  const dir = out.clone().multiplyScalar(Math.cos(a)).addScaledVector(normal, Math.sin(a)).normalize();
+  const d = Math.max(ext * 3.4, 900);
+  controls.target.copy(c);
+  camera.position.copy(c).addScaledVector(dir, d);
+  controls.update();
+}
+
+function resize() {
+  const w = holder.clientWidth, h = holder.clientHeight;
+  renderer.setSize(w, h);
+  camera.aspect = w / h;
+  camera.updateProjectionMatrix();
+  pathMat.resolution.set(w, h);
+  run.dirty = true;
+}
+window.addEventListener('resize', resize);
+
+// ------------------------------------------------------------------ plots
+function drawPlot(id, title, unit, series, tmax) {
+  const cv = $(id), dpr = window.devicePixelRatio || 1;
+  const W = cv.clientWidth, H = cv.clientHeight;
+  if (cv.width !== W * dpr) { cv.width = W * dpr; cv.height = H * dpr; }
+  const g = cv.getContext('2d');
+  g.setTransform(dpr, 0, 0, dpr, 0, 0);
+  g.clearRect(0, 0, W, H);
+  g.fillStyle = '#0e1420'; g.fillRect(0, 0, W, H);
+  const L = 52, Rr = 8, T = 18, B = 20, w = W - L - Rr, h = H - T - B;
+  let lo = Infinity, hi = -Infinity;
+  for (const s of series) for (const y of s.ys) { if (y < lo) lo = y; if (y > hi) hi = y; }
+  g.fillStyle = '#c8d0de'; g.font = '12px system-ui, sans-serif';
+  const head = `${title} [${unit}]`;
+  g.fillText(head, L, 12);
+  let lx = L + g.measureText(head).width + 16;
+  if (!(hi >= lo)) { g.fillStyle = '#5d6a80'; g.fillText('no data yet', L + 8, T + h / 2); return; }
+  if (hi - lo < 1e-9 * Math.max(1, Math.abs(hi))) { lo -= 1; hi += 1; }
+  const pad = 0.06 * (hi - lo); lo -= pad; hi += pad;
+  const X = (t) => L + w * t / tmax, Y = (y) => T + h * (1 - (y - lo) / (hi - lo));
+  // Axes and ticks.
+  g.strokeStyle = '#2a3346'; g.lineWidth = 1;
+  g.strokeRect(L, T, w, h);
+  g.fillStyle = '#7c889e'; g.font = '10px system-ui, sans-serif';
+  const step = niceStep((hi - lo) / 4);
+  for (let y = Math.ceil(lo / step) * step; y <= hi; y += step) {
+    g.beginPath(); g.moveTo(L, Y(y)); g.lineTo(L + w, Y(y)); g.stroke();
+    const txt = Math.abs(y) < 1e-12 ? '0' : (Math.abs(step) < 1 ? y.toFixed(Math.ceil(-Math.log10(step))) : y.toFixed(0));
+    g.fillText(txt, L - 4 - g.measureText(txt).width, Y(y) + 3);
+  }
+  const ts = niceStep(tmax / 5);
+  for (let t = 0; t <= tmax * 0.93; t += ts) g.fillText(`${t.toFixed(0)}`, X(t) - 6, T + h + 12);
+  g.fillText('t [s]', L + w - 22, T + h + 12);
+  // Series.
+  for (const s of series) {
+    g.strokeStyle = s.color; g.lineWidth = 1.6; g.beginPath();
+    for (let i = 0; i < s.xs.length; i++) {
+      const px = X(s.xs[i]), py = Y(s.ys[i]);
+      if (i === 0) g.moveTo(px, py); else g.lineTo(px, py);
+    }
+    g.stroke();
+    if (series.length > 1) {
+      g.fillStyle = s.color; g.fillText(s.label, lx, 12); lx += g.measureText(s.label).width + 12;
+    }
+  }
+}
+function niceStep(x) {
+  const e = Math.pow(10, Math.floor(Math.log10(x))), f = x / e;
+  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * e;
+}
+
+function drawPlots() {
+  const steps = sortedSteps();
+  const td = [], alt = [], vi = [], m = [];
+  for (const s of steps) for (const p of s.pts) {
+    td.push(p[0]);
+    alt.push(Math.hypot(p[1], p[2], p[3]) / 1000 - run.R);
+    vi.push(Math.hypot(p[4], p[5], p[6]));
+    m.push(p[7]);
+  }
+  const ticks = [...run.ticks].sort((a, b) => a.t - b.t);
+  const tt = ticks.map((x) => x.t);
+  const tmax = Math.max(10, ...(td.length ? [td[td.length - 1]] : []), ...(tt.length ? [tt[tt.length - 1]] : []));
+  drawPlot('p_alt', 'altitude (dense output)', 'km', [{ label: 'h', color: '#00e5ff', xs: td, ys: alt }], tmax);
+  drawPlot('p_speed', 'speed', 'm/s', [
+    { label: 'inertial (dense)', color: '#00e5ff', xs: td, ys: vi },
+    { label: 'ground (frames)', color: '#ff9f43', xs: tt, ys: ticks.map((x) => x.vg) }], tmax);
+  drawPlot('p_fpa', 'flight-path angle (frames)', 'deg', [{ label: 'FPA', color: '#a3e635', xs: tt, ys: ticks.map((x) => x.fpa) }], tmax);
+  drawPlot('p_mass', 'mass (dense output)', 'kg', [{ label: 'm', color: '#f472b6', xs: td, ys: m }], tmax);
+  const cmds = [...run.commands].sort((a, b) => a.t - b.t);
+  const deg = 180 / Math.PI, tc = cmds.map((c) => c.t);
+  const attitude = cmds.some((c) => c.mode === 1);
+  drawPlot('p_cmd', attitude ? 'guidance: attitude' : 'guidance: gimbal', 'deg', attitude ? [
+    { label: 'pitch', color: '#60a5fa', xs: tc, ys: cmds.map((c) => c.pitch * deg) },
+    { label: 'azimuth', color: '#facc15', xs: tc, ys: cmds.map((c) => c.azimuth * deg) }] : [
+    { label: 'eps', color: '#60a5fa', xs: tc, ys: cmds.map((c) => c.eps * deg) },
+    { label: 'psi', color: '#facc15', xs: tc, ys: cmds.map((c) => c.psi * deg) }], tmax);
+}
+
+function updateStatus() {
+  const last = run.ticks.reduce((a, b) => (!a || b.frame > a.frame ? b : a), null);
+  const ph = $('phase');
+  if (!last) { ph.textContent = run.id === null ? 'waiting for a run' : 'starting'; ph.className = 'phase'; return; }
+  const name = ['burn', 'coast', 'ended'][last.phase] || '?';
+  ph.textContent = run.abort ? `aborted: ${run.abort.reason}` : run.final ? `${name}, run over` : name;
+  ph.className = 'phase ' + name;
+  $('v_t').textContent = `${last.t.toFixed(2)} s (frame ${last.frame})`;
+  $('v_alt').textContent = `${last.alt_km.toFixed(3)} km`;
+  $('v_vg').textContent = `${last.vg.toFixed(2)} m/s (inertial ${last.vi.toFixed(2)})`;
+  $('v_fpa').textContent = `${last.fpa.toFixed(3)} deg`;
+  $('v_mass').textContent = `${last.mass.toFixed(3)} kg`;
+  const c = run.commands.reduce((a, b) => (!a || b.frame > a.frame ? b : a), null);
+  if (c) {
+    const deg = 180 / Math.PI;
+    $('v_cmd').textContent = !c.engine_on ? 'engine off' : c.mode === 1
+      ? `pitch ${(c.pitch * deg).toFixed(2)} deg, azimuth ${(c.azimuth * deg).toFixed(2)} deg, throttle ${c.throttle.toFixed(2)}`
+      : `eps ${(c.eps * deg).toFixed(3)} deg, psi ${(c.psi * deg).toFixed(3)} deg, throttle ${c.throttle.toFixed(2)}`;
+  }
+}
+
+// ------------------------------------------------------------------ loop
+let lastBuild = 0;
+function tick(now) {
+  requestAnimationFrame(tick);
+  if (run.dirty && now - lastBuild > 150) {
+    lastBuild = now;
+    run.dirty = false;
+    if (builtR !== run.R) { buildMars(run.R); builtR = run.R; }
+    rebuildPath();
+    const s = Math.max(8, camera.position.distanceTo(controls.target) / 250);
+    craft.scale.setScalar(s); site.scale.setScalar(s);
+    drawPlots();
+    updateStatus();
+    const v = window.marsimView;
+    v.ticks = run.ticks.length; v.steps = run.steps.size; v.events = run.events.length; v.final = run.final;
+    v.points = [...run.steps.values()].reduce((a, s) => a + s.pts.length, 0);
+  }
+  sun.position.copy(camera.position).add(new THREE.Vector3(2000, -3000, 6000));
+  controls.update();
+  renderer.render(scene, camera);
+  window.marsimView.renders++;
+}
+resize();
+connect();
+requestAnimationFrame(tick);
