@@ -38,5 +38,6 @@ add_subdirectory(guidance)
 add_subdirectory(logger)
 add_subdirectory(bench)
 add_subdirectory(tests)
-# Python types and log reader (docs/python.md).
+# Python types and log reader (docs/python.md), the live view (docs/view.md).
 add_subdirectory(python)
+add_subdirectory(view)

@@ -2,6 +2,7 @@
 # when the build layout changes. Sourced after lib.sh (which sets $build).
 #   marsim_bin NAME    the path of executable NAME: $MARSIM_BIN_DIR, then
 #                      build/bin, then the per-folder layout of today
+#   marsim_view        marsim-view (as view/run_view.sh finds it)
 #   marsim_python      a python3 that has numpy (Debian's python3-numpy)
 marsim_bin() {
   local d
@@ -12,6 +13,7 @@ marsim_bin() {
   echo "no executable $1 under $build (set MARSIM_BIN_DIR)" >&2
   return 1
 }
+marsim_view() { echo "${MARSIM_VIEW:-$here/view/marsim-view}"; }
 marsim_python() {
   local p
   for p in python3 /usr/bin/python3; do

@@ -76,15 +76,15 @@ view_inner() {
   fi
 }
 
-# view_finish: after the run. On a terminal the page stays up until Ctrl-C;
-# otherwise (scripts, tests) the viewer stops with the run.
+# view_finish: after the run. On a terminal (or with MARSIM_VIEW_HOLD=1) the
+# page stays up until Ctrl-C or TERM; otherwise the viewer stops with the run.
 view_finish() {
   if [ -n "$view_relay_pid" ]; then
     view_stop "$view_relay_pid"
     view_relay_pid=""
   fi
   [ -n "$view_pid" ] || return 0
-  if [ -t 0 ] && [ -t 2 ] && kill -0 "$view_pid" 2>/dev/null; then
+  if { { [ -t 0 ] && [ -t 2 ]; } || [ "${MARSIM_VIEW_HOLD:-}" = 1 ]; } && kill -0 "$view_pid" 2>/dev/null; then
     echo "run.sh: the view stays at $view_url; Ctrl-C stops it" >&2
     trap 'kill "$view_pid" 2>/dev/null || true' INT TERM
     while kill -0 "$view_pid" 2>/dev/null; do sleep 0.2; done

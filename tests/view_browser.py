@@ -1,0 +1,184 @@
+"""The live view in a real headless Chromium: the page loads, receives a run
+as it flies (scripts/run.sh --view), and a screenshot shows the trajectory.
+
+usage: view_browser.py CHROMIUM MARSIM_VIEW OUT_DIR SCREENSHOT -- RUN_COMMAND...
+Exit 0 when every check passes, 1 otherwise."""
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+import urllib.request
+
+import cdp
+import marsim_log
+
+chrome, view_exe, out_dir, shot = sys.argv[1:5]
+run_cmd = sys.argv[sys.argv.index("--") + 1:]
+failures = []
+
+
+def expect(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+
+
+def classify(png, rects):
+    """Pixels of the 3D view by colour: burn (cyan), coast (yellow), Mars (rust)."""
+    w, h, px = cdp.read_png(png)
+    scene_w, (ox0, oy0, ox1, oy1) = rects
+    burn = coast = mars = 0
+    for y in range(h):
+        row = px[y]
+        for x in range(min(w, scene_w)):
+            if ox0 <= x < ox1 and oy0 <= y < oy1:
+                continue  # the text overlay (its legend has both path colours)
+            r, g, b = row[x]
+            if r < 90 and g > 150 and b > 170:
+                burn += 1
+            elif r > 180 and g > 140 and b < 90:
+                coast += 1
+            elif r > 90 and r > 1.5 * g and r > 1.8 * b:
+                mars += 1
+    return burn, coast, mars
+
+
+RECTS = """JSON.stringify([document.getElementById('scene').clientWidth,
+  (() => { const r = document.getElementById('overlay').getBoundingClientRect();
+           return [Math.floor(r.left), Math.floor(r.top), Math.ceil(r.right) + 4, Math.ceil(r.bottom) + 4]; })()])"""
+
+
+def view_state(b):
+    return json.loads(b.eval("JSON.stringify(window.marsimView || null)") or "null")
+
+
+def wait_rendered(b, what):
+    for _ in range(300):
+        s = view_state(b)
+        if s and s["renders"] > 0:
+            return s
+        time.sleep(0.1)
+    sys.exit("the page never rendered (%s)" % what)
+
+
+t_start = time.monotonic()
+b = cdp.Chromium(chrome, 1400, 900)
+run = idle = None
+try:
+    b.call("Target.getTargets", session=False, timeout=30)
+    print("chromium up after %.1f s" % (time.monotonic() - t_start), flush=True)
+    # The control: the same page from a viewer that hears no run (an unused
+    # port) shows Mars and no trajectory. It also warms the browser's cache.
+    url_file = os.path.join(out_dir, "idle.url")
+    idle = subprocess.Popen([view_exe, "--lcm-url", "udpm://239.255.76.67:7699?ttl=0", "--port", "0",
+                             "--url-file", url_file], stdout=subprocess.DEVNULL)
+    for _ in range(200):
+        if os.path.exists(url_file):
+            break
+        time.sleep(0.05)
+    b.open(open(url_file).read().strip())
+    s = wait_rendered(b, "control")
+    expect(bool(s and s["webgl"]), "the page runs with WebGL (%.1f s): %s" % (time.monotonic() - t_start, s))
+    time.sleep(0.5)
+    rects = json.loads(b.eval(RECTS))
+    early = b.screenshot(os.path.join(out_dir, "view_control.png"))
+    early_points = view_state(b)["points"]
+    idle.terminate()
+    idle.wait()
+    idle = None
+
+    env = dict(os.environ, MARSIM_VIEW_HOLD="1")
+    run = subprocess.Popen(run_cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, text=True,
+                           start_new_session=True)
+    url = None
+    lines = []
+    for line in run.stdout:
+        lines.append(line)
+        m = re.search(r"live view at (http://127\.0\.0\.1:\d+/)", line)
+        if m:
+            url = m.group(1)
+            break
+    expect(url is not None, "run.sh --view printed the page's URL: %s" % url)
+    if url is None:
+        sys.exit("".join(lines))
+    # The rest of run.sh's output, in the background.
+    threading.Thread(target=lambda: lines.extend(run.stdout), daemon=True).start()
+
+    b.open(url)
+    wait_rendered(b, url)
+    print("the run's page is up after %.1f s" % (time.monotonic() - t_start), flush=True)
+
+    # Live: the drawn path grows while the run flies.
+    seen = []
+    deadline = time.monotonic() + 45
+    while time.monotonic() < deadline:
+        s = view_state(b)
+        if s and (not seen or s["drawnPoints"] != seen[-1][1]):
+            seen.append((s["final"], s["drawnPoints"]))
+        if s and s["final"] and s["drawnPoints"] == s["points"]:
+            break
+        time.sleep(0.3)
+    growing = [p for f, p in seen if not f and p > 0]
+    expect(len(set(growing)) >= 3, "the path was drawn growing during the run: %s" % [p for _, p in seen][:12])
+    expect(bool(s and s["final"]), "the page saw the final tick")
+
+    # Everything the log holds arrived and is drawn.
+    log = os.path.join(out_dir, "run", "run.lcmlog")
+    for _ in range(50):  # the logger has finished once run.sh printed its outputs
+        if any("outputs:" in l for l in lines):
+            break
+        time.sleep(0.1)
+    count = {}
+    for _, _, ch, _ in marsim_log.events(log):
+        count[ch] = count.get(ch, 0) + 1
+    time.sleep(0.5)
+    s = view_state(b)
+    expect(s["steps"] == count.get("MARSIM_TAYLOR") and s["ticks"] == count.get("MARSIM_TICK")
+           and s["events"] == count.get("MARSIM_EVENT"),
+           "page has %d Taylor steps, %d ticks, %d events; the log %d, %d, %d"
+           % (s["steps"], s["ticks"], s["events"], count.get("MARSIM_TAYLOR"), count.get("MARSIM_TICK"),
+              count.get("MARSIM_EVENT")))
+    expect(s["drawnPoints"] == 9 * s["steps"], "drawn path: %d dense-output points (9 per step)" % s["drawnPoints"])
+    phase = b.eval("document.getElementById('phase').textContent")
+    events = b.eval("document.getElementById('eventlist').children.length")
+    expect("ended" in phase and events == count.get("MARSIM_EVENT"), "phase %r, %s events listed" % (phase, events))
+
+    # Let the last frames render, then the screenshot.
+    r0 = s["renders"]
+    for _ in range(50):
+        if view_state(b)["renders"] >= r0 + 3:
+            break
+        time.sleep(0.1)
+    png = b.screenshot(shot)
+    burn0, coast0, mars0 = classify(early, rects)
+    burn, coast, mars = classify(png, rects)
+    print("pixels without a run: burn %d, coast %d, Mars %d; after the run: burn %d, coast %d, Mars %d (%s)"
+          % (burn0, coast0, mars0, burn, coast, mars, shot), flush=True)
+    expect(early_points == 0 and burn0 + coast0 < 20 and mars0 >= 50000,
+           "the control (a viewer that hears no run) shows Mars and no trajectory")
+    expect(burn >= 30 and coast >= 500, "the screenshot shows the trajectory: burn and coast colours")
+    expect(mars >= 50000, "the screenshot shows Mars")
+
+    # Ctrl-C (here TERM) ends run.sh and its viewer.
+    os.kill(run.pid, signal.SIGTERM)
+    rc = run.wait(15)
+    try:
+        urllib.request.urlopen(url + "status", timeout=2)
+        gone = False
+    except OSError:
+        gone = True
+    expect(rc == 0 and gone, "run.sh --view exits %s when stopped, and its viewer is gone: %s" % (rc, gone))
+    run = None
+    print("".join(l for l in lines if "run.sh" in l or "outputs" in l).rstrip(), flush=True)
+finally:
+    if run is not None and run.poll() is None:
+        os.killpg(run.pid, signal.SIGKILL)
+    if idle is not None:
+        idle.kill()
+    b.close()
+print("browser test: %.1f s" % (time.monotonic() - t_start))
+sys.exit(1 if failures else 0)

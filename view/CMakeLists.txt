@@ -1,0 +1,6 @@
+# The live view (marsim-view, docs/view.md) needs no build; its test runs a
+# flight through scripts/run.sh --view and watches it in headless Chromium.
+add_test(NAME view.browser COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view_browser.sh)
+set_tests_properties(view.browser PROPERTIES
+  ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
+  TIMEOUT 150 LABELS system SKIP_RETURN_CODE 77)
