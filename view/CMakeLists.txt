@@ -4,3 +4,8 @@ add_test(NAME view.browser COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view_browser.
 set_tests_properties(view.browser PROPERTIES
   ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
   TIMEOUT 150 LABELS system SKIP_RETURN_CODE 77)
+# Without a browser: the relay out of a run's namespace and the log replay.
+add_test(NAME view.relay_and_replay COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view_relay.sh)
+set_tests_properties(view.relay_and_replay PROPERTIES
+  ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
+  TIMEOUT 120 LABELS system)
