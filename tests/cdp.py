@@ -79,8 +79,12 @@ class Chromium:
             raise BrowserError("%s: %s" % (expression, r["exceptionDetails"].get("text")))
         return r["result"].get("value")
 
-    def screenshot(self, path):
-        data = base64.b64decode(self.call("Page.captureScreenshot", {"format": "png"})["data"])
+    def screenshot(self, path, clip=None):
+        """A PNG of the page, or of clip = (x, y, width, height) of it."""
+        params = {"format": "png"}
+        if clip:
+            params["clip"] = dict(zip(("x", "y", "width", "height"), clip), scale=1)
+        data = base64.b64decode(self.call("Page.captureScreenshot", params)["data"])
         with open(path, "wb") as f:
             f.write(data)
         return data

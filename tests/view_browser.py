@@ -30,7 +30,7 @@ def expect(ok, what):
 def classify(png, rects):
     """Pixels of the 3D view by colour: burn (cyan), coast (yellow), Mars (rust)."""
     w, h, px = cdp.read_png(png)
-    scene_w, (ox0, oy0, ox1, oy1) = rects
+    scene_w, _, (ox0, oy0, ox1, oy1) = rects
     burn = coast = mars = 0
     for y in range(h):
         row = px[y]
@@ -47,7 +47,7 @@ def classify(png, rects):
     return burn, coast, mars
 
 
-RECTS = """JSON.stringify([document.getElementById('scene').clientWidth,
+RECTS = """JSON.stringify([document.getElementById('scene').clientWidth, document.getElementById('scene').clientHeight,
   (() => { const r = document.getElementById('overlay').getBoundingClientRect();
            return [Math.floor(r.left), Math.floor(r.top), Math.ceil(r.right) + 4, Math.ceil(r.bottom) + 4]; })()])"""
 
@@ -85,15 +85,18 @@ try:
     expect(bool(s and s["webgl"]), "the page runs with WebGL (%.1f s): %s" % (time.monotonic() - t_start, s))
     time.sleep(0.5)
     rects = json.loads(b.eval(RECTS))
-    early = b.screenshot(os.path.join(out_dir, "view_control.png"))
+    scene = (0, 0, rects[0], rects[1])  # the 3D view: the pixels the check counts
+    early = b.screenshot(os.path.join(out_dir, "view_control.png"), scene)
     early_points = view_state(b)["points"]
     idle.terminate()
     idle.wait()
     idle = None
 
-    env = dict(os.environ, MARSIM_VIEW_HOLD="1")
+    # Hold the page after the run, and the run until the page watches it.
+    env = dict(os.environ, MARSIM_VIEW_HOLD="1", MARSIM_VIEW_WAIT="60")
     run = subprocess.Popen(run_cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, text=True,
                            start_new_session=True)
+    control = classify(early, rects)  # while run.sh starts
     url = None
     lines = []
     for line in run.stdout:
@@ -124,7 +127,7 @@ try:
         time.sleep(0.3)
     growing = [p for f, p in seen if not f and p > 0]
     expect(len(set(growing)) >= 3, "the path was drawn growing during the run: %s" % [p for _, p in seen][:12])
-    expect(bool(s and s["final"]), "the page saw the final tick")
+    expect(bool(s and s["final"]), "the page saw the final tick (%.1f s)" % (time.monotonic() - t_start))
 
     # Everything the log holds arrived and is drawn.
     log = os.path.join(out_dir, "run", "run.lcmlog")
@@ -153,9 +156,12 @@ try:
         if view_state(b)["renders"] >= r0 + 3:
             break
         time.sleep(0.1)
-    png = b.screenshot(shot)
-    burn0, coast0, mars0 = classify(early, rects)
+    b.screenshot(shot)  # the whole page, for people
+    png = b.screenshot(os.path.join(out_dir, "view_scene.png"), scene)
+    t_shot = time.monotonic()
+    burn0, coast0, mars0 = control
     burn, coast, mars = classify(png, rects)
+    print("screenshots classified in %.1f s" % (time.monotonic() - t_shot))
     print("pixels without a run: burn %d, coast %d, Mars %d; after the run: burn %d, coast %d, Mars %d (%s)"
           % (burn0, coast0, mars0, burn, coast, mars, shot), flush=True)
     expect(early_points == 0 and burn0 + coast0 < 20 and mars0 >= 50000,

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The live view in a real browser: headless Chromium loads the page of
-# scripts/run.sh --view, watches the Woolley ascent fly at 100x, and its
+# scripts/run.sh --view, watches the Woolley ascent fly at 150x, and its
 # screenshot shows Mars and the trajectory (tests/view_browser.py).
 # Skips (exit 77) only where Chromium is absent or cannot start at all.
 source "$(dirname "$0")/lib.sh"
@@ -18,5 +18,5 @@ fi
 [ -f "$here/view/node_modules/three/package.json" ] || fail "three.js is not installed in view/ (scripts/setup.sh)"
 shot="${MARSIM_VIEW_SCREENSHOT:-$build/view_browser.png}"
 python3 "$here/tests/view_browser.py" "$chrome" "$(marsim_view)" "$tmp" "$shot" -- \
-  "$runsh" "$woolley" --out "$tmp/run" --rate 100 --view || fail "the browser test failed (screenshot: $shot)"
+  "$runsh" "$woolley" --out "$tmp/run" --rate 150 --view || fail "the browser test failed (screenshot: $shot)"
 pass

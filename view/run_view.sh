@@ -25,7 +25,7 @@ view_serve() {
   local port="$1"; shift
   [ -n "$view_dir" ] || view_dir="$(mktemp -d /tmp/marsim-view.XXXXXX)"
   # Not a child of run.sh (whose plain `wait` waits for the run's processes).
-  view_pid=$( ("$view_exe" --port "$port" --url-file "$view_dir/url" "$@" > /dev/null \
+  view_pid=$( ("$view_exe" --port "$port" --url-file "$view_dir/url" --client-file "$view_dir/client" "$@" > /dev/null \
                 2> >(sed 's/^/[view] /' >&2) & echo $!) )
   local i
   for i in $(seq 200); do
@@ -73,6 +73,15 @@ view_inner() {
   else
     view_serve "$port" --lcm-url "$url" || return 1
     pids+=("$view_pid")
+  fi
+  # MARSIM_VIEW_WAIT=S: hold the start until a page watches (at most S s).
+  if [ -n "${MARSIM_VIEW_WAIT:-}" ]; then
+    local d="${view_dir:-$(dirname "${MARSIM_VIEW_SOCKET:-.}")}" i
+    echo "run.sh: waiting up to $MARSIM_VIEW_WAIT s for a browser to open the view" >&2
+    for i in $(seq $(( MARSIM_VIEW_WAIT * 10 ))); do
+      [ -f "$d/client" ] && break
+      sleep 0.1
+    done
   fi
 }
 
