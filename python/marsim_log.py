@@ -172,7 +172,7 @@ def load(path):
             summary = m.summary_json
 
     state_dtype = [("frame", "i8"), ("t_s", "f8"), ("r_I", "f8", 3), ("v_I", "f8", 3)] + \
-        [(f, "f8") for f in _STATE_FIELDS if f != "t_s"] + [("phase", "i1"), ("final", "?")]
+        [(f, "f8") for f in _STATE_FIELDS if f != "t_s"] + [("phase", "i1"), ("is_final", "?")]
     states = np.zeros(len(ticks), dtype=state_dtype)
     for i, t in enumerate(ticks):
         s = t.state
@@ -180,7 +180,7 @@ def load(path):
         row["frame"], row["t_s"], row["r_I"], row["v_I"] = t.frame, s.t_s, s.r_I, s.v_I
         for f in _STATE_FIELDS[1:]:
             row[f] = getattr(s, f)
-        row["phase"], row["final"] = s.phase, is_final(t)
+        row["phase"], row["is_final"] = s.phase, is_final(t)
 
     width = max([len(s.coefficients) for s in steps] or [0])
     taylor = np.zeros(len(steps), dtype=[("frame", "i8"), ("index", "i4"), ("t0_s", "f8"),

@@ -51,7 +51,7 @@ for row, s in zip(rows, run.states):
         print("  frame %s: csv %s, reader %s" % (row["frame"], want, got))
         break
 expect(exact, "every state equals trajectory.csv bit for bit (t, r, v, mass, phase)")
-expect(bool(run.states["final"][-1]) and not run.states["final"][:-1].any(), "only the last tick is final")
+expect(bool(run.states["is_final"][-1]) and not run.states["is_final"][:-1].any(), "only the last tick is final")
 
 # Taylor steps: the same per-order figures, formatted as marsim-log prints them.
 mine = ["t0_s,h_s,order,k,term"]
