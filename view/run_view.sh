@@ -96,7 +96,7 @@ view_finish() {
   if { { [ -t 0 ] && [ -t 2 ]; } || [ "${MARSIM_VIEW_HOLD:-}" = 1 ]; } && kill -0 "$view_pid" 2>/dev/null; then
     echo "run.sh: the view stays at $view_url; Ctrl-C stops it" >&2
     trap 'kill "$view_pid" 2>/dev/null || true' INT TERM
-    while kill -0 "$view_pid" 2>/dev/null; do sleep 0.2; done
+    while view_alive "$view_pid"; do sleep 0.2 || true; done  # Ctrl-C ends the sleep too
     trap - INT TERM
   fi
   view_stop "$view_pid"
@@ -104,9 +104,12 @@ view_finish() {
   rm -rf "$view_dir"
 }
 
+view_alive() {  # view_alive PID: running (not gone, nor a zombie left to init to reap)
+  kill -0 "$1" 2>/dev/null && [ "$(ps -o stat= -p "$1" 2>/dev/null | cut -c1)" != Z ]
+}
 view_stop() {  # view_stop PID: stops a viewer or relay and waits until it is gone
   kill "$1" 2>/dev/null || return 0
   local i
-  for i in $(seq 50); do kill -0 "$1" 2>/dev/null || return 0; sleep 0.05; done
+  for i in $(seq 50); do view_alive "$1" || return 0; sleep 0.05; done
   kill -9 "$1" 2>/dev/null || true
 }
