@@ -93,8 +93,10 @@ scene.add(sun);
 let mars = null, grid = null;
 function buildMars(R) {
   if (mars) { scene.remove(mars); scene.remove(grid); }
+  // The body from its reference radius: the Moon (lunar scenarios) grey, else Mars.
+  const moon = Math.abs(R - 1737.4) < 50;
   mars = new THREE.Mesh(new THREE.SphereGeometry(R, 128, 96),
-                        new THREE.MeshStandardMaterial({ color: 0xa4492a, roughness: 0.95 }));
+                        new THREE.MeshStandardMaterial({ color: moon ? 0x8c8a86 : 0xa4492a, roughness: 0.95 }));
   mars.rotation.x = Math.PI / 2;  // sphere poles on z
   scene.add(mars);
   // Latitude and longitude lines every 15 deg, just above the surface.
@@ -115,7 +117,7 @@ function buildMars(R) {
     }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(v, 3));
-  grid = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: 0xd27a4f, transparent: true, opacity: 0.35 }));
+  grid = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: moon ? 0xc8c8c8 : 0xd27a4f, transparent: true, opacity: 0.35 }));
   scene.add(grid);
 }
 let builtR = null;
