@@ -17,6 +17,7 @@
 #include "sim/propagators/rk_propagator.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
+#include "sim/flight/console.h"
 #include "sim/flight/summary.h"
 #include "sim/workshop/workshop.h"
 
@@ -27,64 +28,6 @@ namespace {
 
 constexpr int kExitConfig = 2;
 constexpr int kExitFailure = 1;
-
-void print_point(const char* label, const PhaseEnd<double>& p, const FlightSetup& s) {
-  const Derived d = derive(p.t, p.x, s.scenario.planet, s.model.atmosphere);
-  std::printf("  %-10s t = %10.3f s  h = %9.3f km  V = %8.2f m/s  FPA = %8.4f deg  m = %8.3f kg  (%s)\n",
-              label, p.t, d.altitude_km, d.inertial_speed_m_s, d.flight_path_deg, p.x[6],
-              to_string(p.reason));
-}
-
-void print_summary(const FlightSetup& s, const RunResult& r) {
-  const auto& f = r.flight;
-  std::printf("%s: %s, tolerance %g\n", s.scenario.name.c_str(), r.method.c_str(), r.tolerance);
-  print_point("burn-out", f.burnout, s);
-  print_point(s.scenario.coast.until == CoastUntil::kApoapsis ? "apoapsis" : "coast end",
-              f.coast_end, s);
-  std::printf("  ascent propellant %.4f kg; circularisation dV %.4f m/s (plane change %.4f deg), "
-              "propellant %.4f kg\n",
-              s.scenario.vehicle.mass_kg - f.burnout.x[6], f.circularisation.dv_m_s,
-              f.circularisation.plane_change_deg, f.circularisation.propellant_kg);
-  std::printf("  steps %ld, rejected %ld, rhs evaluations %ld, event-ended steps %ld, wall %.6f s\n",
-              f.stats.steps, f.stats.rejected, f.stats.rhs_evals, f.stats.event_steps, r.wall_s);
-}
-
-void print_compare(const RunResult& a, const RunResult& b) {
-  std::printf("comparison %s vs %s (thesis 6.3.6): difference a-b and quotient a/b\n",
-              a.method.c_str(), b.method.c_str());
-  const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "m"};
-  for (int which = 0; which < 2; ++which) {
-    const auto& pa = which == 0 ? a.flight.burnout : a.flight.coast_end;
-    const auto& pb = which == 0 ? b.flight.burnout : b.flight.coast_end;
-    std::printf("  %s (t %.9f vs %.9f s)\n", which == 0 ? "burn-out" : "coast end", pa.t, pb.t);
-    for (int i = 0; i < kStateSize; ++i)
-      std::printf("    %-2s %24.16e %24.16e  diff %11.3e  quotient %.16f\n", names[i], pa.x[i],
-                  pb.x[i], pa.x[i] - pb.x[i], pb.x[i] != 0 ? pa.x[i] / pb.x[i] : NAN);
-  }
-}
-
-void print_validation(const FlightSetup& s, const SolveResult& sol) {
-  const auto& rep = s.scenario.reported;
-  const auto& f = sol.run.flight;
-  const Derived d = derive(f.burnout.t, f.burnout.x, s.scenario.planet, s.model.atmosphere);
-  const double mdot_prop = s.scenario.vehicle.mass_flow_kg_s() * s.burn_end_s;
-  std::printf("validation of %s against %s\n", s.scenario.name.c_str(),
-              rep.source.empty() ? "(no source)" : rep.source.c_str());
-  std::printf("  %-32s %14s %14s\n", "quantity", "given", "computed");
-  auto row = [](const char* name, std::optional<double> given, double computed) {
-    if (given) std::printf("  %-32s %14.4f %14.4f\n", name, *given, computed);
-    else std::printf("  %-32s %14s %14.4f\n", name, "-", computed);
-  };
-  row("thrust elevation eps_T [deg]", rep.eps_deg, sol.value);
-  row("thrust azimuth psi_T [deg]", rep.psi_deg, s.scenario.burn.psi_deg);
-  row("propellant [kg]", rep.propellant_kg, s.scenario.vehicle.mass_kg - f.burnout.x[6]);
-  std::printf("  %-32s %14s %14.4f\n", "  T/(g0 Isp) x burn time [kg]", "", mdot_prop);
-  row("burn-out FPA [deg]", rep.burnout_fpa_deg, d.flight_path_deg);
-  row("circularisation dV [m/s]", rep.circularisation_dv_m_s, f.circularisation.dv_m_s);
-  row("ascent time [s]", rep.ascent_time_s, f.coast_end.t);
-  std::printf("  apoapsis reached %.6f km MOLA with %d simulations\n", sol.apoapsis_km,
-              sol.simulations);
-}
 
 }  // namespace
 
@@ -136,37 +79,16 @@ int main(int argc, char** argv) {
     if (is_workshop_scenario(ini)) {
       const WorkshopProblem p = parse_workshop(ini);
       const auto rows = run_workshop(p);
-      double max_err = 0;
-      for (const auto& r : rows)
-        for (size_t i = 0; i < r.numeric.size(); ++i)
-          max_err = std::max(max_err, std::abs(r.numeric[i] - r.analytic[i]));
-      const auto& last = rows.back();
-      std::printf("%s: %s, %zu steps to t = %g\n", p.name.c_str(), p.method.c_str(), rows.size() - 1, last.t);
-      for (size_t i = 0; i < last.numeric.size(); ++i)
-        std::printf("  %s = %.15g (analytic %.15g, error %.3e)\n", i == 0 ? (p.kind == "decay" ? "N" : "x") : "v",
-                    last.numeric[i], last.analytic[i], last.numeric[i] - last.analytic[i]);
-      std::printf("  largest error along the way %.3e\n", max_err);
+      print_workshop(p, rows);
       if (!trajectory_csv.empty()) {
         std::FILE* f = std::fopen(trajectory_csv.c_str(), "w");
         if (!f) { std::fprintf(stderr, "marsim-solo: cannot write %s\n", trajectory_csv.c_str()); return kExitFailure; }
-        std::fprintf(f, p.kind == "decay" ? "t,n,n_analytic\n" : "t,x,v,x_analytic,v_analytic\n");
-        for (const auto& r : rows) {
-          std::fprintf(f, "%.17g", r.t);
-          for (double v : r.numeric) std::fprintf(f, ",%.17g", v);
-          for (double v : r.analytic) std::fprintf(f, ",%.17g", v);
-          std::fprintf(f, "\n");
-        }
+        write_workshop_csv(f, p, rows);
         std::fclose(f);
       }
       if (!summary_json.empty()) {
         std::ofstream out(summary_json);
-        out << "{\n  \"schema\": \"marsim.workshop.v1\",\n  \"scenario\": \"" << p.name << "\",\n  \"integrator\": \""
-            << p.method << "\",\n  \"steps\": " << rows.size() - 1 << ",\n  \"t_end\": " << fmt17(last.t)
-            << ",\n  \"final\": [";
-        for (size_t i = 0; i < last.numeric.size(); ++i) out << (i ? ", " : "") << fmt17(last.numeric[i]);
-        out << "],\n  \"analytic\": [";
-        for (size_t i = 0; i < last.analytic.size(); ++i) out << (i ? ", " : "") << fmt17(last.analytic[i]);
-        out << "],\n  \"max_error\": " << fmt17(max_err) << "\n}\n";
+        write_workshop_json(out, p, rows);
       }
       return 0;
     }
@@ -205,25 +127,7 @@ int main(int argc, char** argv) {
         return kExitConfig;
       }
       const double km = std::stod(target.substr(target.find('=') + 1));
-      const std::string section = solve.substr(0, solve.find('.')), key = solve.substr(solve.find('.') + 1);
-      Ini ini = Ini::parse_file(scenario_path);
-      for (const auto& o : sets) ini.set(o);
-      const IniValue* v = ini.find(section, key);
-      if (!v) {
-        std::fprintf(stderr, "marsim-solo: --solve %s: the scenario has no such key\n", solve.c_str());
-        return kExitConfig;
-      }
-      const double x0 = std::stod(v->text);
-      auto fly = [&](double x) {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "%.17g", x);
-        auto s2 = sets;
-        s2.push_back(solve + "=" + buf);
-        return guidance::fly_scenario(prepare_flight(load_scenario(scenario_path, s2)));
-      };
-      const SolveResult sol = solve_for_apoapsis(
-          fly, [&](const RunResult& r) { return apoapsis_km(setup, r); }, x0,
-          std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, km);
+      const SolveResult sol = guidance::solve_key_for_apoapsis(scenario_path, sets, solve, km);
       std::printf("solved: %s = %.12g reaches apoapsis %.6f km MOLA (target %g km) with %d simulations\n",
                   solve.c_str(), sol.value, sol.apoapsis_km, km, sol.simulations);
       char buf[48];
@@ -279,22 +183,11 @@ int main(int argc, char** argv) {
       print_compare(run, b);
     }
     if (vm.count("reference")) {
-      auto ref = run_reference(setup);
-      std::printf("float128 TSI reference: relative error of %s\n", run.method.c_str());
-      for (int which = 0; which < 2; ++which) {
-        const auto& p = which == 0 ? run.flight.burnout : run.flight.coast_end;
-        const auto& q = which == 0 ? ref.burnout : ref.coast_end;
-        double dr = 0, rr = 0, dv = 0, vv = 0;
-        for (int i = 0; i < 3; ++i) {
-          const double qr = static_cast<double>(q.x[i]), qv = static_cast<double>(q.x[i + 3]);
-          dr += (p.x[i] - qr) * (p.x[i] - qr); rr += qr * qr;
-          dv += (p.x[i + 3] - qv) * (p.x[i + 3] - qv); vv += qv * qv;
-        }
-        std::printf("  %-10s position %.3e  velocity %.3e  time %.3e s\n",
-                    which == 0 ? "burn-out" : "coast end", std::sqrt(dr / rr), std::sqrt(dv / vv),
-                    p.t - static_cast<double>(q.t));
-      }
+      print_reference_errors(run, run_reference(setup));
     }
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "marsim-solo: %s\n", e.what());
+    return kExitConfig;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitFailure;

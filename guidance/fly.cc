@@ -1,5 +1,7 @@
 #include "guidance/fly.h"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "guidance/guidance.h"
@@ -17,6 +19,27 @@ RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<d
     if (!g.failure().empty()) throw std::runtime_error("guidance: " + g.failure());
     return c;
   }, observer);
+}
+
+SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,
+                                   const std::string& section_key, double target_km) {
+  const std::string section = section_key.substr(0, section_key.find('.'));
+  const std::string key = section_key.substr(section_key.find('.') + 1);
+  Ini ini = Ini::parse_file(scenario_path);
+  for (const auto& o : sets) ini.set(o);
+  const IniValue* v = ini.find(section, key);
+  if (!v) throw ConfigError("--solve " + section_key + ": the scenario has no such key");
+  const double x0 = std::stod(v->text);
+  const FlightSetup base = prepare_flight(load_scenario(scenario_path, sets));
+  auto fly = [&](double x) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    auto s2 = sets;
+    s2.push_back(section_key + "=" + buf);
+    return fly_scenario(prepare_flight(load_scenario(scenario_path, s2)));
+  };
+  return solve_for_apoapsis(fly, [&](const RunResult& r) { return apoapsis_km(base, r); }, x0,
+                            std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, target_km);
 }
 
 }  // namespace marsim::guidance

@@ -1,7 +1,11 @@
 // Flying a scenario as marsim-solo does, its guidance computer in the loop.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "sim/flight/run.h"
+#include "sim/flight/solve.h"
 
 namespace marsim::guidance {
 
@@ -11,5 +15,12 @@ namespace marsim::guidance {
 // guidance finds its target out of reach in flight.
 RunResult fly_scenario(const FlightSetup& setup, double frames_s = 0.0,
                        StepObserver<double>* observer = nullptr);
+
+// Solves for any number of a scenario ("section.key", e.g. a guidance
+// target) that makes the flight reach an apoapsis of target_km: each trial
+// flies the scenario file with `sets` and the key set. Throws ConfigError
+// when the scenario has no such key.
+SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,
+                                   const std::string& section_key, double target_km);
 
 }  // namespace marsim::guidance

@@ -9,3 +9,9 @@ endforeach()
 
 add_executable(marsim-inject inject.cc)
 target_link_libraries(marsim-inject PRIVATE marsim_lockstep)
+
+# The libraries' include graph has no back edges (docs/architecture.md).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME layers.include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/include_graph.py)
+endif()

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdio>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,11 @@ struct WorkshopRow {
 
 // Integrates and returns one row per step (and the start).
 std::vector<WorkshopRow> run_workshop(const WorkshopProblem& p);
+
+// The console summary, the CSV (one row per step) and the summary JSON
+// (schema marsim.workshop.v1) of a run.
+void print_workshop(const WorkshopProblem& p, const std::vector<WorkshopRow>& rows);
+void write_workshop_csv(std::FILE* f, const WorkshopProblem& p, const std::vector<WorkshopRow>& rows);
+void write_workshop_json(std::ostream& out, const WorkshopProblem& p, const std::vector<WorkshopRow>& rows);
 
 }  // namespace marsim

@@ -1,0 +1,89 @@
+#include "sim/flight/console.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim/model/reference_frames.h"
+
+namespace marsim {
+namespace {
+
+void print_point(const char* label, const PhaseEnd<double>& p, const FlightSetup& s) {
+  const Derived d = derive(p.t, p.x, s.scenario.planet, s.model.atmosphere);
+  std::printf("  %-10s t = %10.3f s  h = %9.3f km  V = %8.2f m/s  FPA = %8.4f deg  m = %8.3f kg  (%s)\n",
+              label, p.t, d.altitude_km, d.inertial_speed_m_s, d.flight_path_deg, p.x[6],
+              to_string(p.reason));
+}
+
+}  // namespace
+
+void print_summary(const FlightSetup& s, const RunResult& r) {
+  const auto& f = r.flight;
+  std::printf("%s: %s, tolerance %g\n", s.scenario.name.c_str(), r.method.c_str(), r.tolerance);
+  print_point("burn-out", f.burnout, s);
+  print_point(s.scenario.coast.until == CoastUntil::kApoapsis ? "apoapsis" : "coast end",
+              f.coast_end, s);
+  std::printf("  ascent propellant %.4f kg; circularisation dV %.4f m/s (plane change %.4f deg), "
+              "propellant %.4f kg\n",
+              s.scenario.vehicle.mass_kg - f.burnout.x[6], f.circularisation.dv_m_s,
+              f.circularisation.plane_change_deg, f.circularisation.propellant_kg);
+  std::printf("  steps %ld, rejected %ld, rhs evaluations %ld, event-ended steps %ld, wall %.6f s\n",
+              f.stats.steps, f.stats.rejected, f.stats.rhs_evals, f.stats.event_steps, r.wall_s);
+}
+
+void print_compare(const RunResult& a, const RunResult& b) {
+  std::printf("comparison %s vs %s (thesis 6.3.6): difference a-b and quotient a/b\n",
+              a.method.c_str(), b.method.c_str());
+  const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "m"};
+  for (int which = 0; which < 2; ++which) {
+    const auto& pa = which == 0 ? a.flight.burnout : a.flight.coast_end;
+    const auto& pb = which == 0 ? b.flight.burnout : b.flight.coast_end;
+    std::printf("  %s (t %.9f vs %.9f s)\n", which == 0 ? "burn-out" : "coast end", pa.t, pb.t);
+    for (int i = 0; i < kStateSize; ++i)
+      std::printf("    %-2s %24.16e %24.16e  diff %11.3e  quotient %.16f\n", names[i], pa.x[i],
+                  pb.x[i], pa.x[i] - pb.x[i], pb.x[i] != 0 ? pa.x[i] / pb.x[i] : NAN);
+  }
+}
+
+void print_validation(const FlightSetup& s, const SolveResult& sol) {
+  const auto& rep = s.scenario.reported;
+  const auto& f = sol.run.flight;
+  const Derived d = derive(f.burnout.t, f.burnout.x, s.scenario.planet, s.model.atmosphere);
+  const double mdot_prop = s.scenario.vehicle.mass_flow_kg_s() * s.burn_end_s;
+  std::printf("validation of %s against %s\n", s.scenario.name.c_str(),
+              rep.source.empty() ? "(no source)" : rep.source.c_str());
+  std::printf("  %-32s %14s %14s\n", "quantity", "given", "computed");
+  auto row = [](const char* name, std::optional<double> given, double computed) {
+    if (given) std::printf("  %-32s %14.4f %14.4f\n", name, *given, computed);
+    else std::printf("  %-32s %14s %14.4f\n", name, "-", computed);
+  };
+  row("thrust elevation eps_T [deg]", rep.eps_deg, sol.value);
+  row("thrust azimuth psi_T [deg]", rep.psi_deg, s.scenario.burn.psi_deg);
+  row("propellant [kg]", rep.propellant_kg, s.scenario.vehicle.mass_kg - f.burnout.x[6]);
+  std::printf("  %-32s %14s %14.4f\n", "  T/(g0 Isp) x burn time [kg]", "", mdot_prop);
+  row("burn-out FPA [deg]", rep.burnout_fpa_deg, d.flight_path_deg);
+  row("circularisation dV [m/s]", rep.circularisation_dv_m_s, f.circularisation.dv_m_s);
+  row("ascent time [s]", rep.ascent_time_s, f.coast_end.t);
+  std::printf("  apoapsis reached %.6f km MOLA with %d simulations\n", sol.apoapsis_km,
+              sol.simulations);
+}
+
+
+void print_reference_errors(const RunResult& run, const FlightResult<quad>& ref) {
+  std::printf("float128 TSI reference: relative error of %s\n", run.method.c_str());
+  for (int which = 0; which < 2; ++which) {
+    const auto& p = which == 0 ? run.flight.burnout : run.flight.coast_end;
+    const auto& q = which == 0 ? ref.burnout : ref.coast_end;
+    double dr = 0, rr = 0, dv = 0, vv = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double qr = static_cast<double>(q.x[i]), qv = static_cast<double>(q.x[i + 3]);
+      dr += (p.x[i] - qr) * (p.x[i] - qr); rr += qr * qr;
+      dv += (p.x[i + 3] - qv) * (p.x[i + 3] - qv); vv += qv * qv;
+    }
+    std::printf("  %-10s position %.3e  velocity %.3e  time %.3e s\n",
+                which == 0 ? "burn-out" : "coast end", std::sqrt(dr / rr), std::sqrt(dv / vv),
+                p.t - static_cast<double>(q.t));
+  }
+}
+
+}  // namespace marsim
