@@ -13,6 +13,17 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-psabi)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer for the whole tree
+# (scripts/test.sh --sanitize builds a second tree with this on). Any report
+# ends the process with an error, so a test that triggers one fails.
+option(MARSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(MARSIM_SANITIZE)
+  set(marsim_sanitize_flags -fsanitize=address,undefined -fno-omit-frame-pointer
+      -fno-sanitize-recover=undefined)
+  add_compile_options(${marsim_sanitize_flags})
+  add_link_options(${marsim_sanitize_flags})
+endif()
+
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)

@@ -1,8 +1,30 @@
 #!/usr/bin/env bash
 # Sets up (packages, build) and runs the whole test suite with CTest.
+# Usage: scripts/test.sh [--sanitize] [CTEST ARGS...]
+#   --sanitize  builds a second tree (build-asan, or $BUILD_DIR_ASAN) with
+#               AddressSanitizer and UndefinedBehaviorSanitizer
+#               (-DMARSIM_SANITIZE=ON) and runs the whole suite there; any
+#               sanitizer report fails the test that triggered it.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${BUILD_DIR:-$here/build}"
-"$here/scripts/setup.sh" "$build"
+sanitize=0
+if [ "${1:-}" = "--sanitize" ]; then
+  sanitize=1
+  shift
+fi
+if [ "$sanitize" = 1 ]; then
+  build="${BUILD_DIR_ASAN:-$here/build-asan}"
+  # Reports end the process (abort_on_error gives a signal a test cannot
+  # mistake for an ordinary exit status); leaks are reported too. liblcm and
+  # glib are not instrumented: their reports are suppressed by name only
+  # (scripts/sanitizer.supp says which and why).
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/scripts/sanitizer.supp:print_suppressions=0}"
+  "$here/scripts/setup.sh" "$build" -DMARSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+else
+  build="${BUILD_DIR:-$here/build}"
+  "$here/scripts/setup.sh" "$build"
+fi
 cd "$build"
 ctest --output-on-failure -j"$(nproc)" "$@"
