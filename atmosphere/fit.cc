@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace marsim::atmosphere {
@@ -104,12 +105,86 @@ bool meets(const Candidate& c, const FitCriteria& cr) {
   return c.max_dev <= cr.max_deviation && c.std_dev <= cr.max_std_dev;
 }
 
-}  // namespace
+// What a failure names: the column (for its file and the rows' lines), and
+// the curve ("temperature", "ln rho").
+struct Context {
+  const Column* column = nullptr;
+  const char* curve = "curve";
+};
 
-std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::vector<double>& y,
-                                  const FitCriteria& cr) {
+std::string where(const Context& ctx) {
+  return ctx.column ? ctx.column->where() : std::string("fit");
+}
+
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+// A section that misses the criteria is an error: the table has an outlier
+// row, or the criteria are tighter than the table can meet. The message says
+// which curve, which section (its heights and rows) and the row where the
+// fit is worst, as FILE:LINE when the column knows its lines.
+[[noreturn]] void fail_section(const Context& ctx, const std::vector<double>& h_km,
+                               const std::vector<double>& y, const FitCriteria& cr, int index, int i0,
+                               int i1, int degree, const Candidate& c) {
+  int worst = i0;
+  double worst_dev = -1;
+  for (int r = i0; r <= i1; ++r) {
+    const double d = c.poly.c.empty() ? HUGE_VAL : std::abs(c.poly.eval(m_of_km(h_km[r])) - y[r]);
+    if (!(d <= worst_dev)) { worst_dev = d; worst = r; }  // NaN counts as the worst
+  }
+  // A least-squares fit bends towards an outlier, so the worst residual is
+  // often beside it. The message points at the row least like its
+  // neighbours: each row is predicted by the straight line through every
+  // pair of other rows within 4 of it; its score is the smallest miss, so a
+  // row beside an outlier, which some pair predicts without the outlier,
+  // scores low, and the outlier itself, which no pair contains, scores high.
   const int n = static_cast<int>(h_km.size());
-  if (n < cr.min_points) throw std::invalid_argument("fit: fewer rows than a section needs");
+  int odd = i0;
+  double odd_dev = -1;
+  for (int r = i0; r <= i1; ++r) {
+    double miss = HUGE_VAL;
+    for (int a = std::max(0, r - 4); a <= std::min(n - 1, r + 4); ++a)
+      for (int b = a + 1; b <= std::min(n - 1, r + 4); ++b) {
+        if (a == r || b == r) continue;
+        const double line = y[a] + (y[b] - y[a]) * (h_km[r] - h_km[a]) / (h_km[b] - h_km[a]);
+        miss = std::min(miss, std::abs(y[r] - line));
+      }
+    if (miss != HUGE_VAL && !(miss <= odd_dev)) { odd_dev = miss; odd = r; }
+  }
+  const bool lines = ctx.column && !ctx.column->file.empty() && static_cast<size_t>(i1) < ctx.column->line.size();
+  const std::string at = lines ? ctx.column->where_row(odd) : where(ctx);
+  std::string rows = std::to_string(i1 - i0 + 1) + " rows";
+  if (lines) rows += ", lines " + std::to_string(ctx.column->line[i0]) + "-" + std::to_string(ctx.column->line[i1]);
+  throw TableError(at + ": the " + ctx.curve + " fit misses its criteria in section " + std::to_string(index + 1) +
+                   " (" + fmt("%.2f", h_km[i0]) + " - " + fmt("%.2f", h_km[i1]) + " km, " + rows + ", degree " +
+                   std::to_string(degree) + "): |fit - table| reaches " + fmt("%.4g", worst_dev) + " at " +
+                   fmt("%.2f", h_km[worst]) + " km (allowed " + fmt("%.4g", cr.max_deviation) +
+                   "), standard deviation " + fmt("%.4g", c.std_dev) + " (allowed " + fmt("%.4g", cr.max_std_dev) +
+                   "); the row least like its neighbours is at " + fmt("%.2f", h_km[odd]) +
+                   " km" + (lines ? " (this line)" : std::string()) +
+                   ": an outlier there, or criteria tighter than the table can meet" +
+                   (lines ? " (" + ctx.column->where() + ")" : std::string()));
+}
+
+std::vector<FitSection> fit_curve_in(const std::vector<double>& h_km, const std::vector<double>& y,
+                                     const FitCriteria& cr, const Context& ctx) {
+  if (cr.max_degree < 1 || cr.max_degree > kMaxDegree || cr.min_points < cr.max_degree + 2 ||
+      !(cr.max_deviation > 0) || !(cr.max_std_dev > 0) || !std::isfinite(cr.max_deviation) ||
+      !std::isfinite(cr.max_std_dev))
+    throw std::invalid_argument("fit: criteria need a degree 1.." + std::to_string(kMaxDegree) +
+                                ", at least degree + 2 rows a section and positive finite limits");
+  if (h_km.size() != y.size()) throw std::invalid_argument("fit: heights and values differ in number");
+  const int n = static_cast<int>(h_km.size());
+  if (n < cr.min_points)
+    throw TableError(where(ctx) + ": " + std::to_string(n) + " rows; the " + ctx.curve + " fit needs at least " +
+                     std::to_string(cr.min_points) + " (the fewest rows of a section)");
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(h_km[i]) || !std::isfinite(y[i]) || (i > 0 && !(h_km[i] > h_km[i - 1])))
+      throw TableError((ctx.column ? ctx.column->where_row(i) : where(ctx)) + ": the " + ctx.curve +
+                       " fit needs finite values at strictly increasing heights (row " + std::to_string(i + 1) + ")");
   std::vector<FitSection> out;
   int i0 = 0;
   bool pinned = false;
@@ -130,7 +205,9 @@ std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::ve
       best_end = std::min(n - 1, i0 + cr.min_points - 1);
       best = fit_section(h_km, y, i0, best_end, cr.max_degree, pinned, y_a, dy_dkm_a);
       if (best.poly.c.empty())
-        throw std::invalid_argument("fit: section too short for degree " + std::to_string(cr.max_degree));
+        throw TableError(where(ctx) + ": the " + ctx.curve + " fit: section " + std::to_string(out.size() + 1) +
+                         " (" + fmt("%.2f", h_km[i0]) + " km up) has too few rows for degree " +
+                         std::to_string(cr.max_degree));
     }
     // A short tail is merged into this section rather than left too short.
     if (best_end < n - 1 && n - 1 - best_end < cr.min_points) {
@@ -143,6 +220,9 @@ std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::ve
       Candidate c = fit_section(h_km, y, i0, best_end, d, pinned, y_a, dy_dkm_a);
       if (!c.poly.c.empty() && meets(c, cr)) { best = c; degree = d; break; }
     }
+    // Taken anyway above (no extent met the criteria, or the merged tail
+    // does not): the fit is not what it claims to be.
+    if (!meets(best, cr)) fail_section(ctx, h_km, y, cr, static_cast<int>(out.size()), i0, best_end, degree, best);
     FitSection fs{h_km[i0], h_km[best_end], degree, best_end - i0 + 1, best.std_dev, best.max_dev, best.poly};
     out.push_back(fs);
     pinned = true;
@@ -153,12 +233,24 @@ std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::ve
   return out;
 }
 
+}  // namespace
+
+std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::vector<double>& y,
+                                  const FitCriteria& cr) {
+  return fit_curve_in(h_km, y, cr, Context{});
+}
+
 Profile fit_profile(const Column& col, const FitOptions& opt, double mu_m3_s2, double radius_m,
                     double gas_constant_J_kgK, double gamma, FitReport* report) {
   std::vector<double> ln_rho(col.density_kg_m3.size());
   for (size_t i = 0; i < ln_rho.size(); ++i) ln_rho[i] = std::log(col.density_kg_m3[i]);
-  const auto t_fit = fit_curve(col.height_km, col.temperature_K, opt.temperature);
-  const auto l_fit = fit_curve(col.height_km, ln_rho, opt.ln_density);
+  if (col.density_kg_m3.size() != col.height_km.size() || col.temperature_K.size() != col.height_km.size())
+    throw std::invalid_argument("fit_profile: the column's heights, densities and temperatures differ in number");
+  for (size_t i = 0; i < ln_rho.size(); ++i)
+    if (!(col.density_kg_m3[i] > 0) || !std::isfinite(ln_rho[i]))
+      throw TableError(col.where_row(i) + ": density must be positive and finite");
+  const auto t_fit = fit_curve_in(col.height_km, col.temperature_K, opt.temperature, Context{&col, "temperature"});
+  const auto l_fit = fit_curve_in(col.height_km, ln_rho, opt.ln_density, Context{&col, "ln rho"});
 
   // Merge the two sets of bounds into the profile's sections.
   std::vector<double> bounds_km;

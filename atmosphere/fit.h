@@ -42,10 +42,16 @@ struct FitReport {
 };
 
 // Fits one curve y(h) (h in km, ascending) with C1 continuity between sections.
+// Throws TableError for fewer rows than a section needs (criteria.min_points),
+// non-finite values or heights not strictly increasing, and for a section
+// whose fit misses the criteria (naming the section, its heights and the
+// worst row): every section returned meets them. Throws
+// std::invalid_argument for criteria that cannot be met by construction.
 std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::vector<double>& y,
                                   const FitCriteria& criteria);
 
-// Fits a column and builds the profile integrators use.
+// Fits a column and builds the profile integrators use. Errors as fit_curve,
+// naming the column's file and the line of the worst row.
 Profile fit_profile(const Column& column, const FitOptions& options, double mu_m3_s2,
                     double radius_m, double gas_constant_J_kgK, double gamma,
                     FitReport* report = nullptr);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -80,6 +81,21 @@ Grid::Grid(std::vector<Column> columns, const GridOptions& opt, const std::strin
       throw TableError(source + ": two columns at lat " + std::to_string(columns[i].lat_deg) +
                        ", lon " + std::to_string(columns[i].lon_deg));
   }
+  // Every column covers the same heights: the blend of two columns needs
+  // one range, and a column that ends early is a table cut short (a file of
+  // several columns cut at a line boundary leaves its last column short).
+  for (const auto& c : columns) {
+    const Column& first = columns.front();
+    if (c.height_km.empty() || first.height_km.empty()) continue;  // read_table never gives one
+    if (std::abs(c.height_km.front() - first.height_km.front()) > 1e-9 ||
+        std::abs(c.height_km.back() - first.height_km.back()) > 1e-9) {
+      char b[200];
+      std::snprintf(b, sizeof b, ": heights %.2f - %.2f km, but the %s covers %.2f - %.2f km; every column of a grid covers the same heights (a table cut short?)",
+                    c.height_km.front(), c.height_km.back(), first.where().c_str(), first.height_km.front(),
+                    first.height_km.back());
+      throw TableError((c.file.empty() ? source + ", " : std::string()) + c.where() + b);
+    }
+  }
   lats_.assign(lat_set.begin(), lat_set.end());
   lons_.assign(lon_set.begin(), lon_set.end());
   for (double la : lats_)
@@ -110,7 +126,10 @@ Grid::Blend Grid::at(double lat, double lon) const {
   double fi, fj;
   b.lat_used_deg = locate(lats_, lat, b.clamped, i, fi);
   b.lon_used_deg = locate(lons_, lon, b.clamped, j, fj);
-  auto cached = blends_.find({b.lat_used_deg, b.lon_used_deg});
+  // A NaN key would break the map's ordering (undefined behaviour): such a
+  // point is computed (into NaN coefficients) but never cached.
+  const bool cacheable = std::isfinite(b.lat_used_deg) && std::isfinite(b.lon_used_deg);
+  auto cached = cacheable ? blends_.find({b.lat_used_deg, b.lon_used_deg}) : blends_.end();
   if (cached != blends_.end()) {
     b.profile = cached->second;
     return b;
@@ -119,6 +138,7 @@ Grid::Blend Grid::at(double lat, double lon) const {
   std::vector<const Profile*> ps{&column(i, j), &column(i, j1), &column(i1, j), &column(i1, j1)};
   std::vector<double> w{(1 - fi) * (1 - fj), (1 - fi) * fj, fi * (1 - fj), fi * fj};
   b.profile = std::make_shared<const Profile>(blend_profiles(ps, w));
+  if (!cacheable) return b;
   if (blends_.size() > 4096) blends_.clear();
   blends_.emplace(std::make_pair(b.lat_used_deg, b.lon_used_deg), b.profile);
   return b;

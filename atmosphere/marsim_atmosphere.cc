@@ -10,6 +10,7 @@
 
 #include "atmosphere/fit.h"
 #include "atmosphere/grid.h"
+#include "atmosphere/parse_number.h"
 #include "atmosphere/report.h"
 #include "atmosphere/table.h"
 
@@ -25,15 +26,10 @@ int usage() {
                "usage: marsim-atmosphere fit TABLE [--json PATH] [--t-tol K] [--rho-tol X]\n"
                "       marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]\n"
                "       marsim-atmosphere serve SCENARIO [--run-id N] [--lcm-url URL] [--timeout S]\n"
-               "       marsim-atmosphere ask --height-km H [--lat D --lon D] [--lcm-url URL]\n");
+               "       marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL]\n");
   return 2;
 }
 
-bool number(const char* s, double& out) {
-  char* end = nullptr;
-  out = std::strtod(s, &end);
-  return end != s && *end == '\0' && std::isfinite(out);
-}
 
 }  // namespace
 
@@ -51,22 +47,34 @@ int main(int argc, char** argv) {
   FitOptions opt;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](double& out) {
-      if (i + 1 >= argc || !number(argv[i + 1], out)) {
+    // Every number strictly (atmosphere/parse_number.h), within [lo, hi].
+    auto value = [&](double& out, double lo = -HUGE_VAL, double hi = HUGE_VAL, bool open_lo = false) {
+      if (i + 1 >= argc) {
         std::fprintf(stderr, "marsim-atmosphere: %s needs a number\n", a.c_str());
+        std::exit(2);
+      }
+      const NumberError e = parse_number(argv[i + 1], out);
+      if (e != NumberError::kNone) {
+        std::fprintf(stderr, "marsim-atmosphere: %s: %s\n", a.c_str(), number_error_text(e, argv[i + 1]).c_str());
+        std::exit(2);
+      }
+      if (out < lo || out > hi || (open_lo && out == lo)) {
+        std::fprintf(stderr, "marsim-atmosphere: %s: %s is outside %c%g, %g]\n", a.c_str(),
+                     printable(argv[i + 1]).c_str(), open_lo ? '(' : '[', lo, hi);
         std::exit(2);
       }
       ++i;
     };
     if (a == "--json" && i + 1 < argc) json = argv[++i];
     else if (a == "--table" && i + 1 < argc) table = argv[++i];
-    else if (a == "--height-km") value(height_km);
-    else if (a == "--lat") value(lat);
-    else if (a == "--lon") value(lon);
-    else if (a == "--t-tol") { value(opt.temperature.max_deviation); opt.temperature.max_std_dev = opt.temperature.max_deviation / 10; }
-    else if (a == "--rho-tol") { value(opt.ln_density.max_deviation); opt.ln_density.max_std_dev = opt.ln_density.max_deviation / 10; }
+    else if (a == "--height-km") value(height_km, -1e6, 1e6);
+    else if (a == "--lat") value(lat, -90, 90);
+    else if (a == "--lon") value(lon, -360, 360);
+    // The scenario's ranges for [atmosphere] temperature_tol_K and density_tol.
+    else if (a == "--t-tol") { value(opt.temperature.max_deviation, 0, 1e3, true); opt.temperature.max_std_dev = opt.temperature.max_deviation / 10; }
+    else if (a == "--rho-tol") { value(opt.ln_density.max_deviation, 0, 10, true); opt.ln_density.max_std_dev = opt.ln_density.max_deviation / 10; }
     else if (mode == "fit" && a[0] != '-') { if (table.empty()) table = a; tables.push_back(a); }
-    else { std::fprintf(stderr, "marsim-atmosphere: unknown argument %s\n", a.c_str()); return usage(); }
+    else { std::fprintf(stderr, "marsim-atmosphere: unknown argument %s\n", printable(a).c_str()); return usage(); }
   }
   if (table.empty()) return usage();
   try {
@@ -114,6 +122,10 @@ int main(int argc, char** argv) {
   } catch (const TableError& e) {
     std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    // Not an input error the library knows: said, never an abort.
+    std::fprintf(stderr, "marsim-atmosphere: internal error: %s\n", e.what());
+    return 1;
   }
   return usage();
 }

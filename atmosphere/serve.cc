@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 
+#include "atmosphere/parse_number.h"
 #include "lcmtypes/atmosphere_codec.h"
 #include "lcmtypes/node.h"
 #include "lcmtypes/participant.h"
@@ -21,18 +22,40 @@ using namespace marsim;
 int ask(int argc, char** argv) {
   double h = NAN, lat = 0, lon = 0, wait_s = 3;
   std::string url;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; i += 2) {
     const std::string a = argv[i];
-    const double v = std::atof(argv[i + 1]);
+    if (a != "--height-km" && a != "--lat" && a != "--lon" && a != "--wait" && a != "--lcm-url") {
+      std::fprintf(stderr, "marsim-atmosphere ask: unknown argument %s\n", atmosphere::printable(a).c_str());
+      return 2;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "marsim-atmosphere ask: %s needs a value\n", a.c_str());
+      return 2;
+    }
+    if (a == "--lcm-url") { url = argv[i + 1]; continue; }
+    // Every number strictly (atmosphere/parse_number.h): atof read "abc" as 0.
+    double v = 0;
+    const atmosphere::NumberError e = atmosphere::parse_number(argv[i + 1], v);
+    if (e != atmosphere::NumberError::kNone) {
+      std::fprintf(stderr, "marsim-atmosphere ask: %s: %s\n", a.c_str(),
+                   atmosphere::number_error_text(e, argv[i + 1]).c_str());
+      return 2;
+    }
+    const bool in_range = a == "--lat" ? std::abs(v) <= 90 : a == "--lon" ? std::abs(v) <= 360
+                        : a == "--wait" ? v > 0 && v <= 3600 : std::abs(v) <= 1e6;
+    if (!in_range) {
+      std::fprintf(stderr, "marsim-atmosphere ask: %s: %s is outside %s\n", a.c_str(),
+                   atmosphere::printable(argv[i + 1]).c_str(),
+                   a == "--lat" ? "[-90, 90]" : a == "--lon" ? "[-360, 360]" : a == "--wait" ? "(0, 3600] s" : "[-1e6, 1e6] km");
+      return 2;
+    }
     if (a == "--height-km") h = v;
     else if (a == "--lat") lat = v;
     else if (a == "--lon") lon = v;
-    else if (a == "--wait") wait_s = v;
-    else if (a == "--lcm-url") url = argv[i + 1];
-    else { std::fprintf(stderr, "marsim-atmosphere ask: unknown argument %s\n", a.c_str()); return 2; }
+    else wait_s = v;
   }
   if (std::isnan(h)) {
-    std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--lcm-url URL]\n");
+    std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL]\n");
     return 2;
   }
   net::Node node({"ask", 0, url, 0.0, 1});

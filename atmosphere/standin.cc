@@ -50,6 +50,14 @@ ScaledPoly interval(double x0, double x1, double y0, double y1, double m0, doubl
 Profile spline_profile(const Column& column, int stride, double mu_m3_s2, double radius_m,
                        double gas_constant_J_kgK, double gamma) {
   if (stride < 1) throw std::invalid_argument("spline_profile: stride must be >= 1");
+  if (column.density_kg_m3.size() != column.height_km.size() || column.temperature_K.size() != column.height_km.size())
+    throw std::invalid_argument("spline_profile: the column's heights, densities and temperatures differ in number");
+  if (column.height_km.empty()) throw TableError(column.where() + ": no rows");
+  for (size_t i = 0; i < column.height_km.size(); ++i)
+    if (!std::isfinite(column.height_km[i]) || !(column.density_kg_m3[i] > 0) ||
+        !std::isfinite(std::log(column.density_kg_m3[i])) || !(column.temperature_K[i] > 0) ||
+        !std::isfinite(column.temperature_K[i]) || (i > 0 && !(column.height_km[i] > column.height_km[i - 1])))
+      throw TableError(column.where_row(i) + ": the spline needs finite positive values at strictly increasing heights");
   std::vector<double> h, t, l;
   const size_t n = column.height_km.size();
   for (size_t i = 0; i < n; i += stride) {
@@ -62,7 +70,9 @@ Profile spline_profile(const Column& column, int stride, double mu_m3_s2, double
     t.push_back(column.temperature_K[n - 1]);
     l.push_back(std::log(column.density_kg_m3[n - 1]));
   }
-  if (h.size() < 3) throw std::invalid_argument("spline_profile: fewer than 3 knots");
+  if (h.size() < 3)
+    throw TableError(column.where() + ": " + std::to_string(n) + " rows give " + std::to_string(h.size()) +
+                     " spline knots at stride " + std::to_string(stride) + "; the spline needs at least 3");
   const auto mt = spline_second_derivatives(h, t);
   const auto ml = spline_second_derivatives(h, l);
   Profile p;

@@ -85,7 +85,7 @@ TEST(Table, RejectsMalformedTablesNamingTheLine) {
   EXPECT_EQ(error_of(std::string(kHeader) + good_rows(5) + row(2.5, 1e-3, 0.0)),
             ":7: column Temp: temperature must be > 0");
   EXPECT_EQ(error_of(std::string(kHeader) + good_rows(5) + "  0.  2.50  18.44  77.45  nan  205.0  1.0\n"),
-            ":7: column Denkgm3: value is nan");
+            ":7: column Denkgm3: 'nan' is not finite");
   EXPECT_EQ(error_of(std::string(kHeader) + good_rows(5) + row(1.0, 1e-3, 200)),
             ":7: column HgtMOLA: altitude 1.00 does not increase within the column at lat 18.44, lon 77.45");
   EXPECT_EQ(error_of(std::string(kHeader) + good_rows(5) + "  0.  2.50  18.44\n"),
@@ -204,7 +204,9 @@ TEST_F(ShippedFit, HydrostaticExtensionAboveTheTop) {
 
 // A synthetic column: T and ln rho linear in h (exactly representable).
 Column linear_column(double lat, double lon, double t0, double dt_per_km, double lnr0, double dl_per_km) {
-  Column c{lat, lon, {}, {}, {}};
+  Column c;
+  c.lat_deg = lat;
+  c.lon_deg = lon;
   for (int i = 0; i <= 100; ++i) {
     c.height_km.push_back(i);
     c.temperature_K.push_back(t0 + dt_per_km * i);
