@@ -4,11 +4,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include "atmosphere/fit.h"
 #include "atmosphere/grid.h"
+#include "atmosphere/parse_number.h"
+#include "atmosphere/standin.h"
 #include "atmosphere/table.h"
 
 namespace marsim::atmosphere {
@@ -23,6 +27,23 @@ std::string temp_file(const std::string& text, const char* ext = ".txt") {
                            "_" + std::to_string(n++) + ext;
   std::ofstream(path) << text;
   return path;
+}
+
+// The error of reading `path`, after the path; "(accepted)" when read.
+std::string error_of_path(const std::string& path) {
+  try {
+    read_table(path);
+  } catch (const TableError& e) {
+    const std::string w = e.what();
+    return w.rfind(path, 0) == 0 ? w.substr(path.size()) : "(no path) " + w;
+  }
+  return "(accepted)";
+}
+
+std::string km2(double h) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.2f", h);
+  return b;
 }
 
 std::string error_of(const std::string& text, const char* ext = ".txt") {
@@ -247,6 +268,234 @@ TEST(Grid, BilinearBlendOfKnownCorners) {
   EXPECT_EQ(out.lon_used_deg, 0);
   out.profile->eval(50e3, t, rho);
   EXPECT_NEAR(t, 180 - 0.8 * 50, 1e-9);
+}
+
+// --- Issue 8, section 2: every bad table is a TableError naming file and line.
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The shipped table's lines (header first).
+std::vector<std::string> shipped_lines() {
+  std::vector<std::string> out;
+  std::stringstream ss(read_file(kTable));
+  std::string l;
+  while (std::getline(ss, l)) out.push_back(l + "\n");
+  return out;
+}
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l;
+  return s;
+}
+
+// Reads and fits (as marsim-atmosphere fit does); the error text, or "(accepted)".
+std::string fit_error_of(const std::string& path, const FitOptions& opt = FitOptions{}) {
+  try {
+    GridOptions go;
+    go.fit = opt;
+    Grid g(read_table(path), go, path);
+  } catch (const TableError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(ParseNumber, AcceptsDecimalNumbersOnly) {
+  double v = -1;
+  for (auto [text, want] : std::vector<std::pair<std::string, double>>{
+           {"-12", -12}, {"0.5", 0.5}, {"1.466E-02", 0.01466}, {"+3", 3}, {".5", 0.5}, {"5.", 5}, {"0", 0}, {"-0", 0}}) {
+    EXPECT_EQ(parse_number(text, v), NumberError::kNone) << text;
+    EXPECT_EQ(v, want) << text;
+  }
+  for (const std::string& text : std::vector<std::string>{"", "abc", "5 ", " 5", "0x10", "0x1p3", "1e", "e5", "1,5", "--1", "+-1", ".", "1.2.3",
+                                 std::string("1.5\0" "7", 5), "5km"})
+    EXPECT_EQ(parse_number(text, v), NumberError::kNotANumber) << text;
+  for (const char* text : {"inf", "-inf", "Infinity", "nan", "NaN", "-nan"})
+    EXPECT_EQ(parse_number(text, v), NumberError::kNonFinite) << text;
+  for (const char* text : {"1e400", "-1e309", "1e-400", "1e-310"})
+    EXPECT_EQ(parse_number(text, v), NumberError::kOutOfRange) << text;
+  // A hostile value is cut and made printable in messages.
+  EXPECT_EQ(number_error_text(NumberError::kNotANumber, std::string(100, 'x')), "'" + std::string(40, 'x') + "...' is not a number");
+  EXPECT_EQ(number_error_text(NumberError::kNotANumber, std::string("a\0\x1b", 3)), "'a?" "?' is not a number");
+}
+
+TEST(Table, RejectsHostileNumbersNamingTheLine) {
+  const std::string head = std::string(kHeader) + good_rows(5);
+  auto with = [&](const std::string& h, const std::string& lat, const std::string& lon, const std::string& rho,
+                  const std::string& t) { return head + "  0. " + h + " " + lat + " " + lon + " " + rho + " " + t + " 1.0\n"; };
+  EXPECT_EQ(error_of(with("2.50", "18.44", "77.45", "0x1p-3", "200")), ":7: column Denkgm3: '0x1p-3' is not a number");
+  EXPECT_EQ(error_of(with("2.50", "18.44", "77.45", "1e-400", "200")), ":7: column Denkgm3: '1e-400' is out of range");
+  EXPECT_EQ(error_of(with("1e400", "18.44", "77.45", "1e-3", "200")), ":7: column HgtMOLA: '1e400' is out of range");
+  EXPECT_EQ(error_of(with("2.50", "18.44", "77.45", "1e-3", "inf")), ":7: column Temp: 'inf' is not finite");
+  // A NUL byte inside a value does not end it (strtod stopped there).
+  EXPECT_EQ(error_of(with("2.50", "18.44", "77.45", std::string("1e-3\0" "99", 7), "200")),
+            ":7: column Denkgm3: '1e-3?99' is not a number");
+  EXPECT_EQ(error_of(with("1e300", "18.44", "77.45", "1e-3", "200")),
+            ":7: column HgtMOLA: height 1e300 km is outside [-10, 10000] km");
+  EXPECT_EQ(error_of(with("-11", "18.44", "77.45", "1e-3", "200")),
+            ":7: column HgtMOLA: height -11 km is outside [-10, 10000] km");
+  EXPECT_EQ(error_of(with("2.50", "18.44", "77.45", "1e300", "200")),
+            ":7: column Denkgm3: density 1e300 kg/m^3 is above 100 kg/m^3: not an atmosphere a rocket flies through");
+  EXPECT_EQ(error_of(with("2.50", "18.44", "77.45", "1e-3", "20000")), ":7: column Temp: temperature 20000 K is above 10000 K");
+  EXPECT_EQ(error_of(with("2.50", "18.44", "1e300", "1e-3", "200")), ":7: column LonE: longitude out of [-360, 360]");
+  // A 2 MB value is not echoed whole.
+  const std::string err = error_of(with(std::string(2 << 20, '7'), "18.44", "77.45", "1e-3", "200"));
+  EXPECT_EQ(err, ":7: line longer than 1 MB: not a table row");
+  EXPECT_EQ(error_of(with("2.50", "18.44", "77.45", std::string(300, '9') + "x", "200")),
+            ":7: column Denkgm3: '" + std::string(40, '9') + "...' is not a number");
+  EXPECT_EQ(error_of("    Time  HgtMOLA LatPC   LonE    Denkgm3   Temp  Temp\n" + good_rows(5)), ":1: column Temp appears twice");
+}
+
+TEST(Fit, TablesTooShortToFitAreTableErrors) {
+  // 4 to 11 rows: read, but no section of 12 rows (FitCriteria::min_points) fits.
+  for (int n = 4; n <= 11; ++n) {
+    const std::string p = temp_file(std::string(kHeader) + good_rows(n));
+    const std::string err = fit_error_of(p);
+    EXPECT_EQ(err, p + ", column at lat 18.4400, lon 77.4500: " + std::to_string(n) +
+                       " rows; the temperature fit needs at least 12 (the fewest rows of a section)");
+    std::remove(p.c_str());
+  }
+  // 12 rows of smooth data fit.
+  const std::string p = temp_file(std::string(kHeader) + good_rows(12));
+  EXPECT_EQ(fit_error_of(p), "(accepted)");
+  std::remove(p.c_str());
+}
+
+TEST(Fit, AnOutlierRowIsAnErrorNamingItsLine) {
+  auto lines = shipped_lines();
+  // Outliers at several heights, in density and temperature: the message
+  // names the row's own line and the curve.
+  for (int line : {3, 4, 23, 150, 402}) {
+    for (const char* what : {"density", "temperature"}) {
+      auto l = lines;
+      std::string& row = l[line - 1];
+      const bool density = std::string(what) == "density";
+      // Fields 5 and 6 of the row (Denkgm3, Temp) replaced in place.
+      std::stringstream ss(row);
+      std::vector<std::string> f;
+      std::string x;
+      while (ss >> x) f.push_back(x);
+      if (density) f[4] = "1.000E-300"; else f[5] = std::to_string(std::stod(f[5]) + 60.0);
+      row.clear();
+      for (const auto& y : f) row += " " + y;
+      row += "\n";
+      const std::string p = temp_file(join(l));
+      const std::string err = fit_error_of(p);
+      const std::string want = p + ":" + std::to_string(line) + ": the " + (density ? "ln rho" : "temperature") +
+                               " fit misses its criteria in section ";
+      EXPECT_EQ(err.substr(0, want.size()), want) << err;
+      EXPECT_NE(err.find("(this line): an outlier there"), std::string::npos) << err;
+      std::remove(p.c_str());
+    }
+  }
+}
+
+TEST(Fit, CriteriaTighterThanTheTableAreAnError) {
+  FitOptions tight;
+  tight.temperature.max_deviation = 0.01;
+  tight.temperature.max_std_dev = 0.001;
+  const std::string err = fit_error_of(kTable, tight);
+  EXPECT_EQ(err.rfind(kTable + ":", 0), 0u) << err;
+  EXPECT_NE(err.find("the temperature fit misses its criteria in section 1 (0.00 - "), std::string::npos) << err;
+  EXPECT_NE(err.find("(allowed 0.01)"), std::string::npos) << err;
+}
+
+// A folder with the shipped table and the namelist that wrote it.
+struct GramFolder {
+  std::string dir;
+  GramFolder() {
+    static int n = 0;
+    dir = ::testing::TempDir() + "marsim_gram_" + std::to_string(::getpid()) + "_" + std::to_string(n++);
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/MarsGRAM_namelist.txt")
+        << read_file(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAM_namelist.txt");
+  }
+  ~GramFolder() { std::filesystem::remove_all(dir); }
+  std::string table(const std::string& text) const {
+    const std::string p = dir + "/MarsGRAMNominal.txt";
+    std::ofstream(p) << text;
+    return p;
+  }
+};
+
+TEST(Table, ACutTableIsAnErrorWhenItsNamelistIsBeside) {
+  const auto lines = shipped_lines();
+  ASSERT_EQ(lines.size(), 402u);  // header + NPOS = 401 rows
+  GramFolder g;
+  // Whole: accepted.
+  EXPECT_EQ(read_table(g.table(join(lines)))[0].height_km.size(), 401u);
+  // Cut at line boundaries.
+  for (size_t keep : {2u, 50u, 300u, 401u}) {
+    const std::vector<std::string> cut(lines.begin(), lines.begin() + keep);
+    const std::string p = g.table(join(cut));
+    EXPECT_EQ(error_of_path(p), ":" + std::to_string(keep) + ": the table ends after " + std::to_string(keep - 1) +
+                                    " rows (at " + km2(0.5 * (keep - 2)) + " km), but the namelist that wrote it (" +
+                                    g.dir + "/MarsGRAM_namelist.txt:14) says NPOS = 401 rows: the table is cut");
+  }
+  // A row deleted in the middle: the next row is not at its height.
+  {
+    auto l = lines;
+    l.erase(l.begin() + 99);  // line 100, 49.00 km
+    EXPECT_EQ(error_of_path(g.table(join(l))),
+              ":100: column HgtMOLA: height 49.50 km, but the namelist that wrote this table (" + g.dir +
+                  "/MarsGRAM_namelist.txt:14: FHGT, DELHGT) puts row 99 at 49.00 km: a row deleted, repeated or out of place");
+  }
+  // A row more than NPOS (a copy of the last, moved up 0.5 km).
+  {
+    auto l = lines;
+    std::string extra = l.back();
+    ASSERT_NE(extra.find(" 200.00 "), std::string::npos);
+    extra.replace(extra.find(" 200.00 "), 8, " 200.50 ");
+    l.push_back(extra);
+    EXPECT_EQ(error_of_path(g.table(join(l))), ":403: row 402 is beyond the NPOS = 401 rows of the namelist that wrote this table (" +
+                                                   g.dir + "/MarsGRAM_namelist.txt:14)");
+  }
+  // A namelist that names another table says nothing about this one.
+  {
+    std::ofstream(g.dir + "/MarsGRAM_namelist.txt")
+        << "$INPUT_M10\n  OUTFL = 'other.txt'\n  NPOS = 401\n $END\n";
+    const std::vector<std::string> cut(lines.begin(), lines.begin() + 300);
+    EXPECT_EQ(read_table(g.table(join(cut)))[0].height_km.size(), 299u);
+  }
+  // A namelist of this table with a count that is not one.
+  {
+    std::ofstream(g.dir + "/MarsGRAM_namelist.txt")
+        << "$INPUT_M10\n  OUTFL = 'MarsGRAMNominal.txt'\n  NPOS = 4x1\n $END\n";
+    try {
+      read_table(g.table(join(lines)));
+      FAIL() << "accepted";
+    } catch (const TableError& e) {
+      EXPECT_EQ(std::string(e.what()), g.dir + "/MarsGRAM_namelist.txt:3: NPOS: '4x1' is not a number (this namelist names " +
+                                           g.dir + "/MarsGRAMNominal.txt as its OUTFL)");
+    }
+  }
+}
+
+TEST(Grid, ColumnsOfAGridCoverTheSameHeights) {
+  // Two columns in one file, the second cut at a line boundary.
+  std::string t = kHeader;
+  for (int i = 0; i < 30; ++i) t += row(i, 1e-2 * std::exp(-0.1 * i), 200, 10.0);
+  for (int i = 0; i < 20; ++i) t += row(i, 1e-2 * std::exp(-0.1 * i), 200, 20.0);
+  const std::string p = temp_file(t);
+  EXPECT_EQ(fit_error_of(p), p + ", column at lat 20.0000, lon 77.4500: heights 0.00 - 19.00 km, but the " + p +
+                                 ", column at lat 10.0000, lon 77.4500 covers 0.00 - 29.00 km; every column of a grid covers "
+                                 "the same heights (a table cut short?)");
+  std::remove(p.c_str());
+}
+
+TEST(Spline, TooFewKnotsIsATableError) {
+  const std::string p = temp_file(std::string(kHeader) + good_rows(5));
+  const Column c = read_table(p)[0];
+  // Stride 10 on 5 rows: knots at the first and the last row only.
+  EXPECT_THROW(spline_profile(c, 10, kMu, kR, kRStar, kGamma), TableError);
+  EXPECT_NO_THROW(spline_profile(c, 1, kMu, kR, kRStar, kGamma));
+  std::remove(p.c_str());
 }
 
 }  // namespace
