@@ -27,12 +27,17 @@ constexpr size_t kMaxLine = 1 << 20;
 std::vector<std::string> split(const std::string& line, bool csv) {
   std::vector<std::string> out;
   if (csv) {
-    std::string field;
-    std::stringstream ss(line);
-    while (std::getline(ss, field, ',')) {
+    // n commas make n + 1 fields, a trailing empty one included ("1,2," is
+    // three fields; std::getline would give two).
+    size_t at = 0;
+    while (true) {
+      const size_t comma = line.find(',', at);
+      const std::string field = line.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
       const auto b = field.find_first_not_of(" \t\r");
       const auto e = field.find_last_not_of(" \t\r");
       out.push_back(b == std::string::npos ? "" : field.substr(b, e - b + 1));
+      if (comma == std::string::npos) break;
+      at = comma + 1;
     }
   } else {
     std::stringstream ss(line);
@@ -294,7 +299,7 @@ std::vector<Column> read_table(const std::string& path) {
     last_line = lineno;
   }
   if (in.bad()) throw TableError(path + ": read error after line " + std::to_string(lineno));
-  if (rows == 0) throw TableError(path + ": no data rows after the header");
+  if (rows == 0) fail(path, header_line, "no data rows after the header");
   for (const auto& x : expect)
     if (rows < x.rows)
       fail(path, last_line, "the table ends after " + std::to_string(rows) + " rows (at " +

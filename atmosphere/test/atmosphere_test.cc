@@ -93,7 +93,11 @@ TEST(Table, ReadsPlainCsv) {
 
 TEST(Table, RejectsMalformedTablesNamingTheLine) {
   EXPECT_EQ(error_of(""), ": empty file (no header line)");
-  EXPECT_EQ(error_of(kHeader), ": no data rows after the header");
+  EXPECT_EQ(error_of(kHeader), ":1: no data rows after the header");
+  EXPECT_EQ(error_of("\n\n" + std::string(kHeader) + "\n"), ":3: no data rows after the header");
+  // A trailing comma is one more (empty) field.
+  EXPECT_EQ(error_of("height_km,lat_deg,lon_deg,density_kg_m3,temperature_K\n0,10,20,0.01,200,\n", ".csv"),
+            ":2: expected 5 fields, found 6");
   EXPECT_EQ(error_of("    Time  HgtMOLA LatPC   LonE    Temp\n" + good_rows(5)),
             ":1: missing column Denkgm3");
   std::string bad = std::string(kHeader) + good_rows(5);
