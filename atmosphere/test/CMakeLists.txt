@@ -11,3 +11,10 @@ target_compile_definitions(table_fuzz_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_S
                            MARSIM_ATMOSPHERE_TOOL="$<TARGET_FILE:marsim-atmosphere>")
 add_dependencies(table_fuzz_test marsim-atmosphere)
 gtest_discover_tests(table_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+add_executable(atmosphere_cli_test cli_test.cc)
+target_link_libraries(atmosphere_cli_test PRIVATE GTest::gtest_main)
+target_compile_definitions(atmosphere_cli_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
+                           MARSIM_ATMOSPHERE_TOOL="$<TARGET_FILE:marsim-atmosphere>")
+add_dependencies(atmosphere_cli_test marsim-atmosphere)
+gtest_discover_tests(atmosphere_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
