@@ -185,50 +185,107 @@ std::vector<FitSection> fit_curve_in(const std::vector<double>& h_km, const std:
     if (!std::isfinite(h_km[i]) || !std::isfinite(y[i]) || (i > 0 && !(h_km[i] > h_km[i - 1])))
       throw TableError((ctx.column ? ctx.column->where_row(i) : where(ctx)) + ": the " + ctx.curve +
                        " fit needs finite values at strictly increasing heights (row " + std::to_string(i + 1) + ")");
+  // From each section's start, the longest extent whose fit at the highest
+  // degree meets the criteria (then the lowest degree that still does).
+  // Pinned to the value and slope where the section below ended, a section
+  // can find no extent that meets them: the end slope of a long polynomial
+  // is poor. Then the search backtracks: the section below is cut one row
+  // shorter (or, when merging a short tail failed, this one is cut to leave
+  // the tail a section of its own), at most kMaxBacktracks times. A table
+  // the greedy search fits is fitted exactly as without backtracking; the
+  // error, when no fit is found, is the greedy search's first failure.
+  constexpr int kMaxBacktracks = 400;
+  struct Step {
+    int i0;
+    bool pinned;
+    double y_a, dy_dkm_a;
+    int end;
+  };
   std::vector<FitSection> out;
+  std::vector<Step> steps;  // how each section of `out` began
   int i0 = 0;
   bool pinned = false;
   double y_a = 0, dy_dkm_a = 0;  // value and slope per km imposed at h_km[i0]
+  int cap = n - 1;               // the farthest end this section may take
+  int backtracks = 0;
+  std::string first_error;
   while (i0 < n - 1) {
+    const int shortest = std::min(n - 1, i0 + cr.min_points - 1);
     // Extend the section row by row while the highest degree meets the criteria.
     int best_end = -1;
     Candidate best;
-    for (int i1 = std::min(n - 1, i0 + cr.min_points - 1); i1 < n; ++i1) {
+    for (int i1 = shortest; i1 <= cap; ++i1) {
       Candidate c = fit_section(h_km, y, i0, i1, cr.max_degree, pinned, y_a, dy_dkm_a);
       if (!meets(c, cr)) break;
       best_end = i1;
       best = c;
     }
-    if (best_end < 0) {
-      // Not even the shortest section meets the criteria: take it anyway,
-      // at the highest degree, and let the report show its deviation.
-      best_end = std::min(n - 1, i0 + cr.min_points - 1);
+    const bool extent_met = best_end >= 0;
+    bool merged = false;
+    std::string error;
+    if (!extent_met) {
+      // Not even the shortest section meets the criteria (reported below
+      // at the highest degree, if nothing else is found).
+      best_end = shortest;
       best = fit_section(h_km, y, i0, best_end, cr.max_degree, pinned, y_a, dy_dkm_a);
       if (best.poly.c.empty())
-        throw TableError(where(ctx) + ": the " + ctx.curve + " fit: section " + std::to_string(out.size() + 1) +
-                         " (" + fmt("%.2f", h_km[i0]) + " km up) has too few rows for degree " +
-                         std::to_string(cr.max_degree));
+        error = where(ctx) + ": the " + ctx.curve + " fit: section " + std::to_string(out.size() + 1) + " (" +
+                fmt("%.2f", h_km[i0]) + " km up) has too few rows for degree " + std::to_string(cr.max_degree);
     }
-    // A short tail is merged into this section rather than left too short.
-    if (best_end < n - 1 && n - 1 - best_end < cr.min_points) {
-      Candidate c = fit_section(h_km, y, i0, n - 1, cr.max_degree, pinned, y_a, dy_dkm_a);
-      if (!c.poly.c.empty()) { best = c; best_end = n - 1; }
-    }
-    // The lowest degree that still meets the criteria on this extent.
     int degree = cr.max_degree;
-    for (int d = (pinned ? 2 : 1); d < cr.max_degree; ++d) {
-      Candidate c = fit_section(h_km, y, i0, best_end, d, pinned, y_a, dy_dkm_a);
-      if (!c.poly.c.empty() && meets(c, cr)) { best = c; degree = d; break; }
+    if (error.empty()) {
+      // A short tail is merged into this section rather than left too short.
+      if (best_end < n - 1 && n - 1 - best_end < cr.min_points) {
+        Candidate c = fit_section(h_km, y, i0, n - 1, cr.max_degree, pinned, y_a, dy_dkm_a);
+        if (!c.poly.c.empty()) { best = c; best_end = n - 1; merged = true; }
+      }
+      // The lowest degree that still meets the criteria on this extent.
+      for (int d = (pinned ? 2 : 1); d < cr.max_degree; ++d) {
+        Candidate c = fit_section(h_km, y, i0, best_end, d, pinned, y_a, dy_dkm_a);
+        if (!c.poly.c.empty() && meets(c, cr)) { best = c; degree = d; break; }
+      }
+      if (!meets(best, cr)) {
+        try {
+          fail_section(ctx, h_km, y, cr, static_cast<int>(out.size()), i0, best_end, degree, best);
+        } catch (const TableError& e) {
+          error = e.what();
+        }
+      }
     }
-    // Taken anyway above (no extent met the criteria, or the merged tail
-    // does not): the fit is not what it claims to be.
-    if (!meets(best, cr)) fail_section(ctx, h_km, y, cr, static_cast<int>(out.size()), i0, best_end, degree, best);
-    FitSection fs{h_km[i0], h_km[best_end], degree, best_end - i0 + 1, best.std_dev, best.max_dev, best.poly};
-    out.push_back(fs);
-    pinned = true;
-    y_a = best.poly.eval(m_of_km(h_km[best_end]));
-    dy_dkm_a = per_km_of_per_m(best.poly.derivative(m_of_km(h_km[best_end])));
-    i0 = best_end;
+    if (error.empty()) {
+      out.push_back(FitSection{h_km[i0], h_km[best_end], degree, best_end - i0 + 1, best.std_dev, best.max_dev, best.poly});
+      steps.push_back(Step{i0, pinned, y_a, dy_dkm_a, best_end});
+      pinned = true;
+      y_a = best.poly.eval(m_of_km(h_km[best_end]));
+      dy_dkm_a = per_km_of_per_m(best.poly.derivative(m_of_km(h_km[best_end])));
+      i0 = best_end;
+      cap = n - 1;
+      continue;
+    }
+    // No section from here: backtrack.
+    if (first_error.empty()) first_error = error;
+    if (++backtracks > kMaxBacktracks) throw TableError(first_error);
+    const int leave_tail = n - 1 - cr.min_points;  // an end that leaves the tail a section
+    if (extent_met && merged && leave_tail >= shortest && leave_tail < cap) {
+      cap = leave_tail;
+      continue;
+    }
+    bool resumed = false;
+    while (!steps.empty()) {
+      const Step p = steps.back();
+      steps.pop_back();
+      out.pop_back();
+      if (p.end - 1 >= std::min(n - 1, p.i0 + cr.min_points - 1)) {
+        i0 = p.i0;
+        pinned = p.pinned;
+        y_a = p.y_a;
+        dy_dkm_a = p.dy_dkm_a;
+        cap = p.end - 1;
+        resumed = true;
+        break;
+      }
+    }
+    if (!resumed) throw TableError(first_error);
   }
   return out;
 }
