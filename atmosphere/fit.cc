@@ -194,7 +194,7 @@ std::vector<FitSection> fit_curve_in(const std::vector<double>& h_km, const std:
   // the tail a section of its own), at most kMaxBacktracks times. A table
   // the greedy search fits is fitted exactly as without backtracking; the
   // error, when no fit is found, is the greedy search's first failure.
-  constexpr int kMaxBacktracks = 400;
+  constexpr int kMaxBacktracks = 40;
   struct Step {
     int i0;
     bool pinned;

@@ -400,6 +400,27 @@ TEST(Fit, AnOutlierRowIsAnErrorNamingItsLine) {
   }
 }
 
+TEST(Fit, TheShippedTableAtEverySecondRowMeetsTheCriteria) {
+  // 1 km steps (Mars-GRAM DELHGT = 1), 201 rows: the greedy section search
+  // alone ends in a section no extent of which meets the criteria; the
+  // backtracking search finds a fit. Checked here at every row.
+  const auto lines = shipped_lines();
+  std::vector<std::string> every2{lines[0]};
+  for (size_t i = 1; i < lines.size(); i += 2) every2.push_back(lines[i]);
+  const std::string p = temp_file(join(every2));
+  const Column c = read_table(p)[0];
+  std::remove(p.c_str());
+  ASSERT_EQ(c.height_km.size(), 201u);
+  const FitOptions opt;
+  const Profile prof = fit_profile(c, opt, kMu, kR, kRStar, kGamma);
+  for (size_t i = 0; i < c.height_km.size(); ++i) {
+    double t, rho;
+    prof.eval(c.height_km[i] * 1e3, t, rho);
+    EXPECT_LE(std::abs(t - c.temperature_K[i]), opt.temperature.max_deviation) << c.height_km[i];
+    EXPECT_LE(std::abs(std::log(rho / c.density_kg_m3[i])), opt.ln_density.max_deviation) << c.height_km[i];
+  }
+}
+
 TEST(Fit, CriteriaTighterThanTheTableAreAnError) {
   FitOptions tight;
   tight.temperature.max_deviation = 0.01;

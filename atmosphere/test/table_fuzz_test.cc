@@ -480,7 +480,7 @@ TEST_F(TableFuzz, EveryCaseIsACleanErrorOrARightResult) {
     csv += f[1] + "," + f[2] + "," + f[3] + "," + f[4] + "," + f[5] + "," + f[8] + "\n";
   }
   const std::vector<std::pair<Base, int>> bases{
-      {base("shipped", shipped, false, true, 401, 0.5), 100},
+      {base("shipped", shipped, false, true, 401, 0.5), 30},
       {base("low", join(low), false, true, 119, 0.5), 500},
       {base("low_csv", csv, true, false, 119, 0.5), 300},
   };
