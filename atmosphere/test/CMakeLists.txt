@@ -14,7 +14,9 @@ gtest_discover_tests(table_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120
 
 add_executable(atmosphere_cli_test cli_test.cc)
 target_link_libraries(atmosphere_cli_test PRIVATE GTest::gtest_main)
+# marsim-solo too: the table cases end to end (a flight on a bad table).
 target_compile_definitions(atmosphere_cli_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
-                           MARSIM_ATMOSPHERE_TOOL="$<TARGET_FILE:marsim-atmosphere>")
-add_dependencies(atmosphere_cli_test marsim-atmosphere)
+                           MARSIM_ATMOSPHERE_TOOL="$<TARGET_FILE:marsim-atmosphere>"
+                           MARSIM_SOLO="$<TARGET_FILE:marsim-solo>")
+add_dependencies(atmosphere_cli_test marsim-atmosphere marsim-solo)
 gtest_discover_tests(atmosphere_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)

@@ -6,9 +6,13 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -67,6 +71,49 @@ TEST(AtmosphereCli, FitAndQueryParseEveryNumberStrictly) {
   }
   // And a good query answers.
   EXPECT_EQ(run("query --table " + kTable + " --height-km 50").status, 0);
+}
+
+// The table cases of issue 8 end to end: a flight on a table with a 1e-300
+// density never ended; a cut table flew with the apoapsis 0.3 km off. Both
+// are now refused before the flight (exit 2, the file and the line).
+TEST(MarsimSolo, RefusesAnOutlierOrACutTableNamingTheLine) {
+  std::ifstream in(kTable);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const std::string dir = ::testing::TempDir() + "marsim_solo_table_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAM_namelist.txt",
+                             dir + "/MarsGRAM_namelist.txt");
+  const std::string table = dir + "/MarsGRAMNominal.txt";
+  auto fly = [&](const std::string& t) {
+    std::ofstream(table) << t;
+    const std::string err = dir + "/err.txt";
+    const int st = std::system((std::string(MARSIM_SOLO) + " " + MARSIM_SOURCE_DIR +
+                                "/scenarios/mars_woolley.ini --set atmosphere.table=" + table + " > /dev/null 2> " + err)
+                                   .c_str());
+    std::ifstream e(err);
+    std::stringstream es;
+    es << e.rdbuf();
+    return std::make_pair(WIFEXITED(st) ? WEXITSTATUS(st) : -1, es.str());
+  };
+  // Line 3 is the 0.5 km row, density 1.394E-02.
+  std::string outlier = text;
+  ASSERT_NE(outlier.find("1.394E-02"), std::string::npos);
+  outlier.replace(outlier.find("1.394E-02"), 9, "1.000E-300");
+  auto [rc, err] = fly(outlier);
+  EXPECT_EQ(rc, 2) << err;
+  EXPECT_NE(err.find(table + ":3: the ln rho fit misses its criteria in section 1"), std::string::npos) << err;
+  // The first 300 lines: header and 299 of the namelist's NPOS = 401 rows.
+  size_t at = 0;
+  for (int i = 0; i < 300; ++i) at = text.find('\n', at) + 1;
+  std::tie(rc, err) = fly(text.substr(0, at));
+  EXPECT_EQ(rc, 2) << err;
+  EXPECT_NE(err.find(table + ":300: the table ends after 299 rows"), std::string::npos) << err;
+  // The table as shipped, in the same folder, flies.
+  std::tie(rc, err) = fly(text);
+  EXPECT_EQ(rc, 0) << err;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
