@@ -3,10 +3,18 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace marsim::atmosphere {
 namespace {
+
+// Units: the table and the fit's section search are in kilometres (h_km,
+// slopes per km); the polynomials the profile holds are in metres (mid_m,
+// half_m, evaluated at h_m). These two are the only conversions.
+constexpr double kMetresPerKm = 1e3;
+double m_of_km(double h_km) { return h_km * kMetresPerKm; }
+double per_km_of_per_m(double slope_per_m) { return slope_per_m * kMetresPerKm; }
 
 // Legendre polynomials P_0..P_n at s.
 void legendre(double s, int n, double* p) {
@@ -36,13 +44,14 @@ struct Candidate {
 };
 
 // Least-squares fit of degree n on rows [i0, i1] (inclusive). With `pinned`,
-// value y_a and slope dy_a (per km) at h[i0] are imposed: p(s) = y_a +
+// value y_a and slope dy_dkm_a (per km) at h_km[i0] are imposed: p(s) = y_a +
 // d_a (s + 1) + (s + 1)^2 q(s), q in Legendre polynomials, so the fit is
-// C1-continuous with the section below by construction.
-Candidate fit_section(const std::vector<double>& h, const std::vector<double>& y, int i0, int i1,
-                      int n, bool pinned, double y_a, double dy_a) {
-  const double lo = h[i0], hi = h[i1];
-  const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+// C1-continuous with the section below by construction. The scaled altitude
+// s is the same in km and m; the polynomial returned is in metres.
+Candidate fit_section(const std::vector<double>& h_km, const std::vector<double>& y, int i0, int i1,
+                      int n, bool pinned, double y_a, double dy_dkm_a) {
+  const double lo_km = h_km[i0], hi_km = h_km[i1];
+  const double mid_km = 0.5 * (lo_km + hi_km), half_km = 0.5 * (hi_km - lo_km);
   const int rows = i1 - i0 + 1;
   const int cols = pinned ? n - 1 : n + 1;  // q has degree n - 2
   Candidate c;
@@ -50,9 +59,9 @@ Candidate fit_section(const std::vector<double>& h, const std::vector<double>& y
   Eigen::MatrixXd a(rows, cols);
   Eigen::VectorXd b(rows);
   std::vector<double> p(n + 1);
-  const double d_a = dy_a * half;  // slope per unit s
+  const double d_a = dy_dkm_a * half_km;  // slope per unit s
   for (int r = 0; r < rows; ++r) {
-    const double s = (h[i0 + r] - mid) / half;
+    const double s = (h_km[i0 + r] - mid_km) / half_km;
     legendre(s, n, p.data());
     const double w = pinned ? (s + 1) * (s + 1) : 1.0;
     for (int j = 0; j < cols; ++j) a(r, j) = w * p[j];
@@ -78,12 +87,12 @@ Candidate fit_section(const std::vector<double>& h, const std::vector<double>& y
     for (int j = 0; j < cols; ++j)
       for (int k = 0; k <= j; ++k) coef[k] += x(j) * m[j][k];
   }
-  c.poly.mid_m = mid * 1e3;
-  c.poly.half_m = half * 1e3;
+  c.poly.mid_m = m_of_km(mid_km);
+  c.poly.half_m = m_of_km(half_km);
   c.poly.c = coef;
   double ss = 0, mx = 0;
   for (int r = 0; r < rows; ++r) {
-    const double d = c.poly.eval(h[i0 + r] * 1e3) - y[i0 + r];
+    const double d = c.poly.eval(m_of_km(h_km[i0 + r])) - y[i0 + r];
     ss += d * d;
     mx = std::max(mx, std::abs(d));
   }
@@ -96,69 +105,217 @@ bool meets(const Candidate& c, const FitCriteria& cr) {
   return c.max_dev <= cr.max_deviation && c.std_dev <= cr.max_std_dev;
 }
 
-}  // namespace
+// What a failure names: the column (for its file and the rows' lines), and
+// the curve ("temperature", "ln rho").
+struct Context {
+  const Column* column = nullptr;
+  const char* curve = "curve";
+};
 
-std::vector<FitSection> fit_curve(const std::vector<double>& h, const std::vector<double>& y,
-                                  const FitCriteria& cr) {
-  const int n = static_cast<int>(h.size());
-  if (n < cr.min_points) throw std::invalid_argument("fit: fewer rows than a section needs");
+std::string where(const Context& ctx) {
+  return ctx.column ? ctx.column->where() : std::string("fit");
+}
+
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+// A section that misses the criteria is an error: the table has an outlier
+// row, or the criteria are tighter than the table can meet. The message says
+// which curve, which section (its heights and rows) and the row where the
+// fit is worst, as FILE:LINE when the column knows its lines.
+[[noreturn]] void fail_section(const Context& ctx, const std::vector<double>& h_km,
+                               const std::vector<double>& y, const FitCriteria& cr, int index, int i0,
+                               int i1, int degree, const Candidate& c) {
+  int worst = i0;
+  double worst_dev = -1;
+  for (int r = i0; r <= i1; ++r) {
+    const double d = c.poly.c.empty() ? HUGE_VAL : std::abs(c.poly.eval(m_of_km(h_km[r])) - y[r]);
+    if (!(d <= worst_dev)) { worst_dev = d; worst = r; }  // NaN counts as the worst
+  }
+  // A least-squares fit bends towards an outlier, so the worst residual is
+  // often beside it. The message points at the row least like its
+  // neighbours: each row is predicted by the straight line through every
+  // pair of other rows within 4 of it; its score is the smallest miss, so a
+  // row beside an outlier, which some pair predicts without the outlier,
+  // scores low, and the outlier itself, which no pair contains, scores high.
+  const int n = static_cast<int>(h_km.size());
+  int odd = i0;
+  double odd_dev = -1;
+  for (int r = i0; r <= i1; ++r) {
+    double miss = HUGE_VAL;
+    for (int a = std::max(0, r - 4); a <= std::min(n - 1, r + 4); ++a)
+      for (int b = a + 1; b <= std::min(n - 1, r + 4); ++b) {
+        if (a == r || b == r) continue;
+        const double line = y[a] + (y[b] - y[a]) * (h_km[r] - h_km[a]) / (h_km[b] - h_km[a]);
+        miss = std::min(miss, std::abs(y[r] - line));
+      }
+    if (miss != HUGE_VAL && !(miss <= odd_dev)) { odd_dev = miss; odd = r; }
+  }
+  const bool lines = ctx.column && !ctx.column->file.empty() && static_cast<size_t>(i1) < ctx.column->line.size();
+  const std::string at = lines ? ctx.column->where_row(odd) : where(ctx);
+  std::string rows = std::to_string(i1 - i0 + 1) + " rows";
+  if (lines) rows += ", lines " + std::to_string(ctx.column->line[i0]) + "-" + std::to_string(ctx.column->line[i1]);
+  throw TableError(at + ": the " + ctx.curve + " fit misses its criteria in section " + std::to_string(index + 1) +
+                   " (" + fmt("%.2f", h_km[i0]) + " - " + fmt("%.2f", h_km[i1]) + " km, " + rows + ", degree " +
+                   std::to_string(degree) + "): |fit - table| reaches " + fmt("%.4g", worst_dev) + " at " +
+                   fmt("%.2f", h_km[worst]) + " km (allowed " + fmt("%.4g", cr.max_deviation) +
+                   "), standard deviation " + fmt("%.4g", c.std_dev) + " (allowed " + fmt("%.4g", cr.max_std_dev) +
+                   "); the row least like its neighbours is at " + fmt("%.2f", h_km[odd]) +
+                   " km" + (lines ? " (this line)" : std::string()) +
+                   ": an outlier there, or criteria tighter than the table can meet" +
+                   (lines ? " (" + ctx.column->where() + ")" : std::string()));
+}
+
+std::vector<FitSection> fit_curve_in(const std::vector<double>& h_km, const std::vector<double>& y,
+                                     const FitCriteria& cr, const Context& ctx) {
+  if (cr.max_degree < 1 || cr.max_degree > kMaxDegree || cr.min_points < cr.max_degree + 2 ||
+      !(cr.max_deviation > 0) || !(cr.max_std_dev > 0) || !std::isfinite(cr.max_deviation) ||
+      !std::isfinite(cr.max_std_dev))
+    throw std::invalid_argument("fit: criteria need a degree 1.." + std::to_string(kMaxDegree) +
+                                ", at least degree + 2 rows a section and positive finite limits");
+  if (h_km.size() != y.size()) throw std::invalid_argument("fit: heights and values differ in number");
+  const int n = static_cast<int>(h_km.size());
+  if (n < cr.min_points)
+    throw TableError(where(ctx) + ": " + std::to_string(n) + " rows; the " + ctx.curve + " fit needs at least " +
+                     std::to_string(cr.min_points) + " (the fewest rows of a section)");
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(h_km[i]) || !std::isfinite(y[i]) || (i > 0 && !(h_km[i] > h_km[i - 1])))
+      throw TableError((ctx.column ? ctx.column->where_row(i) : where(ctx)) + ": the " + ctx.curve +
+                       " fit needs finite values at strictly increasing heights (row " + std::to_string(i + 1) + ")");
+  // From each section's start, the longest extent whose fit at the highest
+  // degree meets the criteria (then the lowest degree that still does).
+  // Pinned to the value and slope where the section below ended, a section
+  // can find no extent that meets them: the end slope of a long polynomial
+  // is poor. Then the search backtracks: the section below is cut one row
+  // shorter (or, when merging a short tail failed, this one is cut to leave
+  // the tail a section of its own), at most kMaxBacktracks times. A table
+  // the greedy search fits is fitted exactly as without backtracking; the
+  // error, when no fit is found, is the greedy search's first failure.
+  constexpr int kMaxBacktracks = 40;
+  struct Step {
+    int i0;
+    bool pinned;
+    double y_a, dy_dkm_a;
+    int end;
+  };
   std::vector<FitSection> out;
+  std::vector<Step> steps;  // how each section of `out` began
   int i0 = 0;
   bool pinned = false;
-  double y_a = 0, dy_a = 0;
+  double y_a = 0, dy_dkm_a = 0;  // value and slope per km imposed at h_km[i0]
+  int cap = n - 1;               // the farthest end this section may take
+  int backtracks = 0;
+  std::string first_error;
   while (i0 < n - 1) {
+    const int shortest = std::min(n - 1, i0 + cr.min_points - 1);
     // Extend the section row by row while the highest degree meets the criteria.
     int best_end = -1;
     Candidate best;
-    for (int i1 = std::min(n - 1, i0 + cr.min_points - 1); i1 < n; ++i1) {
-      Candidate c = fit_section(h, y, i0, i1, cr.max_degree, pinned, y_a, dy_a);
+    for (int i1 = shortest; i1 <= cap; ++i1) {
+      Candidate c = fit_section(h_km, y, i0, i1, cr.max_degree, pinned, y_a, dy_dkm_a);
       if (!meets(c, cr)) break;
       best_end = i1;
       best = c;
     }
-    if (best_end < 0) {
-      // Not even the shortest section meets the criteria: take it anyway,
-      // at the highest degree, and let the report show its deviation.
-      best_end = std::min(n - 1, i0 + cr.min_points - 1);
-      best = fit_section(h, y, i0, best_end, cr.max_degree, pinned, y_a, dy_a);
+    const bool extent_met = best_end >= 0;
+    bool merged = false;
+    std::string error;
+    if (!extent_met) {
+      // Not even the shortest section meets the criteria (reported below
+      // at the highest degree, if nothing else is found).
+      best_end = shortest;
+      best = fit_section(h_km, y, i0, best_end, cr.max_degree, pinned, y_a, dy_dkm_a);
       if (best.poly.c.empty())
-        throw std::invalid_argument("fit: section too short for degree " + std::to_string(cr.max_degree));
+        error = where(ctx) + ": the " + ctx.curve + " fit: section " + std::to_string(out.size() + 1) + " (" +
+                fmt("%.2f", h_km[i0]) + " km up) has too few rows for degree " + std::to_string(cr.max_degree);
     }
-    // A short tail is merged into this section rather than left too short.
-    if (best_end < n - 1 && n - 1 - best_end < cr.min_points) {
-      Candidate c = fit_section(h, y, i0, n - 1, cr.max_degree, pinned, y_a, dy_a);
-      if (!c.poly.c.empty()) { best = c; best_end = n - 1; }
-    }
-    // The lowest degree that still meets the criteria on this extent.
     int degree = cr.max_degree;
-    for (int d = (pinned ? 2 : 1); d < cr.max_degree; ++d) {
-      Candidate c = fit_section(h, y, i0, best_end, d, pinned, y_a, dy_a);
-      if (!c.poly.c.empty() && meets(c, cr)) { best = c; degree = d; break; }
+    if (error.empty()) {
+      // A short tail is merged into this section rather than left too short.
+      if (best_end < n - 1 && n - 1 - best_end < cr.min_points) {
+        Candidate c = fit_section(h_km, y, i0, n - 1, cr.max_degree, pinned, y_a, dy_dkm_a);
+        if (!c.poly.c.empty()) { best = c; best_end = n - 1; merged = true; }
+      }
+      // The lowest degree that still meets the criteria on this extent.
+      for (int d = (pinned ? 2 : 1); d < cr.max_degree; ++d) {
+        Candidate c = fit_section(h_km, y, i0, best_end, d, pinned, y_a, dy_dkm_a);
+        if (!c.poly.c.empty() && meets(c, cr)) { best = c; degree = d; break; }
+      }
+      if (!meets(best, cr)) {
+        try {
+          fail_section(ctx, h_km, y, cr, static_cast<int>(out.size()), i0, best_end, degree, best);
+        } catch (const TableError& e) {
+          error = e.what();
+        }
+      }
     }
-    FitSection fs{h[i0], h[best_end], degree, best_end - i0 + 1, best.std_dev, best.max_dev, best.poly};
-    out.push_back(fs);
-    pinned = true;
-    y_a = best.poly.eval(h[best_end] * 1e3);
-    dy_a = best.poly.derivative(h[best_end] * 1e3) * 1e3;  // per km
-    i0 = best_end;
+    if (error.empty()) {
+      out.push_back(FitSection{h_km[i0], h_km[best_end], degree, best_end - i0 + 1, best.std_dev, best.max_dev, best.poly});
+      steps.push_back(Step{i0, pinned, y_a, dy_dkm_a, best_end});
+      pinned = true;
+      y_a = best.poly.eval(m_of_km(h_km[best_end]));
+      dy_dkm_a = per_km_of_per_m(best.poly.derivative(m_of_km(h_km[best_end])));
+      i0 = best_end;
+      cap = n - 1;
+      continue;
+    }
+    // No section from here: backtrack.
+    if (first_error.empty()) first_error = error;
+    if (++backtracks > kMaxBacktracks) throw TableError(first_error);
+    const int leave_tail = n - 1 - cr.min_points;  // an end that leaves the tail a section
+    if (extent_met && merged && leave_tail >= shortest && leave_tail < cap) {
+      cap = leave_tail;
+      continue;
+    }
+    bool resumed = false;
+    while (!steps.empty()) {
+      const Step p = steps.back();
+      steps.pop_back();
+      out.pop_back();
+      if (p.end - 1 >= std::min(n - 1, p.i0 + cr.min_points - 1)) {
+        i0 = p.i0;
+        pinned = p.pinned;
+        y_a = p.y_a;
+        dy_dkm_a = p.dy_dkm_a;
+        cap = p.end - 1;
+        resumed = true;
+        break;
+      }
+    }
+    if (!resumed) throw TableError(first_error);
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::vector<double>& y,
+                                  const FitCriteria& cr) {
+  return fit_curve_in(h_km, y, cr, Context{});
 }
 
 Profile fit_profile(const Column& col, const FitOptions& opt, double mu_m3_s2, double radius_m,
                     double gas_constant_J_kgK, double gamma, FitReport* report) {
   std::vector<double> ln_rho(col.density_kg_m3.size());
   for (size_t i = 0; i < ln_rho.size(); ++i) ln_rho[i] = std::log(col.density_kg_m3[i]);
-  const auto t_fit = fit_curve(col.height_km, col.temperature_K, opt.temperature);
-  const auto l_fit = fit_curve(col.height_km, ln_rho, opt.ln_density);
+  if (col.density_kg_m3.size() != col.height_km.size() || col.temperature_K.size() != col.height_km.size())
+    throw std::invalid_argument("fit_profile: the column's heights, densities and temperatures differ in number");
+  for (size_t i = 0; i < ln_rho.size(); ++i)
+    if (!(col.density_kg_m3[i] > 0) || !std::isfinite(ln_rho[i]))
+      throw TableError(col.where_row(i) + ": density must be positive and finite");
+  const auto t_fit = fit_curve_in(col.height_km, col.temperature_K, opt.temperature, Context{&col, "temperature"});
+  const auto l_fit = fit_curve_in(col.height_km, ln_rho, opt.ln_density, Context{&col, "ln rho"});
 
   // Merge the two sets of bounds into the profile's sections.
-  std::vector<double> bounds;
-  for (const auto& s : t_fit) bounds.push_back(s.h_lo_km);
-  for (const auto& s : l_fit) bounds.push_back(s.h_lo_km);
-  bounds.push_back(col.height_km.back());
-  std::sort(bounds.begin(), bounds.end());
-  bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
+  std::vector<double> bounds_km;
+  for (const auto& s : t_fit) bounds_km.push_back(s.h_lo_km);
+  for (const auto& s : l_fit) bounds_km.push_back(s.h_lo_km);
+  bounds_km.push_back(col.height_km.back());
+  std::sort(bounds_km.begin(), bounds_km.end());
+  bounds_km.erase(std::unique(bounds_km.begin(), bounds_km.end()), bounds_km.end());
   auto containing = [](const std::vector<FitSection>& f, double lo_km) -> const FitSection& {
     for (const auto& s : f)
       if (s.h_lo_km <= lo_km && lo_km < s.h_hi_km) return s;
@@ -169,12 +326,12 @@ Profile fit_profile(const Column& col, const FitOptions& opt, double mu_m3_s2, d
   p.radius_m = radius_m;
   p.gas_constant_J_kgK = gas_constant_J_kgK;
   p.gamma = gamma;
-  for (size_t i = 0; i + 1 < bounds.size(); ++i) {
+  for (size_t i = 0; i + 1 < bounds_km.size(); ++i) {
     Section s;
-    s.h_lo_m = bounds[i] * 1e3;
-    s.h_hi_m = bounds[i + 1] * 1e3;
-    s.temperature_K = containing(t_fit, bounds[i]).poly;
-    s.ln_density = containing(l_fit, bounds[i]).poly;
+    s.h_lo_m = m_of_km(bounds_km[i]);
+    s.h_hi_m = m_of_km(bounds_km[i + 1]);
+    s.temperature_K = containing(t_fit, bounds_km[i]).poly;
+    s.ln_density = containing(l_fit, bounds_km[i]).poly;
     p.sections.push_back(s);
   }
   p.finalize();
@@ -185,9 +342,8 @@ Profile fit_profile(const Column& col, const FitOptions& opt, double mu_m3_s2, d
     report->max_temperature_error_K = 0;
     for (size_t i = 0; i < col.height_km.size(); ++i) {
       double t, rho;
-      const double hm = col.height_km[i] * 1e3;
       // At a bound, the section above (the table row belongs to both).
-      p.eval(hm, t, rho);
+      p.eval(m_of_km(col.height_km[i]), t, rho);
       report->max_rel_density_error =
           std::max(report->max_rel_density_error, std::abs(rho / col.density_kg_m3[i] - 1));
       report->max_temperature_error_K =
