@@ -89,9 +89,11 @@ int serve(int argc, char** argv) {
   o.seed = 3;
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-atmosphere serve", {}, true, o); rc >= 0)
     return rc;
-  FlightSetup setup;
+  Scenario sc;
+  FlightAtmosphere atm;
   try {
-    setup = prepare_flight(load_scenario(o.scenario, o.sets));
+    sc = load_scenario(o.scenario, o.sets);
+    atm = prepare_atmosphere(sc);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
     return 2;
@@ -100,18 +102,18 @@ int serve(int argc, char** argv) {
   try {
     lockstep::Node node(o.node("atmosphere"));
     const std::int64_t checksum =
-        setup.scenario.atmosphere.table.empty() ? 0 : lockstep::file_checksum(setup.scenario.atmosphere.table);
+        sc.atmosphere.table.empty() ? 0 : lockstep::file_checksum(sc.atmosphere.table);
     std::map<std::pair<double, double>, atmosphere_model_t> cache;
     bool told_clamped = false;
     auto model_at = [&](double lat, double lon) -> atmosphere_model_t {
       atmosphere_model_t m{};
       bool clamped = false;
       double lat_used = lat, lon_used = lon;
-      if (setup.grid) {
-        auto b = setup.grid->at(lat, lon);
+      if (atm.grid) {
+        auto b = atm.grid->at(lat, lon);
         clamped = b.clamped;
         if (clamped && !told_clamped) {
-          if (setup.grid->latitudes().size() == 1 && setup.grid->longitudes().size() == 1)
+          if (atm.grid->latitudes().size() == 1 && atm.grid->longitudes().size() == 1)
             std::fprintf(stderr,
                          "marsim-atmosphere: the table is one column (lat %.4f, lon %.4f); it stands for "
                          "the atmosphere everywhere (every message says clamped)\n",
@@ -128,21 +130,28 @@ int serve(int argc, char** argv) {
         auto it = cache.find({lat_used, lon_used});
         if (it != cache.end()) return it->second;
         m = net::to_message(*b.profile);
-      } else if (setup.atmosphere) {
-        m = net::to_message(*setup.atmosphere);
+      } else if (atm.at_launch) {
+        m = net::to_message(*atm.at_launch);
       }
       m.table_checksum = checksum;
       m.latitude_deg = lat_used;
       m.longitude_deg = lon_used;
       m.clamped = clamped;
-      if (setup.grid) {
+      if (atm.grid) {
         if (cache.size() > 1024) cache.clear();
         cache.emplace(std::make_pair(lat_used, lon_used), m);
       }
       return m;
     };
     lockstep::AnswerCache<atmosphere_model_t> sent;
+    long ignored_queries = 0;
     node.subscribe<atmosphere_query_t>(lockstep::kAtmQuery, [&](const atmosphere_query_t& q, const lcm::ReceiveBuffer&) {
+      // A position or height that is not a number has no answer (and must
+      // not become a key of the cache).
+      if (!std::isfinite(q.latitude_deg) || !std::isfinite(q.longitude_deg) || !std::isfinite(q.height_km)) {
+        ++ignored_queries;
+        return;
+      }
       atmosphere_reply_t r{};
       r.request_id = q.request_id;
       const atmosphere_model_t m = model_at(q.latitude_deg, q.longitude_deg);
@@ -157,7 +166,7 @@ int serve(int argc, char** argv) {
     }, false);
     lockstep::ParticipantOptions po_;
     po_.timeout_s = o.timeout_s;
-    return lockstep::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
+    const int rc = lockstep::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
       lockstep::answer_tick<atmosphere_model_t>(node, lockstep::kAtmosphere, sent, t, fresh, [&] {
         atmosphere_model_t m = model_at(t.state.latitude_deg, t.state.longitude_deg);
         m.run_id = run_id;
@@ -165,6 +174,10 @@ int serve(int argc, char** argv) {
         return m;
       });
     });
+    if (ignored_queries > 0)
+      std::fprintf(stderr, "marsim-atmosphere: ignored %ld queries whose position or height was not a number\n",
+                   ignored_queries);
+    return rc;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
     return 1;

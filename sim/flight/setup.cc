@@ -10,11 +10,8 @@
 
 namespace marsim {
 
-FlightSetup prepare_flight(const Scenario& sc) {
-  FlightSetup f;
-  f.scenario = sc;
-  f.model.planet = sc.planet;
-  f.model.vehicle = sc.vehicle;
+FlightAtmosphere prepare_atmosphere(const Scenario& sc) {
+  FlightAtmosphere a;
   if (sc.vehicle.drag && sc.atmosphere.enabled) {
     // Every table's columns, one grid.
     std::vector<atmosphere::Column> columns;
@@ -24,7 +21,7 @@ FlightSetup prepare_flight(const Scenario& sc) {
     }
     const double r_star = kGasConstantMars_J_kgK;
     if (sc.atmosphere.model == "spline") {
-      f.atmosphere = std::make_shared<atmosphere::Profile>(atmosphere::spline_profile(
+      a.at_launch = std::make_shared<atmosphere::Profile>(atmosphere::spline_profile(
           columns.front(), sc.atmosphere.stride, sc.planet.mu_m3_s2, sc.planet.radius_m, r_star,
           kGammaMarsAir));
     } else {
@@ -37,11 +34,22 @@ FlightSetup prepare_flight(const Scenario& sc) {
       go.radius_m = sc.planet.radius_m;
       go.gas_constant_J_kgK = r_star;
       go.gamma = kGammaMarsAir;
-      f.grid = std::make_shared<atmosphere::Grid>(columns, go, sc.atmosphere.table);
-      f.atmosphere = f.grid->at(sc.launch.latitude_deg, sc.launch.longitude_deg).profile;
+      a.grid = std::make_shared<atmosphere::Grid>(columns, go, sc.atmosphere.table);
+      a.at_launch = a.grid->at(sc.launch.latitude_deg, sc.launch.longitude_deg).profile;
     }
-    f.model.atmosphere = f.atmosphere.get();
   }
+  return a;
+}
+
+FlightSetup prepare_flight(const Scenario& sc) {
+  FlightSetup f;
+  f.scenario = sc;
+  f.model.planet = sc.planet;
+  f.model.vehicle = sc.vehicle;
+  const FlightAtmosphere atm = prepare_atmosphere(sc);
+  f.grid = atm.grid;
+  f.atmosphere = atm.at_launch;
+  f.model.atmosphere = f.atmosphere.get();
   f.x0 = launch_state(sc.launch, sc.planet, sc.vehicle.mass_kg);
   f.burn_command.engine_on = true;
   f.burn_command.mode = sc.burn.mode;

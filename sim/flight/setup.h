@@ -28,6 +28,15 @@ struct FlightSetup {
 
 FlightSetup prepare_flight(const Scenario& sc);
 
+// The scenario's atmosphere alone: the fitted grid (model = fit) or the
+// stand-in spline, and the profile at the launch site; both null without
+// drag. What the atmosphere server needs.
+struct FlightAtmosphere {
+  std::shared_ptr<atmosphere::Grid> grid;
+  std::shared_ptr<const atmosphere::Profile> at_launch;
+};
+FlightAtmosphere prepare_atmosphere(const Scenario& sc);
+
 // The coast's stop request once the burn ended at t_burnout.
 StopRequest coast_stop_after(const FlightSetup& setup, double t_burnout);
 
