@@ -1,5 +1,6 @@
 // A lockstep participant's view of LCM: typed subscriptions that filter by
-// run id, count (and survive) malformed messages, and can drop a fraction
+// run id, count (and survive) malformed messages (any that does not decode,
+// whatever its bytes), and can drop a fraction
 // of what arrives for fault-injection tests; waiting with a deadline.
 #pragma once
 
@@ -57,7 +58,16 @@ class Node {
     sub->channel = channel;
     sub->dispatch = [this, handler, filter_run_id](const lcm::ReceiveBuffer& rb) {
       Msg m;
-      if (m.decode(rb.data, 0, rb.data_size) < 0) {
+      // lcm-gen's decoders return < 0 for a short buffer or a wrong
+      // fingerprint, but throw (std::length_error, std::bad_alloc) for a
+      // negative string length or array count behind a valid fingerprint.
+      bool ok = false;
+      try {
+        ok = m.decode(rb.data, 0, rb.data_size) >= 0;
+      } catch (const std::exception&) {
+        ok = false;
+      }
+      if (!ok) {
         ++malformed_;
         return;
       }

@@ -17,7 +17,9 @@ void send_ack(Node& node, std::int64_t frame, int status) {
   node.publish(kAck, a);
 }
 
-int run_participant(Node& node, const ParticipantOptions& opt,
+namespace {
+
+int participant_loop(Node& node, const ParticipantOptions& opt,
                     const std::function<void(const frame_tick_t&, bool)>& on_tick,
                     const std::function<bool()>& ready_to_ack_final,
                     const std::function<std::string()>& failure) {
@@ -69,6 +71,20 @@ int run_participant(Node& node, const ParticipantOptions& opt,
       return 3;
     }
   }
+}
+
+}  // namespace
+
+int run_participant(Node& node, const ParticipantOptions& opt,
+                    const std::function<void(const frame_tick_t&, bool)>& on_tick,
+                    const std::function<bool()>& ready_to_ack_final,
+                    const std::function<std::string()>& failure) {
+  const int rc = participant_loop(node, opt, on_tick, ready_to_ack_final, failure);
+  // What it ignored, as the integrator reports it.
+  if (node.malformed() > 0 || node.dropped() > 0)
+    std::fprintf(stderr, "marsim-%s: ignored malformed %ld, dropped %ld, foreign %ld messages\n",
+                 node.options().name.c_str(), node.malformed(), node.dropped(), node.foreign());
+  return rc;
 }
 
 }  // namespace marsim::lockstep
