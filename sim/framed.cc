@@ -53,6 +53,7 @@ FrameIntegrator::FrameIntegrator(const FlightSetup& setup) : setup_(setup), mode
     o.tolerance = ig.tolerance;
     o.order = ig.order;
     o.rule = ig.step_rule;
+    o.engine = ig.tsi_compiled ? taylor::Engine::kCompiled : taylor::Engine::kInterpreter;
     main_ = std::make_unique<TsiPropagator<double>>(model_, o);
     if (ig.prephase_s > 0) {
       RkOptions ro;

@@ -18,6 +18,7 @@ RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer) {
     o.tolerance = ig.tolerance;
     o.order = ig.order;
     o.rule = ig.step_rule;
+    o.engine = ig.tsi_compiled ? taylor::Engine::kCompiled : taylor::Engine::kInterpreter;
     TsiPropagator<double> tsi(setup.model, o);
     std::unique_ptr<Propagator<double>> pre;
     if (ig.prephase_s > 0) {

@@ -255,6 +255,11 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
     else if (v->text == "scott-martini") ig.step_rule = taylor::StepRule::kScottMartini;
     else rd.fail(*v, "integrator", "step_rule", "'" + v->text + "' is not jorba-zou or scott-martini");
   }
+  if (IniValue* v = rd.raw_opt("integrator", "tsi_engine")) {
+    if (v->text == "compiled") ig.tsi_compiled = true;
+    else if (v->text == "interpreter") ig.tsi_compiled = false;
+    else rd.fail(*v, "integrator", "tsi_engine", "'" + v->text + "' is not compiled or interpreter");
+  }
   ig.fixed_step_s = rd.opt("integrator", "fixed_step_s", ig.fixed_step_s);
   rd.range(ig.fixed_step_s, "integrator", "fixed_step_s", 0, 1e6, true);
   if (IniValue* v = rd.raw_opt("integrator", "rk_knots")) {

@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "sim/propagator.h"
+#include "sim/taylor/compiled/flight_series.h"
 #include "sim/taylor/series.h"
 #include "sim/taylor/step_control.h"
 #include "sim/taylor/tape.h"
@@ -27,6 +28,9 @@ struct TsiOptions {
   int order = 0;  // 0: from the tolerance
   taylor::StepRule rule = taylor::StepRule::kJorbaZou;
   double max_step_s = HUGE_VAL;
+  // double: generated kernels where one applies (sim/taylor/compiled), else
+  // the interpreter; other scalars always interpret.
+  taylor::Engine engine = taylor::Engine::kCompiled;
 };
 
 // What a tape's structure depends on: everything else (the regime's
@@ -124,7 +128,7 @@ class TsiPropagator : public Propagator<S> {
   std::string name() const override { return "tsi"; }
   int order() const { return order_; }
   int tape_size() const { return last_tape_size_; }
-  const taylor::Series<S>& series() const { return series_; }
+  const taylor::FlightSeries<S>& series() const { return series_; }
 
   Stop<S> propagate(const ThrustCommand& cmd, const S& t0, const StateT<S>& x0,
                     const StopRequest& stop, StepObserver<S>* observer) override {
@@ -283,7 +287,7 @@ class TsiPropagator : public Propagator<S> {
                            thrust_coeffs(fm_.vehicle, cmd));
     for (int i = 0; i < tape.num_params(); ++i) tape.set_param(i, values_[i]);
     if (series_.max_order() < order_ || current_ != &tape) {
-      series_.reset(&tape, order_);
+      series_.reset(&tape, order_, fm_, shape, opt_.engine);
       current_ = &tape;
       last_tape_size_ = tape.size();
     }
@@ -295,7 +299,7 @@ class TsiPropagator : public Propagator<S> {
   int order_;
   std::map<TapeShape, std::unique_ptr<taylor::Tape<S>>> tapes_;
   std::vector<S> values_;
-  taylor::Series<S> series_;
+  taylor::FlightSeries<S> series_;
   const taylor::Tape<S>* current_ = nullptr;
   int last_tape_size_ = 0;
 };

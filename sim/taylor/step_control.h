@@ -25,8 +25,8 @@ inline int order_for_tolerance(double tol) {
 // state variable i may err by tol * max(1, |x_i|) (absolute and relative
 // tolerance tol, as Odeint's error checker), the step is the smallest any
 // variable allows.
-template <class S>
-S step_size(const Series<S>& s, int p, const S& tol, StepRule rule, const S& previous_step) {
+template <class SeriesT, class S>
+S step_size(const SeriesT& s, int p, const S& tol, StepRule rule, const S& previous_step) {
   using std::abs;
   using std::exp;
   using std::pow;

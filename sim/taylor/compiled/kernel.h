@@ -1,0 +1,44 @@
+// The interface of the generated Taylor kernels (sim/taylor/gen writes
+// them at build time from the flight model's own tapes).
+//
+// A kernel runs the recurrences of one tape, node by node in tape order,
+// as straight-line code: one function per order K (a template argument, so
+// each product or quotient is a loop of known length), every node a row of
+// a fixed-stride coefficient array, parameters and constants plain doubles
+// read from arrays. Its signature is the tape's structure (signature.h); it
+// applies to any tape of that structure, whatever the constants' values.
+#pragma once
+
+#include <cstdint>
+
+namespace marsim::taylor::compiled {
+
+inline constexpr int kMaxOrder = 30;
+inline constexpr int kStride = 32;  // coefficients per node row (>= kMaxOrder + 1)
+
+using Rows = double (*)[kStride];
+// Order 0 of every node: rows of the state variables already hold x0.
+// kc: the tape's constants by node (Node::c), prm: the parameters, inv:
+// scratch for hoisted reciprocals, t0: the time.
+using Sweep0 = void (*)(Rows c, const double* kc, const double* prm, double* inv, double t0);
+// Order K >= 1 of every node that is not a constant series (the state's
+// order K first, from the derivatives' order K - 1).
+using SweepK = void (*)(Rows c, const double* kc, const double* inv);
+
+struct Kernel {
+  std::uint64_t signature;
+  int num_nodes;
+  int num_params;
+  int num_inv;
+  // The (padded) shape the kernel was generated for, for tests and reports.
+  bool with_drag, engine_on, attitude, turning, uses_inv_r;
+  int temperature_degree, density_degree;
+  Sweep0 sweep0;
+  SweepK sweep[kMaxOrder + 1];  // [0] unused
+};
+
+// Every generated kernel (kernels.cc, generated).
+int num_kernels();
+const Kernel& kernel(int i);
+
+}  // namespace marsim::taylor::compiled

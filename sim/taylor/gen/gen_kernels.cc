@@ -1,0 +1,242 @@
+// Build-time generator of the compiled Taylor kernels.
+//
+// Records the flight model's tape for every shape in generated_shapes()
+// (sim/taylor/compiled/shapes.h), with the same record_flight_tape the
+// interpreter uses, and writes each tape as straight-line C++: for every
+// node in tape order, the recurrence of its operation (recurrences.h, or
+// series.h's own with --exact) on rows of a fixed-stride array. Nothing is
+// derived by hand: the code is a transcription of the tape.
+//
+//   gen_kernels OUTDIR NUM_FILES [--exact]
+//
+// writes OUTDIR/kernels_0.cc .. kernels_{NUM_FILES-1}.cc (the kernels, spread
+// over the files so a parallel build compiles them side by side) and
+// OUTDIR/kernels.cc (the table of them). A file is rewritten only when its
+// text changes, so regenerating does not recompile what did not change.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/constants.h"
+#include "sim/taylor/compiled/kernel.h"
+#include "sim/taylor/compiled/shapes.h"
+#include "sim/taylor/compiled/signature.h"
+
+using namespace marsim;
+using namespace marsim::taylor;
+using marsim::taylor::compiled::kMaxOrder;
+
+namespace {
+
+std::string row(int n) { return "c[" + std::to_string(n) + "]"; }
+
+struct Emitted {
+  std::string order0;  // body of sweep0
+  std::string orderk;  // body of sweepk<K>
+  int num_inv = 0;
+};
+
+// The code of one tape. Mirrors Series<S>::run case by case.
+Emitted emit(const Tape<double>& tape, bool exact) {
+  Emitted e;
+  std::ostringstream o0, ok;
+  const auto& nodes = tape.nodes();
+  const int nv = tape.num_vars();
+  // State coefficients of order K from the derivatives' order K - 1.
+  for (int v = 0; v < nv; ++v)
+    ok << "  " << row(v) << "[K] = " << row(tape.deriv(v)) << "[K - 1]"
+       << (exact ? " / double(K);\n" : " * (1.0 / K);\n");
+  for (int i = nv; i < tape.size(); ++i) {
+    const auto& nd = nodes[i];
+    const std::string W = row(i), F = nd.a >= 0 ? row(nd.a) : "", G = nd.b >= 0 ? row(nd.b) : "";
+    const std::string kc = "kc[" + std::to_string(i) + "]";
+    std::string z, k;  // order 0, order K
+    auto inv = [&](const std::string& of) {
+      const std::string r = "inv[" + std::to_string(e.num_inv++) + "]";
+      o0 << "  " << r << " = 1.0 / (" << of << ");\n";
+      return r;
+    };
+    switch (nd.op) {
+      case Op::kVar: continue;
+      case Op::kTime: o0 << "  " << W << "[0] = t0;\n  " << W << "[1] = 1.0;\n"; continue;
+      case Op::kConst: o0 << "  " << W << "[0] = " << kc << ";\n"; continue;
+      case Op::kParam: o0 << "  " << W << "[0] = prm[" << nd.a << "];\n"; continue;
+      case Op::kAdd: z = F + "[0] + " + G + "[0]"; k = F + "[K] + " + G + "[K]"; break;
+      case Op::kSub: z = F + "[0] - " + G + "[0]"; k = F + "[K] - " + G + "[K]"; break;
+      case Op::kMul:
+        z = "d::mul(" + F + ", " + G + ", 0)";
+        k = exact ? "d::mul(" + F + ", " + G + ", K)" : "rec::mul<K>(" + F + ", " + G + ")";
+        break;
+      case Op::kDiv:
+        z = "d::div(" + F + ", " + G + ", " + W + ", 0)";
+        k = exact ? "d::div(" + F + ", " + G + ", " + W + ", K)"
+                  : "rec::div<K>(" + F + ", " + G + ", " + W + ", " + inv(G + "[0]") + ")";
+        break;
+      case Op::kAddC: z = F + "[0] + " + kc; k = F + "[K]"; break;
+      case Op::kCSub: z = kc + " - " + F + "[0]"; k = "-" + F + "[K]"; break;
+      case Op::kMulC: z = kc + " * " + F + "[0]"; k = kc + " * " + F + "[K]"; break;
+      case Op::kCDiv:
+        z = "d::cdiv(" + kc + ", " + F + ", " + W + ", 0)";
+        k = exact ? "d::cdiv(" + kc + ", " + F + ", " + W + ", K)"
+                  : "rec::cdiv<K>(" + F + ", " + W + ", " + inv(F + "[0]") + ")";
+        break;
+      case Op::kSqr:
+        z = "d::sqr(" + F + ", 0)";
+        k = exact ? "d::sqr(" + F + ", K)" : "rec::sqr<K>(" + F + ")";
+        break;
+      case Op::kSqrt:
+        z = "std::sqrt(" + F + "[0])";
+        if (exact) {
+          k = "d::sqrt(" + F + ", " + W + ", K)";
+        } else {
+          // The reciprocal needs w[0]: computed right after it (below).
+          k = "rec::sqrt<K>(" + F + ", " + W + ", inv[" + std::to_string(e.num_inv) + "])";
+        }
+        break;
+      case Op::kPow:
+        z = "std::pow(" + F + "[0], " + kc + ")";
+        k = exact ? "d::pow(" + F + ", " + W + ", " + kc + ", K)"
+                  : "rec::pow<K>(" + F + ", " + W + ", " + kc + ", " + inv(F + "[0]") + ")";
+        break;
+      case Op::kExp:
+        z = "std::exp(" + F + "[0])";
+        k = exact ? "d::exp(" + F + ", " + W + ", K)" : "rec::exp<K>(" + F + ", " + W + ")";
+        break;
+      case Op::kLog:
+        z = "std::log(" + F + "[0])";
+        k = exact ? "d::log(" + F + ", " + W + ", K)"
+                  : "rec::log<K>(" + F + ", " + W + ", " + inv(F + "[0]") + ")";
+        break;
+      case Op::kSin:
+        z = "std::sin(" + F + "[0])";
+        k = exact ? "d::sin_from_cos(" + F + ", " + G + ", K)"
+                  : "rec::sin_from_cos<K>(" + F + ", " + G + ")";
+        break;
+      case Op::kCos:
+        z = "std::cos(" + F + "[0])";
+        k = exact ? "-d::sin_from_cos(" + F + ", " + G + ", K)"
+                  : "-rec::sin_from_cos<K>(" + F + ", " + G + ")";
+        break;
+      case Op::kAddP: z = F + "[0] + " + G + "[0]"; k = F + "[K]"; break;
+      case Op::kSubP: z = F + "[0] - " + G + "[0]"; k = F + "[K]"; break;
+      case Op::kPSub: z = G + "[0] - " + F + "[0]"; k = "-" + F + "[K]"; break;
+      case Op::kMulP: z = F + "[0] * " + G + "[0]"; k = F + "[K] * " + G + "[0]"; break;
+      case Op::kDivP:
+        z = F + "[0] / " + G + "[0]";
+        k = exact ? F + "[K] / " + G + "[0]" : F + "[K] * " + inv(G + "[0]");
+        break;
+      case Op::kPDiv:
+        z = "d::cdiv(" + G + "[0], " + F + ", " + W + ", 0)";
+        k = exact ? "d::cdiv(" + G + "[0], " + F + ", " + W + ", K)"
+                  : "rec::cdiv<K>(" + F + ", " + W + ", " + inv(F + "[0]") + ")";
+        break;
+    }
+    o0 << "  " << W << "[0] = " << z << ";\n";
+    if (nd.op == Op::kSqrt && !exact) inv("2.0 * " + W + "[0]");
+    if (!tape.constant_series(i)) ok << "  " << W << "[K] = " << k << ";\n";
+  }
+  e.order0 = o0.str();
+  e.orderk = ok.str();
+  return e;
+}
+
+void write_if_changed(const std::string& path, const std::string& text) {
+  {
+    std::ifstream in(path);
+    std::stringstream old;
+    old << in.rdbuf();
+    if (in && old.str() == text) return;
+  }
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("gen_kernels: cannot write " + path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: gen_kernels OUTDIR NUM_FILES [--exact]\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  const int num_files = std::stoi(argv[2]);
+  const bool exact = argc > 3 && std::string(argv[3]) == "--exact";
+
+  // A model with the constants of a Mars flight: their values do not enter
+  // the code (it reads them from the run's own tape), only the structure
+  // they give the tape does.
+  atmosphere::Profile atm;
+  atm.gamma = kGammaMarsAir;
+  atm.gas_constant_J_kgK = kMolarGas_J_molK / kMolarMassMars_kg_mol;
+
+  struct Gen {
+    std::uint64_t sig;
+    compiled::FlightShape shape;
+    std::unique_ptr<Tape<double>> tape;
+  };
+  std::vector<Gen> gens;
+  std::set<std::uint64_t> seen;
+  for (const auto& fs : compiled::generated_shapes()) {
+    FlightModel fm;
+    fm.vehicle.drag = fs.with_drag;
+    fm.atmosphere = fs.with_drag ? &atm : nullptr;
+    auto tape = record_flight_tape<double>(fm, fs.tape);
+    const auto sig = compiled::tape_signature(*tape);
+    if (!seen.insert(sig).second) continue;
+    gens.push_back({sig, fs, std::move(tape)});
+  }
+
+  std::vector<std::ostringstream> files(num_files);
+  for (int f = 0; f < num_files; ++f)
+    files[f] << "// Generated by sim/taylor/gen/gen_kernels.cc from the flight model's tapes: do not edit.\n"
+                "#include <cmath>\n\n#include \"sim/taylor/compiled/recurrences.h\"\n\n"
+                "namespace marsim::taylor::compiled {\nnamespace d = marsim::taylor::detail;\n\n";
+  std::ostringstream table;
+  table << "// Generated by sim/taylor/gen/gen_kernels.cc: do not edit.\n"
+           "#include \"sim/taylor/compiled/kernel.h\"\n\nnamespace marsim::taylor::compiled {\n\n";
+  std::ostringstream list;
+  for (size_t g = 0; g < gens.size(); ++g) {
+    const auto& gen = gens[g];
+    const Emitted e = emit(*gen.tape, exact);
+    const std::string ns = "g" + std::to_string(g);
+    auto& out = files[g % num_files];
+    const auto& s = gen.shape.tape;
+    out << "// Kernel " << g << ": drag " << gen.shape.with_drag << ", engine " << s.engine_on
+        << ", attitude " << (s.mode == ThrustMode::kAttitude) << ", turning " << s.turning
+        << ", degrees " << s.temperature_degree << "/" << s.density_degree << ", inv_r "
+        << s.uses_inv_r << "; " << gen.tape->size() << " nodes\n";
+    out << "namespace " << ns << " {\n";
+    out << "void sweep0(Rows c, [[maybe_unused]] const double* kc, [[maybe_unused]] const double* prm,\n"
+           "            [[maybe_unused]] double* inv, [[maybe_unused]] double t0) {\n"
+        << e.order0 << "}\n";
+    out << "template <int K>\nvoid sweepk(Rows c, [[maybe_unused]] const double* kc,\n"
+           "            [[maybe_unused]] const double* inv) {\n"
+        << e.orderk << "}\n}  // namespace " << ns << "\n";
+    out << "extern const Kernel kKernel" << g << ";\n";
+    out << "const Kernel kKernel" << g << " = {" << gen.sig << "ull, " << gen.tape->size() << ", "
+        << gen.tape->num_params() << ", " << e.num_inv << ", " << gen.shape.with_drag << ", "
+        << s.engine_on << ", " << (s.mode == ThrustMode::kAttitude) << ", " << s.turning << ", "
+        << s.uses_inv_r << ", " << s.temperature_degree << ", " << s.density_degree << ",\n    &"
+        << ns << "::sweep0, {nullptr";
+    for (int k = 1; k <= kMaxOrder; ++k) out << ", &" << ns << "::sweepk<" << k << ">";
+    out << "}};\n\n";
+    table << "extern const Kernel kKernel" << g << ";\n";
+    list << "    &kKernel" << g << ",\n";
+  }
+  table << "\nnamespace {\nconst Kernel* const kAll[] = {\n" << list.str() << "};\n}  // namespace\n\n"
+        << "int num_kernels() { return " << gens.size() << "; }\n"
+        << "const Kernel& kernel(int i) { return *kAll[i]; }\n\n}  // namespace marsim::taylor::compiled\n";
+  for (int f = 0; f < num_files; ++f) {
+    files[f] << "}  // namespace marsim::taylor::compiled\n";
+    write_if_changed(dir + "/kernels_" + std::to_string(f) + ".cc", files[f].str());
+  }
+  write_if_changed(dir + "/kernels.cc", table.str());
+  std::printf("gen_kernels: %zu kernels in %d files (%s)\n", gens.size(), num_files,
+              exact ? "exact" : "fast");
+  return 0;
+}

@@ -1,0 +1,318 @@
+// The generated Taylor kernels (sim/taylor/gen) against the interpreter
+// (series.h) they were generated from: every coefficient of every node, for
+// every kernel, orders 1 to 30, to 1e-14 relative; the degree padding; and
+// flights that use them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/flight.h"
+#include "sim/run.h"
+#include "sim/taylor/compiled/flight_series.h"
+#include "sim/taylor/compiled/shapes.h"
+#include "sim/tsi_propagator.h"
+
+namespace marsim {
+namespace {
+
+using taylor::Series;
+using taylor::Tape;
+using taylor::compiled::CompiledSeries;
+using taylor::compiled::Kernel;
+
+const std::string kWoolley = std::string(MARSIM_SOURCE_DIR) + "/scenarios/mars_woolley.ini";
+
+const FlightSetup& woolley() {
+  static const FlightSetup s = prepare_flight(load_scenario(kWoolley));
+  return s;
+}
+
+TapeShape shape_of(const Kernel& k) {
+  TapeShape s;
+  s.engine_on = k.engine_on;
+  s.mode = k.attitude ? ThrustMode::kAttitude : ThrustMode::kGimbal;
+  s.turning = k.turning;
+  s.uses_inv_r = k.uses_inv_r;
+  s.temperature_degree = k.temperature_degree;
+  s.density_degree = k.density_degree;
+  return s;
+}
+
+// A region of the Woolley atmosphere with the shape's degrees: a real
+// section's coefficients, cut or extended by small terms.
+atmosphere::Region region_for(const TapeShape& s, const atmosphere::Profile& atm) {
+  if (s.uses_inv_r) return atm.region(atm.num_sections());
+  if (s.temperature_degree == 0 && s.density_degree == 0) return atm.region(-1);
+  atmosphere::Region r = atm.region(3);
+  for (auto* p : {&r.temperature_K, &r.ln_density}) {
+    const int want = p == &r.temperature_K ? s.temperature_degree : s.density_degree;
+    for (int k = p->degree + 1; k <= want; ++k) p->c[k] = 1e-3 * p->c[k - 1] / k;
+    for (int k = want + 1; k <= atmosphere::kMaxDegree; ++k) p->c[k] = 0;
+    p->degree = want;
+  }
+  return r;
+}
+
+ThrustCommand command_for(const TapeShape& s) {
+  ThrustCommand c;
+  c.engine_on = s.engine_on;
+  c.mode = s.mode;
+  c.eps_rad = 0.3;
+  c.psi_rad = -0.02;
+  c.pitch_rad = 0.7;
+  c.azimuth_rad = 1.2;
+  c.turning = s.turning;
+  c.t_ref_s = 40.0;
+  c.pitch_rate = -0.004;
+  c.pitch_accel = 1e-5;
+  c.azimuth_rate = 0.001;
+  c.azimuth_accel = -2e-6;
+  return c;
+}
+
+// A state in the middle of the region (or 60 km up), climbing at 1.5 km/s.
+State state_for(const atmosphere::Region& reg, const FlightModel& fm) {
+  const double h = reg.temperature_K.degree > 0 ? reg.temperature_K.mid_m + 0.3 / reg.temperature_K.inv_half
+                                                 : (reg.uses_inv_r ? 180e3 : -1e3);
+  const double r = fm.planet.radius_m + h;
+  return State{r * 0.6, r * 0.8, 0.0, -900.0, 1000.0, 700.0, 180.0};
+}
+
+// What "equal to 1e-14 relative" can mean for a coefficient whose terms
+// cancel (altitude = |r| - R; a product's sum of terms of both signs): two
+// correct roundings of the same recurrences differ there by the rounding
+// error the value carries, which can exceed 1e-14 of the small result. So
+// the test allows the larger of 1e-14 relative and that error, estimated
+// by running error analysis alongside the interpreter (first order: each
+// recurrence's error from its arguments' errors, plus u (k + 3) times the
+// magnitude of its terms). A wrong recurrence misses by far more.
+std::vector<std::vector<double>> rounding_errors(const Tape<double>& tape, const Series<double>& s,
+                                                 int order) {
+  using taylor::Op;
+  constexpr double u = 1.1102230246251565e-16;
+  const int n = tape.size();
+  std::vector<std::vector<double>> e(n, std::vector<double>(order + 1, 0.0));
+  auto val = [&](int node, int k) { return std::abs(s.coeffs(node)[k]); };
+  // sum_j (E_f[j] |g[k-j]| + |f[j]| E_g[k-j]) weighted, and sum_j |f[j] g[k-j]| weighted
+  auto prop = [&](int f, int g, int lo, int hi, int k, auto weight, double* terms) {
+    double err = 0, mag = 0;
+    for (int j = lo; j <= hi; ++j) {
+      const double wgt = weight(j);
+      err += wgt * (e[f][j] * val(g, k - j) + val(f, j) * e[g][k - j]);
+      mag += wgt * val(f, j) * val(g, k - j);
+    }
+    *terms = mag;
+    return err;
+  };
+  auto one = [](int) { return 1.0; };
+  for (int k = 0; k <= order; ++k) {
+    for (int v = 0; v < tape.num_vars(); ++v)
+      e[v][k] = k == 0 ? 0.0 : e[tape.deriv(v)][k - 1] / k + u * val(v, k);
+    for (int i = tape.num_vars(); i < n; ++i) {
+      const auto& nd = tape.nodes()[i];
+      const int a = nd.a, b = nd.b;
+      const double w = val(i, k), ru = (k + 3) * u;
+      double& E = e[i][k];
+      double mag = 0;
+      switch (nd.op) {
+        case Op::kVar: case Op::kTime: case Op::kConst: case Op::kParam: E = 0; break;
+        case Op::kAdd: case Op::kSub: E = e[a][k] + e[b][k] + u * w; break;
+        case Op::kAddC: case Op::kCSub: E = e[a][k] + u * w; break;
+        case Op::kMulC: E = std::abs(nd.c) * e[a][k] + u * w; break;
+        case Op::kAddP: case Op::kSubP: case Op::kPSub:
+          E = e[a][k] + (k == 0 ? e[b][0] : 0.0) + u * w;
+          break;
+        case Op::kMulP: E = e[a][k] * val(b, 0) + val(a, k) * e[b][0] + u * w; break;
+        case Op::kDivP: E = (e[a][k] + w * e[b][0]) / val(b, 0) + 2 * u * w; break;
+        case Op::kMul: E = prop(a, b, 0, k, k, one, &mag) + ru * mag; break;
+        case Op::kSqr: E = prop(a, a, 0, k, k, one, &mag) + ru * mag; break;
+        case Op::kDiv: {
+          const double err = k > 0 ? prop(b, i, 1, k, k, one, &mag) : 0.0;
+          E = (e[a][k] + err + w * e[b][0] + ru * (val(a, k) + mag)) / val(b, 0);
+          break;
+        }
+        case Op::kCDiv: case Op::kPDiv: {
+          const double c0 = k > 0 ? 0.0 : (nd.op == Op::kCDiv ? std::abs(nd.c) : val(b, 0));
+          const double ec = nd.op == Op::kPDiv && k == 0 ? e[b][0] : 0.0;
+          const double err = k > 0 ? prop(a, i, 1, k, k, one, &mag) : 0.0;
+          E = (ec + err + w * e[a][0] + ru * (c0 + mag)) / val(a, 0);
+          break;
+        }
+        case Op::kSqrt: {
+          const double w0 = val(i, 0);
+          if (k == 0) { E = e[a][0] / (2 * w0) + u * w; break; }
+          const double err = k > 1 ? prop(i, i, 1, k - 1, k, one, &mag) : 0.0;
+          E = (e[a][k] + err + 2 * w * e[i][0] + ru * (val(a, k) + mag)) / (2 * w0);
+          break;
+        }
+        case Op::kPow: {
+          const double al = nd.c, f0 = val(a, 0);
+          if (k == 0) { E = std::abs(al) * w * e[a][0] / f0 + u * w; break; }
+          const double err = prop(i, a, 0, k - 1, k, [&](int j) { return std::abs(k * al - j * (al + 1)); }, &mag);
+          E = (err + ru * mag) / (k * f0) + w * e[a][0] / f0;
+          break;
+        }
+        case Op::kExp: {
+          if (k == 0) { E = w * e[a][0] + u * w; break; }
+          const double err = prop(a, i, 1, k, k, [](int j) { return double(j); }, &mag);
+          E = (err + ru * mag) / k;
+          break;
+        }
+        case Op::kLog: {
+          const double f0 = val(a, 0);
+          if (k == 0) { E = e[a][0] / f0 + u * w; break; }
+          const double err = k > 1 ? prop(i, a, 1, k - 1, k, [](int j) { return double(j); }, &mag) : 0.0;
+          E = (e[a][k] + err / k + w * e[a][0] + ru * (val(a, k) + mag / k)) / f0;
+          break;
+        }
+        case Op::kSin: case Op::kCos: {
+          if (k == 0) { E = val(b, 0) * e[a][0] + u * w; break; }
+          const double err = prop(a, b, 1, k, k, [](int j) { return double(j); }, &mag);
+          E = (err + ru * mag) / k;
+          break;
+        }
+      }
+    }
+  }
+  return e;
+}
+
+// |got - want| <= max(1e-14 |want|, 2 x its rounding error), per coefficient.
+int count_mismatches(const double* got, const double* want, const std::vector<double>& scale, int order,
+                     std::string* first) {
+  int bad = 0;
+  for (int k = 0; k <= order; ++k) {
+    const double tol = std::max(1e-14 * std::abs(want[k]), 2 * scale[k]);
+    if (!(std::abs(got[k] - want[k]) <= tol)) {
+      if (bad++ == 0 && first) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "order %d: %.17g vs %.17g (rel %.2e; rounding error %.3g)", k, got[k],
+                      want[k], std::abs(got[k] - want[k]) / std::abs(want[k]), scale[k]);
+        *first = buf;
+      }
+    }
+  }
+  return bad;
+}
+
+TEST(CompiledKernels, GeneratedForEveryShape) {
+  // The generator's shapes, deduplicated by structure: there are kernels.
+  EXPECT_GE(taylor::compiled::num_kernels(), 20);
+}
+
+// Every node's coefficients, every kernel, orders 1..30, against the
+// interpreter on the same tape with the same parameters.
+TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
+  const FlightSetup& setup = woolley();
+  ASSERT_NE(setup.model.atmosphere, nullptr);
+  long compared = 0, nonzero = 0, loose = 0, by_bound = 0;
+  for (int i = 0; i < taylor::compiled::num_kernels(); ++i) {
+    const Kernel& k = taylor::compiled::kernel(i);
+    FlightModel fm = setup.model;
+    if (!k.with_drag) fm.vehicle.drag = false;
+    const TapeShape shape = shape_of(k);
+    const auto reg = region_for(shape, *setup.model.atmosphere);
+    auto tape = record_flight_tape<double>(fm, shape);
+    std::vector<double> values;
+    append_param_values<double>(values, reg, drag_coeffs(fm.drag, 2),
+                                thrust_coeffs(fm.vehicle, command_for(shape)));
+    ASSERT_EQ(static_cast<int>(values.size()), tape->num_params());
+    for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
+    const State x = state_for(reg, fm);
+
+    CompiledSeries cs;
+    ASSERT_TRUE(cs.reset(fm, shape, *tape, taylor::compiled::kMaxOrder)) << "kernel " << i;
+    EXPECT_EQ(&cs.kernel(), &k) << "kernel " << i;
+    // The interpreter on the kernel's own tape, so every node compares.
+    Tape<double> ktape = cs.kernel_tape();
+    for (int order = 1; order <= taylor::compiled::kMaxOrder; ++order) {
+      cs.compute(55.0, x.data(), order);
+      for (int p = 0; p < ktape.num_params(); ++p) ktape.set_param(p, cs.kernel_params()[p]);
+      Series<double> ref(&ktape, order);
+      ref.compute(55.0, x.data(), order);
+      const auto scale = rounding_errors(ktape, ref, order);
+      for (int n = 0; n < ktape.size(); ++n) {
+        std::string first;
+        const int bad = count_mismatches(cs.row(n), ref.coeffs(n), scale[n], order, &first);
+        EXPECT_EQ(bad, 0) << "kernel " << i << " order " << order << " node " << n << " op "
+                          << static_cast<int>(ktape.nodes()[n].op) << ": " << first;
+        compared += order + 1;
+        // How tight the allowance is: would an error of 1e-12 relative pass?
+        for (int kk = 0; kk <= order; ++kk) {
+          const double want = ref.coeffs(n)[kk];
+          if (want == 0) continue;
+          ++nonzero;
+          if (std::max(1e-14 * std::abs(want), 2 * scale[n][kk]) >= 1e-12 * std::abs(want)) ++loose;
+          if (2 * scale[n][kk] > 1e-14 * std::abs(want)) ++by_bound;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 100000);
+  // How much the allowance gives away (reported, not asserted: exactness
+  // of the transcription is the exact kernels' test below).
+  std::printf("compared %ld coefficients, %ld nonzero; allowance above 1e-14 relative for %ld, "
+              "at or above 1e-12 relative for %ld\n", compared, nonzero, by_bound, loose);
+}
+
+// A section of lower degree runs the padded kernel: its outputs and state
+// coefficients are the interpreter's on the unpadded tape.
+TEST(CompiledKernels, PaddedDegreesMatchTheInterpreter) {
+  const FlightSetup& setup = woolley();
+  const auto& atm = *setup.model.atmosphere;
+  for (int sec : {0, atm.num_sections() - 1}) {
+    for (int d : {1, 2, 5}) {
+      atmosphere::Region reg = atm.region(sec);
+      reg.temperature_K.degree = std::min(reg.temperature_K.degree, d);
+      TapeShape shape;
+      shape.engine_on = true;
+      shape.temperature_degree = reg.temperature_K.degree;
+      shape.density_degree = reg.ln_density.degree;
+      auto tape = record_flight_tape<double>(setup.model, shape);
+      std::vector<double> values;
+      append_param_values<double>(values, reg, drag_coeffs(setup.model.drag, 1),
+                                  thrust_coeffs(setup.model.vehicle, command_for(shape)));
+      for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
+      const State x = state_for(reg, setup.model);
+      CompiledSeries cs;
+      ASSERT_TRUE(cs.reset(setup.model, shape, *tape, 20));
+      EXPECT_GT(cs.kernel_tape().size(), tape->size());  // padded
+      cs.compute(10.0, x.data(), 20);
+      Series<double> ref(tape.get(), 20);
+      ref.compute(10.0, x.data(), 20);
+      const auto scale = rounding_errors(*tape, ref, 20);
+      for (int v = 0; v < tape->num_vars(); ++v)
+        EXPECT_EQ(count_mismatches(cs.coeffs(v), ref.coeffs(v), scale[v], 20, nullptr), 0) << "var " << v;
+      for (int o = 0; o < tape->num_outputs(); ++o)
+        EXPECT_EQ(count_mismatches(cs.coeffs(tape->output(o)), ref.coeffs(tape->output(o)),
+                                   scale[tape->output(o)], 20, nullptr), 0)
+            << "section " << sec << " degree " << d << " output " << o;
+    }
+  }
+}
+
+// The shipped ascents find a kernel for every tape they meet, and fly as
+// the interpreter does (to the tolerance, not bitwise: the kernels round
+// differently).
+TEST(CompiledKernels, FlightsUseThemAndAgreeWithTheInterpreter) {
+  for (const char* name : {"mars_woolley.ini", "mars_benito.ini", "coast_only.ini"}) {
+    FlightSetup s = prepare_flight(load_scenario(std::string(MARSIM_SOURCE_DIR) + "/scenarios/" + name));
+    s.scenario.integrator.method = "tsi";
+    s.scenario.integrator.tolerance = 1e-12;
+    const long fallbacks = CompiledSeries::num_fallbacks(), used = CompiledSeries::num_compiled();
+    s.scenario.integrator.tsi_compiled = true;
+    const RunResult a = run_flight(s);
+    EXPECT_EQ(CompiledSeries::num_fallbacks(), fallbacks) << name;
+    EXPECT_GT(CompiledSeries::num_compiled(), used) << name;
+    s.scenario.integrator.tsi_compiled = false;
+    const RunResult b = run_flight(s);
+    for (int i = 0; i < kStateSize; ++i) {
+      const double scale = i < 3 ? 3.4e6 : (i < 6 ? 3e3 : 100.0);
+      EXPECT_NEAR(a.flight.coast_end.x[i], b.flight.coast_end.x[i], 1e-9 * scale) << name << " " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace marsim
