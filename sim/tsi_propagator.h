@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <tuple>
 
 #include "sim/propagator.h"
@@ -116,6 +117,29 @@ std::unique_ptr<taylor::Tape<S>> record_flight_tape(const FlightModel& fm, const
   tape->add_output(obs.r_dot_v.node_on(tape.get()));
   tape->add_output(obs.drag_accel.node_on(tape.get()));
   return tape;
+}
+
+// The tape of a shape for a model, recorded once per process and copied
+// to each caller (the parameters are the caller's): recording costs 10-13
+// us a tape, a flight meets about five.
+template <class S>
+std::unique_ptr<taylor::Tape<S>> cached_flight_tape(const FlightModel& fm, const TapeShape& shape) {
+  // What record_flight_tape takes from the model.
+  using Key = std::tuple<double, double, double, double, double, bool, TapeShape>;
+  static std::mutex mutex;
+  static std::map<Key, std::unique_ptr<taylor::Tape<S>>> cache;
+  const bool with_drag = fm.atmosphere != nullptr && fm.vehicle.drag;
+  const Key key{fm.planet.mu_m3_s2, fm.planet.radius_m, fm.planet.omega_rad_s,
+                fm.vehicle.reference_area_m2,
+                with_drag ? fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK : 0.0,
+                with_drag, shape};
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = cache[key];
+  if (!slot) {
+    slot = record_flight_tape<S>(fm, shape);
+    slot->finish_recording();
+  }
+  return std::make_unique<taylor::Tape<S>>(*slot);
 }
 
 template <class S>
@@ -280,7 +304,7 @@ class TsiPropagator : public Propagator<S> {
     TapeShape shape{cmd.engine_on, cmd.mode, reg.temperature_K.degree, reg.ln_density.degree,
                     reg.uses_inv_r, cmd.turning && cmd.engine_on && cmd.mode == ThrustMode::kAttitude};
     auto it = tapes_.find(shape);
-    if (it == tapes_.end()) it = tapes_.emplace(shape, record_flight_tape<S>(fm_, shape)).first;
+    if (it == tapes_.end()) it = tapes_.emplace(shape, cached_flight_tape<S>(fm_, shape)).first;
     taylor::Tape<S>& tape = *it->second;
     values_.clear();
     append_param_values<S>(values_, reg, drag_coeffs(fm_.drag, regime.drag),

@@ -106,6 +106,10 @@ class Tape {
 
   int constant(const S& c) { return add(Op::kConst, -1, -1, c); }
 
+  // Drops the recording index (hash-consing) once the tape is complete, so
+  // copies of it are cheap. Nodes added later are not shared.
+  void finish_recording() { index_.clear(); }
+
   // Appends a node, or returns the identical one already recorded.
   int add(Op op, int a, int b, const S& c) {
     Key key{op, a, b, c};

@@ -256,6 +256,56 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
               "at or above 1e-12 relative for %ld\n", compared, nonzero, by_bound, loose);
 }
 
+// The transcription itself: the exact build of every kernel (series.h's
+// own recurrences, no hoisted reciprocals) against the interpreter, every
+// node and coefficient, orders 1..30, to 1e-14 relative without any
+// allowance; and in fact bit for bit, as reported.
+TEST(CompiledKernels, ExactKernelsEqualTheInterpreter) {
+  const FlightSetup& setup = woolley();
+  namespace ex = taylor::compiled::exact;
+  ASSERT_EQ(ex::num_kernels(), taylor::compiled::num_kernels());
+  long compared = 0, identical = 0;
+  for (int i = 0; i < taylor::compiled::num_kernels(); ++i) {
+    const Kernel& k = taylor::compiled::kernel(i);
+    const Kernel* e = nullptr;
+    for (int j = 0; j < ex::num_kernels(); ++j)
+      if (ex::kernel(j).signature == k.signature) e = &ex::kernel(j);
+    ASSERT_NE(e, nullptr) << "kernel " << i;
+    FlightModel fm = setup.model;
+    if (!k.with_drag) fm.vehicle.drag = false;
+    const TapeShape shape = shape_of(k);
+    const auto reg = region_for(shape, *setup.model.atmosphere);
+    auto tape = record_flight_tape<double>(fm, shape);
+    std::vector<double> values;
+    append_param_values<double>(values, reg, drag_coeffs(fm.drag, 2),
+                                thrust_coeffs(fm.vehicle, command_for(shape)));
+    for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
+    const State x = state_for(reg, fm);
+    CompiledSeries cs;
+    ASSERT_TRUE(cs.reset(fm, shape, *tape, taylor::compiled::kMaxOrder));
+    Tape<double> ktape = cs.kernel_tape();
+    for (int order = 1; order <= taylor::compiled::kMaxOrder; ++order) {
+      cs.compute_with(*e, 55.0, x.data(), order);
+      for (int p = 0; p < ktape.num_params(); ++p) ktape.set_param(p, cs.kernel_params()[p]);
+      Series<double> ref(&ktape, order);
+      ref.compute(55.0, x.data(), order);
+      for (int n = 0; n < ktape.size(); ++n) {
+        int bad = 0;
+        for (int kk = 0; kk <= order; ++kk) {
+          const double got = cs.row(n)[kk], want = ref.coeffs(n)[kk];
+          if (!(std::abs(got - want) <= 1e-14 * std::abs(want))) ++bad;
+          identical += got == want;
+          ++compared;
+        }
+        EXPECT_EQ(bad, 0) << "kernel " << i << " order " << order << " node " << n;
+      }
+    }
+  }
+  std::printf("exact kernels: %ld coefficients compared, %ld bit for bit the interpreter's\n", compared,
+              identical);
+  EXPECT_GT(compared, 100000);
+}
+
 // A section of lower degree runs the padded kernel: its outputs and state
 // coefficients are the interpreter's on the unpadded tape.
 TEST(CompiledKernels, PaddedDegreesMatchTheInterpreter) {

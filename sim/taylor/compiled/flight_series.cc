@@ -137,15 +137,19 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
 
   prep_ = prep;
   tape_ = &tape;
-  const int n = prep->tape->size();
-  if (rows_alloc_ < n) {
-    buf_.reset(new double[static_cast<size_t>(n) * kStride + 8]);
-    rows_alloc_ = n;
+  // One zeroed array per kernel, kept: rows that are constant series stay
+  // zero above order 0, so switching back and forth needs no clearing.
+  Rows rows = nullptr;
+  for (const auto& b : buffers_)
+    if (b.first == prep) rows = b.second;
+  if (rows == nullptr) {
+    const int n = prep->tape->size();
+    storage_.emplace_back(new double[static_cast<size_t>(n) * kStride + 8]());
+    auto addr = reinterpret_cast<std::uintptr_t>(storage_.back().get());
+    rows = reinterpret_cast<Rows>((addr + 63) & ~std::uintptr_t(63));  // 64-byte aligned rows
+    buffers_.emplace_back(prep, rows);
   }
-  // 64-byte aligned rows.
-  auto addr = reinterpret_cast<std::uintptr_t>(buf_.get());
-  rows_ = reinterpret_cast<Rows>((addr + 63) & ~std::uintptr_t(63));
-  std::memset(rows_, 0, sizeof(double) * kStride * n);
+  rows_ = rows;
   prm_.assign(prep->param_of.size(), 0.0);
   inv_.assign(prep->kernel->num_inv + 1, 0.0);
   row_of_.assign(tape.size(), 0);
@@ -154,8 +158,10 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
   return true;
 }
 
-void CompiledSeries::compute(double t0, const double* x0, int order) {
-  const Kernel& k = *prep_->kernel;
+void CompiledSeries::compute_with(const Kernel& k, double t0, const double* x0, int order) {
+  if (k.signature != prep_->kernel->signature)
+    throw std::logic_error("CompiledSeries: a kernel of another tape");
+  if (static_cast<int>(inv_.size()) < k.num_inv) inv_.resize(k.num_inv);
   const auto& p = tape_->params();
   const int* map = prep_->param_of.data();
   for (size_t i = 0; i < prm_.size(); ++i) prm_[i] = map[i] < 0 ? 0.0 : p[map[i]];

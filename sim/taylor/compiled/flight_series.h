@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "sim/flight_model.h"
@@ -35,7 +36,10 @@ class CompiledSeries {
   // tape it was not made from).
   bool reset(const FlightModel& fm, const TapeShape& shape, const Tape<double>& tape, int max_order);
   // All coefficients to `order`, the parameters taken from the run's tape.
-  void compute(double t0, const double* x0, int order);
+  void compute(double t0, const double* x0, int order) { compute_with(kernel(), t0, x0, order); }
+  // The same with another build of the chosen kernel (the same signature),
+  // for tests.
+  void compute_with(const Kernel& k, double t0, const double* x0, int order);
   // Coefficients of node n of the run's tape: state variables and outputs.
   const double* coeffs(int n) const { return rows_[row_of_[n]]; }
 
@@ -54,9 +58,9 @@ class CompiledSeries {
   bool bind(const FlightModel& fm, const TapeShape& shape, const Tape<double>& tape, int max_order);
   const Prepared* prep_ = nullptr;
   const Tape<double>* tape_ = nullptr;
-  std::unique_ptr<double[]> buf_;
+  std::vector<std::unique_ptr<double[]>> storage_;
+  std::vector<std::pair<const Prepared*, Rows>> buffers_;
   Rows rows_ = nullptr;
-  int rows_alloc_ = 0;
   std::vector<double> prm_, inv_;
   std::vector<int> row_of_;
 };

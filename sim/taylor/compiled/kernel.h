@@ -41,4 +41,11 @@ struct Kernel {
 int num_kernels();
 const Kernel& kernel(int i);
 
+// The same kernels in series.h's exact arithmetic (gen_kernels --exact),
+// built for compiled_kernels_test only.
+namespace exact {
+int num_kernels();
+const Kernel& kernel(int i);
+}  // namespace exact
+
 }  // namespace marsim::taylor::compiled
