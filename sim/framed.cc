@@ -65,6 +65,7 @@ FrameIntegrator::FrameIntegrator(const FlightSetup& setup) : setup_(setup), mode
     ro.tolerance = ig.tolerance;
     ro.fixed_step_s = ig.fixed_step_s;
     ro.stop_at_knots = ig.rk_stop_at_knots;
+    ro.predict_knots = ig.rk_predict_knots;
     main_ = make_rk_propagator(ig.method, model_, ro);
   }
   x_ = setup_.x0;

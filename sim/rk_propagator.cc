@@ -91,11 +91,22 @@ class RkPropagatorBase : public Propagator<double> {
     double t = t0;
     V7 x = x0;
     if (!(dt_ > 0.0)) dt_ = initial_step();
+    bool cut = false;
+    last_t_ = HUGE_VAL;
     while (true) {
       if (t >= stop.t_end_s) return {t, x, StopReason::kTime};
       const double remaining = stop.t_end_s - t;
-      const bool clamp = dt_ >= remaining;
+      bool clamp = dt_ >= remaining;
       double h = clamp ? remaining : dt_;
+      const bool knots = opt_.stop_at_knots && fm_.atmosphere && fm_.vehicle.drag;
+      if (knots && opt_.predict_knots) {
+        const double tau = time_to_knot(t, x);
+        if (tau < h) {
+          h = tau;
+          clamp = false;
+          cut = true;
+        }
+      }
       const V7 x_start = x;
       const double t_start = t;
       if (!attempt(f, t, x, h)) {  // rejected: h holds the next try
@@ -107,9 +118,15 @@ class RkPropagatorBase : public Propagator<double> {
       }
       // attempt() advanced t and x and proposed the next step in h.
       if (clamp) t = stop.t_end_s;
-      if (!clamp || h > dt_) dt_ = h;
+      // A cut step's proposal only ever lengthens the next.
+      if ((!clamp && !cut) || h > dt_) dt_ = h;
+      cut = false;
       ++stats_.steps;
-      if (opt_.stop_at_knots && fm_.atmosphere && fm_.vehicle.drag) end_at_knot(f, t_start, x_start, t, x);
+      if (knots) end_at_knot(f, t_start, x_start, t, x);
+      if (knots && opt_.predict_knots) {
+        last_t_ = t_start;
+        last_mach_ = mach_of(fm_, x_start);
+      }
       StopReason reason;
       if (sf.crossed(x_start, x, reason)) {
         auto g = [&](const V7& y) { return sf.value(y, reason); };
@@ -137,8 +154,11 @@ class RkPropagatorBase : public Propagator<double> {
  private:
   // Illinois regula falsi on the step size from the step start: the
   // smallest step that ends on g's far side. g(x0) and g(x) differ in sign.
+  // With slack_s > 0 (knots, not stops) a point within slack_s of the zero
+  // (at the bracket's mean rate) ends the search, on either side.
   template <class G>
-  void locate(Rhs& f, const G& g, double t0, const V7& x0, double h, double& t, V7& x) {
+  void locate(Rhs& f, const G& g, double t0, const V7& x0, double h, double& t, V7& x,
+              double slack_s = 0.0) {
     double a = 0.0, b = h;
     double ga = g(x0), gb = g(x);
     V7 xb = x, xm;
@@ -149,6 +169,11 @@ class RkPropagatorBase : public Propagator<double> {
       if (!(m > a && m < b)) m = 0.5 * (a + b);
       plain_step(f, t0, x0, m, xm);
       const double gm = g(xm);
+      if (slack_s > 0 && std::abs(gm) < slack_s * std::abs(gb - ga) / (b - a)) {
+        t = t0 + m;
+        x = xm;
+        return;
+      }
       if (gm == 0.0) { b = m; xb = xm; break; }
       if ((gm > 0.0) == (ga > 0.0)) {
         a = m; ga = gm;
@@ -164,6 +189,43 @@ class RkPropagatorBase : public Propagator<double> {
     x = xb;
   }
 
+  // A crossing this close to either end of a step (in time, at the step's
+  // mean rate) is left alone: the kink's error there is of order
+  // jump x dt^2, far below any tolerance (predicted cuts end within it).
+  static constexpr double kKnotSlack_s = 1e-6;
+  template <class G>
+  bool at_an_end(const G& g, const V7& x0, const V7& x1, double h) const {
+    if (!opt_.predict_knots) return false;
+    const double g0 = g(x0), g1 = g(x1);
+    const double rate = std::abs(g1 - g0) / h;
+    return rate > 0.0 && std::min(std::abs(g0), std::abs(g1)) < kKnotSlack_s * rate;
+  }
+
+  // Time from (t, x) to the nearest bound of its regime, at the present
+  // rate: the altitude's exactly (r.v/|r|), the Mach number's from the last
+  // step. HUGE_VAL when moving away or too close to matter.
+  double time_to_knot(double t, const V7& x) const {
+    const Regime r = regime_at(fm_, x);
+    const auto& atm = *fm_.atmosphere;
+    double tau = HUGE_VAL;
+    const double rn = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    const double alt = rn - fm_.planet.radius_m;
+    const double alt_rate = (x[0] * x[3] + x[1] * x[4] + x[2] * x[5]) / rn;
+    if (alt_rate > 0 && std::isfinite(atm.upper(r.atmosphere)))
+      tau = std::min(tau, (atm.upper(r.atmosphere) - alt) / alt_rate);
+    if (alt_rate < 0 && std::isfinite(atm.lower(r.atmosphere)))
+      tau = std::min(tau, (atm.lower(r.atmosphere) - alt) / alt_rate);
+    if (last_t_ < t) {
+      const double m = mach_of(fm_, x);
+      const double m_rate = (m - last_mach_) / (t - last_t_);
+      if (m_rate > 0 && fm_.drag.upper(r.drag) > 0) tau = std::min(tau, (fm_.drag.upper(r.drag) - m) / m_rate);
+      if (m_rate < 0 && r.drag > 0) tau = std::min(tau, (fm_.drag.lower(r.drag) - m) / m_rate);
+    }
+    return tau < kKnotSlack_s ? HUGE_VAL : tau;
+  }
+
+  double last_t_ = HUGE_VAL, last_mach_ = 0.0;
+
   // Ends the step from (t0, x0) to (t, x) at the first C_D knot or
   // atmosphere section bound it crosses, where the model's derivatives jump.
   void end_at_knot(Rhs& f, double t0, const V7& x0, double& t, V7& x) {
@@ -175,18 +237,22 @@ class RkPropagatorBase : public Propagator<double> {
       const auto& atm = *fm_.atmosphere;
       const double bound = r1.atmosphere > r0.atmosphere ? atm.upper(r0.atmosphere) : atm.lower(r0.atmosphere);
       auto g = [&](const V7& y) { return altitude_m(fm_, y) - bound; };
-      double tt = t;
-      V7 xx = x;
-      locate(f, g, t0, x0, t - t0, tt, xx);
-      if (tt < best_t) { best_t = tt; best_x = xx; }
+      if (!at_an_end(g, x0, x, t - t0)) {
+        double tt = t;
+        V7 xx = x;
+        locate(f, g, t0, x0, t - t0, tt, xx, opt_.predict_knots ? kKnotSlack_s : 0.0);
+        if (tt < best_t) { best_t = tt; best_x = xx; }
+      }
     }
     if (r1.drag != r0.drag) {
       const double knot = r1.drag > r0.drag ? fm_.drag.upper(r0.drag) : fm_.drag.lower(r0.drag);
       auto g = [&](const V7& y) { return mach_of(fm_, y) - knot; };
-      double tt = t;
-      V7 xx = x;
-      locate(f, g, t0, x0, t - t0, tt, xx);
-      if (tt < best_t) { best_t = tt; best_x = xx; }
+      if (!at_an_end(g, x0, x, t - t0)) {
+        double tt = t;
+        V7 xx = x;
+        locate(f, g, t0, x0, t - t0, tt, xx, opt_.predict_knots ? kKnotSlack_s : 0.0);
+        if (tt < best_t) { best_t = tt; best_x = xx; }
+      }
     }
     t = best_t;
     x = best_x;

@@ -21,6 +21,11 @@ struct RkOptions {
   // derivatives jump (an embedded pair's error estimate does not see the
   // kink, so crossing it silently costs accuracy).
   bool stop_at_knots = true;
+  // With stop_at_knots: also cut a step short to end on the next knot or
+  // bound, predicted from the state (altitude rate r.v/|r|, Mach rate from
+  // the last step), so knots are met by a few short steps (a secant
+  // iteration in time) rather than located by re-stepping after a crossing.
+  bool predict_knots = false;
 };
 
 // method: euler, rk4, rkf45, rkf56, dopri87, rkf78.

@@ -32,6 +32,7 @@ RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer) {
     ro.tolerance = ig.tolerance;
     ro.fixed_step_s = ig.fixed_step_s;
     ro.stop_at_knots = ig.rk_stop_at_knots;
+    ro.predict_knots = ig.rk_predict_knots;
     auto rk = make_rk_propagator(ig.method, setup.model, ro);
     out.flight = fly<double>(setup, *rk, nullptr, 0.0, observer);
   }

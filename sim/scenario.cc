@@ -264,8 +264,9 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   rd.range(ig.fixed_step_s, "integrator", "fixed_step_s", 0, 1e6, true);
   if (IniValue* v = rd.raw_opt("integrator", "rk_knots")) {
     if (v->text == "stop") ig.rk_stop_at_knots = true;
+    else if (v->text == "predict") ig.rk_stop_at_knots = ig.rk_predict_knots = true;
     else if (v->text == "ignore") ig.rk_stop_at_knots = false;
-    else rd.fail(*v, "integrator", "rk_knots", "'" + v->text + "' is not stop or ignore");
+    else rd.fail(*v, "integrator", "rk_knots", "'" + v->text + "' is not stop, predict or ignore");
   }
   ig.prephase_s = rd.opt("integrator", "prephase_s", ig.prephase_s);
   rd.range(ig.prephase_s, "integrator", "prephase_s", 0, 1e3);

@@ -62,6 +62,7 @@ struct IntegratorSpec {
   double fixed_step_s = 0.1;  // rk4, euler
   double prephase_s = 0.0;    // TSI: first seconds by RKF78 at 1e-15 (thesis)
   bool rk_stop_at_knots = true;  // Runge-Kutta: end steps at C_D knots, section bounds
+  bool rk_predict_knots = false;  // ... cutting steps to end on them (rk_knots = predict)
   bool tsi_compiled = true;  // TSI: generated kernels (tsi_engine = compiled) or the interpreter
 };
 
