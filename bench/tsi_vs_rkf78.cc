@@ -1,13 +1,24 @@
-// TSI against Boost.Odeint's RKF78 (and Dormand-Prince 8(7)) on the full Woolley ascent (burn and
-// coast to apoapsis), on the thesis launch (ground speed 1e-5 km/s, FPA 89
-// deg) and a 60 m/s, 75 deg launch, tolerances 1e-6 to 1e-15: steps,
-// evaluations, wall time (best of repeated batches), end-state error against
-// the float128 TSI reference. Prints the table, then the speed ratio on the
-// 60 m/s launch at matched end-state error.
+// TSI against Boost.Odeint's RKF78 (and Dormand-Prince 8(7)) on full ascents
+// (burn and coast to apoapsis) of both vehicles (Woolley, Benito), on the
+// thesis launch (ground speed 1e-5 km/s, FPA 89 deg) and a 60 m/s, 75 deg
+// launch, tolerances 1e-6 to 1e-15: steps, evaluations, time (the thread's
+// CPU time, best of 5 batches), end-state error against the float128 TSI
+// reference.
 //
-//   bench/tsi_vs_rkf78 [SCENARIO] [--quick]
+// Methods: tsi (the compiled kernels), tsi-int (the interpreter), rkf78 as
+// Odeint users run it (through the kinks, rk_knots = ignore), rkf78-loc
+// (marsim's default: a crossed knot located by re-stepping), rkf78-kn
+// (knot-aware: steps cut to end on the predicted knot, rk_knots = predict),
+// dopri87 (knots located).
+//
+// Prints the table, the speed ratios at matched error (1e-9, 1e-12, the
+// tightest both reach), ns per tape node and order of one Taylor sweep, and
+// last the ratio against the faster RKF78 variant on the Woolley 60 m/s
+// launch at the tightest matched error.
+//
+//   bench/tsi_vs_rkf78 [SCENARIO ...] [--quick]
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -16,13 +27,15 @@
 
 #include "sim/flight.h"
 #include "sim/run.h"
+#include "sim/taylor/compiled/flight_series.h"
+#include "sim/tsi_propagator.h"
 
 using namespace marsim;
 
 namespace {
 
 struct Row {
-  std::string launch, method;
+  std::string vehicle, launch, method;
   double tol;
   long steps, rhs;
   double wall_s;
@@ -43,15 +56,24 @@ double rel_error(const FlightResult<double>& f, const FlightResult<quad>& ref) {
   return e;
 }
 
-double time_run(const FlightSetup& s, double min_total_s) {
+// The thread's CPU time [s]: on a shared machine, wall time mostly measures
+// the other processes.
+double cpu_now() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+template <class F>
+double best_time(const F& run, double min_total_s) {
   // Best of 5 batches, each long enough to time reliably.
   int reps = 1;
   double best = HUGE_VAL;
   for (int batch = 0; batch < 5; ++batch) {
     while (true) {
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < reps; ++i) run_flight(s);
-      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double t0 = cpu_now();
+      for (int i = 0; i < reps; ++i) run();
+      const double dt = cpu_now() - t0;
       if (dt >= min_total_s / 5 || reps > (1 << 20)) {
         best = std::min(best, dt / reps);
         break;
@@ -62,63 +84,174 @@ double time_run(const FlightSetup& s, double min_total_s) {
   return best;
 }
 
+struct Method {
+  const char* name;
+  const char* integrator;
+  const char* knots;  // rk_knots
+  bool compiled;
+};
+const Method kMethods[] = {{"tsi", "tsi", "stop", true},          {"tsi-int", "tsi", "stop", false},
+                           {"rkf78", "rkf78", "ignore", false},   {"rkf78-loc", "rkf78", "stop", false},
+                           {"rkf78-kn", "rkf78", "predict", false}, {"dopri87", "dopri87", "stop", false}};
+
+// Time of one Taylor sweep set (all orders to p) of the burn tape in a
+// section, compiled and interpreted, per computed node and order.
+void per_node_figures(const FlightSetup& setup, double min_total) {
+  const auto& atm = *setup.model.atmosphere;
+  const atmosphere::Region& reg = atm.region(3);
+  TapeShape shape;
+  shape.engine_on = true;
+  shape.temperature_degree = reg.temperature_K.degree;
+  shape.density_degree = reg.ln_density.degree;
+  auto tape = record_flight_tape<double>(setup.model, shape);
+  std::vector<double> values;
+  append_param_values<double>(values, reg, drag_coeffs(setup.model.drag, 2),
+                              thrust_coeffs(setup.model.vehicle, setup.burn_command));
+  for (int i = 0; i < tape->num_params(); ++i) tape->set_param(i, values[i]);
+  int computed = 0;
+  for (int i = tape->num_vars(); i < tape->size(); ++i)
+    if (!tape->constant_series(i)) ++computed;
+  computed += tape->num_vars();
+  const double h = 0.5 * (atm.lower(3) + atm.upper(3)), r = setup.model.planet.radius_m + h;
+  const State x{r * 0.6, r * 0.8, 0.0, -900.0, 1000.0, 700.0, 180.0};
+  std::printf("\nper_sweep: burn tape in section 3 (degrees %d/%d), %d nodes, %d computed per order\n",
+              shape.temperature_degree, shape.density_degree, tape->size(), computed);
+  std::printf("%-6s %12s %12s %14s %14s %8s\n", "order", "compiled_us", "interp_us", "compiled_ns/no",
+              "interp_ns/no", "speedup");
+  for (int p : {10, 12, 16, 19}) {
+    taylor::compiled::CompiledSeries cs;
+    if (!cs.reset(setup.model, shape, *tape, p)) {
+      std::printf("no kernel\n");
+      return;
+    }
+    taylor::Series<double> s(tape.get(), p);
+    double sink = 0;
+    const double tc = best_time([&] { cs.compute(10.0, x.data(), p); sink += cs.coeffs(0)[p]; }, min_total);
+    const double ti = best_time([&] { s.compute(10.0, x.data(), p); sink += s.coeffs(0)[p]; }, min_total);
+    const double per = static_cast<double>(computed) * p;
+    std::printf("%-6d %12.3f %12.3f %14.2f %14.2f %8.2f%s\n", p, tc * 1e6, ti * 1e6, tc * 1e9 / per,
+                ti * 1e9 / per, ti / tc, sink == 12345.678 ? " " : "");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string path = std::string(MARSIM_SOURCE_DIR) + "/scenarios/mars_woolley.ini";
+  std::vector<std::string> paths;
   bool quick = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else path = argv[i];
+    else paths.push_back(argv[i]);
   }
+  if (paths.empty())
+    for (const char* s : {"mars_woolley.ini", "mars_benito.ini"})
+      paths.push_back(std::string(MARSIM_SOURCE_DIR) + "/scenarios/" + s);
   const double min_total = quick ? 0.05 : 0.5;
   struct Launch { const char* name; double speed, fpa; };
   const Launch launches[] = {{"thesis_1e-5kms_89deg", 0.01, 89.0}, {"60ms_75deg", 60.0, 75.0}};
   std::vector<Row> rows;
-  std::printf("%-22s %-6s %8s %7s %9s %12s %12s\n", "launch", "method", "tol", "steps",
-              "rhs_evals", "wall_us", "rel_error");
-  for (const auto& l : launches) {
-    Scenario sc = load_scenario(path, {"launch.ground_speed_m_s=" + std::to_string(l.speed),
-                                       "launch.flight_path_deg=" + std::to_string(l.fpa)});
-    FlightSetup base = prepare_flight(sc);
-    const auto ref = run_reference(base, 1e-30);
-    for (const char* method : {"tsi", "rkf78", "dopri87"}) {
-      for (int e = 6; e <= 15; ++e) {
-        FlightSetup s = base;
-        s.scenario.integrator.method = method;
-        s.scenario.integrator.tolerance = std::pow(10.0, -e);
-        const RunResult r = run_flight(s);
-        Row row{l.name, method, s.scenario.integrator.tolerance, r.flight.stats.steps,
-                r.flight.stats.rhs_evals, time_run(s, min_total), rel_error(r.flight, ref)};
-        rows.push_back(row);
-        std::printf("%-22s %-6s %8.0e %7ld %9ld %12.1f %12.3e\n", row.launch.c_str(), method,
-                    row.tol, row.steps, row.rhs, row.wall_s * 1e6, row.error);
-        std::fflush(stdout);
+  std::printf("%-14s %-22s %-9s %8s %7s %9s %12s %12s\n", "vehicle", "launch", "method", "tol",
+              "steps", "rhs_evals", "cpu_us", "rel_error");
+  const long fallbacks0 = taylor::compiled::CompiledSeries::num_fallbacks();
+  std::vector<std::string> vehicles;
+  for (const auto& path : paths) {
+    for (const auto& l : launches) {
+      Scenario sc = load_scenario(path, {"launch.ground_speed_m_s=" + std::to_string(l.speed),
+                                         "launch.flight_path_deg=" + std::to_string(l.fpa)});
+      const std::string vehicle = sc.name;
+      if (std::find(vehicles.begin(), vehicles.end(), vehicle) == vehicles.end())
+        vehicles.push_back(vehicle);
+      FlightSetup base = prepare_flight(sc);
+      const auto ref = run_reference(base, 1e-30);
+      if (vehicle == vehicles.front() && std::string(l.name) == "60ms_75deg")
+        per_node_figures(base, min_total), std::printf("\n");
+      for (const Method& m : kMethods) {
+        for (int e = 6; e <= 15; ++e) {
+          FlightSetup s = base;
+          auto& ig = s.scenario.integrator;
+          ig.method = m.integrator;
+          ig.tolerance = std::pow(10.0, -e);
+          ig.tsi_compiled = m.compiled;
+          ig.rk_stop_at_knots = std::strcmp(m.knots, "ignore") != 0;
+          ig.rk_predict_knots = std::strcmp(m.knots, "predict") == 0;
+          const RunResult r = run_flight(s);
+          Row row{vehicle, l.name, m.name, ig.tolerance, r.flight.stats.steps,
+                  r.flight.stats.rhs_evals, best_time([&] { run_flight(s); }, min_total),
+                  rel_error(r.flight, ref)};
+          rows.push_back(row);
+          std::printf("%-14s %-22s %-9s %8.0e %7ld %9ld %12.1f %12.3e\n", vehicle.c_str(), l.name,
+                      m.name, row.tol, row.steps, row.rhs, row.wall_s * 1e6, row.error);
+          std::fflush(stdout);
+        }
       }
     }
   }
-  // Matched error on the 60 m/s launch: the tightest error both reach.
-  auto best_error = [&](const char* m) {
+  if (taylor::compiled::CompiledSeries::num_fallbacks() != fallbacks0)
+    std::printf("note: some TSI tapes ran on the interpreter (no kernel for their shape)\n");
+
+  auto best_error = [&](const std::string& v, const std::string& l, const std::string& m) {
     double b = HUGE_VAL;
     for (const auto& r : rows)
-      if (r.launch == "60ms_75deg" && r.method == m) b = std::min(b, r.error);
+      if (r.vehicle == v && r.launch == l && r.method == m) b = std::min(b, r.error);
     return b;
   };
-  auto fastest_within = [&](const char* m, double matched) {
+  auto fastest_within = [&](const std::string& v, const std::string& l, const std::string& m,
+                            double matched) {
     double t = HUGE_VAL;
     for (const auto& r : rows)
-      if (r.launch == "60ms_75deg" && r.method == m && r.error <= matched) t = std::min(t, r.wall_s);
+      if (r.vehicle == v && r.launch == l && r.method == m && r.error <= matched)
+        t = std::min(t, r.wall_s);
     return t;
   };
-  // For reference: against Dormand-Prince 8(7), whose error estimate has no
-  // blind spot on this problem (docs/tsi.md).
-  const double matched_dp = std::max(best_error("tsi"), best_error("dopri87"));
-  std::printf("tsi_vs_dopri87_speedup_at_matched_error: %.3f (error %.3e)\n",
-              fastest_within("dopri87", matched_dp) / fastest_within("tsi", matched_dp), matched_dp);
-  const double matched = std::max(best_error("tsi"), best_error("rkf78"));
-  const double ratio = fastest_within("rkf78", matched) / fastest_within("tsi", matched);
+  // Ratio peer time / TSI time at error E (both must reach it).
+  auto ratio = [&](const std::string& v, const std::string& l, const std::string& peer,
+                   const std::string& tsi, double e) {
+    const double a = fastest_within(v, l, peer, e), b = fastest_within(v, l, tsi, e);
+    return std::isfinite(a) && std::isfinite(b) ? a / b : NAN;
+  };
+  std::printf("\nspeedup at matched error (peer time / tsi time; tightest: the tightest error both reach)\n");
+  std::printf("%-14s %-22s %-10s %9s %9s %9s %11s\n", "vehicle", "launch", "peer", "at_1e-9",
+              "at_1e-12", "tightest", "(error)");
+  for (const auto& v : vehicles)
+    for (const auto& l : launches)
+      for (const char* peer : {"rkf78", "rkf78-loc", "rkf78-kn", "dopri87", "tsi-int"}) {
+        const double tight = std::max(best_error(v, l.name, "tsi"), best_error(v, l.name, peer));
+        std::printf("%-14s %-22s %-10s %9.3f %9.3f %9.3f %11.3e\n", v.c_str(), l.name, peer,
+                    ratio(v, l.name, peer, "tsi", 1e-9), ratio(v, l.name, peer, "tsi", 1e-12),
+                    ratio(v, l.name, peer, "tsi", tight), tight);
+      }
+  // Compiled against the interpreter, tolerance by tolerance (same steps).
+  std::printf("\ncompiled vs interpreter, end to end (interpreter time / compiled time)\n");
+  for (const auto& v : vehicles)
+    for (const auto& l : launches) {
+      std::printf("%-14s %-22s", v.c_str(), l.name);
+      for (const auto& r : rows)
+        if (r.vehicle == v && r.launch == l.name && r.method == "tsi")
+          for (const auto& q : rows)
+            if (q.vehicle == v && q.launch == l.name && q.method == "tsi-int" && q.tol == r.tol)
+              std::printf(" %.2f", q.wall_s / r.wall_s);
+      std::printf("\n");
+    }
+
+  // Headline: the first vehicle's 60 m/s launch, against the faster RKF78
+  // variant at the tightest error both reach.
+  const std::string hv = vehicles.front(), hl = "60ms_75deg";
+  const double matched_dp = std::max(best_error(hv, hl, "tsi"), best_error(hv, hl, "dopri87"));
+  std::printf("\ntsi_vs_dopri87_speedup_at_matched_error: %.3f (error %.3e)\n",
+              fastest_within(hv, hl, "dopri87", matched_dp) / fastest_within(hv, hl, "tsi", matched_dp),
+              matched_dp);
+  // The tightest error TSI and some RKF78 variant reach; there, the fastest
+  // RKF78 run of any variant.
+  double rk_error = HUGE_VAL;
+  for (const char* peer : {"rkf78", "rkf78-loc", "rkf78-kn"})
+    rk_error = std::min(rk_error, best_error(hv, hl, peer));
+  const double matched = std::max(best_error(hv, hl, "tsi"), rk_error);
+  double best_rk = HUGE_VAL;
+  for (const char* peer : {"rkf78", "rkf78-loc", "rkf78-kn"})
+    best_rk = std::min(best_rk, fastest_within(hv, hl, peer, matched));
   if (matched > 1e-9)
     std::printf("note: the tightest error both reach (%.3e) is looser than 1e-9\n", matched);
-  std::printf("tsi_vs_rkf78_speedup_at_matched_error: %.3f (error %.3e)\n", ratio, matched);
+  std::printf("tsi_vs_rkf78_speedup_at_matched_error: %.3f (error %.3e)\n",
+              best_rk / fastest_within(hv, hl, "tsi", matched), matched);
   return 0;
 }
