@@ -5,7 +5,8 @@
 // CPU time, best of 5 batches), end-state error against the float128 TSI
 // reference.
 //
-// Methods: tsi (the compiled kernels), tsi-int (the interpreter), rkf78 as
+// Methods: tsi (the compiled kernels, Jorba-Zou's order), tsi-int (the
+// interpreter), tsi-p10 and tsi-p12 (compiled, fixed orders), rkf78 as
 // Odeint users run it (through the kinks, rk_knots = ignore), rkf78-loc
 // (marsim's default: a crossed knot located by re-stepping), rkf78-kn
 // (knot-aware: steps cut to end on the predicted knot, rk_knots = predict),
@@ -89,10 +90,12 @@ struct Method {
   const char* integrator;
   const char* knots;  // rk_knots
   bool compiled;
+  int order;  // TSI: 0 = Jorba-Zou's from the tolerance
 };
-const Method kMethods[] = {{"tsi", "tsi", "stop", true},          {"tsi-int", "tsi", "stop", false},
-                           {"rkf78", "rkf78", "ignore", false},   {"rkf78-loc", "rkf78", "stop", false},
-                           {"rkf78-kn", "rkf78", "predict", false}, {"dopri87", "dopri87", "stop", false}};
+const Method kMethods[] = {{"tsi", "tsi", "stop", true, 0},          {"tsi-int", "tsi", "stop", false, 0},
+                           {"tsi-p10", "tsi", "stop", true, 10},     {"tsi-p12", "tsi", "stop", true, 12},
+                           {"rkf78", "rkf78", "ignore", false, 0},   {"rkf78-loc", "rkf78", "stop", false, 0},
+                           {"rkf78-kn", "rkf78", "predict", false, 0}, {"dopri87", "dopri87", "stop", false, 0}};
 
 // Time of one Taylor sweep set (all orders to p) of the burn tape in a
 // section, compiled and interpreted, per computed node and order.
@@ -172,6 +175,7 @@ int main(int argc, char** argv) {
           ig.method = m.integrator;
           ig.tolerance = std::pow(10.0, -e);
           ig.tsi_compiled = m.compiled;
+          ig.order = m.order;
           ig.rk_stop_at_knots = std::strcmp(m.knots, "ignore") != 0;
           ig.rk_predict_knots = std::strcmp(m.knots, "predict") == 0;
           const RunResult r = run_flight(s);
@@ -214,7 +218,7 @@ int main(int argc, char** argv) {
               "at_1e-12", "tightest", "(error)");
   for (const auto& v : vehicles)
     for (const auto& l : launches)
-      for (const char* peer : {"rkf78", "rkf78-loc", "rkf78-kn", "dopri87", "tsi-int"}) {
+      for (const char* peer : {"rkf78", "rkf78-loc", "rkf78-kn", "dopri87", "tsi-int", "tsi-p10", "tsi-p12"}) {
         const double tight = std::max(best_error(v, l.name, "tsi"), best_error(v, l.name, peer));
         std::printf("%-14s %-22s %-10s %9.3f %9.3f %9.3f %11.3e\n", v.c_str(), l.name, peer,
                     ratio(v, l.name, peer, "tsi", 1e-9), ratio(v, l.name, peer, "tsi", 1e-12),
