@@ -1,3 +1,58 @@
-# Integrators of the flight model behind one interface: TSI, Runge-Kutta.
-marsim_library(marsim_propagators sim/propagators SOURCES rk_propagator.cc make_propagator.cc
-               DEPENDS marsim_model marsim_taylor marsim_rk Boost::headers ${QUADMATH_LIBRARY})
+# Integrators of the flight model behind one interface: TSI (interpreted,
+# or compiled kernels generated at build time), Runge-Kutta.
+
+# The compiled Taylor kernels: gen_kernels records the flight model's tapes
+# and writes their recurrences as C++ (gen/gen_kernels.cc). The generated
+# code needs only the Taylor engine's recurrences (marsim_taylor).
+set(MARSIM_TSI_KERNEL_FILES 8)
+set(MARSIM_TSI_ISA "" CACHE STRING
+    "Instruction set the generated Taylor kernels are compiled for (-march=...), e.g. x86-64-v3 for FMA and AVX2; empty: the compiler's default")
+set(MARSIM_TSI_KERNEL_FLAGS "-O2" CACHE STRING "Optimisation flags of the generated Taylor kernels")
+option(MARSIM_TSI_EXACT "Generated kernels in series.h's exact arithmetic (bit for bit the interpreter's without FMA)" OFF)
+
+# The generator sees this library's headers (the tape shapes) without
+# linking it: the library holds what it generates.
+add_executable(gen_kernels gen/gen_kernels.cc)
+target_include_directories(gen_kernels PRIVATE ${CMAKE_BINARY_DIR}/include/marsim_propagators)
+target_link_libraries(gen_kernels PRIVATE marsim_model marsim_taylor marsim_rk Boost::headers)
+
+# marsim_kernels(TARGET DIR FILES [--exact]): generate and build a kernel library.
+function(marsim_kernels target dir files)
+  set(sources ${dir}/kernels.cc)
+  math(EXPR last "${files} - 1")
+  foreach(i RANGE ${last})
+    list(APPEND sources ${dir}/kernels_${i}.cc)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${sources}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
+    COMMAND gen_kernels ${dir} ${files} ${ARGN}
+    DEPENDS gen_kernels
+    COMMENT "Generating the compiled Taylor kernels ${ARGN}"
+    VERBATIM)
+  add_library(${target} STATIC ${sources})
+  target_link_libraries(${target} PRIVATE marsim_taylor Boost::headers)
+  set(${target}_sources ${sources} PARENT_SCOPE)
+endfunction()
+
+set(kernel_args)
+if(MARSIM_TSI_EXACT)
+  list(APPEND kernel_args --exact)
+endif()
+marsim_kernels(marsim_tsi_kernels ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels ${MARSIM_TSI_KERNEL_FILES} ${kernel_args})
+separate_arguments(kernel_flags UNIX_COMMAND "${MARSIM_TSI_KERNEL_FLAGS}")
+if(MARSIM_TSI_ISA)
+  list(APPEND kernel_flags -march=${MARSIM_TSI_ISA})
+endif()
+set_source_files_properties(${marsim_tsi_kernels_sources} PROPERTIES COMPILE_OPTIONS "${kernel_flags}")
+
+marsim_library(marsim_propagators sim/propagators
+               SOURCES rk_propagator.cc make_propagator.cc compiled/flight_series.cc
+               DEPENDS marsim_model marsim_taylor marsim_rk marsim_tsi_kernels Boost::headers ${QUADMATH_LIBRARY})
+
+# The generator's transcription checked bit for bit: the same kernels in
+# series.h's exact arithmetic, for compiled_kernels_test only. Built without
+# optimisation (quick; IEEE double arithmetic is the same at any level).
+marsim_kernels(marsim_kernels_exact ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels_exact 2 --exact)
+set_source_files_properties(${marsim_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "-O0")
+marsim_gtest(compiled_kernels_test test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact)

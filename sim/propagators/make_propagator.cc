@@ -22,6 +22,7 @@ Propagators<S> make_propagators(const IntegratorSpec& spec, const FlightModel& m
     o.tolerance = spec.tolerance;
     o.order = spec.order;
     o.rule = spec.step_rule;
+    o.engine = spec.tsi_compiled ? taylor::Engine::kCompiled : taylor::Engine::kInterpreter;
     p.main = std::make_unique<TsiPropagator<S>>(model, o);
     if (spec.prephase_s > 0) {
       if constexpr (std::is_same_v<S, double>) {
@@ -40,6 +41,7 @@ Propagators<S> make_propagators(const IntegratorSpec& spec, const FlightModel& m
     ro.tolerance = spec.tolerance;
     ro.fixed_step_s = spec.fixed_step_s;
     ro.stop_at_knots = spec.rk_stop_at_knots;
+    ro.predict_knots = spec.rk_predict_knots;
     p.main = make_rk_propagator(spec.method, model, ro);
     return p;
   } else {

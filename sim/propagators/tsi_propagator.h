@@ -15,9 +15,11 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <tuple>
 
 #include "sim/propagators/propagator.h"
+#include "sim/propagators/compiled/flight_series.h"
 #include "sim/taylor/series.h"
 #include "sim/taylor/step_control.h"
 #include "sim/taylor/tape.h"
@@ -29,6 +31,9 @@ struct TsiOptions {
   int order = 0;  // 0: from the tolerance
   taylor::StepRule rule = taylor::StepRule::kJorbaZou;
   double max_step_s = HUGE_VAL;
+  // double: generated kernels where one applies (sim/taylor/compiled), else
+  // the interpreter; other scalars always interpret.
+  taylor::Engine engine = taylor::Engine::kCompiled;
 };
 
 // What a tape's structure depends on: everything else (the regime's
@@ -116,6 +121,29 @@ std::unique_ptr<taylor::Tape<S>> record_flight_tape(const FlightModel& fm, const
   return tape;
 }
 
+// The tape of a shape for a model, recorded once per process and copied
+// to each caller (the parameters are the caller's): recording costs 10-13
+// us a tape, a flight meets about five.
+template <class S>
+std::unique_ptr<taylor::Tape<S>> cached_flight_tape(const FlightModel& fm, const TapeShape& shape) {
+  // What record_flight_tape takes from the model.
+  using Key = std::tuple<double, double, double, double, double, bool, TapeShape>;
+  static std::mutex mutex;
+  static std::map<Key, std::unique_ptr<taylor::Tape<S>>> cache;
+  const bool with_drag = fm.atmosphere != nullptr && fm.vehicle.drag;
+  const Key key{fm.planet.mu_m3_s2, fm.planet.radius_m, fm.planet.omega_rad_s,
+                fm.vehicle.reference_area_m2,
+                with_drag ? fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK : 0.0,
+                with_drag, shape};
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = cache[key];
+  if (!slot) {
+    slot = record_flight_tape<S>(fm, shape);
+    slot->finish_recording();
+  }
+  return std::make_unique<taylor::Tape<S>>(*slot);
+}
+
 template <class S>
 class TsiPropagator : public Propagator<S> {
  public:
@@ -126,7 +154,7 @@ class TsiPropagator : public Propagator<S> {
   std::string name() const override { return "tsi"; }
   int order() const { return order_; }
   int tape_size() const { return last_tape_size_; }
-  const taylor::Series<S>& series() const { return series_; }
+  const taylor::FlightSeries<S>& series() const { return series_; }
 
   Stop<S> propagate(const ThrustCommand& cmd, const S& t0, const StateT<S>& x0,
                     const StopRequest& stop, StepObserver<S>* observer) override {
@@ -276,14 +304,14 @@ class TsiPropagator : public Propagator<S> {
     TapeShape shape{cmd.engine_on, cmd.mode, reg.temperature_K.degree, reg.ln_density.degree,
                     reg.uses_inv_r, cmd.turning && cmd.engine_on && cmd.mode == ThrustMode::kAttitude};
     auto it = tapes_.find(shape);
-    if (it == tapes_.end()) it = tapes_.emplace(shape, record_flight_tape<S>(fm_, shape)).first;
+    if (it == tapes_.end()) it = tapes_.emplace(shape, cached_flight_tape<S>(fm_, shape)).first;
     taylor::Tape<S>& tape = *it->second;
     values_.clear();
     append_param_values<S>(values_, reg, drag_coeffs(fm_.drag, regime.drag),
                            thrust_coeffs(fm_.vehicle, cmd));
     for (int i = 0; i < tape.num_params(); ++i) tape.set_param(i, values_[i]);
     if (series_.max_order() < order_ || current_ != &tape) {
-      series_.reset(&tape, order_);
+      series_.reset(&tape, order_, fm_, shape, opt_.engine);
       current_ = &tape;
       last_tape_size_ = tape.size();
     }
@@ -295,7 +323,7 @@ class TsiPropagator : public Propagator<S> {
   int order_;
   std::map<TapeShape, std::unique_ptr<taylor::Tape<S>>> tapes_;
   std::vector<S> values_;
-  taylor::Series<S> series_;
+  taylor::FlightSeries<S> series_;
   const taylor::Tape<S>* current_ = nullptr;
   int last_tape_size_ = 0;
 };

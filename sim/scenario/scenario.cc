@@ -137,8 +137,15 @@ IntegratorSpec read_integrator(Ini& ini) {
   }
   ig.step_rule = rd.choice("step_rule", ig.step_rule,
                            {{"jorba-zou", taylor::StepRule::kJorbaZou}, {"scott-martini", taylor::StepRule::kScottMartini}});
+  ig.tsi_compiled = rd.choice("tsi_engine", ig.tsi_compiled, {{"compiled", true}, {"interpreter", false}});
   ig.fixed_step_s = rd.number("fixed_step_s", ig.fixed_step_s, {0, 1e6, true});
-  ig.rk_stop_at_knots = rd.choice("rk_knots", ig.rk_stop_at_knots, {{"stop", true}, {"ignore", false}});
+  // stop: end steps on knots found after the crossing; predict: also cut
+  // steps to end on the predicted knot; ignore: step through them.
+  enum class Knots { kStop, kPredict, kIgnore };
+  const Knots knots = rd.choice("rk_knots", ig.rk_stop_at_knots ? Knots::kStop : Knots::kIgnore,
+                                {{"stop", Knots::kStop}, {"predict", Knots::kPredict}, {"ignore", Knots::kIgnore}});
+  ig.rk_stop_at_knots = knots != Knots::kIgnore;
+  ig.rk_predict_knots = knots == Knots::kPredict;
   ig.prephase_s = rd.number("prephase_s", ig.prephase_s, {0, 1e3});
   return ig;
 }
