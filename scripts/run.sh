@@ -37,7 +37,7 @@ while [ $# -gt 0 ]; do
     --drop-rate) drop="$2"; shift 2 ;;
     --view) view=1; shift ;;
     --view-port) view=1; view_port="$2"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
