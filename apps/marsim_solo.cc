@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
     for (const auto& o : sets) ini.set(o);
     if (is_workshop_scenario(ini)) {
       const WorkshopProblem p = parse_workshop(ini);
+      if (vm.count("check")) return 0;  // read and checked; not run
       const auto rows = run_workshop(p);
       print_workshop(p, rows);
       if (!trajectory_csv.empty()) {

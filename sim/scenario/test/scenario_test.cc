@@ -126,6 +126,19 @@ TEST(MarsimSolo, ExitsWithCode2OnBadScenario) {
   EXPECT_EQ(run(kDir + "/mars_woolley.ini --integrator nope"), 2);
 }
 
+// --check reads and checks, and runs nothing: no trajectory is written,
+// for a flight or a workshop problem; a bad value is still exit code 2.
+TEST(MarsimSolo, CheckValidatesWithoutRunning) {
+  for (const char* name : {"mars_woolley.ini", "decay.ini", "shm.ini"}) {
+    const std::string csv = ::testing::TempDir() + "marsim_check_" + std::to_string(::getpid()) + ".csv";
+    std::remove(csv.c_str());
+    EXPECT_EQ(run(kDir + "/" + name + " --check --trajectory-csv " + csv), 0) << name;
+    std::ifstream written(csv);
+    EXPECT_FALSE(written.good()) << name << ": --check wrote a trajectory";
+  }
+  EXPECT_EQ(run(kDir + "/decay.ini --check --set integrator.method=nope"), 2);
+}
+
 TEST(MarsimSolo, CorruptAtmosphereTableIsAConfigurationError) {
   // A copy of the shipped table with one density made negative.
   const std::string table = ::testing::TempDir() + "marsim_bad_table_" + std::to_string(::getpid()) + ".txt";
