@@ -1,7 +1,10 @@
 #include "sim/scenario/ini.h"
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace marsim {
 namespace {
@@ -75,11 +78,13 @@ void Ini::set(const std::string& assignment) {
 }
 
 bool Ini::has(const std::string& section, const std::string& key) const {
+  asked_[section].insert(key);
   auto it = data_.find(section);
   return it != data_.end() && it->second.count(key);
 }
 
 IniValue* Ini::find(const std::string& section, const std::string& key) {
+  asked_[section].insert(key);
   auto it = data_.find(section);
   if (it == data_.end()) return nullptr;
   auto jt = it->second.find(key);
@@ -90,6 +95,11 @@ IniValue* Ini::find(const std::string& section, const std::string& key) {
 
 IniValue& Ini::get(const std::string& section, const std::string& key) {
   if (IniValue* v = find(section, key)) return *v;
+  // A misspelling of this key is the likelier error: name it.
+  if (auto it = data_.find(section); it != data_.end())
+    for (const auto& [other, v] : it->second)
+      if (!v.used && closest_asked(section, other) == key)
+        throw ConfigError(v.origin + ": [" + section + "] " + other + ": unknown key; did you mean " + key + "?");
   throw ConfigError(where(section) + ": [" + section + "] " + key + ": missing required key");
 }
 
@@ -105,8 +115,53 @@ void Ini::reject_unused(const std::set<std::string>& known) const {
   }
   for (const auto& [section, keys] : data_)
     for (const auto& [key, v] : keys)
-      if (!v.used)
-        throw ConfigError(v.origin + ": [" + section + "] " + key + ": unknown key");
+      if (!v.used) {
+        const std::string like = closest_asked(section, key);
+        throw ConfigError(v.origin + ": [" + section + "] " + key + ": unknown key" +
+                          (like.empty() ? "" : "; did you mean " + like + "?"));
+      }
+}
+
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Levenshtein distance, capped: stops counting past `cap`.
+size_t edit_distance(const std::string& a, const std::string& b, size_t cap) {
+  if (a.size() > b.size() + cap || b.size() > a.size() + cap) return cap + 1;
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string Ini::closest_asked(const std::string& section, const std::string& key) const {
+  auto it = asked_.find(section);
+  if (it == asked_.end()) return "";
+  std::string best;
+  size_t best_d = 3;
+  for (const std::string& k : it->second) {
+    if (k == key) continue;
+    const size_t d = lower(k) == lower(key) ? 0 : edit_distance(k, key, 2);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  return best;
 }
 
 }  // namespace marsim

@@ -37,13 +37,19 @@ class Ini {
   std::string where(const std::string& section) const;
   const std::string& name() const { return name_; }
 
-  // Throws for a section not in `known` and for any key no getter asked for.
+  // Throws for a section not in `known` and for any key no getter asked
+  // for, suggesting the asked-for key it is most like ("did you mean").
   void reject_unused(const std::set<std::string>& known) const;
 
  private:
   std::string name_;
   std::map<std::string, std::map<std::string, IniValue>> data_;
   std::map<std::string, std::string> section_origin_;
+  // The keys asked for, by section: what a misspelt key may have meant.
+  mutable std::map<std::string, std::set<std::string>> asked_;
+  // The asked-for key of `section` most like `key` (case aside, or at most
+  // two edits away), or "".
+  std::string closest_asked(const std::string& section, const std::string& key) const;
 };
 
 }  // namespace marsim
