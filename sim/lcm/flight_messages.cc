@@ -3,15 +3,23 @@
 #include "sim/model/reference_frames.h"
 
 namespace marsim::net {
+namespace {
+
+// Position and velocity of a state into a message's r_I, v_I.
+void put_r_v(const State& x, double* r_I, double* v_I) {
+  for (int i = 0; i < 3; ++i) {
+    r_I[i] = x[i];
+    v_I[i] = x[i + 3];
+  }
+}
+
+}  // namespace
 
 vehicle_state_t to_message(double t_s, const State& x, const FlightSetup& s, FlightPhase phase) {
   const Derived d = derive(t_s, x, s.scenario.planet, s.model.atmosphere);
   vehicle_state_t m{};
   m.t_s = t_s;
-  for (int i = 0; i < 3; ++i) {
-    m.r_I[i] = x[i];
-    m.v_I[i] = x[i + 3];
-  }
+  put_r_v(x, m.r_I, m.v_I);
   m.mass_kg = x[6];
   m.altitude_km = d.altitude_km;
   m.latitude_deg = d.latitude_deg;
@@ -42,10 +50,7 @@ event_t to_message(const FlightEvent& e) {
   m.t_s = e.t_s;
   m.kind = e.kind;
   m.detail = e.detail;
-  for (int j = 0; j < 3; ++j) {
-    m.r_I[j] = e.x[j];
-    m.v_I[j] = e.x[j + 3];
-  }
+  put_r_v(e.x, m.r_I, m.v_I);
   m.mass_kg = e.x[6];
   return m;
 }

@@ -216,26 +216,22 @@ class RkPropagatorBase : public Propagator<double> {
     if (r0 == r1) return;
     double best_t = t;
     V7 best_x = x;
+    // The crossing of g's zero, if the step crosses it inside, when earliest.
+    auto earliest = [&](const auto& g) {
+      if (at_an_end(g, x0, x, t - t0)) return;
+      double tt = t;
+      V7 xx = x;
+      locate(f, g, t0, x0, t - t0, tt, xx, opt_.predict_knots ? kKnotSlack_s : 0.0);
+      if (tt < best_t) { best_t = tt; best_x = xx; }
+    };
     if (r1.atmosphere != r0.atmosphere) {
       const auto& atm = *fm_.atmosphere;
       const double bound = r1.atmosphere > r0.atmosphere ? atm.upper(r0.atmosphere) : atm.lower(r0.atmosphere);
-      auto g = [&](const V7& y) { return altitude_m(fm_, y) - bound; };
-      if (!at_an_end(g, x0, x, t - t0)) {
-        double tt = t;
-        V7 xx = x;
-        locate(f, g, t0, x0, t - t0, tt, xx, opt_.predict_knots ? kKnotSlack_s : 0.0);
-        if (tt < best_t) { best_t = tt; best_x = xx; }
-      }
+      earliest([&](const V7& y) { return altitude_m(fm_, y) - bound; });
     }
     if (r1.drag != r0.drag) {
       const double knot = r1.drag > r0.drag ? fm_.drag.upper(r0.drag) : fm_.drag.lower(r0.drag);
-      auto g = [&](const V7& y) { return mach_of(fm_, y) - knot; };
-      if (!at_an_end(g, x0, x, t - t0)) {
-        double tt = t;
-        V7 xx = x;
-        locate(f, g, t0, x0, t - t0, tt, xx, opt_.predict_knots ? kKnotSlack_s : 0.0);
-        if (tt < best_t) { best_t = tt; best_x = xx; }
-      }
+      earliest([&](const V7& y) { return mach_of(fm_, y) - knot; });
     }
     t = best_t;
     x = best_x;
