@@ -17,13 +17,14 @@
 #include "sim/flight/summary.h"
 #include "sim/lcm/command_codec.h"
 #include "sim/lcm/flight_messages.h"
+#include "exit_codes.h"
 
 namespace po = boost::program_options;
 using namespace marsim;
 
 namespace {
 
-constexpr int kExitConfig = 2;
+constexpr int kExitConfig = exit_code::kBadInput;
 
 class Flight : public lockstep::ClockWork {
  public:
@@ -58,6 +59,7 @@ class Flight : public lockstep::ClockWork {
     return js.str();
   }
   long steps() const { return sequencer_.result().flight.stats.steps; }
+  RunResult result() const { return sequencer_.result(); }
 
  private:
   FlightSequencer<double> sequencer_;
@@ -99,7 +101,13 @@ int main(int argc, char** argv) {
                  "dropped %ld, foreign %ld messages\n",
                  static_cast<long long>(o.run_id), static_cast<long long>(report.frames), report.wall_s,
                  flight.steps(), node.malformed(), node.dropped(), node.foreign());
-    return 0;
+    const RunResult r = flight.result();
+    if (!planned(setup.scenario.coast, r.flight.ended_by)) {
+      std::fprintf(stderr, "marsim-integrator: the flight ended by %s, not as the scenario plans%s%s\n",
+                   to_string(r.flight.ended_by), r.flight.end_detail.empty() ? "" : ": ", r.flight.end_detail.c_str());
+      return exit_code::kOffPlan;
+    }
+    return exit_code::kOk;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-integrator: %s\n", e.what());
     return 1;

@@ -20,14 +20,15 @@
 #include "sim/flight/console.h"
 #include "sim/flight/summary.h"
 #include "sim/workshop/workshop.h"
+#include "exit_codes.h"
 
 namespace po = boost::program_options;
 using namespace marsim;
 
 namespace {
 
-constexpr int kExitConfig = 2;
-constexpr int kExitFailure = 1;
+constexpr int kExitConfig = exit_code::kBadInput;
+constexpr int kExitFailure = exit_code::kFailure;
 
 }  // namespace
 
@@ -118,6 +119,7 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
+  bool off_plan = false;
   try {
     RunResult run;
     if (!solve.empty() && solve != "eps_deg") {
@@ -186,6 +188,15 @@ int main(int argc, char** argv) {
     if (vm.count("reference")) {
       print_reference_errors(run, run_reference(setup));
     }
+    if (!planned(setup.scenario.coast, run.flight.ended_by)) {
+      off_plan = true;
+      std::fprintf(stderr, "marsim-solo: %s: the flight ended by %s, not as the scenario plans%s%s\n",
+                   scenario_path.c_str(), to_string(run.flight.ended_by), run.flight.end_detail.empty() ? "" : ": ",
+                   run.flight.end_detail.c_str());
+    }
+  } catch (const SolveFailure& e) {
+    std::fprintf(stderr, "marsim-solo: --solve %s: %s\n", solve.c_str(), e.what());
+    return exit_code::kOffPlan;
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitConfig;
@@ -193,5 +204,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitFailure;
   }
-  return 0;
+  return off_plan ? exit_code::kOffPlan : exit_code::kOk;
 }

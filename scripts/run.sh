@@ -130,7 +130,9 @@ while true; do
     [ -f "$status_dir/$n" ] || continue
     done_count=$((done_count + 1))
     rc=$(cat "$status_dir/$n")
-    if [ "$rc" -ne 0 ] && [ -z "$failed" ]; then
+    if [ "$n" = integrator ] && [ "$rc" -eq 3 ] && [ -z "$failed" ]; then
+      status=3  # the run worked; the flight ended otherwise than planned (summary.json: ended_by)
+    elif [ "$rc" -ne 0 ] && [ -z "$failed" ]; then
       failed="$n"
       status=$rc
       echo "run.sh: marsim-$n exited with code $rc; stopping the run" >&2
@@ -143,7 +145,7 @@ done
 wait 2>/dev/null || true
 rm -rf "$status_dir"
 trap - EXIT
-if [ "$status" -ne 0 ]; then
+if [ "$status" -ne 0 ] && [ -n "$failed" ]; then
   echo "run.sh: run $run_id failed ($failed); what was logged is in $out" >&2
   exit "$status"
 fi
@@ -151,13 +153,20 @@ if [ -f "$out/summary.json" ]; then
   python3 - "$out/summary.json" <<'PY' 2>/dev/null || cat "$out/summary.json"
 import json, sys
 s = json.load(open(sys.argv[1]))
-b, a = s["burnout"], s.get("apoapsis", s.get("coast_end"))
 print(f"{s['scenario']}: {s['integrator']}, tolerance {s['tolerance']:g}")
-print(f"  burn-out  t = {b['t']:.3f} s  h = {b['altitude_km']:.3f} km  FPA = {b['flight_path_deg']:.4f} deg  m = {b['mass']:.3f} kg")
-print(f"  {'apoapsis' if 'apoapsis' in s else 'coast end'}  t = {a['t']:.3f} s  h = {a['altitude_km']:.3f} km")
+if "burnout" in s:
+    b = s["burnout"]
+    print(f"  burn-out  t = {b['t']:.3f} s  h = {b['altitude_km']:.3f} km  FPA = {b['flight_path_deg']:.4f} deg  m = {b['mass']:.3f} kg")
+for key, label in (("apoapsis", "apoapsis"), ("coast_end", "coast end"), ("impact", "impact"), ("end", "end")):
+    if key in s:
+        print(f"  {label}  t = {s[key]['t']:.3f} s  h = {s[key]['altitude_km']:.3f} km")
 c = s["circularisation"]
-print(f"  circularisation dV {c['dv']:.4f} m/s, propellant {c['propellant']:.4f} kg")
+if c:
+    print(f"  circularisation dV {c['dv']:.4f} m/s, propellant {c['propellant']:.4f} kg")
+if not s.get("planned", True):
+    print(f"  ended by {s['ended_by']}: {s.get('end_detail', '')} (not the scenario's plan)")
 PY
 fi
 echo "outputs: $out/run.lcmlog $out/trajectory.csv $out/summary.json"
 if [ -n "${view_pid:-}${view_relay_pid:-}" ]; then view_finish; fi
+exit "$status"

@@ -1,7 +1,7 @@
 # A scenario made ready and flown: setup, the flight sequencer (burn,
 # staging, coast, circularisation in frames), runs by method, summary,
 # targeting.
-marsim_library(marsim_flight sim/flight SOURCES setup.cc sequencer.cc run.cc summary.cc solve.cc console.cc
+marsim_library(marsim_flight sim/flight SOURCES setup.cc ending.cc sequencer.cc run.cc summary.cc solve.cc console.cc
                DEPENDS marsim_scenario marsim_propagators marsim_atmosphere ${QUADMATH_LIBRARY})
 marsim_gtest(flight_test test/flight_test.cc DEPENDS marsim_flight)
 marsim_gtest(sequencer_test test/sequencer_test.cc DEPENDS marsim_flight)

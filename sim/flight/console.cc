@@ -8,11 +8,11 @@
 namespace marsim {
 namespace {
 
-void print_point(const char* label, const PhaseEnd<double>& p, const FlightSetup& s) {
+void print_point(const char* label, const PhaseEnd<double>& p, const FlightSetup& s, const char* why = nullptr) {
   const Derived d = derive(p.t, p.x, s.scenario.planet, s.model.atmosphere);
   std::printf("  %-10s t = %10.3f s  h = %9.3f km  V = %8.2f m/s  FPA = %8.4f deg  m = %8.3f kg  (%s)\n",
               label, p.t, d.altitude_km, d.inertial_speed_m_s, d.flight_path_deg, p.x[6],
-              to_string(p.reason));
+              why ? why : to_string(p.reason));
 }
 
 }  // namespace
@@ -20,13 +20,24 @@ void print_point(const char* label, const PhaseEnd<double>& p, const FlightSetup
 void print_summary(const FlightSetup& s, const RunResult& r) {
   const auto& f = r.flight;
   std::printf("%s: %s, tolerance %g\n", s.scenario.name.c_str(), r.method.c_str(), r.tolerance);
-  print_point("burn-out", f.burnout, s);
-  print_point(s.scenario.coast.until == CoastUntil::kApoapsis ? "apoapsis" : "coast end",
-              f.coast_end, s);
-  std::printf("  ascent propellant %.4f kg; circularisation dV %.4f m/s (plane change %.4f deg), "
-              "propellant %.4f kg\n",
-              s.scenario.vehicle.mass_kg - f.burnout.x[6], f.circularisation.dv_m_s,
-              f.circularisation.plane_change_deg, f.circularisation.propellant_kg);
+  const bool as_planned = planned(s.scenario.coast, f.ended_by);
+  if (!f.ended_in_burn) print_point("burn-out", f.burnout, s);
+  print_point(f.ended_by == EndedBy::kImpact                     ? "impact"
+              : !as_planned                                     ? "end"
+              : s.scenario.coast.until == CoastUntil::kApoapsis ? "apoapsis"
+                                                                : "coast end",
+              f.coast_end, s, as_planned ? nullptr : to_string(f.ended_by));
+  const double ascent_kg = s.scenario.vehicle.mass_kg - (f.ended_in_burn ? f.coast_end.x[6] : f.burnout.x[6]);
+  if (f.circularised)
+    std::printf("  ascent propellant %.4f kg; circularisation dV %.4f m/s (plane change %.4f deg), "
+                "propellant %.4f kg\n",
+                ascent_kg, f.circularisation.dv_m_s, f.circularisation.plane_change_deg,
+                f.circularisation.propellant_kg);
+  else
+    std::printf("  ascent propellant %.4f kg; no circularisation\n", ascent_kg);
+  if (!as_planned)
+    std::printf("  ended by %s%s%s (not the scenario's plan)\n", to_string(f.ended_by),
+                f.end_detail.empty() ? "" : ": ", f.end_detail.c_str());
   std::printf("  steps %ld, rejected %ld, rhs evaluations %ld, event-ended steps %ld, wall %.6f s\n",
               f.stats.steps, f.stats.rejected, f.stats.rhs_evals, f.stats.event_steps, r.wall_s);
 }

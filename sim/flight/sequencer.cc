@@ -22,7 +22,62 @@ double altitude_m(const StateT<S>& x, const FlightModel& m) {
   return std::sqrt(r0 * r0 + r1 * r1 + r2 * r2) - m.planet.radius_m;
 }
 
+// Why a flight stops before its plan: thrown from a step by the guard,
+// caught by advance().
+struct OffPlan {
+  EndedBy why;
+  std::string detail;
+};
+
+const char* const kStateNames[kStateSize] = {"r_I.x", "r_I.y", "r_I.z", "v_I.x", "v_I.y", "v_I.z", "mass"};
+
+std::string at_time(double t) {
+  char b[48];
+  std::snprintf(b, sizeof b, " at t = %.9g s", t);
+  return b;
+}
+
 }  // namespace
+
+// Checks every accepted step: the state is finite, the flight advances,
+// the step and wall-clock caps hold. Keeps the last good state, where an
+// off-plan flight ends.
+template <class S>
+struct FlightSequencer<S>::Guard {
+  static constexpr double kTinyStep_s = 1e-8;
+  static constexpr long kStallSteps = 10000;
+  long max_steps = 0;
+  double max_wall_s = 0;
+  long steps = 0, tiny_run = 0;
+  S last_t = S(0);
+  StateT<S> last_x{};
+  std::chrono::steady_clock::time_point wall0;
+  double wall_before_s = 0;  // computing time of the earlier frames
+
+  void check(const S& t, const StateT<S>& x) {
+    using std::isfinite;
+    for (int i = 0; i < kStateSize; ++i)
+      if (!isfinite(x[i]))
+        throw OffPlan{EndedBy::kNonFinite, std::string(kStateNames[i]) + " became " +
+                                               (x[i] != x[i] ? "NaN" : "infinite") + at_time(static_cast<double>(t))};
+    tiny_run = static_cast<double>(t - last_t) < kTinyStep_s ? tiny_run + 1 : 0;
+    last_t = t;
+    last_x = x;
+    ++steps;
+    if (tiny_run >= kStallSteps) throw OffPlan{EndedBy::kStalled, ""};
+    if (steps >= max_steps)
+      throw OffPlan{EndedBy::kStepCap, "[integrator] max_steps = " + std::to_string(max_steps) + " reached" +
+                                           at_time(static_cast<double>(t))};
+    if ((steps & 255) == 0) {
+      const double wall = wall_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (wall > max_wall_s) {
+        char b[96];
+        std::snprintf(b, sizeof b, "[integrator] max_wall_s = %g s of computing reached", max_wall_s);
+        throw OffPlan{EndedBy::kWallCap, b + at_time(static_cast<double>(t))};
+      }
+    }
+  }
+};
 
 // Forwards every step to the observer; records Taylor steps and section
 // crossings when asked.
@@ -34,7 +89,9 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   StepObserver<S>* forward = nullptr;
   const FlightModel* model = nullptr;
   int* section = nullptr;  // atmosphere region at the last step end
+  Guard* guard = nullptr;
   void on_step(const S& t, const StateT<S>& x) override {
+    guard->check(t, x);
     if (forward) forward->on_step(t, x);
     if (!model || !model->atmosphere || !section) return;
     // Steps end exactly on section bounds (TSI by its event polynomials,
@@ -69,10 +126,13 @@ FlightSequencer<S>::FlightSequencer(const FlightSetup& setup)
 
 template <class S>
 FlightSequencer<S>::FlightSequencer(const FlightSetup& setup, const IntegratorSpec& spec)
-    : setup_(setup), spec_(spec), model_(setup.model) {
+    : setup_(setup), spec_(spec), model_(setup.model), guard_(std::make_unique<Guard>()) {
   props_ = make_propagators<S>(spec_, model_);
   for (int i = 0; i < kStateSize; ++i) x_[i] = S(setup_.x0[i]);
   stage_start_mass_ = x_[6];
+  guard_->max_steps = spec_.max_steps;
+  guard_->max_wall_s = spec_.max_wall_s;
+  guard_->last_x = x_;
 }
 
 template <class S>
@@ -126,6 +186,8 @@ Stop<S> FlightSequencer<S>::propagate(const ThrustCommand& cmd, double t_end, co
   StopRequest req = base;
   req.t_end_s = t_end;
   const double pre_end = props_.prephase_s;
+  guard_->last_t = t_;  // staging changes the mass between steps
+  guard_->last_x = x_;
   if (props_.prephase && cmd.engine_on && t_ < pre_end) {
     StopRequest pre = req;
     pre.t_end_s = std::min(t_end, pre_end);
@@ -147,92 +209,196 @@ void FlightSequencer<S>::advance(double t_next, const FrameCommand& cmd, const a
                                  std::vector<TaylorStepRecord>* telemetry, std::vector<FlightEvent>* events) {
   if (ended()) return;
   const auto wall0 = std::chrono::steady_clock::now();
+  guard_->wall0 = wall0;
+  guard_->wall_before_s = wall_s_;
   model_.atmosphere = (model_.vehicle.drag && atm) ? atm : setup_.model.atmosphere;
   Recorder rec;
   rec.telemetry = telemetry;
   rec.events = events;
   rec.forward = observer_;
   rec.model = &model_;
+  rec.guard = guard_.get();
   if (model_.atmosphere) {
     if (section_ == kUnknownSection) section_ = model_.atmosphere->index(altitude_m(x_, model_));
     rec.section = &section_;
   }
   const auto& sc = setup_.scenario;
   const ThrustCommand thrust = turn(cmd.thrust, t_next);
+  const ThrustCommand off;
+  const ThrustCommand* active = &thrust;  // the command being flown, for a failure's diagnosis
   if (t_ == S(0) && phase_ == FlightPhase::kBurn && !lifted_off_) {
     lifted_off_ = true;
     event(events, "liftoff", cmd.thrust.engine_on ? "engine on" : "engine off");
-  }
-  while (!ended() && t_ < S(t_next)) {
-    if (phase_ == FlightPhase::kBurn) {
-      // Cut-off: the command's, the engine off, or propellant exhaustion.
-      const double t = static_cast<double>(t_), m = static_cast<double>(x_[6]);
-      const double mdot = cmd.thrust.throttle * sc.vehicle.mass_flow_kg_s();
-      double cutoff = HUGE_VAL;
-      if (!cmd.thrust.engine_on) cutoff = t;
-      if (cmd.cutoff_t_s >= 0) cutoff = std::min(cutoff, cmd.cutoff_t_s);
-      const double m_end = stage_end_mass();
-      if (mdot > 0) cutoff = std::min(cutoff, t + (m - m_end) / mdot);
-      if (cutoff > t) {
-        StopRequest burn;
-        const auto s = propagate(thrust, std::min(t_next, cutoff), burn, &rec);
-        t_ = s.t;
-        x_ = s.x;
-        if (s.reason == StopReason::kImpact) {
-          result_.burnout = {t_, x_, s.reason};
-          result_.coast_end = result_.burnout;
-          phase_ = FlightPhase::kEnded;
-          event(events, "impact", "the vehicle came down during the burn");
-          break;
-        }
-        if (t_ < S(cutoff)) continue;  // frame end
+    for (int i = 0; i < kStateSize; ++i) {
+      using std::isfinite;
+      if (!isfinite(x_[i])) {
+        end_off_plan(EndedBy::kNonFinite, std::string("the launch state's ") + kStateNames[i] + " is not finite", events);
+        return;
       }
-      const double m_now = static_cast<double>(x_[6]);
-      const bool exhausted = m_now <= m_end + 1e-9 * std::max(1.0, m_end);
-      if (!sc.stages.empty()) {
-        const double v_e = kG0_m_s2 * sc.vehicle.isp_s;
-        StageResult st{v_e * std::log(static_cast<double>(stage_start_mass_) / m_now),
-                       static_cast<double>(t_ - stage_start_t_), static_cast<double>(t_)};
-        result_.stages.push_back(st);
-        if (exhausted && stage_ + 1 < static_cast<int>(sc.stages.size())) {
-          // Separation: the spent stage's dry mass goes.
-          x_[6] -= S(sc.stages[stage_].dry_kg);
-          ++stage_;
-          stage_start_t_ = t_;
-          stage_start_mass_ = x_[6];
-          char d[96];
-          std::snprintf(d, sizeof d, "stage %d separated, stage %d ignites, mass %.6f kg", stage_, stage_ + 1,
-                        static_cast<double>(x_[6]));
-          event(events, "staging", d);
-          continue;
-        }
-      }
-      result_.burnout = {t_, x_, StopReason::kTime};
-      phase_ = FlightPhase::kCoast;
-      char d[96];
-      std::snprintf(d, sizeof d, "%s, mass %.6f kg", exhausted ? "propellant exhausted" : "engine cut-off", m_now);
-      event(events, "cutoff", d);
-      event(events, "burnout", d);
-    } else {
-      ThrustCommand off;
-      const StopRequest stop = coast_stop_after(setup_, static_cast<double>(result_.burnout.t));
-      const double t_end = std::min(t_next, stop.t_end_s);
-      const auto s = propagate(off, t_end, stop, &rec);
-      t_ = s.t;
-      x_ = s.x;
-      if (s.reason == StopReason::kTime && t_ < S(stop.t_end_s)) continue;
-      result_.coast_end = {t_, x_, s.reason};
-      result_.circularisation = circularise(setup_, to_double(x_));
-      phase_ = FlightPhase::kEnded;
-      event(events, to_string(s.reason), "coast end");
-      char d[128];
-      std::snprintf(d, sizeof d, "dV %.6f m/s, propellant %.6f kg, plane change %.6f deg",
-                    result_.circularisation.dv_m_s, result_.circularisation.propellant_kg,
-                    result_.circularisation.plane_change_deg);
-      event(events, "circularisation", d);
     }
   }
+  try {
+    while (!ended() && t_ < S(t_next)) {
+      if (phase_ == FlightPhase::kBurn) {
+        active = &thrust;
+        // Cut-off: the command's, the engine off, or propellant exhaustion.
+        const double t = static_cast<double>(t_), m = static_cast<double>(x_[6]);
+        const double mdot = cmd.thrust.throttle * sc.vehicle.mass_flow_kg_s();
+        double cutoff = HUGE_VAL;
+        if (!cmd.thrust.engine_on) cutoff = t;
+        if (cmd.cutoff_t_s >= 0) cutoff = std::min(cutoff, cmd.cutoff_t_s);
+        const double m_end = stage_end_mass();
+        if (mdot > 0) cutoff = std::min(cutoff, t + (m - m_end) / mdot);
+        if (cutoff > t) {
+          StopRequest burn;
+          const auto s = propagate(thrust, std::min(t_next, cutoff), burn, &rec);
+          t_ = s.t;
+          x_ = s.x;
+          if (s.reason == StopReason::kImpact) {
+            result_.burnout = {t_, x_, s.reason};
+            result_.coast_end = result_.burnout;
+            result_.ended_by = EndedBy::kImpact;
+            result_.ended_in_burn = true;
+            char d[96];
+            std::snprintf(d, sizeof d, "the vehicle came down during the burn (altitude below %.3f km)",
+                          burn.impact_altitude_m * 1e-3);
+            result_.end_detail = d;
+            phase_ = FlightPhase::kEnded;
+            event(events, "impact", "the vehicle came down during the burn");
+            break;
+          }
+          if (t_ < S(cutoff)) continue;  // frame end
+        }
+        const double m_now = static_cast<double>(x_[6]);
+        const bool exhausted = m_now <= m_end + 1e-9 * std::max(1.0, m_end);
+        if (!sc.stages.empty()) {
+          const double v_e = kG0_m_s2 * sc.vehicle.isp_s;
+          StageResult st{v_e * std::log(static_cast<double>(stage_start_mass_) / m_now),
+                         static_cast<double>(t_ - stage_start_t_), static_cast<double>(t_)};
+          result_.stages.push_back(st);
+          if (exhausted && stage_ + 1 < static_cast<int>(sc.stages.size())) {
+            // Separation: the spent stage's dry mass goes.
+            x_[6] -= S(sc.stages[stage_].dry_kg);
+            ++stage_;
+            stage_start_t_ = t_;
+            stage_start_mass_ = x_[6];
+            char d[96];
+            std::snprintf(d, sizeof d, "stage %d separated, stage %d ignites, mass %.6f kg", stage_, stage_ + 1,
+                          static_cast<double>(x_[6]));
+            event(events, "staging", d);
+            continue;
+          }
+        }
+        result_.burnout = {t_, x_, StopReason::kTime};
+        phase_ = FlightPhase::kCoast;
+        char d[96];
+        std::snprintf(d, sizeof d, "%s, mass %.6f kg", exhausted ? "propellant exhausted" : "engine cut-off", m_now);
+        event(events, "cutoff", d);
+        event(events, "burnout", d);
+      } else {
+        active = &off;
+        const StopRequest stop = coast_stop_after(setup_, static_cast<double>(result_.burnout.t));
+        // Burn-out below the surface: the downward crossing the impact
+        // stop watches for is already behind.
+        if (stop.at_impact && altitude_m(x_, model_) <= stop.impact_altitude_m) {
+          coast_end(StopReason::kImpact, stop.t_end_s, events);
+          break;
+        }
+        const double t_end = std::min(t_next, stop.t_end_s);
+        const auto s = propagate(off, t_end, stop, &rec);
+        t_ = s.t;
+        x_ = s.x;
+        if (s.reason == StopReason::kTime && t_ < S(stop.t_end_s)) continue;
+        coast_end(s.reason, stop.t_end_s, events);
+      }
+    }
+  } catch (const OffPlan& e) {
+    std::string detail = e.detail;
+    if (e.why == EndedBy::kStalled) {
+      const Derived d = derive(static_cast<double>(guard_->last_t), to_double(guard_->last_x), sc.planet, nullptr);
+      char b[320];
+      std::snprintf(b, sizeof b, "%ld steps in a row shorter than %g s%s", Guard::kStallSteps, Guard::kTinyStep_s,
+                    at_time(static_cast<double>(guard_->last_t)).c_str());
+      detail = b;
+      if (active->engine_on && active->mode == ThrustMode::kGimbal && std::abs(d.flight_path_deg) > 89.9) {
+        std::snprintf(b, sizeof b,
+                      ": the velocity is vertical (flight-path angle %.4f deg), where the gimbal-mode thrust "
+                      "angles (measured from the velocity's vertical plane) are undefined", d.flight_path_deg);
+        detail += b;
+      }
+    }
+    end_off_plan(e.why, detail, events);
+  } catch (const std::runtime_error& e) {
+    // The integrator gave up; a non-finite derivative at the last good
+    // state is the likeliest cause, and the one a user can act on.
+    State dx{};
+    const State x = to_double(guard_->last_x);
+    flight_rhs(model_, *active, static_cast<double>(guard_->last_t), x.data(), dx.data());
+    std::string why;
+    for (int i = 0; i < kStateSize && why.empty(); ++i)
+      if (!std::isfinite(dx[i])) why = std::string("d(") + kStateNames[i] + ")/dt is not finite";
+    if (why.empty())
+      end_off_plan(EndedBy::kIntegratorFailure, e.what(), events);
+    else
+      end_off_plan(EndedBy::kNonFinite, why + at_time(static_cast<double>(guard_->last_t)) + " (" + e.what() + ")",
+                   events);
+  }
   wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+}
+
+// The coast ended at t_ (for `reason`); circularises when that was the plan.
+template <class S>
+void FlightSequencer<S>::coast_end(StopReason reason, double t_stop_s, std::vector<FlightEvent>* events) {
+  const auto& coast = setup_.scenario.coast;
+  result_.coast_end = {t_, x_, reason};
+  phase_ = FlightPhase::kEnded;
+  switch (reason) {
+    case StopReason::kApoapsis: result_.ended_by = EndedBy::kApoapsis; break;
+    case StopReason::kAltitude: result_.ended_by = EndedBy::kAltitude; break;
+    case StopReason::kImpact: result_.ended_by = EndedBy::kImpact; break;
+    case StopReason::kTime: {
+      const double planned_end_s = coast.until == CoastUntil::kTime       ? coast.time_s
+                                   : coast.until == CoastUntil::kDuration ? static_cast<double>(result_.burnout.t) + coast.duration_s
+                                                                          : HUGE_VAL;
+      result_.ended_by = t_stop_s == planned_end_s ? EndedBy::kTime : EndedBy::kMaxTime;
+      break;
+    }
+  }
+  if (result_.ended_by == EndedBy::kImpact) {
+    result_.end_detail = "the vehicle came down during the coast";
+    event(events, "impact", result_.end_detail);
+    return;
+  }
+  event(events, to_string(reason), "coast end");
+  if (result_.ended_by == EndedBy::kMaxTime) {
+    char d[128];
+    std::snprintf(d, sizeof d, "[coast] max_time_s = %g s after lift-off came before the coast's end", coast.max_time_s);
+    result_.end_detail = d;
+    return;
+  }
+  result_.circularisation = circularise(setup_, to_double(x_));
+  result_.circularised = true;
+  char d[128];
+  std::snprintf(d, sizeof d, "dV %.6f m/s, propellant %.6f kg, plane change %.6f deg",
+                result_.circularisation.dv_m_s, result_.circularisation.propellant_kg,
+                result_.circularisation.plane_change_deg);
+  event(events, "circularisation", d);
+}
+
+// Ends the flight at the last good state, for a reason that was not the plan.
+template <class S>
+void FlightSequencer<S>::end_off_plan(EndedBy why, const std::string& detail, std::vector<FlightEvent>* events) {
+  t_ = guard_->last_t;
+  x_ = guard_->last_x;
+  if (phase_ == FlightPhase::kBurn) {
+    result_.ended_in_burn = true;
+    result_.burnout = {t_, x_, StopReason::kTime};
+  }
+  result_.coast_end = {t_, x_, StopReason::kTime};
+  result_.ended_by = why;
+  result_.end_detail = detail;
+  phase_ = FlightPhase::kEnded;
+  event(events, to_string(why), detail);
 }
 
 template <class S>

@@ -34,7 +34,8 @@ struct TaylorStepRecord {
 
 struct FlightEvent {
   double t_s = 0;
-  std::string kind;  // liftoff, section, staging, cutoff, burnout, impact, apoapsis, altitude, time, circularisation
+  std::string kind;  // liftoff, section, staging, cutoff, burnout, impact, apoapsis, altitude, time,
+                     // circularisation, or an off-plan end (ending.h: max_time, step_cap, ...)
   std::string detail;
   State x{};
 };
@@ -74,10 +75,13 @@ class FlightSequencer {
 
  private:
   class Recorder;
+  struct Guard;
   Stop<S> propagate(const ThrustCommand& cmd, double t_end, const StopRequest& base, Recorder* rec);
   ThrustCommand turn(const ThrustCommand& cmd, double t_next);
   double stage_end_mass() const;
   void event(std::vector<FlightEvent>* events, const char* kind, const std::string& detail) const;
+  void end_off_plan(EndedBy why, const std::string& detail, std::vector<FlightEvent>* events);
+  void coast_end(StopReason reason, double t_stop_s, std::vector<FlightEvent>* events);
 
   FlightSetup setup_;
   IntegratorSpec spec_;
@@ -88,6 +92,7 @@ class FlightSequencer {
   FlightPhase phase_ = FlightPhase::kBurn;
   FlightResult<S> result_{};
   double wall_s_ = 0;
+  std::unique_ptr<Guard> guard_;  // caps, stall and finiteness checks, the last good state
   StepObserver<S>* observer_ = nullptr;
   static constexpr int kUnknownSection = -1000;
   int section_ = kUnknownSection;

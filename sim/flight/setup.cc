@@ -74,6 +74,7 @@ FlightSetup prepare_flight(const Scenario& sc) {
     }
     case CoastUntil::kTime: cs.t_end_s = sc.coast.time_s; break;
     case CoastUntil::kDuration: break;  // set at burn-out (coast_stop_after)
+    case CoastUntil::kImpact: break;    // the impact stop below, always armed
   }
   return f;
 }

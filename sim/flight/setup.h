@@ -8,6 +8,7 @@
 
 #include "atmosphere/grid.h"
 #include "atmosphere/profile.h"
+#include "sim/flight/ending.h"
 #include "sim/propagators/propagator.h"
 #include "sim/scenario/scenario.h"
 
@@ -64,8 +65,12 @@ template <class S>
 struct FlightResult {
   std::vector<StageResult> stages;  // multi-stage vehicles
   PhaseEnd<S> burnout;
-  PhaseEnd<S> coast_end;  // the apoapsis (or altitude, time) of the coast
-  Circularisation circularisation;
+  PhaseEnd<S> coast_end;  // the apoapsis (or altitude, time) of the coast; the end state
+  Circularisation circularisation;  // only when circularised
+  EndedBy ended_by = EndedBy::kTime;
+  std::string end_detail;       // what ended it, in words (caps, non-finite, impact)
+  bool ended_in_burn = false;   // burnout is then the end state, not a burn-out
+  bool circularised = false;
   IntegratorStats stats;
 };
 

@@ -2,14 +2,21 @@
 
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
+#include <map>
 #include <stdexcept>
+#include <string>
 
 namespace marsim {
 
 double apoapsis_km(const FlightSetup& s, const RunResult& r) {
-  if (r.flight.burnout.reason == StopReason::kImpact || r.flight.coast_end.reason == StopReason::kImpact)
-    return -1e9;
-  if (r.flight.coast_end.reason != StopReason::kApoapsis) return 1e9;
+  switch (r.flight.ended_by) {
+    case EndedBy::kImpact: return -1e9;
+    case EndedBy::kApoapsis: break;
+    case EndedBy::kMaxTime:
+    case EndedBy::kAltitude:
+    case EndedBy::kTime: return 1e9;  // still rising when the coast ended
+    default: return std::nan("");
+  }
   const auto& x = r.flight.coast_end.x;
   return (std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - s.scenario.planet.radius_m) * 1e-3;
 }
@@ -33,15 +40,55 @@ double apoapsis_for_eps(const FlightSetup& base, double eps_deg, RunResult* run)
   return km;
 }
 
+namespace {
+
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+// What the trials did, for the message of a failed solve.
+struct TrialLog {
+  int n = 0, below = 0, above = 0;
+  std::map<std::string, int> ended_by;
+  std::string describe() const {
+    if (ended_by.size() == 1) {
+      const std::string& e = ended_by.begin()->first;
+      if (e == "impact") return "every trial impacts (" + std::to_string(n) + " trials)";
+      if (e == "apoapsis")
+        return std::string("every trial's apoapsis is ") + (below ? "below" : "above") + " the target (" +
+               std::to_string(n) + " trials)";
+      return "every trial ended by " + e + " (" + std::to_string(n) + " trials)";
+    }
+    std::string s = "of " + std::to_string(n) + " trials";
+    const char* sep = ": ";
+    for (const auto& [e, k] : ended_by) {
+      s += sep + std::to_string(k) + " ended by " + e;
+      sep = ", ";
+    }
+    return s + "; none on the other side of the target";
+  }
+};
+
+}  // namespace
+
 SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
                                const std::function<double(const RunResult&)>& apoapsis, double x0,
                                double step0, double lo, double hi, double target_km) {
   SolveResult out;
+  TrialLog log;
   auto f = [&](double x) {
     ++out.simulations;
-    return apoapsis(fly(x)) - target_km;
+    const RunResult r = fly(x);
+    const double d = apoapsis(r) - target_km;
+    ++log.n;
+    ++log.ended_by[to_string(r.flight.ended_by)];
+    (d < 0 ? log.below : log.above) += std::isfinite(d) ? 1 : 0;
+    return d;
   };
-  // Bracket: walk out from x0 in growing steps, both ways.
+  // Bracket: walk out from x0 in growing steps, both ways, over trials
+  // that say on which side of the target they are.
   double a = x0, fa = f(a), b = a, fb = fa;
   double step = step0;
   bool found = fa == 0.0;
@@ -50,20 +97,29 @@ SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
       const double c = x0 + dir * step;
       if (c < lo || c > hi) continue;
       const double fc = f(c);
+      if (!std::isfinite(fc)) continue;
+      if (!std::isfinite(fa)) { a = c; fa = fc; continue; }
       if ((fc > 0) != (fa > 0)) { b = c; fb = fc; found = true; break; }
     }
     step *= 1.6;
   }
   if (!found)
-    throw std::runtime_error("solve: nothing in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                             "] brackets apoapsis " + std::to_string(target_km) + " km");
+    throw SolveFailure("no solution in [" + num(lo) + ", " + num(hi) + "] for apoapsis " + num(target_km) +
+                       " km: " + log.describe());
   if (a > b) { std::swap(a, b); std::swap(fa, fb); }
+  auto g = [&](double x) {
+    const double d = f(x);
+    if (!std::isfinite(d))
+      throw SolveFailure("solve: the trial at " + num(x) + " inside the bracket [" + num(a) + ", " + num(b) +
+                         "] has no apoapsis (" + log.describe() + ")");
+    return d;
+  };
   if (a != b) {
     std::uintmax_t max_iter = 200;
     auto tol = [](double l, double h) { return std::abs(h - l) <= 1e-13 * std::max(1.0, std::abs(l)); };
-    const auto root = boost::math::tools::toms748_solve(f, a, b, fa, fb, tol, max_iter);
+    const auto root = boost::math::tools::toms748_solve(g, a, b, fa, fb, tol, max_iter);
     // Of the two ends, the one nearer the target.
-    const double ea = f(root.first), eb = f(root.second);
+    const double ea = g(root.first), eb = g(root.second);
     a = std::abs(ea) < std::abs(eb) ? root.first : root.second;
   }
   out.value = a;

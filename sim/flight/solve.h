@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 
 #include "sim/flight/setup.h"
 #include "sim/flight/run.h"
@@ -19,11 +20,20 @@ struct SolveResult {
 };
 
 // Apoapsis altitude [km MOLA] a flight reached: -1e9 when the vehicle came
-// down, +1e9 when it never turned (escape, or the time limit).
+// down, +1e9 when it never turned (escape: the time limit), NaN when the
+// flight ended otherwise (a cap, a stall, a non-finite state).
 double apoapsis_km(const FlightSetup& setup, const RunResult& r);
 
+// No solution: what the trials did ("every trial impacts", or a count of
+// each ending), in what().
+struct SolveFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Finds x near x0 with apoapsis(fly(x)) = target_km. `step0` is the first
-// bracketing step; throws std::runtime_error without a bracket in [lo, hi].
+// bracketing step; at most 81 bracketing trials and 200 root-finding ones.
+// Throws SolveFailure without a bracket in [lo, hi], or when a trial inside
+// the bracket ends without an apoapsis.
 SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
                                const std::function<double(const RunResult&)>& apoapsis, double x0,
                                double step0, double lo, double hi, double target_km);

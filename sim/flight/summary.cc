@@ -52,18 +52,29 @@ void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& 
     << "  \"schema\": \"marsim.summary.v1\",\n"
     << "  \"scenario\": " << quote(s.scenario.name) << ",\n"
     << "  \"integrator\": " << quote(run.method) << ",\n"
-    << "  \"tolerance\": " << fmt17(run.tolerance) << ",\n";
-  point(o, "burnout", f.burnout, s, false);
-  const char* coast_name = s.scenario.coast.until == CoastUntil::kApoapsis ? "apoapsis" : "coast_end";
+    << "  \"tolerance\": " << fmt17(run.tolerance) << ",\n"
+    << "  \"ended_by\": " << quote(to_string(f.ended_by)) << ",\n"
+    << "  \"planned\": " << (planned(s.scenario.coast, f.ended_by) ? "true" : "false") << ",\n";
+  if (!f.end_detail.empty()) o << "  \"end_detail\": " << quote(f.end_detail) << ",\n";
+  // The burn-out only when the burn ended; the coast's end point named by
+  // what ended the flight.
+  if (!f.ended_in_burn) point(o, "burnout", f.burnout, s, false);
+  const char* coast_name = f.ended_by == EndedBy::kImpact                 ? "impact"
+                           : !planned(s.scenario.coast, f.ended_by)       ? "end"
+                           : s.scenario.coast.until == CoastUntil::kApoapsis ? "apoapsis"
+                                                                           : "coast_end";
   point(o, coast_name, f.coast_end, s, false);
-  const Kepler k = kepler(f.burnout.x, s.scenario.planet);
+  const Kepler k = kepler(f.ended_in_burn ? f.coast_end.x : f.burnout.x, s.scenario.planet);
   o << "  \"orbit\": {\"periapsis_km\": " << fmt17(k.periapsis_alt_km)
     << ", \"apoapsis_km\": " << fmt17(k.apoapsis_alt_km) << ", \"inclination_deg\": "
     << fmt17(k.i_deg) << "},\n";
-  o << "  \"circularisation\": {\"dv\": " << fmt17(f.circularisation.dv_m_s)
-    << ", \"propellant\": " << fmt17(f.circularisation.propellant_kg)
-    << ", \"plane_change_deg\": " << fmt17(f.circularisation.plane_change_deg) << "},\n";
-  o << "  \"ascent_propellant\": " << fmt17(m0 - f.burnout.x[6]) << ",\n";
+  if (f.circularised)
+    o << "  \"circularisation\": {\"dv\": " << fmt17(f.circularisation.dv_m_s)
+      << ", \"propellant\": " << fmt17(f.circularisation.propellant_kg)
+      << ", \"plane_change_deg\": " << fmt17(f.circularisation.plane_change_deg) << "},\n";
+  else
+    o << "  \"circularisation\": null,\n";
+  o << "  \"ascent_propellant\": " << fmt17(m0 - (f.ended_in_burn ? f.coast_end.x[6] : f.burnout.x[6])) << ",\n";
   {
     const auto& x = f.coast_end.x;
     o << "  \"final\": {\"t\": " << fmt17(f.coast_end.t) << ", \"speed\": "

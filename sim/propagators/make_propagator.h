@@ -24,6 +24,11 @@ struct IntegratorSpec {
   bool rk_stop_at_knots = true;  // Runge-Kutta: end steps at C_D knots, section bounds
   bool rk_predict_knots = false;  // ... cutting steps to end on them (rk_knots = predict)
   bool tsi_compiled = true;  // TSI: generated kernels (tsi_engine = compiled) or the interpreter
+  // Caps on one flight (the sequencer ends it with ended_by step_cap or
+  // wall_cap): far above any sane flight's (Woolley: 110 TSI steps, 18,000
+  // RK4 steps at 0.1 s; well under a second).
+  long max_steps = 1000000;   // accepted steps, all phases
+  double max_wall_s = 600.0;  // computing time of the flight [s]
 };
 
 // The float128 reference: TSI at `tolerance`, automatic order, Jorba-Zou

@@ -82,7 +82,7 @@ BurnSpec read_burn(Ini& ini) {
   return b;
 }
 
-// until = apoapsis | altitude_km=<km> | time_s=<s> | duration_s=<s>
+// until = apoapsis | impact | altitude_km=<km> | time_s=<s> | duration_s=<s>
 CoastSpec read_coast(Ini& ini) {
   SectionReader rd(ini, "coast");
   CoastSpec c;
@@ -92,6 +92,8 @@ CoastSpec read_coast(Ini& ini) {
     const std::string kind = u.substr(0, eq), value = eq == std::string::npos ? "" : u.substr(eq + 1);
     if (u == "apoapsis") {
       c.until = CoastUntil::kApoapsis;
+    } else if (u == "impact") {  // a ballistic flight: coming down is the plan
+      c.until = CoastUntil::kImpact;
     } else if (eq != std::string::npos && (kind == "altitude_km" || kind == "time_s" || kind == "duration_s")) {
       const double x = rd.parse_number(*v, "until", &value);
       if (kind == "altitude_km") {
@@ -107,7 +109,7 @@ CoastSpec read_coast(Ini& ini) {
         c.duration_s = x;
       }
     } else {
-      rd.fail(*v, "until", "'" + u + "' is not one of apoapsis, altitude_km=<km>, time_s=<s>, duration_s=<s>");
+      rd.fail(*v, "until", "'" + u + "' is not one of apoapsis, impact, altitude_km=<km>, time_s=<s>, duration_s=<s>");
     }
   }
   c.max_time_s = rd.number("max_time_s", c.max_time_s, {0, 1e9, true});
@@ -147,6 +149,11 @@ IntegratorSpec read_integrator(Ini& ini) {
   ig.rk_stop_at_knots = knots != Knots::kIgnore;
   ig.rk_predict_knots = knots == Knots::kPredict;
   ig.prephase_s = rd.number("prephase_s", ig.prephase_s, {0, 1e3});
+  // Caps that end a flight that would not end (docs/model.md, Phases).
+  const double max_steps = rd.number("max_steps", static_cast<double>(ig.max_steps), {1, 1e12});
+  if (max_steps != std::floor(max_steps)) rd.fail(*rd.raw("max_steps"), "max_steps", "must be a whole number");
+  ig.max_steps = static_cast<long>(max_steps);
+  ig.max_wall_s = rd.number("max_wall_s", ig.max_wall_s, {0, 1e7, true});
   return ig;
 }
 

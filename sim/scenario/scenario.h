@@ -30,7 +30,7 @@ struct StageSpec {
   double dry_kg = 0.0;
 };
 
-enum class CoastUntil { kApoapsis, kAltitude, kTime, kDuration };
+enum class CoastUntil { kApoapsis, kAltitude, kTime, kDuration, kImpact };
 
 struct CoastSpec {
   CoastUntil until = CoastUntil::kApoapsis;

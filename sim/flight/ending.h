@@ -1,0 +1,27 @@
+// How a flight ended (summary.json "ended_by"), and whether that was its
+// plan (docs/model.md, Phases): a flight always ends, and says why.
+#pragma once
+
+#include "sim/scenario/scenario.h"
+
+namespace marsim {
+
+enum class EndedBy {
+  kApoapsis,           // the coast reached the inertial apoapsis
+  kAltitude,           // the coast crossed [coast] until = altitude_km
+  kTime,               // [coast] until = time_s or duration_s
+  kImpact,             // the altitude fell below the surface
+  kMaxTime,            // [coast] max_time_s, the escape guard, came first
+  kStepCap,            // [integrator] max_steps accepted steps
+  kWallCap,            // [integrator] max_wall_s of computing time
+  kStalled,            // 10,000 steps in a row shorter than 1e-8 s: the flight does not advance
+  kNonFinite,          // a state component or derivative became inf or NaN
+  kIntegratorFailure,  // the integrator gave up (step size underflow)
+};
+
+const char* to_string(EndedBy e);
+
+// Whether a flight that ended so did what its scenario asked.
+bool planned(const CoastSpec& coast, EndedBy e);
+
+}  // namespace marsim
