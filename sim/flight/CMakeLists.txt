@@ -5,3 +5,4 @@ marsim_library(marsim_flight sim/flight SOURCES setup.cc ending.cc sequencer.cc 
                DEPENDS marsim_scenario marsim_propagators marsim_atmosphere ${QUADMATH_LIBRARY})
 marsim_gtest(flight_test test/flight_test.cc DEPENDS marsim_flight)
 marsim_gtest(sequencer_test test/sequencer_test.cc DEPENDS marsim_flight)
+marsim_gtest(ending_test test/ending_test.cc DEPENDS marsim_flight)

@@ -1,0 +1,148 @@
+// Every flight ends, and says why (docs/model.md, Phases): impact is an
+// outcome, caps end flights that would not, a non-finite state never
+// leaves the sequencer, and the targeting solver says what its trials did.
+#include "sim/flight/ending.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/flight/run.h"
+#include "sim/flight/solve.h"
+
+namespace marsim {
+namespace {
+
+const std::string kScenarios = std::string(MARSIM_SOURCE_DIR) + "/scenarios/";
+
+FlightSetup setup(const std::string& name, const std::vector<std::string>& sets = {}) {
+  return prepare_flight(load_scenario(kScenarios + name, sets));
+}
+
+double altitude_m(const FlightSetup& s, const State& x) {
+  return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - s.scenario.planet.radius_m;
+}
+
+bool finite(const State& x) {
+  for (double v : x)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+// A vertical shot from the surface of a non-rotating planet in vacuum,
+// engine off, until impact: it comes down where it started (1 m below, the
+// impact level) at the speed energy conservation gives, as planned.
+TEST(Ending, BallisticFlightPlannedToImpactEndsThereAtTheEnergyOfItsStart) {
+  const double v0 = 1000.0;
+  const FlightSetup s = setup("coast_only.ini", {"launch.altitude_km=0", "launch.flight_path_deg=90",
+                                                 "launch.ground_speed_m_s=1000", "planet.omega_rad_s=0",
+                                                 "coast.until=impact"});
+  const RunResult r = run_flight(s);
+  const auto& f = r.flight;
+  EXPECT_EQ(f.ended_by, EndedBy::kImpact);
+  EXPECT_TRUE(planned(s.scenario.coast, f.ended_by));
+  EXPECT_FALSE(f.circularised);
+  EXPECT_NEAR(altitude_m(s, f.coast_end.x), -1.0, 1e-6);
+  const double mu = s.scenario.planet.mu_m3_s2, R = s.scenario.planet.radius_m;
+  const double v_expected = std::sqrt(v0 * v0 + 2 * mu * (1 / (R - 1.0) - 1 / R));
+  const auto& x = f.coast_end.x;
+  EXPECT_NEAR(std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5]), v_expected, 1e-6);
+}
+
+// Woolley with 4x the reference area: drag brings it back below the launch
+// altitude before burn-out, so the coast never sees a downward crossing.
+// It used to report an "apoapsis" at -3.4 km and a circularisation.
+TEST(Ending, BurnOutBelowTheSurfaceIsAnImpactWithoutCircularisation) {
+  const FlightSetup s = setup("mars_woolley.ini", {"vehicle.reference_area_m2=9.079"});
+  const RunResult r = run_flight(s);
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kImpact);
+  EXPECT_FALSE(planned(s.scenario.coast, r.flight.ended_by));
+  EXPECT_FALSE(r.flight.circularised);
+  EXPECT_LT(altitude_m(s, r.flight.coast_end.x), s.scenario.launch.altitude_km * 1e3);
+  EXPECT_TRUE(std::isnan(apoapsis_km(s, r)) || apoapsis_km(s, r) < -1e8);
+}
+
+// The velocity vertical under gimbal-mode thrust: the thrust angles are
+// undefined and the steps collapse. It ran for minutes.
+TEST(Ending, VerticalVelocityUnderGimbalThrustStallsAndSaysWhy) {
+  for (const char* method : {"tsi", "rkf45"}) {
+    SCOPED_TRACE(method);
+    const FlightSetup s = setup("mars_woolley.ini", {"launch.flight_path_deg=60", "burn.eps_deg=10",
+                                                     std::string("integrator.method=") + method});
+    const RunResult r = run_flight(s);
+    EXPECT_FALSE(planned(s.scenario.coast, r.flight.ended_by));
+    EXPECT_TRUE(r.flight.ended_in_burn);
+    EXPECT_TRUE(finite(r.flight.coast_end.x));
+    if (r.flight.ended_by == EndedBy::kStalled) EXPECT_NE(r.flight.end_detail.find("vertical"), std::string::npos);
+  }
+}
+
+TEST(Ending, StepCapEndsTheFlightAfterExactlyThatManySteps) {
+  const FlightSetup s = setup("mars_woolley.ini", {"integrator.max_steps=50"});
+  const RunResult r = run_flight(s);
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kStepCap);
+  EXPECT_EQ(r.flight.stats.steps, 50);
+  EXPECT_TRUE(r.flight.ended_in_burn);  // Woolley's burn takes about 60 TSI steps
+  EXPECT_FALSE(r.flight.circularised);
+}
+
+// TSI at order 3 and 1e-12 takes steps of ~1e-6 s (a million steps for
+// half a second); the wall-clock cap ends it.
+TEST(Ending, WallClockCapEndsAFlightThatWouldTakeTooLong) {
+  const FlightSetup s = setup("mars_woolley.ini", {"integrator.order=3", "integrator.max_wall_s=0.05",
+                                                   "integrator.max_steps=1e12"});
+  const RunResult r = run_flight(s);
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kWallCap);
+  EXPECT_GT(r.flight.stats.steps, 256);
+}
+
+// Thrust of 8.5e305 N: the acceleration overflows. The flight ends at the
+// last finite state, naming the quantity.
+TEST(Ending, NonFiniteStateEndsTheFlightAtTheLastFiniteOne) {
+  const FlightSetup s = setup("mars_woolley.ini", {"vehicle.thrust_N=8.5e305"});
+  const RunResult r = run_flight(s);
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kNonFinite);
+  EXPECT_TRUE(finite(r.flight.coast_end.x));
+  EXPECT_FALSE(r.flight.end_detail.empty());
+}
+
+// The escape guard: a coast to the apoapsis cut at 300 s after lift-off
+// (the apoapsis is at 1404 s) is not a planned end and gets no circularisation.
+TEST(Ending, MaxTimeBeforeTheApoapsisIsNotThePlan) {
+  const FlightSetup s = setup("mars_woolley.ini", {"coast.max_time_s=300"});
+  const RunResult r = run_flight(s);
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kMaxTime);
+  EXPECT_EQ(r.flight.coast_end.t, 300.0);
+  EXPECT_FALSE(r.flight.circularised);
+  EXPECT_GT(apoapsis_km(s, r), 1e8);  // still rising: above any target
+}
+
+TEST(Ending, PlannedEndsAreTheScenariosOwn) {
+  CoastSpec c;
+  c.until = CoastUntil::kApoapsis;
+  EXPECT_TRUE(planned(c, EndedBy::kApoapsis));
+  EXPECT_FALSE(planned(c, EndedBy::kImpact));
+  EXPECT_FALSE(planned(c, EndedBy::kMaxTime));
+  c.until = CoastUntil::kDuration;
+  EXPECT_TRUE(planned(c, EndedBy::kTime));
+  c.until = CoastUntil::kImpact;
+  EXPECT_TRUE(planned(c, EndedBy::kImpact));
+  EXPECT_FALSE(planned(c, EndedBy::kApoapsis));
+}
+
+// At a launch FPA of 60 deg every trial comes down (or stalls): the solver
+// gives up after its bounded walk and says so. It never returned.
+TEST(Ending, SolveWithoutASolutionSaysWhatEveryTrialDid) {
+  const FlightSetup s = setup("mars_woolley.ini", {"launch.flight_path_deg=60"});
+  try {
+    solve_eps_for_apoapsis(s, 390.0);
+    FAIL() << "a solution was found";
+  } catch (const SolveFailure& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("no solution in [-10, 10]"), std::string::npos) << m;
+    EXPECT_NE(m.find("impact"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace marsim
