@@ -127,6 +127,14 @@ FlightSequencer<S>::FlightSequencer(const FlightSetup& setup)
 template <class S>
 FlightSequencer<S>::FlightSequencer(const FlightSetup& setup, const IntegratorSpec& spec)
     : setup_(setup), spec_(spec), model_(setup.model), guard_(std::make_unique<Guard>()) {
+  // A launch from rest through the air: the drag's |v - omega x r| has no
+  // Taylor series at airspeed 0 (its derivatives are infinite there), so a
+  // TSI flight starts with the Runge-Kutta pre-phase (RKF78 at 1e-15) for
+  // its first 0.01 s (docs/tsi.md). The float128 reference has no
+  // pre-phase: it ends such a flight as non_finite.
+  if (std::is_same_v<S, double> && spec_.method == "tsi" && spec_.prephase_s == 0 && setup.model.vehicle.drag && setup.model.atmosphere &&
+      setup.scenario.launch.ground_speed_m_s == 0)
+    spec_.prephase_s = kLaunchFromRestPrephase_s;
   props_ = make_propagators<S>(spec_, model_);
   for (int i = 0; i < kStateSize; ++i) x_[i] = S(setup_.x0[i]);
   stage_start_mass_ = x_[6];

@@ -95,6 +95,7 @@ class FlightSequencer {
   std::unique_ptr<Guard> guard_;  // caps, stall and finiteness checks, the last good state
   StepObserver<S>* observer_ = nullptr;
   static constexpr int kUnknownSection = -1000;
+  static constexpr double kLaunchFromRestPrephase_s = 0.01;
   int section_ = kUnknownSection;
   bool lifted_off_ = false;
   // Attitude dynamics (attitude-mode commands): angles and rates at t_.

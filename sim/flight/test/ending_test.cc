@@ -144,5 +144,25 @@ TEST(Ending, SolveWithoutASolutionSaysWhatEveryTrialDid) {
   }
 }
 
+// A launch from rest (attitude-mode guidance allows it): the airspeed's
+// Taylor series does not exist at 0, and TSI's first step was NaN. It
+// now starts with 0.01 s of RKF78 and agrees with an RKF78 flight.
+TEST(Ending, TsiLaunchFromRestThroughTheAirAgreesWithRkf78) {
+  const FlightSetup tsi = setup("mars_woolley.ini", {"launch.ground_speed_m_s=0", "burn.mode=attitude",
+                                                     "burn.pitch_deg=80", "burn.azimuth_deg=90",
+                                                     "coast.until=time_s=200"});
+  FlightSetup rk = tsi;
+  rk.scenario.integrator.method = "rkf78";
+  const RunResult a = run_flight(tsi), b = run_flight(rk);
+  ASSERT_EQ(a.flight.ended_by, EndedBy::kTime) << a.flight.end_detail;
+  ASSERT_EQ(b.flight.ended_by, EndedBy::kTime) << b.flight.end_detail;
+  // Both at 1e-12, amplified over 200 s of powered flight: within 1e-8 of
+  // |r| (3.6 km of 3,600 km would be a NaN's or a wrong start's mark).
+  const double r = std::sqrt(b.flight.coast_end.x[0] * b.flight.coast_end.x[0] +
+                             b.flight.coast_end.x[1] * b.flight.coast_end.x[1] +
+                             b.flight.coast_end.x[2] * b.flight.coast_end.x[2]);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.flight.coast_end.x[i], b.flight.coast_end.x[i], 1e-8 * r);
+}
+
 }  // namespace
 }  // namespace marsim
