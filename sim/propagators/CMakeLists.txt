@@ -9,7 +9,15 @@ set(MARSIM_TSI_ISA "" CACHE STRING
     "Instruction set the generated Taylor kernels are compiled for (-march=...), e.g. x86-64-v3 for FMA and AVX2; empty: the compiler's default")
 # No debug information for the generated code: its straight-line functions
 # exceed GCC's variable-tracking limits and only slow the build (-g builds).
-set(MARSIM_TSI_KERNEL_FLAGS "-O2 -g0" CACHE STRING "Optimisation flags of the generated Taylor kernels")
+# Under the sanitizers -O1: instrumented, each kernel file took GCC about
+# 3 minutes at -O2 (most of CI's sanitizer build); the tests there check
+# memory and behaviour, not speed.
+if(MARSIM_SANITIZE)
+  set(marsim_default_kernel_flags "-O1 -g0")
+else()
+  set(marsim_default_kernel_flags "-O2 -g0")
+endif()
+set(MARSIM_TSI_KERNEL_FLAGS "${marsim_default_kernel_flags}" CACHE STRING "Optimisation flags of the generated Taylor kernels")
 option(MARSIM_TSI_EXACT "Generated kernels in series.h's exact arithmetic (bit for bit the interpreter's without FMA)" OFF)
 
 # The generator sees this library's headers (the tape shapes) without
