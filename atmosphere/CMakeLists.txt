@@ -1,6 +1,6 @@
 # The atmosphere: Mars-GRAM tables, piecewise-polynomial fits, the stand-in
 # spline, grids of columns. Pure: no LCM, no flight.
-marsim_library(marsim_atmosphere atmosphere SOURCES table.cc standin.cc fit.cc grid.cc report.cc
+marsim_library(marsim_atmosphere atmosphere SOURCES table.cc standin.cc fit.cc grid.cc report.cc dispersion.cc
                DEPENDS Eigen3::Eigen)
 add_subdirectory(test)
 add_subdirectory(lcm)

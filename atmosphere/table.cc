@@ -238,6 +238,14 @@ std::vector<Column> read_table(const std::string& path) {
       }
     if (idx[k] < 0) fail(path, header_line, std::string("missing column ") + want[k]);
   }
+  // The density's standard deviation, optional (Monte Carlo dispersions).
+  const char* const sigma_name = csv ? "density_sigma_pct" : "sigD";
+  int sigma_idx = -1;
+  for (size_t j = 0; j < names.size(); ++j)
+    if (names[j] == sigma_name) {
+      if (sigma_idx >= 0) fail(path, header_line, std::string("column ") + sigma_name + " appears twice");
+      sigma_idx = static_cast<int>(j);
+    }
 
   const std::vector<Expectation> expect = expectations(path);
 
@@ -280,6 +288,13 @@ std::vector<Column> read_table(const std::string& path) {
                                  km(h_want) + ": a row deleted, repeated or out of place");
       }
     }
+    double sigma_pct = 0;
+    if (sigma_idx >= 0) {
+      sigma_pct = number(path, lineno, sigma_name, f[sigma_idx]);
+      if (sigma_pct < 0.0 || sigma_pct > 100.0)
+        fail(path, lineno, std::string("column ") + sigma_name + ": " + printable(f[sigma_idx]) +
+                               " % is outside [0, 100] %");
+    }
     const auto key = std::make_pair(v[1], v[2]);
     auto it = by_site.find(key);
     if (it == by_site.end()) {
@@ -295,6 +310,7 @@ std::vector<Column> read_table(const std::string& path) {
     c.density_kg_m3.push_back(v[3]);
     c.temperature_K.push_back(v[4]);
     c.line.push_back(lineno);
+    if (sigma_idx >= 0) c.density_sigma_pct.push_back(sigma_pct);
     ++rows;
     last_line = lineno;
   }

@@ -19,6 +19,9 @@ struct Column {
   // line number in it (empty for a column built in code).
   std::string file;
   std::vector<int> line;
+  // Mars-GRAM's density standard deviation per row [% of the density]
+  // (column sigD; density_sigma_pct in a CSV), empty when the table has none.
+  std::vector<double> density_sigma_pct;
 
   // "FILE, column at lat X, lon Y" (or "FILE:LINE" for row i when known).
   std::string where() const;

@@ -1,3 +1,4 @@
+marsim_gtest(dispersion_test dispersion_test.cc DEPENDS marsim_atmosphere)
 marsim_gtest(atmosphere_test atmosphere_test.cc DEPENDS marsim_atmosphere)
 
 # The fuzz corpus of the table reader and the fit, and of marsim-atmosphere

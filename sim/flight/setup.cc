@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "atmosphere/dispersion.h"
 #include "atmosphere/fit.h"
 #include "atmosphere/standin.h"
 #include "atmosphere/table.h"
@@ -19,6 +20,10 @@ FlightAtmosphere prepare_atmosphere(const Scenario& sc) {
       auto c = atmosphere::read_table(t);
       columns.insert(columns.end(), c.begin(), c.end());
     }
+    const atmosphere::DensityDispersion dispersion{sc.atmosphere.density_dispersion,
+                                                   sc.atmosphere.density_correlation_km,
+                                                   static_cast<std::uint64_t>(sc.atmosphere.density_seed)};
+    for (auto& c : columns) atmosphere::disperse_density(c, dispersion);
     const double r_star = kGasConstantMars_J_kgK;
     if (sc.atmosphere.model == "spline") {
       a.at_launch = std::make_shared<atmosphere::Profile>(atmosphere::spline_profile(

@@ -174,6 +174,10 @@ AtmosphereSpec read_atmosphere(Ini& ini, const std::string& scenario_path) {
   a.temperature_tol_K = rd.number("temperature_tol_K", a.temperature_tol_K, {0, 1e3, true});
   a.density_tol = rd.number("density_tol", a.density_tol, {0, 10, true});
   a.stride = rd.whole("stride", a.stride, 1, 1000);
+  // Monte Carlo: the table's density dispersed by its own sigD (atmosphere/dispersion.h).
+  a.density_dispersion = rd.number("density_dispersion", a.density_dispersion, {0, 10});
+  a.density_correlation_km = rd.number("density_correlation_km", a.density_correlation_km, {0.1, 1e4});
+  a.density_seed = rd.whole("density_seed", a.density_seed, 0, 2147483647);
   return a;
 }
 

@@ -54,6 +54,12 @@ struct AtmosphereSpec {
   double temperature_tol_K = 2.0;  // fit: largest deviation from the table
   double density_tol = 0.02;       // fit: largest deviation of ln rho
   bool enabled = true;
+  // Monte Carlo: the density times exp(dispersion sigD(h)/100 z(h)), z a
+  // Gaussian process of correlation length density_correlation_km drawn by
+  // density_seed (atmosphere/dispersion.h); 0: the table as it is.
+  double density_dispersion = 0.0;       // [standard deviations of the table's sigD]
+  double density_correlation_km = 10.0;  // [km]
+  int density_seed = 1;
 };
 
 enum class GuidanceMode { kFixed, kProfile, kAscent };

@@ -1,0 +1,70 @@
+#include "atmosphere/dispersion.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <utility>
+
+namespace marsim::atmosphere {
+namespace {
+
+// V sqrt(Lambda) of the correlation matrix C = V Lambda V^T (negative
+// eigenvalues of rounding set to 0): z = V sqrt(Lambda) xi has correlation C.
+using Factor = Eigen::MatrixXd;
+
+std::shared_ptr<const Factor> correlation_factor(const std::vector<double>& h_km, double l_km) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::vector<double>, double>, std::shared_ptr<const Factor>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto key = std::make_pair(h_km, l_km);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  const Eigen::Index n = static_cast<Eigen::Index>(h_km.size());
+  Eigen::MatrixXd c(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double d = (h_km[i] - h_km[j]) / l_km;
+      c(i, j) = std::exp(-0.5 * d * d);
+    }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(c);
+  const Eigen::VectorXd root = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  auto f = std::make_shared<const Factor>(es.eigenvectors() * root.asDiagonal());
+  if (cache.size() > 16) cache.clear();  // a sweep uses one or two tables
+  cache.emplace(std::move(key), f);
+  return f;
+}
+
+}  // namespace
+
+std::vector<double> correlated_normal(const std::vector<double>& height_km, double correlation_km,
+                                      std::uint64_t seed) {
+  const auto f = correlation_factor(height_km, correlation_km);
+  std::mt19937_64 rng(seed);
+  const double two_pi = 6.283185307179586, scale = 0x1p-53;
+  auto uniform = [&] { return (static_cast<double>(rng() >> 11) + 0.5) * scale; };  // (0, 1)
+  Eigen::VectorXd xi(f->cols());
+  for (Eigen::Index i = 0; i < xi.size(); i += 2) {
+    const double r = std::sqrt(-2.0 * std::log(uniform())), a = two_pi * uniform();
+    xi[i] = r * std::cos(a);
+    if (i + 1 < xi.size()) xi[i + 1] = r * std::sin(a);
+  }
+  const Eigen::VectorXd z = *f * xi;
+  return std::vector<double>(z.data(), z.data() + z.size());
+}
+
+void disperse_density(Column& column, const DensityDispersion& d) {
+  if (d.scale == 0.0) return;
+  if (!(d.scale > 0.0 && d.scale <= 10.0))
+    throw TableError(column.where() + ": density dispersion scale must be in (0, 10] standard deviations");
+  if (!(d.correlation_km >= 0.1 && d.correlation_km <= 1e4))
+    throw TableError(column.where() + ": density correlation length must be in [0.1, 10000] km");
+  if (column.density_sigma_pct.size() != column.density_kg_m3.size())
+    throw TableError(column.where() + ": no sigD column, so no density standard deviation to disperse by");
+  const std::vector<double> z = correlated_normal(column.height_km, d.correlation_km, d.seed);
+  for (size_t i = 0; i < z.size(); ++i)
+    column.density_kg_m3[i] *= std::exp(d.scale * column.density_sigma_pct[i] * 1e-2 * z[i]);
+}
+
+}  // namespace marsim::atmosphere
