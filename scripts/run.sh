@@ -153,17 +153,19 @@ if [ -f "$out/summary.json" ]; then
   python3 - "$out/summary.json" <<'PY' 2>/dev/null || cat "$out/summary.json"
 import json, sys
 s = json.load(open(sys.argv[1]))
-print(f"{s['scenario']}: {s['integrator']}, tolerance {s['tolerance']:g}")
+ig = s["integrator"]
+step = f"tolerance {ig['tolerance']:g}" if "tolerance" in ig else f"fixed step {ig['fixed_step_s']:g} s"
+print(f"{s['scenario']}: {ig['method']}, {step}")
 if "burnout" in s:
     b = s["burnout"]
-    print(f"  burn-out  t = {b['t']:.3f} s  h = {b['altitude_km']:.3f} km  FPA = {b['flight_path_deg']:.4f} deg  m = {b['mass']:.3f} kg")
+    print(f"  burn-out  t = {b['t_s']:.3f} s  h = {b['altitude_km']:.3f} km  FPA = {b['flight_path_deg']:.4f} deg  m = {b['mass_kg']:.3f} kg")
 for key, label in (("apoapsis", "apoapsis"), ("coast_end", "coast end"), ("impact", "impact"), ("end", "end")):
     if key in s:
-        print(f"  {label}  t = {s[key]['t']:.3f} s  h = {s[key]['altitude_km']:.3f} km")
+        print(f"  {label}  t = {s[key]['t_s']:.3f} s  h = {s[key]['altitude_km']:.3f} km")
 c = s["circularisation"]
 if c:
-    print(f"  circularisation dV {c['dv']:.4f} m/s, propellant {c['propellant']:.4f} kg")
-if not s.get("planned", True):
+    print(f"  circularisation dV {c['dv_m_s']:.4f} m/s, propellant {c['propellant_kg']:.4f} kg")
+if not s["planned"]:
     print(f"  ended by {s['ended_by']}: {s.get('end_detail', '')} (not the scenario's plan)")
 PY
 fi

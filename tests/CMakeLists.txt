@@ -15,3 +15,11 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME layers.include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/include_graph.py)
 endif()
+
+# summary.json against its JSON Schema (docs/summary.md), for every flight
+# scenario and for flights that end off plan.
+if(Python3_FOUND)
+  add_test(NAME summary.schema COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/summary_schema.py
+           $<TARGET_FILE:marsim-solo> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(summary.schema PROPERTIES TIMEOUT 120)
+endif()

@@ -54,7 +54,8 @@ struct FlightSequencer<S>::Guard {
   std::chrono::steady_clock::time_point wall0;
   double wall_before_s = 0;  // computing time of the earlier frames
 
-  void check(const S& t, const StateT<S>& x) {
+  // Before anyone sees the step: a non-finite state never leaves.
+  void accept(const S& t, const StateT<S>& x) {
     using std::isfinite;
     for (int i = 0; i < kStateSize; ++i)
       if (!isfinite(x[i]))
@@ -64,6 +65,11 @@ struct FlightSequencer<S>::Guard {
     last_t = t;
     last_x = x;
     ++steps;
+  }
+
+  // After the step was recorded: the caps, so the last step recorded is
+  // the state the flight ends at.
+  void caps(const S& t) {
     if (tiny_run >= kStallSteps) throw OffPlan{EndedBy::kStalled, ""};
     if (steps >= max_steps)
       throw OffPlan{EndedBy::kStepCap, "[integrator] max_steps = " + std::to_string(max_steps) + " reached" +
@@ -91,19 +97,21 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   int* section = nullptr;  // atmosphere region at the last step end
   Guard* guard = nullptr;
   void on_step(const S& t, const StateT<S>& x) override {
-    guard->check(t, x);
+    guard->accept(t, x);
     if (forward) forward->on_step(t, x);
-    if (!model || !model->atmosphere || !section) return;
-    // Steps end exactly on section bounds (TSI by its event polynomials,
-    // Runge-Kutta by locating them), so a change shows at a step end.
-    const double h = altitude_m(x, *model);
-    const int now = model->atmosphere->index(h);
-    if (now != *section && events) {
-      char d[96];
-      std::snprintf(d, sizeof d, "atmosphere region %d -> %d at %.6f km", *section, now, h * 1e-3);
-      events->push_back(FlightEvent{static_cast<double>(t), "section", d, to_double(x)});
+    if (model && model->atmosphere && section) {
+      // Steps end exactly on section bounds (TSI by its event polynomials,
+      // Runge-Kutta by locating them), so a change shows at a step end.
+      const double h = altitude_m(x, *model);
+      const int now = model->atmosphere->index(h);
+      if (now != *section && events) {
+        char d[96];
+        std::snprintf(d, sizeof d, "atmosphere region %d -> %d at %.6f km", *section, now, h * 1e-3);
+        events->push_back(FlightEvent{static_cast<double>(t), "section", d, to_double(x)});
+      }
+      *section = now;
     }
-    *section = now;
+    guard->caps(t);
   }
 
   void on_taylor_step(const S& t0, const S& h, int order, const std::array<const S*, kStateSize>& c) override {
@@ -384,6 +392,7 @@ void FlightSequencer<S>::coast_end(StopReason reason, double t_stop_s, std::vect
     result_.end_detail = d;
     return;
   }
+  if (!(setup_.scenario.planet.mu_m3_s2 > 0)) return;  // no gravity: no orbit to circularise into
   result_.circularisation = circularise(setup_, to_double(x_));
   result_.circularised = true;
   char d[128];

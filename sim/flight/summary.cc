@@ -1,6 +1,7 @@
 #include "sim/flight/summary.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "sim/model/reference_frames.h"
 
@@ -15,82 +16,93 @@ std::string fmt17(double x) {
 
 namespace {
 
-std::string quote(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') { o += '\\'; o += c; }
-    else if (static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
-    else o += c;
-  }
-  return o + "\"";
+using Json = nlohmann::ordered_json;
+
+Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+Json point(const PhaseEnd<double>& p, const FlightSetup& s) {
+  const Derived d = derive(p.t, p.x, s.scenario.planet, s.model.atmosphere);
+  Json j;
+  j["t_s"] = number(p.t);
+  j["r_I_m"] = {number(p.x[0]), number(p.x[1]), number(p.x[2])};
+  j["v_I_m_s"] = {number(p.x[3]), number(p.x[4]), number(p.x[5])};
+  j["mass_kg"] = number(p.x[6]);
+  j["altitude_km"] = number(d.altitude_km);
+  j["latitude_deg"] = number(d.latitude_deg);
+  j["longitude_deg"] = number(d.longitude_deg);
+  j["flight_path_deg"] = number(d.flight_path_deg);
+  j["inclination_deg"] = number(inclination_deg(p.x));
+  j["inertial_speed_m_s"] = number(d.inertial_speed_m_s);
+  j["radial_speed_m_s"] = number(d.radial_speed_m_s);
+  j["horizontal_speed_m_s"] = number(d.horizontal_speed_m_s);
+  return j;
 }
 
-void point(std::ostream& o, const char* name, const PhaseEnd<double>& p, const FlightSetup& s,
-           bool last) {
-  const Derived d = derive(p.t, p.x, s.scenario.planet, s.model.atmosphere);
-  o << "  " << quote(name) << ": {\n"
-    << "    \"t\": " << fmt17(p.t) << ",\n"
-    << "    \"r_I\": [" << fmt17(p.x[0]) << ", " << fmt17(p.x[1]) << ", " << fmt17(p.x[2]) << "],\n"
-    << "    \"v_I\": [" << fmt17(p.x[3]) << ", " << fmt17(p.x[4]) << ", " << fmt17(p.x[5]) << "],\n"
-    << "    \"mass\": " << fmt17(p.x[6]) << ",\n"
-    << "    \"altitude_km\": " << fmt17(d.altitude_km) << ",\n"
-    << "    \"flight_path_deg\": " << fmt17(d.flight_path_deg) << ",\n"
-    << "    \"inclination_deg\": " << fmt17(inclination_deg(p.x)) << ",\n"
-    << "    \"radial_speed\": " << fmt17(d.radial_speed_m_s) << ",\n"
-    << "    \"horizontal_speed\": " << fmt17(d.horizontal_speed_m_s) << ",\n"
-    << "    \"ended_by\": " << quote(to_string(p.reason)) << "\n"
-    << "  }" << (last ? "\n" : ",\n");
-}
+bool fixed_step(const std::string& method) { return method == "rk4" || method == "euler"; }
 
 }  // namespace
+
+// The propellant burnt in the ascent: lift-off mass less the mass at the
+// end of the burn less the dry mass of the stages dropped on the way.
+double ascent_propellant_kg(const FlightSetup& s, const FlightResult<double>& f) {
+  const PhaseEnd<double>& end = f.ended_in_burn ? f.coast_end : f.burnout;
+  double dropped = 0;
+  const auto& stages = s.scenario.stages;
+  for (size_t k = 0; k + 1 < stages.size() && k + 1 < f.stages.size(); ++k) dropped += stages[k].dry_kg;
+  return s.scenario.vehicle.mass_kg - end.x[6] - dropped;
+}
 
 void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& run,
                         const SummaryOptions& opt) {
   const auto& f = run.flight;
-  const double m0 = s.scenario.vehicle.mass_kg;
-  o << "{\n"
-    << "  \"schema\": \"marsim.summary.v1\",\n"
-    << "  \"scenario\": " << quote(s.scenario.name) << ",\n"
-    << "  \"integrator\": " << quote(run.method) << ",\n"
-    << "  \"tolerance\": " << fmt17(run.tolerance) << ",\n"
-    << "  \"ended_by\": " << quote(to_string(f.ended_by)) << ",\n"
-    << "  \"planned\": " << (planned(s.scenario.coast, f.ended_by) ? "true" : "false") << ",\n";
-  if (!f.end_detail.empty()) o << "  \"end_detail\": " << quote(f.end_detail) << ",\n";
-  // The burn-out only when the burn ended; the coast's end point named by
-  // what ended the flight.
-  if (!f.ended_in_burn) point(o, "burnout", f.burnout, s, false);
-  const char* coast_name = f.ended_by == EndedBy::kImpact                 ? "impact"
-                           : !planned(s.scenario.coast, f.ended_by)       ? "end"
-                           : s.scenario.coast.until == CoastUntil::kApoapsis ? "apoapsis"
-                                                                           : "coast_end";
-  point(o, coast_name, f.coast_end, s, false);
-  const Kepler k = kepler(f.ended_in_burn ? f.coast_end.x : f.burnout.x, s.scenario.planet);
-  o << "  \"orbit\": {\"periapsis_km\": " << fmt17(k.periapsis_alt_km)
-    << ", \"apoapsis_km\": " << fmt17(k.apoapsis_alt_km) << ", \"inclination_deg\": "
-    << fmt17(k.i_deg) << "},\n";
+  const auto& sc = s.scenario;
+  Json j;
+  j["schema"] = "marsim.summary.v2";
+  j["scenario"] = sc.name;
+  Json ig;
+  ig["method"] = run.method;
+  if (fixed_step(run.method)) {
+    ig["fixed_step_s"] = number(sc.integrator.fixed_step_s);
+  } else {
+    ig["tolerance"] = number(run.tolerance);
+  }
+  j["integrator"] = ig;
+  j["ended_by"] = to_string(f.ended_by);
+  j["planned"] = planned(sc.coast, f.ended_by);
+  if (!f.end_detail.empty()) j["end_detail"] = f.end_detail;
+  // The burn-out only when the burn ended; the end point named by what
+  // ended the flight.
+  if (!f.ended_in_burn) j["burnout"] = point(f.burnout, s);
+  const char* end_name = f.ended_by == EndedBy::kImpact              ? "impact"
+                         : !planned(sc.coast, f.ended_by)             ? "end"
+                         : sc.coast.until == CoastUntil::kApoapsis   ? "apoapsis"
+                                                                     : "coast_end";
+  j[end_name] = point(f.coast_end, s);
+  const Kepler k = kepler(f.ended_in_burn ? f.coast_end.x : f.burnout.x, sc.planet);
+  j["orbit_at_burnout"] = {{"periapsis_km", number(k.periapsis_alt_km)},
+                           {"apoapsis_km", number(k.apoapsis_alt_km)},
+                           {"inclination_deg", number(k.i_deg)}};
   if (f.circularised)
-    o << "  \"circularisation\": {\"dv\": " << fmt17(f.circularisation.dv_m_s)
-      << ", \"propellant\": " << fmt17(f.circularisation.propellant_kg)
-      << ", \"plane_change_deg\": " << fmt17(f.circularisation.plane_change_deg) << "},\n";
+    j["circularisation"] = {{"dv_m_s", number(f.circularisation.dv_m_s)},
+                            {"propellant_kg", number(f.circularisation.propellant_kg)},
+                            {"plane_change_deg", number(f.circularisation.plane_change_deg)},
+                            {"mass_after_kg", number(f.circularisation.mass_after_kg)}};
   else
-    o << "  \"circularisation\": null,\n";
-  o << "  \"ascent_propellant\": " << fmt17(m0 - (f.ended_in_burn ? f.coast_end.x[6] : f.burnout.x[6])) << ",\n";
-  {
-    const auto& x = f.coast_end.x;
-    o << "  \"final\": {\"t\": " << fmt17(f.coast_end.t) << ", \"speed\": "
-      << fmt17(std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5])) << "},\n";
-  }
+    j["circularisation"] = nullptr;
+  j["ascent_propellant_kg"] = number(ascent_propellant_kg(s, f));
   if (!f.stages.empty()) {
-    o << "  \"stages\": [";
-    for (size_t i = 0; i < f.stages.size(); ++i)
-      o << (i ? ", " : "") << "{\"dv\": " << fmt17(f.stages[i].dv_m_s) << ", \"t_burn\": "
-        << fmt17(f.stages[i].t_burn_s) << "}";
-    o << "],\n";
+    Json st = Json::array();
+    for (const auto& x : f.stages)
+      st.push_back({{"dv_m_s", number(x.dv_m_s)}, {"t_burn_s", number(x.t_burn_s)},
+                    {"t_end_s", number(x.t_separation_s)}});
+    j["stages"] = st;
   }
-  o << "  \"stats\": {\"steps\": " << f.stats.steps << ", \"rejected\": " << f.stats.rejected
-    << ", \"rhs_evals\": " << f.stats.rhs_evals << ", \"event_steps\": " << f.stats.event_steps
-    << ", \"wall_s\": " << (opt.wall_time ? fmt17(run.wall_s) : std::string("null")) << "}\n";
-  o << "}\n";
+  j["stats"] = {{"steps", f.stats.steps},
+                {"rejected", f.stats.rejected},
+                {"rhs_evals", f.stats.rhs_evals},
+                {"event_steps", f.stats.event_steps},
+                {"wall_s", opt.wall_time ? number(run.wall_s) : Json(nullptr)}};
+  o << j.dump(2) << "\n";
 }
 
 CsvTrajectory::CsvTrajectory(std::FILE* f, const FlightSetup& setup) : f_(f), setup_(setup) {}

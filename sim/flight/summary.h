@@ -1,4 +1,5 @@
-// The run summary (schema "marsim.summary.v1") and the trajectory CSV.
+// The run summary (schema "marsim.summary.v2", docs/summary.md) and the
+// trajectory CSV.
 #pragma once
 
 #include <cmath>
@@ -17,6 +18,10 @@ struct SummaryOptions {
 
 void write_summary_json(std::ostream& out, const FlightSetup& setup, const RunResult& run,
                         const SummaryOptions& opt = {});
+
+// Lift-off mass less the mass at burn-out less the dry mass of the stages
+// dropped on the way [kg].
+double ascent_propellant_kg(const FlightSetup& setup, const FlightResult<double>& f);
 
 // One row per accepted step: time, inertial state, derived quantities, phase.
 class CsvTrajectory : public StepObserver<double> {
