@@ -30,6 +30,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(LCM REQUIRED)
+find_package(Sodium REQUIRED)  # libsodium-dev: message authentication (lockstep/auth.h)
 include(MarsimLayers)
 find_library(QUADMATH_LIBRARY NAMES quadmath libquadmath.so.0
              PATHS /usr/lib/gcc/x86_64-linux-gnu/12 /usr/lib/x86_64-linux-gnu)

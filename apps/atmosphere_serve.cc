@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "atmosphere/lcm/atmosphere_codec.h"
 #include "atmosphere/parse_number.h"
@@ -22,9 +23,10 @@ using namespace marsim;
 int ask(int argc, char** argv) {
   double h = NAN, lat = 0, lon = 0, wait_s = 3;
   std::string url;
+  std::optional<lockstep::Key> key;
   for (int i = 1; i < argc; i += 2) {
     const std::string a = argv[i];
-    if (a != "--height-km" && a != "--lat" && a != "--lon" && a != "--wait" && a != "--lcm-url") {
+    if (a != "--height-km" && a != "--lat" && a != "--lon" && a != "--wait" && a != "--lcm-url" && a != "--key") {
       std::fprintf(stderr, "marsim-atmosphere ask: unknown argument %s\n", atmosphere::printable(a).c_str());
       return 2;
     }
@@ -33,6 +35,15 @@ int ask(int argc, char** argv) {
       return 2;
     }
     if (a == "--lcm-url") { url = argv[i + 1]; continue; }
+    if (a == "--key") {
+      try {
+        key = lockstep::load_key(argv[i + 1]);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "marsim-atmosphere ask: --key: %s\n", e.what());
+        return 2;
+      }
+      continue;
+    }
     // Every number strictly (atmosphere/parse_number.h): atof read "abc" as 0.
     double v = 0;
     const atmosphere::NumberError e = atmosphere::parse_number(argv[i + 1], v);
@@ -55,10 +66,11 @@ int ask(int argc, char** argv) {
     else wait_s = v;
   }
   if (std::isnan(h)) {
-    std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL]\n");
+    std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL] "
+                         "[--key FILE]\n");
     return 2;
   }
-  lockstep::Node node({"ask", 0, url, 0.0, 1});
+  lockstep::Node node({"ask", 0, url, 0.0, 1, key});
   atmosphere_query_t q{};
   q.request_id = static_cast<std::int64_t>(lockstep::now_s() * 1e6);
   q.height_km = h;
@@ -174,6 +186,7 @@ int serve(int argc, char** argv) {
         return m;
       });
     });
+    // run_participant reported what the node ignored; these the server itself.
     if (ignored_queries > 0)
       std::fprintf(stderr, "marsim-atmosphere: ignored %ld queries whose position or height was not a number\n",
                    ignored_queries);

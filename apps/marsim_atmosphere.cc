@@ -27,8 +27,8 @@ int usage() {
   std::fprintf(stderr,
                "usage: marsim-atmosphere fit TABLE [--json PATH] [--t-tol K] [--rho-tol X]\n"
                "       marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]\n"
-               "       marsim-atmosphere serve SCENARIO [--run-id N] [--lcm-url URL] [--timeout S]\n"
-               "       marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL]\n");
+               "       marsim-atmosphere serve SCENARIO [--run-id N] [--lcm-url URL] [--timeout S] [--key FILE]\n"
+               "       marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL] [--key FILE]\n");
   return 2;
 }
 

@@ -93,12 +93,15 @@ int main(int argc, char** argv) {
     lockstep::Node node(o.node("integrator"));
     Flight flight(setup, !o.vm.count("no-wall-time"));
     lockstep::ClockReport report;
-    if (int rc = lockstep::run_clock(node, clock, flight, &report); rc != 0) return rc;
+    if (int rc = lockstep::run_clock(node, clock, flight, &report); rc != 0) {
+      if (node.ignored_any())
+        std::fprintf(stderr, "marsim-integrator: ignored messages: %s\n", node.ignored_report().c_str());
+      return rc;
+    }
     std::fprintf(stderr,
-                 "marsim-integrator: run %lld done: frames %lld, %.3f s wall, %ld steps; malformed %ld, "
-                 "dropped %ld, foreign %ld messages\n",
+                 "marsim-integrator: run %lld done: frames %lld, %.3f s wall, %ld steps; ignored messages: %s\n",
                  static_cast<long long>(o.run_id), static_cast<long long>(report.frames), report.wall_s,
-                 flight.steps(), node.malformed(), node.dropped(), node.foreign());
+                 flight.steps(), node.ignored_report().c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-integrator: %s\n", e.what());

@@ -73,13 +73,19 @@ int main(int argc, char** argv) {
     std::string summary;
     bool summary_written = false;
 
+    // The log holds each message as it was sent: with a key, its MAC after
+    // it (the frame log keeps the authenticated bytes only, and re-encodes
+    // the tick and the summary).
     auto write = [&](const logger::RawMessage& r) {
+      std::vector<unsigned char> bytes = r.bytes;
+      const std::vector<unsigned char> tag = node.mac_of(r.channel, r.bytes);
+      bytes.insert(bytes.end(), tag.begin(), tag.end());
       lcm::LogEvent ev;
       ev.eventnum = 0;
       ev.timestamp = static_cast<int64_t>(std::llround(r.t_s * 1e6));
       ev.channel = r.channel;
-      ev.datalen = static_cast<int32_t>(r.bytes.size());
-      ev.data = const_cast<unsigned char*>(r.bytes.data());
+      ev.datalen = static_cast<int32_t>(bytes.size());
+      ev.data = bytes.data();
       log.writeEvent(&ev);
     };
     auto csv_row = [&](const frame_tick_t& t) {
@@ -111,28 +117,36 @@ int main(int argc, char** argv) {
       summary_written = true;
     };
 
+    // Messages for frames far past the log's (forged or stray) are counted
+    // and ignored, never stored.
+    auto taken = [&](bool in_window) {
+      if (!in_window) node.count_out_of_window();
+    };
+    std::int64_t final_frame = -1;
     node.subscribe<guidance_command_t>(lockstep::kCommand, [&](const guidance_command_t& c, const lcm::ReceiveBuffer& rb) {
-      frames.add_command(c.frame, raw(lockstep::kCommand, rb, c.t_s));
+      taken(frames.add_command(c.frame, raw(lockstep::kCommand, rb, c.t_s)));
     });
     node.subscribe<atmosphere_model_t>(lockstep::kAtmosphere, [&](const atmosphere_model_t& a, const lcm::ReceiveBuffer& rb) {
-      frames.add_atmosphere(a.frame, raw(lockstep::kAtmosphere, rb, 0.0));
+      taken(frames.add_atmosphere(a.frame, raw(lockstep::kAtmosphere, rb, 0.0)));
     });
     node.subscribe<taylor_step_t>(lockstep::kTaylor, [&](const taylor_step_t& s, const lcm::ReceiveBuffer& rb) {
-      frames.add_taylor_step(s.frame, s.index, raw(lockstep::kTaylor, rb, s.t0_s));
+      taken(frames.add_taylor_step(s.frame, s.index, raw(lockstep::kTaylor, rb, s.t0_s)));
     });
     node.subscribe<event_t>(lockstep::kEvent, [&](const event_t& e, const lcm::ReceiveBuffer& rb) {
-      frames.add_event(e.frame, e.index, raw(lockstep::kEvent, rb, e.t_s));
+      taken(frames.add_event(e.frame, e.index, raw(lockstep::kEvent, rb, e.t_s)));
     });
     node.subscribe<run_summary_t>(lockstep::kSummary, [&](const run_summary_t& s, const lcm::ReceiveBuffer&) {
+      // The clock sends it just before every final tick until we answer;
+      // one that came before (not the run's) is forgotten at each tick.
       summary = s.summary_json;
     });
     lockstep::ParticipantOptions popt;
     popt.timeout_s = o.timeout_s;
-    std::int64_t final_frame = -1;
     const int rc = lockstep::run_participant(
         node, popt,
         [&](const frame_tick_t& t, bool) {
-          frames.add_tick(t);
+          taken(frames.add_tick(t));
+          if (!t.final && final_frame < 0) summary.clear();
           flush_ready();
           if (t.final) final_frame = t.frame;
           // Acknowledge frame k once frame k-1 is written.

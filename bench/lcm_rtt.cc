@@ -19,7 +19,7 @@ using namespace marsim;
 int main(int argc, char** argv) {
   if (argc < 2) return 2;
   const std::string mode = argv[1];
-  lockstep::Node node({mode, 0, "", 0.0, 1});
+  lockstep::Node node({mode, 0, "", 0.0, 1, std::nullopt});
   if (mode == "pong") {
     bool quit = false;
     node.subscribe<frame_ack_t>("MARSIM_PING", [&](const frame_ack_t& m, const lcm::ReceiveBuffer&) {

@@ -1,7 +1,9 @@
 #include "lockstep/clock.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "lockstep/abort.h"
@@ -19,47 +21,77 @@ constexpr int kExitAbort = 3;
 // server a model, the logger an acknowledgement (it holds frame k-1).
 const std::vector<std::string> kParticipants{"guidance", "atmosphere", "logger"};
 
-// What the clock has heard.
+// Answers this many frames behind the current one are late copies (a
+// participant resends its previous answer with each resent tick): heard,
+// not counted as ignored.
+constexpr std::int64_t kLateFrames = 2;
+
+// What the clock has heard. Only answers to the frame it is waiting on are
+// taken: a participant answers frame k only after tick k, so a command,
+// model or acknowledgement for any other frame is a late copy (behind) or
+// not from the run at all (ahead); either way it is counted and ignored,
+// never stored, and can not stand in for an answer still to come.
 struct Inbox {
+  Node* node = nullptr;
+  std::int64_t current = -1;                   // the frame waited on (-1: the handshake)
   std::map<std::string, double> last_heard;    // now_s() of each participant's last message
   std::set<std::string> ready;                 // acknowledged the handshake
-  std::map<std::string, std::int64_t> acked;   // highest frame each acknowledged
-  std::map<std::int64_t, guidance_command_t> commands;
-  std::map<std::int64_t, atmosphere_model_t> atmospheres;
+  std::set<std::string> acked;                 // acknowledged the current frame
+  std::optional<guidance_command_t> command;   // the current frame's
+  std::optional<atmosphere_model_t> atmosphere;
   std::string abort_reason;
 
-  bool has_acked(const std::string& p, std::int64_t k) const {
-    auto it = acked.find(p);
-    return it != acked.end() && it->second >= k;
+  static bool participant(const std::string& p) {
+    return std::find(kParticipants.begin(), kParticipants.end(), p) != kParticipants.end();
   }
-  // Whether participant p still owes an answer to frame k.
-  bool waiting_for(const std::string& p, std::int64_t k, bool final) const {
-    if (final || p == "logger") return !has_acked(p, k);
-    if (p == "guidance") return !commands.count(k);
-    return !atmospheres.count(k);
+  // A message for frame `frame` from a participant: heard (if not far off),
+  // and whether it answers the current frame.
+  bool take(const std::string& p, std::int64_t frame) {
+    if (frame > current || frame < current - kLateFrames) {
+      node->count_out_of_window();
+      return false;
+    }
+    last_heard[p] = now_s();
+    return frame == current;
   }
-  bool answered(std::int64_t k, bool final) const {
+  void next_frame(std::int64_t k) {
+    current = k;
+    acked.clear();
+    command.reset();
+    atmosphere.reset();
+  }
+  // Whether participant p still owes an answer to the current frame.
+  bool waiting_for(const std::string& p, bool final) const {
+    if (final || p == "logger") return !acked.count(p);
+    if (p == "guidance") return !command;
+    return !atmosphere;
+  }
+  bool answered(bool final) const {
     for (const auto& p : kParticipants)
-      if (waiting_for(p, k, final)) return false;
+      if (waiting_for(p, final)) return false;
     return true;
   }
 };
 
 void subscribe(Node& node, Inbox& in) {
+  in.node = &node;
   node.subscribe<frame_ack_t>(kAck, [&in](const frame_ack_t& a, const lcm::ReceiveBuffer&) {
-    in.last_heard[a.participant] = now_s();
-    if (a.frame < 0) in.ready.insert(a.participant);
-    auto it = in.acked.find(a.participant);
-    if (it == in.acked.end()) in.acked.emplace(a.participant, a.frame);
-    else it->second = std::max(it->second, a.frame);
+    if (!Inbox::participant(a.participant)) {
+      in.node->count_out_of_window();
+      return;
+    }
+    if (a.frame == -1) {  // ready: taken at any time (a late copy changes nothing)
+      in.last_heard[a.participant] = now_s();
+      in.ready.insert(a.participant);
+      return;
+    }
+    if (in.take(a.participant, a.frame)) in.acked.insert(a.participant);
   });
   node.subscribe<guidance_command_t>(kCommand, [&in](const guidance_command_t& c, const lcm::ReceiveBuffer&) {
-    in.last_heard["guidance"] = now_s();
-    in.commands.emplace(c.frame, c);
+    if (in.take("guidance", c.frame) && !in.command) in.command = c;
   });
   node.subscribe<atmosphere_model_t>(kAtmosphere, [&in](const atmosphere_model_t& m, const lcm::ReceiveBuffer&) {
-    in.last_heard["atmosphere"] = now_s();
-    in.atmospheres.emplace(m.frame, m);
+    if (in.take("atmosphere", m.frame) && !in.atmosphere) in.atmosphere = m;
   });
   const std::string me = node.options().name;
   node.subscribe<abort_t>(kAbort, [&in, me](const abort_t& a, const lcm::ReceiveBuffer&) {
@@ -133,8 +165,9 @@ int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport*
 
     const double frame_start = now_s();
     for (const auto& p : kParticipants) in.last_heard.emplace(p, frame_start);
+    in.next_frame(k);
     bool first = true;
-    while (!in.answered(k, final)) {
+    while (!in.answered(final)) {
       if (!first) {  // a resend: everything the logger may have missed
         for (const auto& m : prev_telemetry) node.publish(kTaylor, m);
         for (const auto& m : prev_events) node.publish(kEvent, m);
@@ -142,11 +175,11 @@ int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport*
       if (final) node.publish(kSummary, summary_msg);
       node.publish(kTick, tick);
       first = false;
-      node.wait_until(now_s() + opt.resend_s, [&] { return in.answered(k, final); });
+      node.wait_until(now_s() + opt.resend_s, [&] { return in.answered(final); });
       if (!in.abort_reason.empty()) return abort_run(node, in.abort_reason);
       const double now = now_s();
       for (const auto& p : kParticipants) {
-        if (in.waiting_for(p, k, final) && now - std::max(in.last_heard[p], frame_start) > opt.timeout_s) {
+        if (in.waiting_for(p, final) && now - std::max(in.last_heard[p], frame_start) > opt.timeout_s) {
           char why[160];
           std::snprintf(why, sizeof why, "no answer from %s for %.1f s (frame %lld, t = %.3f s)", p.c_str(),
                         opt.timeout_s, static_cast<long long>(k), t_k);
@@ -158,10 +191,7 @@ int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport*
 
     std::vector<taylor_step_t> telemetry;
     std::vector<event_t> events;
-    work.integrate(frame_time(k + 1, opt.period_s), in.commands.at(k), in.atmospheres.at(k), &telemetry,
-                   &events);
-    in.commands.erase(k);
-    in.atmospheres.erase(k);
+    work.integrate(frame_time(k + 1, opt.period_s), *in.command, *in.atmosphere, &telemetry, &events);
     for (size_t i = 0; i < telemetry.size(); ++i) {
       telemetry[i].run_id = run_id;
       telemetry[i].frame = k;

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 
@@ -21,7 +22,7 @@ Node::Node(const NodeOptions& opt) : opt_(opt), rng_(opt.seed) {
 
 Node::~Node() = default;
 
-void Node::on_raw(const lcm::ReceiveBuffer* rb, const std::string&, Sub* sub) {
+void Node::on_raw(const lcm::ReceiveBuffer* rb, const std::string& channel, Sub* sub) {
   Node* n = sub->node;
   if (n->opt_.drop_rate > 0) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -30,7 +31,38 @@ void Node::on_raw(const lcm::ReceiveBuffer* rb, const std::string&, Sub* sub) {
       return;
     }
   }
-  sub->dispatch(*rb);
+  if (!n->opt_.key) {
+    sub->dispatch(*rb);
+    return;
+  }
+  // Verified before anything decodes it; the handler sees the message
+  // bytes only.
+  const auto* bytes = static_cast<const unsigned char*>(rb->data);
+  if (rb->data_size < kMacBytes ||
+      !verify_mac(*n->opt_.key, channel, bytes, rb->data_size - kMacBytes, bytes + rb->data_size - kMacBytes)) {
+    ++n->unauthenticated_;
+    return;
+  }
+  lcm::ReceiveBuffer payload = *rb;
+  payload.data_size = rb->data_size - static_cast<uint32_t>(kMacBytes);
+  sub->dispatch(payload);
+}
+
+void Node::append_mac(const std::string& channel, std::vector<unsigned char>& b, std::size_t payload) const {
+  const Mac tag = message_mac(*opt_.key, channel, b.data(), payload);
+  std::copy(tag.begin(), tag.end(), b.begin() + static_cast<std::ptrdiff_t>(payload));
+}
+
+std::vector<unsigned char> Node::mac_of(const std::string& channel, const std::vector<unsigned char>& payload) const {
+  if (!opt_.key) return {};
+  const Mac tag = message_mac(*opt_.key, channel, payload.data(), payload.size());
+  return std::vector<unsigned char>(tag.begin(), tag.end());
+}
+
+std::string Node::ignored_report() const {
+  return "malformed " + std::to_string(malformed_) + ", unauthenticated " + std::to_string(unauthenticated_) +
+         ", foreign " + std::to_string(foreign_) + ", out of window " + std::to_string(out_of_window_) +
+         ", dropped " + std::to_string(dropped_);
 }
 
 bool Node::wait_until(double until_s, const std::function<bool()>& stop) {

@@ -2,6 +2,9 @@
 // run id, count (and survive) malformed messages (any that does not decode,
 // whatever its bytes), and can drop a fraction
 // of what arrives for fault-injection tests; waiting with a deadline.
+// With a key (NodeOptions::key) every message published carries a MAC after
+// its bytes, and a message received without a valid one is counted as
+// unauthenticated and ignored (lockstep/auth.h, docs/lockstep.md).
 #pragma once
 
 #include <lcm/lcm-cpp.hpp>
@@ -9,10 +12,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "lockstep/auth.h"
 
 namespace marsim::lockstep {
 
@@ -34,6 +40,7 @@ struct NodeOptions {
   std::string url;         // empty: LCM_DEFAULT_URL or LCM's default
   double drop_rate = 0.0;  // test only: drop this fraction of received messages
   std::uint64_t seed = 1;
+  std::optional<Key> key;  // set: sign what is sent, accept only what is signed
 };
 
 double now_s();  // monotonic clock [s]
@@ -48,7 +55,8 @@ class Node {
   const NodeOptions& options() const { return opt_; }
   lcm::LCM& lcm() { return *lcm_; }
 
-  // handler(msg, raw bytes) for every well-formed message of this run.
+  // handler(msg, raw bytes) for every well-formed message of this run (with
+  // a key: authenticated; the bytes are the message's without the MAC).
   template <class Msg>
   void subscribe(const std::string& channel,
                  std::function<void(const Msg&, const lcm::ReceiveBuffer&)> handler,
@@ -86,9 +94,26 @@ class Node {
 
   template <class Msg>
   void publish(const std::string& channel, const Msg& m) {
-    if (lcm_->publish(channel, &m) != 0)
+    if (!opt_.key) {  // as without authentication: the bytes of today
+      if (lcm_->publish(channel, &m) != 0)
+        throw std::runtime_error(opt_.name + ": LCM publish on " + channel + " failed");
+      return;
+    }
+    const int n = m.getEncodedSize();
+    std::vector<unsigned char> b(static_cast<std::size_t>(n) + kMacBytes);
+    if (m.encode(b.data(), 0, n) != n) throw std::runtime_error(opt_.name + ": cannot encode for " + channel);
+    append_mac(channel, b, static_cast<std::size_t>(n));
+    if (lcm_->publish(channel, b.data(), static_cast<unsigned>(b.size())) != 0)
       throw std::runtime_error(opt_.name + ": LCM publish on " + channel + " failed");
   }
+
+  // With a key: the MAC of `payload` on `channel` (what publish appends);
+  // without: empty. The logger writes messages as they were sent.
+  std::vector<unsigned char> mac_of(const std::string& channel, const std::vector<unsigned char>& payload) const;
+
+  // A participant's own filters (a frame far outside the window, a summary
+  // before the final tick) count what they ignore here, to be reported.
+  void count_out_of_window() { ++out_of_window_; }
 
   // Handles messages until `until_s` (now_s() clock) or until stop() says
   // so after a message; returns whether stop() became true.
@@ -97,6 +122,14 @@ class Node {
   long malformed() const { return malformed_; }
   long dropped() const { return dropped_; }
   long foreign() const { return foreign_; }
+  long unauthenticated() const { return unauthenticated_; }
+  long out_of_window() const { return out_of_window_; }
+  // Anything ignored at all.
+  bool ignored_any() const {
+    return malformed_ + dropped_ + foreign_ + unauthenticated_ + out_of_window_ > 0;
+  }
+  // "malformed 0, unauthenticated 0, foreign 0, out of window 0, dropped 0".
+  std::string ignored_report() const;
 
  private:
   template <class T, class = void>
@@ -110,12 +143,13 @@ class Node {
     std::function<void(const lcm::ReceiveBuffer&)> dispatch;
   };
   static void on_raw(const lcm::ReceiveBuffer* rb, const std::string& channel, Sub* sub);
+  void append_mac(const std::string& channel, std::vector<unsigned char>& b, std::size_t payload) const;
 
   NodeOptions opt_;
   std::unique_ptr<lcm::LCM> lcm_;
   std::vector<std::unique_ptr<Sub>> subs_;
   std::mt19937_64 rng_;
-  long malformed_ = 0, dropped_ = 0, foreign_ = 0;
+  long malformed_ = 0, dropped_ = 0, foreign_ = 0, unauthenticated_ = 0, out_of_window_ = 0;
 };
 
 // FNV-1a of a file's bytes (the atmosphere table's checksum).

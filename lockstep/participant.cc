@@ -24,7 +24,7 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
                     const std::function<bool()>& ready_to_ack_final,
                     const std::function<std::string()>& failure) {
   const std::string& me = node.options().name;
-  std::int64_t newest = -2;
+  std::int64_t newest = -1;
   double last_tick = now_s();
   double final_seen = -1;
   std::string abort_reason;
@@ -33,11 +33,18 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
     if (a.participant != me) abort_reason = a.participant + ": " + a.reason;
   });
   node.subscribe<frame_tick_t>(kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
-    last_tick = now_s();
-    if (t.frame < 0) {
+    if (t.frame == -1) {  // the handshake
+      last_tick = now_s();
       send_ack(node, -1);
       return;
     }
+    // A forged or stray tick far from the run's frame is not the clock
+    // speaking: it neither keeps us alive nor gets an answer.
+    if (!tick_in_window(t.frame, newest)) {
+      node.count_out_of_window();
+      return;
+    }
+    last_tick = now_s();
     const bool fresh = t.frame > newest;
     if (fresh) newest = t.frame;
     on_tick(t, fresh);
@@ -81,9 +88,9 @@ int run_participant(Node& node, const ParticipantOptions& opt,
                     const std::function<std::string()>& failure) {
   const int rc = participant_loop(node, opt, on_tick, ready_to_ack_final, failure);
   // What it ignored, as the integrator reports it.
-  if (node.malformed() > 0 || node.dropped() > 0)
-    std::fprintf(stderr, "marsim-%s: ignored malformed %ld, dropped %ld, foreign %ld messages\n",
-                 node.options().name.c_str(), node.malformed(), node.dropped(), node.foreign());
+  if (node.ignored_any())
+    std::fprintf(stderr, "marsim-%s: ignored messages: %s\n", node.options().name.c_str(),
+                 node.ignored_report().c_str());
   return rc;
 }
 

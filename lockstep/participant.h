@@ -3,6 +3,7 @@
 // abort, and giving up when the integrator falls silent.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -12,14 +13,29 @@
 
 namespace marsim::lockstep {
 
+// How far behind its newest frame a participant still takes a tick (a late
+// copy of a resend). Ahead, only the next frame can be real: the clock ticks
+// k+1 only after every participant answered k. Ticks outside
+// [newest - kTickWindow, newest + 1] are counted and ignored, never answered
+// or stored. Smaller than the answer cache, so every tick taken that is not
+// new finds its answer there.
+inline constexpr std::int64_t kTickWindow = 16;
+
+// Whether a tick of frame `frame` is inside the window after `newest` (-1
+// before frame 0).
+inline bool tick_in_window(std::int64_t frame, std::int64_t newest) {
+  return frame >= 0 && frame >= newest - kTickWindow && frame <= newest + 1;
+}
+
 struct ParticipantOptions {
   double timeout_s = 5.0;  // give up when no tick arrives for this long
   double linger_s = 0.5;   // after the final tick, keep answering resends this long
 };
 
 // Runs the participant's loop: on_tick(tick, fresh) for every tick of the
-// run (fresh: first time this frame is seen), acks the handshake and the
-// final tick itself. Returns the exit code: 0 at the end of the run, 3 on
+// run inside the window (fresh: first time this frame is seen), acks the
+// handshake and the final tick itself; at the end reports on stderr what
+// the node ignored. Returns the exit code: 0 at the end of the run, 3 on
 // an abort or a silent integrator.
 // failure(): a reason to abort the run (empty: all is well), polled.
 int run_participant(Node& node, const ParticipantOptions& opt,

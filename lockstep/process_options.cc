@@ -13,6 +13,8 @@ int parse_process_options(int argc, char** argv, const std::string& program,
   opts.add_options()("help,h", "this help")(
       "run-id", po::value(&o.run_id), "run identifier (all processes of a run share it)")(
       "lcm-url", po::value(&o.url), "LCM URL (default: LCM_DEFAULT_URL)")(
+      "key", po::value(&o.key_file),
+      "authenticate every message with the 32-byte key in this file (mode 0600; raw or 64 hex digits)")(
       "timeout", po::value(&o.timeout_s), "silence [s] after which the run is given up")(
       "drop-rate", po::value(&o.drop_rate), "test only: drop this fraction of received messages")(
       "seed", po::value(&o.seed), "seed of the drop-rate generator");
@@ -36,6 +38,14 @@ int parse_process_options(int argc, char** argv, const std::string& program,
   if (!(o.timeout_s > 0)) {
     std::fprintf(stderr, "%s: --timeout must be > 0\n", program.c_str());
     return 2;
+  }
+  if (o.vm.count("key")) {
+    try {
+      o.key = load_key(o.key_file);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: --key: %s\n", program.c_str(), e.what());
+      return 2;
+    }
   }
   return -1;
 }

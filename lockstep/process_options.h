@@ -1,10 +1,11 @@
 // The command line every marsim process shares: the scenario and its
-// overrides, the run id, the LCM URL, the silence timeout and the test-only
-// fault injection.
+// overrides, the run id, the LCM URL, the message key, the silence timeout
+// and the test-only fault injection.
 #pragma once
 
 #include <boost/program_options.hpp>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,14 +21,16 @@ struct ProcessOptions {
   double timeout_s = 5.0;
   double drop_rate = 0.0;
   std::uint64_t seed = 1;
+  std::string key_file;     // --key: empty, none
+  std::optional<Key> key;   // read from key_file
   boost::program_options::variables_map vm;
 
-  NodeOptions node(const std::string& name) const { return {name, run_id, url, drop_rate, seed}; }
+  NodeOptions node(const std::string& name) const { return {name, run_id, url, drop_rate, seed, key}; }
 };
 
 // Adds the shared options to `extra` and parses. Returns -1 to go on, else
-// the exit code (0 after --help, 2 for a bad command line; the message is
-// printed as "<program>: ...").
+// the exit code (0 after --help, 2 for a bad command line or key file; the
+// message is printed as "<program>: ...").
 int parse_process_options(int argc, char** argv, const std::string& program,
                           boost::program_options::options_description extra, bool needs_scenario,
                           ProcessOptions& out);

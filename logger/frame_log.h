@@ -1,9 +1,10 @@
 // The logger's record of a run, frame by frame: messages arrive in any
 // order and more than once (resends); a frame is written once it is
 // complete (its tick, command and atmosphere, and as many Taylor steps and
-// events as the next tick says it had), in a canonical order: tick,
-// command, atmosphere, then steps and events by time. So no frame is
-// missing and two runs give the same bytes.
+// events as the next tick says it had: indices 0 to count-1; others are
+// never written), in a canonical order: tick, command, atmosphere, then
+// steps and events by time. So no frame is missing and two runs give the
+// same bytes.
 #pragma once
 
 #include <cstdint>
@@ -40,11 +41,17 @@ class FrameLog {
   // Frames up to written() are in the log; later messages for them are resends.
   std::int64_t written() const { return written_; }
 
-  void add_tick(const frame_tick_t& tick);
-  void add_command(std::int64_t frame, RawMessage m);
-  void add_atmosphere(std::int64_t frame, RawMessage m);
-  void add_taylor_step(std::int64_t frame, int index, RawMessage m);
-  void add_event(std::int64_t frame, int index, RawMessage m);
+  // Messages for frames more than kFrameWindow past the last written one
+  // (or with a negative index) can not be the run's: add_* returns false
+  // and stores nothing. Resends of written frames return true.
+  static constexpr std::int64_t kFrameWindow = 16;
+  bool in_window(std::int64_t frame) const { return frame <= written_ + kFrameWindow; }
+
+  bool add_tick(const frame_tick_t& tick);
+  bool add_command(std::int64_t frame, RawMessage m);
+  bool add_atmosphere(std::int64_t frame, RawMessage m);
+  bool add_taylor_step(std::int64_t frame, int index, RawMessage m);
+  bool add_event(std::int64_t frame, int index, RawMessage m);
 
   // Writes every frame that is complete, in order; returns how many.
   int flush_ready();

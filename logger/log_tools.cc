@@ -149,11 +149,12 @@ int compare_replay(const std::string& path, const std::string& url, double timeo
       if (e->channel != lockstep::kCommand) continue;
       guidance_command_t c;
       if (!decode(e, c)) continue;
+      // The message's own bytes: a keyed run's log has its MAC after them.
       const auto* d = static_cast<const unsigned char*>(e->data);
-      logged[c.frame] = std::vector<unsigned char>(d, d + e->datalen);
+      logged[c.frame] = std::vector<unsigned char>(d, d + c.getEncodedSize());
     }
   }
-  lockstep::Node node({"compare", 0, url, 0.0, 1});
+  lockstep::Node node({"compare", 0, url, 0.0, 1, std::nullopt});
   long same = 0, differ = 0;
   bool final_seen = false;
   double last = lockstep::now_s();
@@ -161,8 +162,10 @@ int compare_replay(const std::string& path, const std::string& url, double timeo
     last = lockstep::now_s();
     auto it = logged.find(c.frame);
     if (it == logged.end()) { ++differ; return; }
-    const bool eq = it->second.size() == static_cast<size_t>(rb.data_size) &&
-                    std::memcmp(it->second.data(), rb.data, rb.data_size) == 0;
+    // The message's bytes (a replaying guidance with a key appends a MAC,
+    // over its own channel).
+    const auto n = static_cast<size_t>(c.getEncodedSize());
+    const bool eq = it->second.size() == n && std::memcmp(it->second.data(), rb.data, n) == 0;
     (eq ? same : differ)++;
     if (!eq) std::fprintf(stderr, "frame %lld: replayed command differs from the logged one\n", static_cast<long long>(c.frame));
   }, false);

@@ -6,10 +6,14 @@
 #   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--rate R]
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
 #                  [--period S] [--drop-rate P] [--view] [--view-port P]
+#                  [--key FILE|generate]
 #
 # By default the processes run in a private network namespace with its own
 # loopback multicast route: no setup, and no traffic leaves the machine.
 # --lcm-url runs them on that URL in the current network instead.
+# --key FILE authenticates every message with the 32-byte key in FILE (mode
+# 0600, raw or 64 hex digits; docs/lockstep.md); --key generate makes a
+# fresh key for this run in a private temporary folder, removed at the end.
 # Ctrl-C, or any process failing, stops every process this script started.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,7 +24,7 @@ if [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
 fi
 
 scenario="$here/scenarios/mars_woolley.ini"
-out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2
+out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2 key="" keydir=""
 view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
@@ -37,6 +41,7 @@ while [ $# -gt 0 ]; do
     --drop-rate) drop="$2"; shift 2 ;;
     --view) view=1; shift ;;
     --view-port) view=1; view_port="$2"; shift 2 ;;
+    --key) key="$2"; shift 2 ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
@@ -61,7 +66,7 @@ if [ -z "$url" ] && [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
   # Re-run inside a private network namespace (as root, or as a user where
   # the kernel allows unprivileged user namespaces).
   args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
-        --drop-rate "$drop" "${sets[@]+"${sets[@]}"}")
+        --drop-rate "$drop" ${key:+--key "$key"} "${sets[@]+"${sets[@]}"}")
   ns=(unshare -n)
   [ "$(id -u)" -eq 0 ] || ns=(unshare -rn)
   if ! "${ns[@]}" true 2>/dev/null; then
@@ -82,14 +87,19 @@ if [ "${MARSIM_IN_NETNS:-}" = 1 ]; then
 fi
 export LCM_DEFAULT_URL="$url"
 
-common=(--run-id "$run_id" --lcm-url "$url" --timeout "$timeout" --drop-rate "$drop")
+if [ "$key" = generate ]; then  # a fresh key, readable by us only
+  keydir="$(mktemp -d)"
+  key="$keydir/run.key"
+  (umask 077 && head -c 32 /dev/urandom > "$key")
+fi
+common=(--run-id "$run_id" --lcm-url "$url" --timeout "$timeout" --drop-rate "$drop" ${key:+--key "$key"})
 pids=()
 names=()
 status_dir="$(mktemp -d)"
 cleanup() {
   for p in "${pids[@]+"${pids[@]}"}"; do kill "$p" 2>/dev/null || true; done
   wait 2>/dev/null || true
-  rm -rf "$status_dir"
+  rm -rf "$status_dir" ${keydir:+"$keydir"}
 }
 trap 'echo "run.sh: interrupted; stopping every process of run $run_id (what was logged is in $out)" >&2; cleanup; exit 130' INT TERM
 trap cleanup EXIT
@@ -141,7 +151,7 @@ while true; do
   sleep 0.02
 done
 wait 2>/dev/null || true
-rm -rf "$status_dir"
+rm -rf "$status_dir" ${keydir:+"$keydir"}
 trap - EXIT
 if [ "$status" -ne 0 ]; then
   echo "run.sh: run $run_id failed ($failed); what was logged is in $out" >&2

@@ -1,24 +1,45 @@
-// marsim-inject: publishes malformed messages on marsim channels, for the
-// test that they are counted and ignored: bytes with a wrong fingerprint,
-// well-formed messages cut short, and messages with a valid fingerprint
-// whose string length or array count is negative (lcm-gen's decoders throw
-// on those).
+// marsim-inject: a hostile process on a run's bus, for the tests that what
+// it sends is counted and ignored (docs/lockstep.md, "Threat model").
 //   marsim-inject SECONDS [--lcm-url URL]
+//       malformed messages on every channel for SECONDS: bytes with a wrong
+//       fingerprint, well-formed messages cut short, and messages with a
+//       valid fingerprint whose string length or array count is negative
+//       (lcm-gen's decoders throw on those)
+//   marsim-inject far-ticks RUN_ID [--lcm-url URL]
+//       once the run is at frame 5: 100 ticks with the run's id, frames far
+//       ahead (some final) and negative
+//   marsim-inject each-kind RUN_ID [--lcm-url URL]
+//       once the run is at frame 5: one forged message of each kind with the
+//       run's id for a frame far ahead (tick, ack, command, atmosphere,
+//       Taylor step, event), a summary, an abort of another run, an ack
+//       from no participant, a query whose height is not a number
+//   marsim-inject engine-off RUN_ID [N] [--lcm-url URL]
+//       follows the run and sends N (20) engine-off commands with its id,
+//       each for the frame about to be ticked, from the first frame on,
+//       until N are sent or the run ended
+// None has a key: in a keyed run all of it is unauthenticated.
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "lockstep/node.h"
 #include "marsim/abort_t.hpp"
+#include "marsim/atmosphere_query_t.hpp"
 #include "marsim/atmosphere_model_t.hpp"
 #include "marsim/frame_ack_t.hpp"
 #include "marsim/frame_tick_t.hpp"
 #include "marsim/guidance_command_t.hpp"
+#include "marsim/event_t.hpp"
+#include "marsim/run_summary_t.hpp"
 #include "marsim/taylor_step_t.hpp"
 
 namespace {
@@ -36,13 +57,186 @@ void put_int32(std::vector<unsigned char>& b, size_t offset, std::int32_t v) {
   for (int i = 0; i < 4; ++i) b[offset + i] = static_cast<unsigned char>(u >> (24 - 8 * i));
 }
 
+using Clock = std::chrono::steady_clock;
+constexpr double kWaitForRunS = 30.0;
+
+// Follows one run's ticks and Taylor steps on the bus (any process can
+// decode them: a MAC does not hide anything).
+struct Follower {
+  lcm::LCM& lcm;
+  std::int64_t run_id;
+  bool have_tick = false;
+  marsim::frame_tick_t tick{};
+  std::function<void(const marsim::frame_tick_t&)> on_tick = [](const marsim::frame_tick_t&) {};
+  std::function<void(const marsim::taylor_step_t&)> on_step = [](const marsim::taylor_step_t&) {};
+
+  Follower(lcm::LCM& l, std::int64_t id) : lcm(l), run_id(id) {
+    lcm.subscribeFunction(marsim::lockstep::kTick, &Follower::got_tick, this);
+    lcm.subscribeFunction(marsim::lockstep::kTaylor, &Follower::got_step, this);
+  }
+  static void got_tick(const lcm::ReceiveBuffer* rb, const std::string&, Follower* f) {
+    marsim::frame_tick_t t;
+    if (t.decode(rb->data, 0, rb->data_size) < 0 || t.run_id != f->run_id) return;
+    f->tick = t;
+    f->have_tick = true;
+    f->on_tick(t);
+  }
+  static void got_step(const lcm::ReceiveBuffer* rb, const std::string&, Follower* f) {
+    marsim::taylor_step_t s;
+    try {
+      if (s.decode(rb->data, 0, rb->data_size) < 0 || s.run_id != f->run_id) return;
+    } catch (const std::exception&) {
+      return;
+    }
+    f->on_step(s);
+  }
+  // Handles messages until done() or the deadline; whether done().
+  bool run_until(const std::function<bool()>& done, double seconds) {
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    while (!done() && Clock::now() < end) lcm.handleTimeout(50);
+    return done();
+  }
+};
+
+template <class Msg>
+void send(lcm::LCM& lcm, const char* channel, const Msg& m) {
+  lcm.publish(channel, &m);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+int far_ticks(lcm::LCM& lcm, std::int64_t run_id) {
+  Follower f(lcm, run_id);
+  if (!f.run_until([&] { return f.have_tick && f.tick.frame >= 5; }, kWaitForRunS)) {
+    std::fprintf(stderr, "marsim-inject: saw no tick of run %lld\n", static_cast<long long>(run_id));
+    return 1;
+  }
+  const std::int64_t k = f.tick.frame;
+  int sent = 0;
+  for (int i = 0; i < 100; ++i) {
+    marsim::frame_tick_t t = f.tick;
+    t.frame = i < 60 ? k + 1000 + i : i < 70 ? std::numeric_limits<std::int64_t>::max() - i
+                                              : i < 80 ? std::numeric_limits<std::int64_t>::min() + i
+                                                       : -2 - i;
+    t.state.frame = t.frame;
+    t.t_s = static_cast<double>(t.frame) * t.period_s;
+    t.final = i % 10 == 0;
+    t.prev_telemetry_count = 1000 + i;
+    send(lcm, marsim::lockstep::kTick, t);
+    ++sent;
+  }
+  std::printf("marsim-inject: %d forged ticks sent at frame %lld\n", sent, static_cast<long long>(k));
+  return 0;
+}
+
+int each_kind(lcm::LCM& lcm, std::int64_t run_id) {
+  Follower f(lcm, run_id);
+  if (!f.run_until([&] { return f.have_tick && f.tick.frame >= 5; }, kWaitForRunS)) {
+    std::fprintf(stderr, "marsim-inject: saw no tick of run %lld\n", static_cast<long long>(run_id));
+    return 1;
+  }
+  namespace ls = marsim::lockstep;
+  const std::int64_t far = f.tick.frame + 1000;
+  marsim::frame_tick_t t = f.tick;
+  t.frame = t.state.frame = far;
+  send(lcm, ls::kTick, t);
+  marsim::frame_ack_t a{};
+  a.run_id = run_id;
+  a.frame = far;
+  a.participant = "logger";
+  send(lcm, ls::kAck, a);
+  a.frame = f.tick.frame;
+  a.participant = "intruder";
+  send(lcm, ls::kAck, a);
+  marsim::guidance_command_t c{};
+  c.run_id = run_id;
+  c.frame = far;
+  c.engine_on = false;
+  c.cutoff_t_s = -1;
+  send(lcm, ls::kCommand, c);
+  marsim::atmosphere_model_t m{};
+  m.run_id = run_id;
+  m.frame = far;
+  send(lcm, ls::kAtmosphere, m);
+  marsim::taylor_step_t s{};
+  s.run_id = run_id;
+  s.frame = far;
+  send(lcm, ls::kTaylor, s);
+  marsim::event_t e{};
+  e.run_id = run_id;
+  e.frame = far;
+  e.kind = "impact";
+  send(lcm, ls::kEvent, e);
+  marsim::run_summary_t sum{};
+  sum.run_id = run_id;
+  sum.summary_json = "{\"forged\": true}\n";
+  send(lcm, ls::kSummary, sum);
+  marsim::abort_t ab{};
+  ab.run_id = run_id + 1;
+  ab.participant = "intruder";
+  ab.reason = "forged abort of another run";
+  send(lcm, ls::kAbort, ab);
+  marsim::atmosphere_query_t q{};
+  q.request_id = 1;
+  q.height_km = std::nan("");
+  send(lcm, ls::kAtmQuery, q);
+  std::printf("marsim-inject: one forged message of each kind sent at frame %lld\n",
+              static_cast<long long>(f.tick.frame));
+  return 0;
+}
+
+int engine_off(lcm::LCM& lcm, std::int64_t run_id, int n) {
+  Follower f(lcm, run_id);
+  int sent = 0;
+  auto forge = [&](std::int64_t frame) {
+    if (sent >= n || !f.have_tick || f.tick.final) return;
+    marsim::guidance_command_t c{};
+    c.run_id = run_id;
+    c.frame = frame;
+    c.t_s = static_cast<double>(frame) * f.tick.period_s;
+    c.engine_on = false;
+    c.cutoff_t_s = -1;
+    c.throttle = 1;
+    lcm.publish(marsim::lockstep::kCommand, &c);
+    ++sent;
+  };
+  // The first Taylor step of frame j comes just before tick j+1: a command
+  // for j+1 sent then is queued at the clock before guidance can answer.
+  f.on_step = [&](const marsim::taylor_step_t& s) {
+    if (s.index == 0) forge(s.frame + 1);
+  };
+  f.on_tick = [&](const marsim::frame_tick_t& t) {
+    if (t.frame >= 0) forge(t.frame);
+  };
+  // An unkeyed run may end (the engine off, the vehicle falls) before all n.
+  f.run_until([&] { return sent >= n || (f.have_tick && f.tick.final); }, kWaitForRunS);
+  std::printf("marsim-inject: %d forged engine-off commands sent%s\n", sent,
+              sent < n ? " (the run ended first)" : "");
+  return sent > 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 3.0;
-  std::string url = argc > 3 && !std::strcmp(argv[2], "--lcm-url") ? argv[3] : "";
+  std::vector<std::string> pos;
+  std::string url;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--lcm-url") && i + 1 < argc) url = argv[++i];
+    else pos.push_back(argv[i]);
+  }
   lcm::LCM lcm(url);
   if (!lcm.good()) return 1;
+  const std::string mode = pos.empty() ? "3" : pos[0];
+  if (mode == "far-ticks" || mode == "each-kind" || mode == "engine-off") {
+    if (pos.size() < 2) {
+      std::fprintf(stderr, "marsim-inject: %s needs the run id\n", mode.c_str());
+      return 2;
+    }
+    const std::int64_t run_id = std::strtoll(pos[1].c_str(), nullptr, 10);
+    if (mode == "far-ticks") return far_ticks(lcm, run_id);
+    if (mode == "each-kind") return each_kind(lcm, run_id);
+    return engine_off(lcm, run_id, pos.size() > 2 ? std::atoi(pos[2].c_str()) : 20);
+  }
+  const double seconds = std::atof(mode.c_str());
   // A valid command, then its truncated and corrupted versions.
   marsim::guidance_command_t c{};
   c.run_id = 7;

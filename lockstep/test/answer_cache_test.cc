@@ -1,8 +1,11 @@
 // The participants' answer cache: one answer per frame, bounded, and safe
 // for frames far behind or ahead of the ones it holds.
 #include "lockstep/answer_cache.h"
+#include "lockstep/participant.h"
 
 #include <gtest/gtest.h>
+
+#include <limits>
 
 namespace marsim::lockstep {
 namespace {
@@ -47,6 +50,24 @@ TEST(AnswerCache, AFrameFarAheadEvictsTheOldest) {
   EXPECT_EQ(cache.size(), 3u);
   EXPECT_EQ(cache.find(0), nullptr);
   ASSERT_NE(cache.find(1000000), nullptr);
+}
+
+// The participants' tick window: the clock ticks k+1 only after every
+// participant answered k, so only the next frame can be new; late copies
+// within kTickWindow are taken (and answered from the cache, which holds
+// more); anything else is not the run's.
+TEST(TickWindow, TakesTheNextFrameAndLateCopiesOnly) {
+  EXPECT_TRUE(tick_in_window(0, -1));    // the first frame after the handshake
+  EXPECT_FALSE(tick_in_window(1, -1));
+  EXPECT_FALSE(tick_in_window(-2, -1));
+  EXPECT_TRUE(tick_in_window(41, 40));
+  EXPECT_TRUE(tick_in_window(40, 40));
+  EXPECT_TRUE(tick_in_window(40 - kTickWindow, 40));
+  EXPECT_FALSE(tick_in_window(40 - kTickWindow - 1, 40));
+  EXPECT_FALSE(tick_in_window(42, 40));
+  EXPECT_FALSE(tick_in_window(std::numeric_limits<std::int64_t>::max(), 40));
+  EXPECT_FALSE(tick_in_window(std::numeric_limits<std::int64_t>::min(), 40));
+  EXPECT_LT(kTickWindow, 64);  // the answer cache's default window
 }
 
 }  // namespace

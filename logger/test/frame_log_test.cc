@@ -68,5 +68,33 @@ TEST(FrameLog, WritesEachFrameOnceCompleteAndInCanonicalOrder) {
   EXPECT_EQ(rec.rows, (std::vector<std::int64_t>{0, 1, 2}));
 }
 
+// Forged messages with the run's id (docs/lockstep.md, "Threat model"):
+// for a frame far ahead they are refused and not stored; a Taylor step or
+// event with an index the next tick does not count can neither hold the
+// frame back (the logger's deadlock) nor get into the log.
+TEST(FrameLog, RefusesFarFramesAndIgnoresUncountedIndices) {
+  Recorded rec;
+  FrameLog log([&](const RawMessage& m) { rec.channels.push_back(m.channel); },
+               [&](const frame_tick_t& t) { rec.rows.push_back(t.frame); });
+  const std::int64_t far = -1 + FrameLog::kFrameWindow + 1;  // past the window after written() = -1
+  EXPECT_FALSE(log.add_tick(tick(far, 0, 0)));
+  EXPECT_FALSE(log.add_command(far, msg("C", 0)));
+  EXPECT_FALSE(log.add_atmosphere(far, msg("A", 0)));
+  EXPECT_FALSE(log.add_taylor_step(far, 0, msg("T", 0)));
+  EXPECT_FALSE(log.add_event(far, 0, msg("E", 0)));
+  EXPECT_FALSE(log.add_taylor_step(0, -1, msg("T", 0)));
+  EXPECT_TRUE(log.add_tick(tick(far - 1, 0, 0)));  // inside: stored
+  // Frame 0 with one real step and a forged step and event beyond the counts.
+  log.add_tick(tick(0, 0, 0));
+  log.add_command(0, msg("C", 0));
+  log.add_atmosphere(0, msg("A", 0));
+  log.add_taylor_step(0, 0, msg("T0", 0.0));
+  log.add_taylor_step(0, 5, msg("FORGED", 0.1));
+  log.add_event(0, 0, msg("FORGED", 0.2));
+  log.add_tick(tick(1, 1, 0));
+  EXPECT_EQ(log.flush_ready(), 1);
+  EXPECT_EQ(rec.channels, (std::vector<std::string>{"MARSIM_TICK", "C", "A", "T0"}));
+}
+
 }  // namespace
 }  // namespace marsim::logger
