@@ -42,6 +42,24 @@ PY
 [ "$keyed_size" -eq $((plain_size + 32 * events)) ] ||
   fail "keyed log is $keyed_size bytes, want $plain_size + 32 x $events"
 "$build/bin/marsim-log" check "$tmp/keyed1/run.lcmlog" > "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "the keyed log does not check"; }
+# lcm-gen's Python decoders ignore the MAC too: each keyed message is the
+# plain one plus 32 bytes and decodes to the same message.
+python3 - "$tmp/plain/run.lcmlog" "$tmp/keyed1/run.lcmlog" <<'PY' || fail "Python decodes the keyed log differently"
+import struct, sys
+import marsim
+def read(path):
+    with open(path, "rb") as f:
+        while len(h := f.read(28)) == 28:
+            _, _, _, channel_len, data_len = struct.unpack(">IqqII", h)
+            yield f.read(channel_len).decode(), f.read(data_len)
+types = {"MARSIM_TICK": "frame_tick_t", "MARSIM_TAYLOR": "taylor_step_t", "MARSIM_EVENT": "event_t",
+         "MARSIM_ATMOSPHERE": "atmosphere_model_t", "MARSIM_COMMAND": "guidance_command_t",
+         "MARSIM_SUMMARY": "run_summary_t"}
+for (ca, da), (cb, db) in zip(read(sys.argv[1]), read(sys.argv[2]), strict=False):
+    assert ca == cb and len(db) == len(da) + 32 and db[:len(da)] == da, ca
+    t = getattr(marsim, types[ca])
+    assert t.decode(db).encode() == t.decode(da).encode() == da, ca
+PY
 if py=$(marsim_python 2>/dev/null); then
   "$py" - "$tmp/plain/run.lcmlog" "$tmp/keyed1/run.lcmlog" <<'PY' || fail "Python reads the keyed log differently"
 import sys
