@@ -98,6 +98,15 @@ same keyed1 forged_keyed run.lcmlog trajectory.csv summary.json
 grep -E "^\[integrator\] .*unauthenticated [1-9]" "$tmp/forged_keyed.err" > /dev/null ||
   { cat "$tmp/forged_keyed.err"; fail "the integrator did not report the unauthenticated commands"; }
 
+# The atmosphere server's point queries: answered with the key, not without.
+"$build/bin/marsim-atmosphere" serve "$woolley" --run-id 78 --timeout 3 --key "$key" 2> "$tmp/serve.err" &
+srv=$!
+"$build/bin/marsim-atmosphere" ask --height-km 37.5 --key "$key" > /dev/null || { cat "$tmp/serve.err"; fail "a keyed query got no answer"; }
+rc=0; "$build/bin/marsim-atmosphere" ask --height-km 37.5 --wait 1 > /dev/null 2>&1 || rc=$?
+[ "$rc" -eq 3 ] || fail "a keyed server answered a query without a MAC (ask exit $rc)"
+wait $srv || true
+grep -q "unauthenticated [1-9]" "$tmp/serve.err" || { cat "$tmp/serve.err"; fail "the server did not report the unauthenticated query"; }
+
 # A generated key: same result as any key.
 run generated --key generate
 same keyed1 generated trajectory.csv summary.json
