@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       node.subscribe<frame_tick_t>(lockstep::kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
         last = lockstep::now_s();
         if (t.frame >= 0) answer(t, true);
-        if (t.final) done = true;
+        if (t.is_final) done = true;
       }, false);
       while (!done && lockstep::now_s() - last < timeout) node.wait_until(lockstep::now_s() + 0.1, [&] { return done; });
       return done ? 0 : 3;

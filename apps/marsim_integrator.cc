@@ -50,12 +50,13 @@ class Flight : public lockstep::ClockWork {
     for (const auto& s : steps) telemetry->push_back(net::to_message(s));
     for (const auto& e : evs) events->push_back(net::to_message(e));
   }
-  std::string summary_json() const override {
+  run_summary_t summary() const override {
     std::ostringstream js;
     SummaryOptions so;
     so.wall_time = wall_time_;
-    write_summary_json(js, sequencer_.setup(), sequencer_.result(), so);
-    return js.str();
+    const RunResult run = sequencer_.result();
+    write_summary_json(js, sequencer_.setup(), run, so);
+    return net::to_message(sequencer_.setup(), run, js.str());
   }
   long steps() const { return sequencer_.result().flight.stats.steps; }
 

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
                  "frame,t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,mass_kg,altitude_km,latitude_deg,"
                  "longitude_deg,ground_speed_m_s,inertial_speed_m_s,flight_path_deg,heading_deg,"
                  "mach,dynamic_pressure_Pa,phase\n");
-    std::string summary;
+    run_summary_t summary{};  // the clock's, typed fields and JSON text
     bool summary_written = false;
 
     auto write = [&](const logger::RawMessage& r) {
@@ -100,14 +100,13 @@ int main(int argc, char** argv) {
     };
     auto finish = [&](std::int64_t final_frame) {
       if (summary_written) return;
-      run_summary_t m;
+      run_summary_t m = summary;
       m.run_id = run_id;
-      m.summary_json = summary;
       frames.finish(final_frame, m);
       std::fflush(log.getFilePtr());
       std::fclose(csv);
       csv = nullptr;
-      std::ofstream(out_dir + "/summary.json") << summary;
+      std::ofstream(out_dir + "/summary.json") << summary.summary_json;
       summary_written = true;
     };
 
@@ -124,7 +123,7 @@ int main(int argc, char** argv) {
       frames.add_event(e.frame, e.index, raw(lockstep::kEvent, rb, e.t_s));
     });
     node.subscribe<run_summary_t>(lockstep::kSummary, [&](const run_summary_t& s, const lcm::ReceiveBuffer&) {
-      summary = s.summary_json;
+      summary = s;
     });
     lockstep::ParticipantOptions popt;
     popt.timeout_s = o.timeout_s;
@@ -134,12 +133,12 @@ int main(int argc, char** argv) {
         [&](const frame_tick_t& t, bool) {
           frames.add_tick(t);
           flush_ready();
-          if (t.final) final_frame = t.frame;
+          if (t.is_final) final_frame = t.frame;
           // Acknowledge frame k once frame k-1 is written.
-          if (!t.final && frames.written() >= t.frame - 1) lockstep::send_ack(node, t.frame);
+          if (!t.is_final && frames.written() >= t.frame - 1) lockstep::send_ack(node, t.frame);
         },
         [&]() {
-          if (final_frame < 0 || frames.written() < final_frame - 1 || summary.empty()) return false;
+          if (final_frame < 0 || frames.written() < final_frame - 1 || summary.summary_json.empty()) return false;
           finish(final_frame);
           return true;
         });

@@ -125,11 +125,14 @@ int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport*
     tick.period_s = opt.period_s;
     tick.prev_telemetry_count = static_cast<int32_t>(prev_telemetry.size());
     tick.prev_event_count = static_cast<int32_t>(prev_events.size());
-    tick.final = final;
+    tick.is_final = final;
     tick.state = work.state();
     tick.state.run_id = run_id;
     tick.state.frame = k;
-    if (final) summary_msg.summary_json = work.summary_json();
+    if (final) {
+      summary_msg = work.summary();
+      summary_msg.run_id = run_id;
+    }
 
     const double frame_start = now_s();
     for (const auto& p : kParticipants) in.last_heard.emplace(p, frame_start);

@@ -14,6 +14,7 @@
 #include "marsim/atmosphere_model_t.hpp"
 #include "marsim/event_t.hpp"
 #include "marsim/guidance_command_t.hpp"
+#include "marsim/run_summary_t.hpp"
 #include "marsim/taylor_step_t.hpp"
 #include "marsim/vehicle_state_t.hpp"
 
@@ -33,8 +34,9 @@ class ClockWork {
   virtual void integrate(double t_next_s, const guidance_command_t& command,
                          const atmosphere_model_t& atmosphere, std::vector<taylor_step_t>* telemetry,
                          std::vector<event_t>* events) = 0;
-  // The run summary (JSON), once ended.
-  virtual std::string summary_json() const = 0;
+  // The run summary (typed fields and the JSON text), once ended; run id is
+  // the clock's to set.
+  virtual run_summary_t summary() const = 0;
 };
 
 struct ClockOptions {

@@ -41,7 +41,7 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
     const bool fresh = t.frame > newest;
     if (fresh) newest = t.frame;
     on_tick(t, fresh);
-    if (t.final) {
+    if (t.is_final) {
       final_frame = t.frame;
       if (ready_to_ack_final()) {
         send_ack(node, t.frame);

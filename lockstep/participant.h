@@ -39,7 +39,7 @@ void answer_tick(Node& node, const std::string& channel, AnswerCache<Msg>& cache
                  bool resend_previous = true) {
   if (!fresh && resend_previous)
     if (const Msg* prev = cache.find(tick.frame - 1)) node.publish(channel, *prev);
-  if (tick.final) return;
+  if (tick.is_final) return;
   node.publish(channel, cache.answer(tick.frame, make));
 }
 

@@ -168,7 +168,7 @@ int compare_replay(const std::string& path, const std::string& url, double timeo
   }, false);
   node.subscribe<frame_tick_t>(lockstep::kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
     last = lockstep::now_s();
-    if (t.final) final_seen = true;
+    if (t.is_final) final_seen = true;
   }, false);
   while (!final_seen && lockstep::now_s() - last < timeout) node.wait_until(lockstep::now_s() + 0.1, [&] { return final_seen; });
   node.wait_until(lockstep::now_s() + 0.3, [] { return false; });

@@ -45,11 +45,9 @@ class LogError(ValueError):
 
 
 def is_final(tick):
-    """frame_tick_t's end-of-run flag, whichever name the field has."""
-    for name in ("is_final", "final"):
-        if hasattr(tick, name):
-            return bool(getattr(tick, name))
-    raise AttributeError("frame_tick_t has no final flag")
+    """frame_tick_t's end-of-run flag (the field is_final: "final" is a Java
+    keyword, and lcm-gen --java refuses it)."""
+    return bool(tick.is_final)
 
 
 def events(path):
@@ -110,12 +108,13 @@ _STATE_FIELDS = ("t_s", "mass_kg", "altitude_km", "latitude_deg", "longitude_deg
 class Run:
     """A marsim log as numpy arrays (structured arrays, one row per message)."""
 
-    def __init__(self, states, events, commands, taylor, summary_json, run_id, channels):
+    def __init__(self, states, events, commands, taylor, summary, run_id, channels):
         self.states = states
         self.events = events
         self.commands = commands
         self.taylor = taylor
-        self.summary_json = summary_json
+        self.summary = summary  # the run_summary_t message (typed fields), or None
+        self.summary_json = summary.summary_json if summary is not None else None
         self.run_id = run_id
         self.channels = channels  # messages per channel
 
@@ -146,7 +145,7 @@ class Run:
 def load(path):
     """Reads a marsim log: returns a Run with
       states    per frame tick: frame, t_s, r_I (3), v_I (3), mass_kg, altitude_km, ...,
-                phase (0 burn, 1 coast, 2 ended), final
+                phase (0 burn, 1 coast, 2 ended), is_final
       events    frame, index, t_s, kind, detail, r_I, v_I, mass_kg
       commands  frame, t_s, engine_on, cutoff_t_s, throttle, mode, eps_rad, psi_rad,
                 pitch_rad, azimuth_rad
@@ -169,7 +168,7 @@ def load(path):
         elif channel == "MARSIM_COMMAND":
             cmds.append(m)
         elif channel == "MARSIM_SUMMARY":
-            summary = m.summary_json
+            summary = m
 
     state_dtype = [("frame", "i8"), ("t_s", "f8"), ("r_I", "f8", 3), ("v_I", "f8", 3)] + \
         [(f, "f8") for f in _STATE_FIELDS if f != "t_s"] + [("phase", "i1"), ("is_final", "?")]

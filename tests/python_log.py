@@ -95,6 +95,22 @@ expect(len(run.commands) == counted.get("MARSIM_COMMAND") and run.commands["engi
        "%d commands, engine on at the first" % len(run.commands))
 summary = json.load(open(os.path.join(run_dir, "summary.json")))
 expect(run.summary_json is not None and json.loads(run.summary_json) == summary, "summary equals summary.json")
+# The typed fields (what lcm-spy shows) say what the JSON says, to the bit
+# (the JSON prints 17 digits); one stage, so no dry mass is dropped.
+m = run.summary
+typed = [(m.burnout_t_s, summary["burnout"]["t"]), (m.burnout_mass_kg, summary["burnout"]["mass"]),
+         (m.burnout_altitude_km, summary["burnout"]["altitude_km"]),
+         (m.burnout_flight_path_deg, summary["burnout"]["flight_path_deg"]),
+         (m.burnout_ended_by, summary["burnout"]["ended_by"]),
+         (m.coast_end_t_s, summary["apoapsis"]["t"]), (m.coast_ended_by, summary["apoapsis"]["ended_by"]),
+         (m.coast_end_altitude_km, summary["apoapsis"]["altitude_km"]),
+         (m.apoapsis_km, summary["orbit"]["apoapsis_km"]), (m.periapsis_km, summary["orbit"]["periapsis_km"]),
+         (m.circularisation_dv_m_s, summary["circularisation"]["dv"]),
+         (m.circularisation_propellant_kg, summary["circularisation"]["propellant"]),
+         (m.ascent_propellant_kg, summary["ascent_propellant"]), (m.steps, summary["stats"]["steps"]),
+         (m.scenario, summary["scenario"]), (m.integrator, summary["integrator"])]
+expect(all(a == b for a, b in typed), "typed summary fields equal summary.json: %s" %
+       [(a, b) for a, b in typed if a != b])
 apo = run.events[run.events["kind"] == "apoapsis"]
 expect(len(apo) == 1 and abs(np.linalg.norm(apo["r_I"][0]) - 3396.0e3 - 390.0e3) < 2e3,
        "apoapsis at |r| - 3396 km = %.3f km" % ((np.linalg.norm(apo["r_I"][0]) - 3396.0e3) / 1e3 if len(apo) else 0))

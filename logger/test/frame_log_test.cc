@@ -57,7 +57,7 @@ TEST(FrameLog, WritesEachFrameOnceCompleteAndInCanonicalOrder) {
   log.add_command(1, msg("C", 2));
   log.add_atmosphere(1, msg("A", 2));
   frame_tick_t last = tick(2, 0, 0);
-  last.final = true;
+  last.is_final = true;
   log.add_tick(last);
   EXPECT_EQ(log.flush_ready(), 1);
   run_summary_t s{};

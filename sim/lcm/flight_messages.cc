@@ -55,4 +55,38 @@ event_t to_message(const FlightEvent& e) {
   return m;
 }
 
+double ascent_propellant_kg(const FlightSetup& s, const FlightResult<double>& f) {
+  double dropped_kg = 0.0;  // every stage that burnt but the last was separated
+  for (size_t i = 0; i + 1 < f.stages.size() && i < s.scenario.stages.size(); ++i)
+    dropped_kg += s.scenario.stages[i].dry_kg;
+  return s.scenario.vehicle.mass_kg - f.burnout.x[6] - dropped_kg;
+}
+
+run_summary_t to_message(const FlightSetup& s, const RunResult& run, const std::string& summary_json) {
+  const auto& f = run.flight;
+  const Derived b = derive(f.burnout.t, f.burnout.x, s.scenario.planet, s.model.atmosphere);
+  const Derived c = derive(f.coast_end.t, f.coast_end.x, s.scenario.planet, s.model.atmosphere);
+  const Kepler k = kepler(f.burnout.x, s.scenario.planet);
+  run_summary_t m{};
+  m.scenario = s.scenario.name;
+  m.integrator = run.method;
+  m.burnout_t_s = f.burnout.t;
+  m.burnout_altitude_km = b.altitude_km;
+  m.burnout_flight_path_deg = b.flight_path_deg;
+  m.burnout_inertial_speed_m_s = b.inertial_speed_m_s;
+  m.burnout_mass_kg = f.burnout.x[6];
+  m.burnout_ended_by = to_string(f.burnout.reason);
+  m.coast_end_t_s = f.coast_end.t;
+  m.coast_end_altitude_km = c.altitude_km;
+  m.coast_ended_by = to_string(f.coast_end.reason);
+  m.apoapsis_km = k.apoapsis_alt_km;
+  m.periapsis_km = k.periapsis_alt_km;
+  m.ascent_propellant_kg = ascent_propellant_kg(s, f);
+  m.circularisation_dv_m_s = f.circularisation.dv_m_s;
+  m.circularisation_propellant_kg = f.circularisation.propellant_kg;
+  m.steps = f.stats.steps;
+  m.summary_json = summary_json;
+  return m;
+}
+
 }  // namespace marsim::net

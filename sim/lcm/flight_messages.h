@@ -2,7 +2,10 @@
 // frame and index are the lockstep clock's to set.
 #pragma once
 
+#include <string>
+
 #include "marsim/event_t.hpp"
+#include "marsim/run_summary_t.hpp"
 #include "marsim/taylor_step_t.hpp"
 #include "marsim/vehicle_state_t.hpp"
 #include "sim/flight/sequencer.h"
@@ -13,5 +16,11 @@ namespace marsim::net {
 vehicle_state_t to_message(double t_s, const State& x, const FlightSetup& setup, FlightPhase phase);
 taylor_step_t to_message(const TaylorStepRecord& step);
 event_t to_message(const FlightEvent& event);
+// The run's summary as typed fields, with summary.json's text beside them.
+run_summary_t to_message(const FlightSetup& setup, const RunResult& run, const std::string& summary_json);
+
+// The propellant the ascent burnt: the mass lost to burn-out less the dry
+// mass of the stages dropped on the way [kg].
+double ascent_propellant_kg(const FlightSetup& setup, const FlightResult<double>& flight);
 
 }  // namespace marsim::net
