@@ -58,3 +58,5 @@ add_subdirectory(tests)
 # Python types and log reader (docs/python.md), the live view (docs/view.md).
 add_subdirectory(python)
 add_subdirectory(view)
+# The Java types for lcm-spy (docs/tools.md).
+add_subdirectory(java)

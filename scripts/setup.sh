@@ -10,6 +10,8 @@ packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
           util-linux)
 # Python log reader (python/marsim_log.py); the live view's browser test (Chromium).
 packages+=(python3-numpy chromium)
+# The Java message types and lcm-spy (java/, scripts/spy.sh).
+packages+=(liblcm-java default-jdk-headless)
 command -v npm >/dev/null || packages+=(npm)  # three.js for the live view (below)
 missing=()
 for p in "${packages[@]}"; do

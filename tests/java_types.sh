@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The Java types (build/java/marsim_types.jar, what scripts/spy.sh gives
+# lcm-spy) decode a real run's log: LCM's Java log reader and every event
+# decoded by fingerprint, as lcm-spy does, and encoded back to the same bytes;
+# every marsim type a run publishes is in the log; the summary's typed fields
+# say what summary.json says.
+source "$(dirname "$0")/lib.sh"
+java="${JAVA:-java}"
+cp="${MARSIM_LCM_JAR:-/usr/share/java/lcm.jar}:${MARSIM_TYPES_JAR:-$build/java/marsim_types.jar}:${MARSIM_JAVA_TEST_DIR:-$build/java/test}"
+"$runsh" "$woolley" --out "$tmp/run" > /dev/null 2> "$tmp/run.err" || { cat "$tmp/run.err"; fail "run failed"; }
+"$java" -Djava.awt.headless=true -cp "$cp" DecodeLog "$tmp/run/run.lcmlog" > "$tmp/decoded.txt" \
+  || { cat "$tmp/decoded.txt"; fail "the jar did not decode the log"; }
+for want in "MARSIM_TICK frame_tick_t" "(made) frame_ack_t" "MARSIM_COMMAND guidance_command_t" \
+            "MARSIM_ATMOSPHERE atmosphere_model_t" "MARSIM_TAYLOR taylor_step_t" "MARSIM_EVENT event_t" \
+            "MARSIM_SUMMARY run_summary_t" "(made) abort_t" "(made) atmosphere_query_t" \
+            "(made) atmosphere_reply_t"; do
+  grep -qF "$want " "$tmp/decoded.txt" || { cat "$tmp/decoded.txt"; fail "no $want decoded"; }
+done
+python3 - "$tmp/decoded.txt" "$tmp/run/summary.json" <<'PY' || fail "typed summary fields disagree with summary.json"
+import json, sys
+got = {l.split()[1]: l.split(None, 2)[2].strip() for l in open(sys.argv[1]) if l.startswith("summary ")}
+s = json.load(open(sys.argv[2]))
+want = {"burnout_t_s": s["burnout"]["t"], "burnout_mass_kg": s["burnout"]["mass"],
+        "apoapsis_km": s["orbit"]["apoapsis_km"], "circularisation_dv_m_s": s["circularisation"]["dv"]}
+bad = [(k, got.get(k), v) for k, v in want.items() if k not in got or float(got[k]) != v]
+bad += [("burnout_ended_by", got.get("burnout_ended_by"), s["burnout"]["ended_by"])] \
+    if got.get("burnout_ended_by") != s["burnout"]["ended_by"] else []
+print("\n".join("%s: java %s, summary.json %r" % b for b in bad), file=sys.stderr)
+sys.exit(1 if bad else 0)
+PY
+pass
