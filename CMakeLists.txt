@@ -24,21 +24,40 @@ if(MARSIM_SANITIZE)
   add_link_options(${marsim_sanitize_flags})
 endif()
 
+# Tests (GoogleTest, CTest) and benchmarks are optional: OFF builds the
+# tools and libraries without GTest or Google Benchmark.
+option(MARSIM_BUILD_TESTS "Build the tests (needs GTest)" ON)
+option(MARSIM_BUILD_BENCHMARKS "Build the benchmark tools (bench/)" ON)
+
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(GTest REQUIRED)
-find_package(benchmark QUIET)
+if(MARSIM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(MARSIM_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(LCM REQUIRED)
+include(GNUInstallDirs)
 include(MarsimLayers)
-find_library(QUADMATH_LIBRARY NAMES quadmath libquadmath.so.0
-             PATHS /usr/lib/gcc/x86_64-linux-gnu/12 /usr/lib/x86_64-linux-gnu)
-if(NOT QUADMATH_LIBRARY)
-  message(FATAL_ERROR "libquadmath not found (needed for the float128 reference)")
+# libquadmath (the float128 reference): the compiler links it by name, from
+# wherever its own version keeps it.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LIBRARIES quadmath)
+check_cxx_source_compiles("#include <quadmath.h>
+int main() { __float128 x = 2; return static_cast<int>(sqrtq(x)); }" MARSIM_HAVE_QUADMATH)
+unset(CMAKE_REQUIRED_LIBRARIES)
+if(NOT MARSIM_HAVE_QUADMATH)
+  message(FATAL_ERROR "libquadmath not found: ${CMAKE_CXX_COMPILER} cannot link -lquadmath "
+                      "(needed for the float128 reference)")
 endif()
+set(QUADMATH_LIBRARY quadmath)
 
-enable_testing()
-include(GoogleTest)
+if(MARSIM_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
 
 # Where the shipped data lives, for tests and default scenario paths.
 set(MARSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
@@ -53,10 +72,17 @@ add_subdirectory(sim)
 add_subdirectory(guidance)
 add_subdirectory(logger)
 add_subdirectory(apps)
-add_subdirectory(bench)
-add_subdirectory(tests)
+if(MARSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(MARSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
 # Python types and log reader (docs/python.md), the live view (docs/view.md).
 add_subdirectory(python)
 add_subdirectory(view)
 # The Java types for lcm-spy (docs/tools.md).
 add_subdirectory(java)
+
+# cmake --install build --prefix P (docs/install.md).
+include(cmake/MarsimInstall.cmake)

@@ -2,5 +2,7 @@
 # spline, grids of columns. Pure: no LCM, no flight.
 marsim_library(marsim_atmosphere atmosphere SOURCES table.cc standin.cc fit.cc grid.cc report.cc
                DEPENDS Eigen3::Eigen)
-add_subdirectory(test)
+if(MARSIM_BUILD_TESTS)
+  add_subdirectory(test)
+endif()
 add_subdirectory(lcm)

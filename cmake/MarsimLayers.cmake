@@ -17,20 +17,34 @@ function(marsim_library name dir)
   if(NOT IS_SYMLINK ${stage}/${dir})
     file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${dir} ${stage}/${dir} SYMBOLIC)
   endif()
+  # Installed, the headers keep the folder layout under include/.
+  set(includes $<BUILD_INTERFACE:${stage}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   if(ML_INTERFACE)
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${stage})
+    target_include_directories(${name} INTERFACE ${includes})
     target_link_libraries(${name} INTERFACE ${ML_DEPENDS})
   else()
     add_library(${name} ${ML_SOURCES})
-    target_include_directories(${name} PUBLIC ${stage})
+    target_include_directories(${name} PUBLIC ${includes})
     target_link_libraries(${name} PUBLIC ${ML_DEPENDS})
   endif()
+  # cmake --install: the library as marsim::<name without marsim_>, its
+  # headers (not its tests') at include/DIR (cmake/MarsimInstall.cmake).
+  string(REGEX REPLACE "^marsim_" "" export_name ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${export_name})
+  install(TARGETS ${name} EXPORT marsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir}
+          FILES_MATCHING PATTERN "*.h" PATTERN "test" EXCLUDE PATTERN "gen" EXCLUDE)
 endfunction()
 
 # marsim_gtest(NAME SOURCE DEPENDS lib ...): a GoogleTest executable beside
 # the code it tests, with the source tree's path for data files.
+# Nothing when MARSIM_BUILD_TESTS is off.
 function(marsim_gtest name source)
+  if(NOT MARSIM_BUILD_TESTS)
+    return()
+  endif()
   cmake_parse_arguments(MT "" "" "DEPENDS;DEFINES" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${MT_DEPENDS} GTest::gtest_main)

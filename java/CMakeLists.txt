@@ -41,7 +41,11 @@ add_custom_command(
   COMMENT "lcm-gen --java, javac, jar: marsim_types.jar"
   VERBATIM)
 add_custom_target(marsim_java ALL DEPENDS ${MARSIM_TYPES_JAR})
+install(FILES ${MARSIM_TYPES_JAR} DESTINATION ${CMAKE_INSTALL_DATADIR}/java)
 
+if(NOT MARSIM_BUILD_TESTS)
+  return()
+endif()
 # A headless Java program reads a real run's log with lcm.logging.Log and
 # decodes every event with the jar's classes.
 set(decode_class ${java_dir}/test/DecodeLog.class)

@@ -16,5 +16,12 @@ add_custom_command(
 add_custom_target(marsim_lcmtypes_gen DEPENDS ${headers})
 add_library(marsim_lcmtypes INTERFACE)
 add_dependencies(marsim_lcmtypes marsim_lcmtypes_gen)
-target_include_directories(marsim_lcmtypes SYSTEM INTERFACE ${gen_dir})
+target_include_directories(marsim_lcmtypes SYSTEM INTERFACE $<BUILD_INTERFACE:${gen_dir}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(marsim_lcmtypes INTERFACE LCM::lcm)
+set(MARSIM_LCMTYPES_GEN_DIR ${gen_dir} CACHE INTERNAL "the generated C++ message headers")
+# Installed: the generated headers (include/marsim/*.hpp) and the .lcm files.
+set_target_properties(marsim_lcmtypes PROPERTIES EXPORT_NAME lcmtypes)
+install(TARGETS marsim_lcmtypes EXPORT marsimTargets)
+install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/marsim)
+install(FILES ${MARSIM_LCM_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/marsim/lcmtypes)

@@ -2,4 +2,6 @@
 marsim_library(marsim_atmosphere_lcm atmosphere/lcm SOURCES atmosphere_codec.cc
                DEPENDS marsim_atmosphere marsim_lcmtypes)
 marsim_gtest(codec_test test/codec_test.cc DEPENDS marsim_atmosphere_lcm)
-target_compile_options(codec_test PRIVATE -Wno-maybe-uninitialized)
+if(TARGET codec_test)
+  target_compile_options(codec_test PRIVATE -Wno-maybe-uninitialized)
+endif()

@@ -47,6 +47,8 @@ if(MARSIM_TSI_ISA)
   list(APPEND kernel_flags -march=${MARSIM_TSI_ISA})
 endif()
 set_source_files_properties(${marsim_tsi_kernels_sources} PROPERTIES COMPILE_OPTIONS "${kernel_flags}")
+set_target_properties(marsim_tsi_kernels PROPERTIES EXPORT_NAME tsi_kernels)
+install(TARGETS marsim_tsi_kernels EXPORT marsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 marsim_library(marsim_propagators sim/propagators
                SOURCES rk_propagator.cc make_propagator.cc compiled/flight_series.cc
@@ -55,6 +57,8 @@ marsim_library(marsim_propagators sim/propagators
 # The generator's transcription checked bit for bit: the same kernels in
 # series.h's exact arithmetic, for compiled_kernels_test only. Built without
 # optimisation (quick; IEEE double arithmetic is the same at any level).
-marsim_kernels(marsim_kernels_exact ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels_exact 2 --exact)
-set_source_files_properties(${marsim_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "-O0")
-marsim_gtest(compiled_kernels_test test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact)
+if(MARSIM_BUILD_TESTS)
+  marsim_kernels(marsim_kernels_exact ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels_exact 2 --exact)
+  set_source_files_properties(${marsim_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "-O0")
+  marsim_gtest(compiled_kernels_test test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact)
+endif()

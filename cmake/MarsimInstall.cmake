@@ -1,0 +1,42 @@
+# cmake --install build --prefix P (docs/install.md): the tools, the
+# libraries with their headers, the message types, scenarios and data, and a
+# package config for find_package(marsim) with the umbrella target
+# marsim::sim. The libraries install themselves (marsim_library).
+include(CMakePackageConfigHelpers)
+
+# The physics as one target: the flight with its guidance and the workshop
+# problems (and through them scenario, propagators, model, atmosphere, ...).
+add_library(marsim_sim INTERFACE)
+target_link_libraries(marsim_sim INTERFACE marsim_flight marsim_guidance marsim_workshop)
+set_target_properties(marsim_sim PROPERTIES EXPORT_NAME sim)
+add_library(marsim::sim ALIAS marsim_sim)
+install(TARGETS marsim_sim EXPORT marsimTargets)
+
+set(marsim_tools marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log)
+foreach(t tsi_vs_rkf78 marsim-lcm-rtt atmosphere_bench)
+  if(TARGET ${t})
+    list(APPEND marsim_tools ${t})
+  endif()
+endforeach()
+install(TARGETS ${marsim_tools} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+set(MARSIM_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/marsim)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenarios/ DESTINATION ${MARSIM_INSTALL_DATA_DIR}/scenarios)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/ DESTINATION ${MARSIM_INSTALL_DATA_DIR}/data)
+
+set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/marsim)
+install(EXPORT marsimTargets NAMESPACE marsim:: DESTINATION ${config_dir})
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/marsimConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/marsimConfig.cmake INSTALL_DESTINATION ${config_dir}
+                              PATH_VARS MARSIM_INSTALL_DATA_DIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/marsimConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/marsimConfig.cmake ${CMAKE_BINARY_DIR}/marsimConfigVersion.cmake
+              ${CMAKE_SOURCE_DIR}/cmake/FindLCM.cmake DESTINATION ${config_dir})
+
+# The consumer test: a project outside the tree builds against an install.
+if(MARSIM_BUILD_TESTS)
+  add_test(NAME install.consumer COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_consumer.sh)
+  set_tests_properties(install.consumer PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
+                       TIMEOUT 300 LABELS system)
+endif()
