@@ -64,6 +64,16 @@ set(MARSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # Every executable in one place: build/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# marsim/version.h: the project version and every tool's --version, --help.
+set(marsim_version_dir ${CMAKE_BINARY_DIR}/include/marsim_version)
+configure_file(cmake/version.h.in ${marsim_version_dir}/marsim/version.h @ONLY)
+add_library(marsim_version INTERFACE)
+target_include_directories(marsim_version INTERFACE $<BUILD_INTERFACE:${marsim_version_dir}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(marsim_version PROPERTIES EXPORT_NAME version)
+install(TARGETS marsim_version EXPORT marsimTargets)
+install(FILES ${marsim_version_dir}/marsim/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/marsim)
+
 # The layers, lowest first (docs/architecture.md).
 add_subdirectory(lcmtypes)
 add_subdirectory(lockstep)

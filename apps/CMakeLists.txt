@@ -16,3 +16,8 @@ target_link_libraries(marsim-logger PRIVATE marsim_logger)
 
 add_executable(marsim-log marsim_log.cc)
 target_link_libraries(marsim-log PRIVATE marsim_logger)
+
+# Every tool answers --version and --help (marsim/version.h).
+foreach(t marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log)
+  target_link_libraries(${t} PRIVATE marsim_version)
+endforeach()

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "marsim/version.h"
 #include "atmosphere/fit.h"
 #include "atmosphere/grid.h"
 #include "atmosphere/parse_number.h"
@@ -23,12 +24,19 @@ namespace {
 constexpr double kMu = marsim::kMuMars_m3_s2, kRadius = marsim::kRadiusMola_m;
 constexpr double kRStar = marsim::kGasConstantMars_J_kgK, kGamma = marsim::kGammaMarsAir;
 
+constexpr const char* kUsage =
+    "usage: marsim-atmosphere fit TABLE [--json PATH] [--t-tol K] [--rho-tol X]\n"
+    "       marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]\n"
+    "       marsim-atmosphere serve SCENARIO [--run-id N] [--lcm-url URL] [--timeout S]\n"
+    "       marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL]\n"
+    "  fit     fits a Mars-GRAM table's columns (piecewise polynomials), prints the sections\n"
+    "  query   density, temperature, pressure, speed of sound of a table at one point\n"
+    "  serve   the atmosphere server of a distributed run (serve --help: its options)\n"
+    "  ask     one point query to a running server over LCM\n"
+    "  --help, --version\n";
+
 int usage() {
-  std::fprintf(stderr,
-               "usage: marsim-atmosphere fit TABLE [--json PATH] [--t-tol K] [--rho-tol X]\n"
-               "       marsim-atmosphere query --table TABLE --height-km H [--lat D --lon D]\n"
-               "       marsim-atmosphere serve SCENARIO [--run-id N] [--lcm-url URL] [--timeout S]\n"
-               "       marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL]\n");
+  std::fputs(kUsage, stderr);
   return 2;
 }
 
@@ -39,6 +47,8 @@ int serve(int argc, char** argv);
 int ask(int argc, char** argv);
 
 int main(int argc, char** argv) {
+  if (marsim::answer_version(argc, argv, "marsim-atmosphere")) return 0;
+  if (marsim::answer_help(argc, argv, kUsage)) return 0;
   if (argc < 2) return usage();
   const std::string mode = argv[1];
   if (mode == "serve") return serve(argc - 1, argv + 1);

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "marsim/version.h"
 #include "sim/lcm/command_codec.h"
 #include "lockstep/node.h"
 #include "lockstep/process_options.h"
@@ -21,10 +22,12 @@ namespace po = boost::program_options;
 using namespace marsim;
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-guidance")) return 0;
   lockstep::ProcessOptions o;
   o.seed = 2;
   po::options_description extra("guidance");
-  extra.add_options()("replay", "answer replayed ticks on MARSIM_COMMAND_REPLAY, take any run id");
+  extra.add_options()("version", "print the version")(
+      "replay", "answer replayed ticks on MARSIM_COMMAND_REPLAY, take any run id");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-guidance", extra, true, o); rc >= 0) return rc;
   Scenario sc;
   try {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "marsim/version.h"
 #include "atmosphere/lcm/atmosphere_codec.h"
 #include "lockstep/clock.h"
 #include "lockstep/process_options.h"
@@ -71,11 +72,13 @@ class Flight : public lockstep::ClockWork {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-integrator")) return 0;
   lockstep::ProcessOptions o;
   lockstep::ClockOptions clock;
   double resend_ms = 20.0;
   po::options_description extra("integrator");
-  extra.add_options()("period", po::value(&clock.period_s), "frame period [s] (the guidance period)")(
+  extra.add_options()("version", "print the version")(
+      "period", po::value(&clock.period_s), "frame period [s] (the guidance period)")(
       "rate", po::value(&clock.rate), "pace frames at this multiple of real time (0: as fast as possible)")(
       "resend-ms", po::value(&resend_ms), "resend an unanswered tick after this long [ms]")(
       "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)");

@@ -15,12 +15,30 @@
 #include <string>
 
 #include "logger/log_tools.h"
+#include "marsim/version.h"
 
 using namespace marsim;
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: marsim-log check RUN.lcmlog\n"
+    "       marsim-log taylor RUN.lcmlog\n"
+    "       marsim-log compare-replay RUN.lcmlog [--lcm-url URL] [--timeout S]\n"
+    "  check           decodes every message, checks every frame is there and that the Taylor\n"
+    "                  telemetry chains from frame state to frame state (dense output)\n"
+    "  taylor          per Taylor step and order k, the largest |c_k| h^k (CSV)\n"
+    "  compare-replay  compares a replaying guidance computer's MARSIM_COMMAND_REPLAY with\n"
+    "                  the logged commands, frame by frame\n"
+    "  --help, --version\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-log")) return 0;
+  if (answer_help(argc, argv, kUsage)) return 0;
   if (argc < 3) {
-    std::fprintf(stderr, "usage: marsim-log check RUN.lcmlog | compare-replay RUN.lcmlog [--lcm-url URL] [--timeout S]\n");
+    std::fputs(kUsage, stderr);
     return 2;
   }
   const std::string mode = argv[1], path = argv[2];
@@ -35,6 +53,6 @@ int main(int argc, char** argv) {
     }
     return logger::compare_replay(path, url, timeout);
   }
-  std::fprintf(stderr, "marsim-log: unknown mode %s\n", mode.c_str());
+  std::fprintf(stderr, "marsim-log: unknown mode %s (check, taylor, compare-replay; --help)\n", mode.c_str());
   return 2;
 }

@@ -19,6 +19,7 @@
 #include <map>
 #include <vector>
 
+#include "marsim/version.h"
 #include "lockstep/node.h"
 #include "logger/frame_log.h"
 #include "lockstep/participant.h"
@@ -45,11 +46,13 @@ const char* phase_name(int p) { return p == 0 ? "burn" : p == 1 ? "coast" : "end
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-logger")) return 0;
   lockstep::ProcessOptions o;
   o.seed = 4;
   std::string out_dir = ".";
   po::options_description extra("logger");
-  extra.add_options()("out", po::value(&out_dir), "output folder");
+  extra.add_options()("version", "print the version")(
+      "out", po::value(&out_dir), "output folder");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-logger", extra, false, o); rc >= 0) return rc;
   const std::int64_t run_id = o.run_id;
   try {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "marsim/version.h"
 #include "atmosphere/table.h"
 #include "guidance/fly.h"
 #include "guidance/guidance.h"
@@ -32,12 +33,14 @@ constexpr int kExitFailure = 1;
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-solo")) return 0;
   std::string scenario_path, integrator, summary_json, trajectory_csv, compare, solve, target;
   double tol = 0, frames_s = 0;
   std::vector<std::string> sets;
   po::options_description opts("marsim-solo SCENARIO [options]");
   opts.add_options()
       ("help,h", "this help")
+      ("version", "print the version")
       ("scenario", po::value(&scenario_path), "scenario file (INI)")
       ("integrator", po::value(&integrator), "tsi|rkf45|rkf56|rkf78|dopri87|rk4|euler")
       ("tol", po::value(&tol), "tolerance (overrides [integrator] tolerance)")

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "atmosphere/fit.h"
+#include "marsim/version.h"
 #include "atmosphere/grid.h"
 #include "atmosphere/table.h"
 
@@ -49,4 +50,12 @@ BENCHMARK(BM_ReadTable)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// Google Benchmark's main, with --version first (--help is the library's).
+int main(int argc, char** argv) {
+  if (marsim::answer_version(argc, argv, "atmosphere_bench")) return 0;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

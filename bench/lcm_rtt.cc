@@ -12,12 +12,27 @@
 #include <vector>
 
 #include "lockstep/node.h"
+#include "marsim/version.h"
 #include "marsim/frame_ack_t.hpp"
 
 using namespace marsim;
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: marsim-lcm-rtt pong       echoes MARSIM_PING on MARSIM_PONG (until a ping of frame -1)\n"
+    "       marsim-lcm-rtt ping [N]   sends N pings (default 1000), prints the median round trip [us]\n"
+    "  on LCM's default URL (LCM_DEFAULT_URL); --help, --version\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc < 2) return 2;
+  if (answer_version(argc, argv, "marsim-lcm-rtt")) return 0;
+  if (answer_help(argc, argv, kUsage)) return 0;
+  if (argc < 2 || (std::strcmp(argv[1], "ping") != 0 && std::strcmp(argv[1], "pong") != 0)) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
   const std::string mode = argv[1];
   lockstep::Node node({mode, 0, "", 0.0, 1});
   if (mode == "pong") {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "marsim/version.h"
 #include "sim/flight/setup.h"
 #include "sim/flight/run.h"
 #include "sim/propagators/compiled/flight_series.h"
@@ -140,11 +141,21 @@ void per_node_figures(const FlightSetup& setup, double min_total) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (marsim::answer_version(argc, argv, "tsi_vs_rkf78")) return 0;
+  constexpr const char* kUsage =
+      "usage: tsi_vs_rkf78 [--quick] [SCENARIO.ini ...]\n"
+      "  TSI against RKF78 on each scenario (default: mars_woolley, mars_benito) at two launches:\n"
+      "  steps, right-hand-side evaluations, CPU time and error against the float128 reference;\n"
+      "  --quick: shorter timings. --help, --version\n";
+  if (marsim::answer_help(argc, argv, kUsage)) return 0;
   std::vector<std::string> paths;
   bool quick = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else paths.push_back(argv[i]);
+    else if (argv[i][0] == '-') {
+      std::fprintf(stderr, "tsi_vs_rkf78: unknown option %s\n%s", argv[i], kUsage);
+      return 2;
+    } else paths.push_back(argv[i]);
   }
   if (paths.empty())
     for (const char* s : {"mars_woolley.ini", "mars_benito.ini"})

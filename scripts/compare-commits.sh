@@ -14,6 +14,7 @@
 # when every output is identical, 1 when any differs, 2 for bad arguments.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 [ $# -ge 2 ] || { sed -n '2,15p' "$0"; exit 2; }
 rev_a="$1" rev_b="$2"; shift 2
 keep="$here/build-compare" only=""

@@ -5,6 +5,7 @@
 #   scripts/plots.sh OUTDIR
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 build="${BUILD_DIR:-$here/build}"
 out="${1:?usage: scripts/plots.sh OUTDIR}"
 "$here/scripts/setup.sh" "$build" > /dev/null

@@ -3,6 +3,7 @@
 # Usage: scripts/setup.sh [BUILD_DIR [CMAKE OPTIONS...]]   (default: build)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 build="${1:-$here/build}"
 
 packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev

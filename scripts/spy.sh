@@ -5,14 +5,13 @@
 # Usage: scripts/spy.sh [--lcm-url URL]    (BUILD_DIR: where the jar was built; default build)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 build="${BUILD_DIR:-$here/build}"
-usage() { sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; }
 url=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --lcm-url) [ $# -ge 2 ] || { echo "spy.sh: --lcm-url needs a URL" >&2; exit 2; }; url="$2"; shift 2 ;;
     --lcm-url=*) url="${1#--lcm-url=}"; shift ;;
-    -h|--help) usage; exit 0 ;;
     *) echo "spy.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done

@@ -7,6 +7,7 @@
 #               sanitizer report fails the test that triggered it.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 sanitize=0
 if [ "${1:-}" = "--sanitize" ]; then
   sanitize=1

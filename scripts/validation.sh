@@ -4,6 +4,7 @@
 # apoapsis in this model, then comparing the rest.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 build="${BUILD_DIR:-$here/build}"
 "$here/scripts/setup.sh" "$build" >/dev/null
 cd "$here"

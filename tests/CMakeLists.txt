@@ -7,8 +7,12 @@ foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_on
                        TIMEOUT 180 LABELS system)
 endforeach()
 
+# Every tool answers --help and --version (docs/tools.md).
+add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)
+set_tests_properties(tools.help_version PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)
+
 add_executable(marsim-inject inject.cc)
-target_link_libraries(marsim-inject PRIVATE marsim_lockstep)
+target_link_libraries(marsim-inject PRIVATE marsim_lockstep marsim_version)
 
 # The libraries' include graph has no back edges (docs/architecture.md).
 find_package(Python3 COMPONENTS Interpreter)

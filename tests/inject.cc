@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "marsim/version.h"
 #include "lockstep/node.h"
 #include "marsim/abort_t.hpp"
 #include "marsim/atmosphere_model_t.hpp"
@@ -39,6 +40,10 @@ void put_int32(std::vector<unsigned char>& b, size_t offset, std::int32_t v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (marsim::answer_version(argc, argv, "marsim-inject")) return 0;
+  if (marsim::answer_help(argc, argv, "usage: marsim-inject SECONDS [--lcm-url URL]\n"
+                                      "  publishes malformed messages on marsim's channels for SECONDS (default 3)\n"))
+    return 0;
   const double seconds = argc > 1 ? std::atof(argv[1]) : 3.0;
   std::string url = argc > 3 && !std::strcmp(argv[2], "--lcm-url") ? argv[3] : "";
   lcm::LCM lcm(url);
