@@ -7,6 +7,10 @@ foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_on
                        TIMEOUT 180 LABELS system)
 endforeach()
 
+# The commented template scenario checks and flies, from anywhere (docs/scenarios.md).
+add_test(NAME scenarios.template COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/template_scenario.sh)
+set_tests_properties(scenarios.template PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 120)
+
 # Every tool answers --help and --version (docs/tools.md).
 add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)
 set_tests_properties(tools.help_version PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "sim/scenario/data_path.h"
 #include "sim/scenario/section_reader.h"
 
 namespace marsim {
@@ -150,17 +151,20 @@ IntegratorSpec read_integrator(Ini& ini) {
   return ig;
 }
 
-// Table paths resolve against the scenario's folder.
+// Table paths resolve beside the scenario, then in the data folders (data_path.h).
 AtmosphereSpec read_atmosphere(Ini& ini, const std::string& scenario_path) {
   SectionReader rd(ini, "atmosphere");
   AtmosphereSpec a;
   a.enabled = rd.flag("enabled", true);
   for (const std::string& item : rd.list("table")) {
-    std::filesystem::path p(item);
-    if (p.is_relative()) p = std::filesystem::path(scenario_path).parent_path() / p;
-    const std::string file = p.lexically_normal().string();
-    if (!std::filesystem::exists(file)) rd.fail(*rd.raw("table"), "table", "no such file: " + file);
-    a.tables.push_back(file);
+    std::vector<std::string> tried;
+    const auto file = resolve_data_path(item, scenario_path, &tried);
+    if (!file) {
+      std::string where;
+      for (const auto& t : tried) where += (where.empty() ? "" : ", ") + t;
+      rd.fail(*rd.raw("table"), "table", "no such file: " + item + " (looked for " + where + ")");
+    }
+    a.tables.push_back(*file);
   }
   if (!a.tables.empty()) a.table = a.tables.front();
   a.model = rd.choice<std::string>("model", a.model, {{"fit", "fit"}, {"spline", "spline"}});
