@@ -11,6 +11,10 @@ endforeach()
 add_test(NAME scenarios.template COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/template_scenario.sh)
 set_tests_properties(scenarios.template PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 120)
 
+# The console summary says what the integrator did (docs/tools.md).
+add_test(NAME console.summary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/console_summary.sh)
+set_tests_properties(console.summary PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 120)
+
 # Every tool answers --help and --version (docs/tools.md).
 add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)
 set_tests_properties(tools.help_version PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/flight/run.h"
 #include "sim/model/reference_frames.h"
 
 namespace marsim {
@@ -15,20 +16,79 @@ void print_point(const char* label, const PhaseEnd<double>& p, const FlightSetup
               to_string(p.reason));
 }
 
+// RK4 and Euler step at a fixed size; the others control their error.
+bool is_fixed_step(const std::string& method) { return method == "rk4" || method == "euler"; }
+
+// The dry mass of the stages separated before burn-out [kg]: every stage
+// that burnt but the last.
+double dropped_dry_kg(const FlightSetup& s, const FlightResult<double>& f) {
+  double kg = 0.0;
+  for (size_t i = 0; i + 1 < f.stages.size() && i < s.scenario.stages.size(); ++i) kg += s.scenario.stages[i].dry_kg;
+  return kg;
+}
+
+// A fixed step is coarse for the flight when halving it moves the coast's
+// end by more than 0.1% of the climb (end altitude over the launch
+// altitude, at least 10 m). Checked by flying once more at half the step;
+// the fixed-angle flight only (a guided one has its guidance outside this
+// library: the check is left to the user).
+void check_fixed_step(const FlightSetup& s, const RunResult& r) {
+  const double h_s = s.scenario.integrator.fixed_step_s;
+  if (s.scenario.guidance.mode != GuidanceMode::kFixed) {
+    std::printf("  notice: %s steps at a fixed %g s; not checked for a guided flight: compare a run with "
+                "--set integrator.fixed_step_s=%g\n", r.method.c_str(), h_s, h_s / 2);
+    return;
+  }
+  FlightSetup half = s;
+  half.scenario.integrator.fixed_step_s = h_s / 2;
+  const RunResult rh = run_flight(half);
+  const auto alt_km = [&](const PhaseEnd<double>& p) {
+    return derive(p.t, p.x, s.scenario.planet, s.model.atmosphere).altitude_km;
+  };
+  const double at_h = alt_km(r.flight.coast_end), at_half = alt_km(rh.flight.coast_end);
+  const double bound_km = std::max(1e-3 * std::abs(at_half - s.scenario.launch.altitude_km), 0.01);
+  if (!(std::abs(at_h - at_half) <= bound_km))
+    std::printf("  warning: %s's fixed step %g s is coarse for this flight: at %g s the coast ends at "
+                "h = %.3f km, not %.3f km (halving the step must move it by less than %.3f km, 0.1%% of "
+                "the climb); set a smaller [integrator] fixed_step_s, or an adaptive method\n",
+                r.method.c_str(), h_s, h_s / 2, at_half, at_h, bound_km);
+}
+
+// One column stands for the atmosphere everywhere: every position is
+// "clamped" to it, as expected. Said once, here.
+void note_one_column(const FlightSetup& s) {
+  if (!s.grid || s.grid->latitudes().size() != 1 || s.grid->longitudes().size() != 1) return;
+  std::printf("  notice: the atmosphere table is one column (lat %.4f, lon %.4f); it stands for the "
+              "atmosphere everywhere, so every position is clamped to it\n",
+              s.grid->latitudes()[0], s.grid->longitudes()[0]);
+}
+
 }  // namespace
 
 void print_summary(const FlightSetup& s, const RunResult& r) {
   const auto& f = r.flight;
-  std::printf("%s: %s, tolerance %g\n", s.scenario.name.c_str(), r.method.c_str(), r.tolerance);
+  const bool fixed = is_fixed_step(r.method);
+  if (fixed)
+    std::printf("%s: %s, fixed step %g s\n", s.scenario.name.c_str(), r.method.c_str(),
+                s.scenario.integrator.fixed_step_s);
+  else
+    std::printf("%s: %s, tolerance %g\n", s.scenario.name.c_str(), r.method.c_str(), r.tolerance);
   print_point("burn-out", f.burnout, s);
   print_point(s.scenario.coast.until == CoastUntil::kApoapsis ? "apoapsis" : "coast end",
               f.coast_end, s);
-  std::printf("  ascent propellant %.4f kg; circularisation dV %.4f m/s (plane change %.4f deg), "
-              "propellant %.4f kg\n",
-              s.scenario.vehicle.mass_kg - f.burnout.x[6], f.circularisation.dv_m_s,
-              f.circularisation.plane_change_deg, f.circularisation.propellant_kg);
+  // Propellant: the mass lost to burn-out less the dry mass dropped at staging.
+  const double dropped_kg = dropped_dry_kg(s, f);
+  std::printf("  ascent propellant %.4f kg", s.scenario.vehicle.mass_kg - f.burnout.x[6] - dropped_kg);
+  if (dropped_kg > 0) std::printf(" (stage dry mass dropped: %.4f kg)", dropped_kg);
+  // No gravity, no orbit: nothing to circularise.
+  if (s.scenario.planet.mu_m3_s2 > 0)
+    std::printf("; circularisation dV %.4f m/s (plane change %.4f deg), propellant %.4f kg",
+                f.circularisation.dv_m_s, f.circularisation.plane_change_deg, f.circularisation.propellant_kg);
+  std::printf("\n");
   std::printf("  steps %ld, rejected %ld, rhs evaluations %ld, event-ended steps %ld, wall %.6f s\n",
               f.stats.steps, f.stats.rejected, f.stats.rhs_evals, f.stats.event_steps, r.wall_s);
+  note_one_column(s);
+  if (fixed) check_fixed_step(s, r);
 }
 
 void print_compare(const RunResult& a, const RunResult& b) {
