@@ -10,6 +10,11 @@ add_library(marsim_sim INTERFACE)
 target_link_libraries(marsim_sim INTERFACE marsim_flight marsim_guidance marsim_workshop)
 set_target_properties(marsim_sim PROPERTIES EXPORT_NAME sim)
 add_library(marsim::sim ALIAS marsim_sim)
+# A sanitized build's libraries need the sanitizers in whatever links them.
+if(MARSIM_SANITIZE)
+  target_compile_options(marsim_sim INTERFACE ${marsim_sanitize_flags})
+  target_link_options(marsim_sim INTERFACE ${marsim_sanitize_flags})
+endif()
 install(TARGETS marsim_sim EXPORT marsimTargets)
 
 set(marsim_tools marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log)
@@ -37,6 +42,7 @@ install(FILES ${CMAKE_BINARY_DIR}/marsimConfig.cmake ${CMAKE_BINARY_DIR}/marsimC
 # The consumer test: a project outside the tree builds against an install.
 if(MARSIM_BUILD_TESTS)
   add_test(NAME install.consumer COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_consumer.sh)
+  # cmake --install writes the build's install_manifest.txt: one install at a time.
   set_tests_properties(install.consumer PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
-                       TIMEOUT 300 LABELS system)
+                       TIMEOUT 300 LABELS system RESOURCE_LOCK marsim_install)
 endif()

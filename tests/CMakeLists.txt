@@ -17,7 +17,8 @@ set_tests_properties(console.summary PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_B
 
 # Every tool answers --help and --version (docs/tools.md).
 add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)
-set_tests_properties(tools.help_version PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)
+set_tests_properties(tools.help_version PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
+                     RESOURCE_LOCK marsim_install)
 
 add_executable(marsim-inject inject.cc)
 target_link_libraries(marsim-inject PRIVATE marsim_lockstep marsim_version)
