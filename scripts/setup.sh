@@ -12,7 +12,7 @@ packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
 # Python log reader (python/marsim_log.py); the live view's browser test (Chromium).
 packages+=(python3-numpy chromium)
 # The Java message types and lcm-spy (java/, scripts/spy.sh).
-packages+=(liblcm-java default-jdk-headless)
+packages+=(liblcm-java libjchart2d-java default-jdk-headless)
 command -v npm >/dev/null || packages+=(npm)  # three.js for the live view (below)
 missing=()
 for p in "${packages[@]}"; do

@@ -16,8 +16,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 lcm_jar="${MARSIM_LCM_JAR:-/usr/share/java/lcm.jar}"
+chart_jar="${MARSIM_JCHART2D_JAR:-/usr/share/java/jchart2d.jar}"  # the spy's plots
 types_jar="$build/java/marsim_types.jar"
 [ -f "$lcm_jar" ] || { echo "spy.sh: no $lcm_jar (apt-get install liblcm-java)" >&2; exit 2; }
+[ -f "$chart_jar" ] || { echo "spy.sh: no $chart_jar (apt-get install libjchart2d-java)" >&2; exit 2; }
 [ -f "$types_jar" ] || { echo "spy.sh: no $types_jar: build with a JDK and liblcm-java (scripts/setup.sh)" >&2; exit 2; }
 command -v java >/dev/null || { echo "spy.sh: no java (apt-get install default-jdk-headless)" >&2; exit 2; }
-exec java -cp "$lcm_jar:$types_jar" lcm.spy.Spy ${url:+--lcm-url="$url"}
+exec java -Djava.net.preferIPv4Stack=true -Xmx128m -cp "$lcm_jar:$chart_jar:$types_jar" lcm.spy.Spy ${url:+--lcm-url="$url"}

@@ -3,7 +3,8 @@
 # lcm-spy) decode a real run's log: LCM's Java log reader and every event
 # decoded by fingerprint, as lcm-spy does, and encoded back to the same bytes;
 # every marsim type a run publishes is in the log; the summary's typed fields
-# say what summary.json says.
+# say what summary.json says; and lcm-spy itself, started as scripts/spy.sh
+# starts it (headless, so it stops at its window), finds every marsim type.
 source "$(dirname "$0")/lib.sh"
 java="${JAVA:-java}"
 cp="${MARSIM_LCM_JAR:-/usr/share/java/lcm.jar}:${MARSIM_TYPES_JAR:-$build/java/marsim_types.jar}:${MARSIM_JAVA_TEST_DIR:-$build/java/test}"
@@ -28,4 +29,9 @@ bad += [("burnout_ended_by", got.get("burnout_ended_by"), s["burnout"]["ended_by
 print("\n".join("%s: java %s, summary.json %r" % b for b in bad), file=sys.stderr)
 sys.exit(1 if bad else 0)
 PY
+n_types="$(ls "$here"/lcmtypes/*.lcm | wc -l)"
+chart="${MARSIM_JCHART2D_JAR:-/usr/share/java/jchart2d.jar}"
+spy_cp="${MARSIM_LCM_JAR:-/usr/share/java/lcm.jar}:$chart:${MARSIM_TYPES_JAR:-$build/java/marsim_types.jar}"
+timeout 30 "$java" -Djava.awt.headless=true -cp "$spy_cp" lcm.spy.Spy > "$tmp/spy.txt" 2>&1 || true
+grep -q "^Found $n_types LCM types" "$tmp/spy.txt" || { head -20 "$tmp/spy.txt"; fail "lcm-spy did not find the $n_types marsim types"; }
 pass
