@@ -5,15 +5,16 @@
 find_package(Java 11 COMPONENTS Development QUIET)
 find_file(MARSIM_LCM_JAR lcm.jar PATHS /usr/share/java /usr/local/share/java
           DOC "liblcm-java's lcm.jar (Debian: liblcm-java)")
-if(Java_FOUND AND MARSIM_LCM_JAR)
-  set(marsim_java_default ON)
-else()
-  set(marsim_java_default OFF)
-endif()
-option(MARSIM_BUILD_JAVA "Build the Java message types jar (needs a JDK and liblcm-java)"
-       ${marsim_java_default})
-if(NOT MARSIM_BUILD_JAVA)
-  message(STATUS "marsim: no Java types jar (JDK: ${Java_FOUND}, lcm.jar: ${MARSIM_LCM_JAR})")
+# AUTO (the default) decides at every configure, so a JDK installed after
+# the first configure is picked up; ON insists, OFF never builds it.
+set(MARSIM_BUILD_JAVA AUTO CACHE STRING "Build the Java message types jar: AUTO (when a JDK and liblcm-java are found), ON, OFF")
+set_property(CACHE MARSIM_BUILD_JAVA PROPERTY STRINGS AUTO ON OFF)
+if(MARSIM_BUILD_JAVA STREQUAL "AUTO")
+  if(NOT Java_FOUND OR NOT MARSIM_LCM_JAR)
+    message(STATUS "marsim: no Java types jar (JDK: ${Java_FOUND}, lcm.jar: ${MARSIM_LCM_JAR})")
+    return()
+  endif()
+elseif(NOT MARSIM_BUILD_JAVA)
   return()
 endif()
 if(NOT Java_FOUND OR NOT MARSIM_LCM_JAR)
