@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "marsim/version.h"
 #include "sim/lcm/command_codec.h"
 #include "lockstep/node.h"
 #include "lockstep/process_options.h"
@@ -21,10 +22,12 @@ namespace po = boost::program_options;
 using namespace marsim;
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-guidance")) return 0;
   lockstep::ProcessOptions o;
   o.seed = 2;
   po::options_description extra("guidance");
-  extra.add_options()("replay", "answer replayed ticks on MARSIM_COMMAND_REPLAY, take any run id");
+  extra.add_options()("version", "print the version")(
+      "replay", "answer replayed ticks on MARSIM_COMMAND_REPLAY, take any run id");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-guidance", extra, true, o); rc >= 0) return rc;
   Scenario sc;
   try {
@@ -64,7 +67,7 @@ int main(int argc, char** argv) {
       node.subscribe<frame_tick_t>(lockstep::kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
         last = lockstep::now_s();
         if (t.frame >= 0) answer(t, true);
-        if (t.final) done = true;
+        if (t.is_final) done = true;
       }, false);
       while (!done && lockstep::now_s() - last < timeout) node.wait_until(lockstep::now_s() + 0.1, [&] { return done; });
       return done ? 0 : 3;

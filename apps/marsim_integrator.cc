@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "marsim/version.h"
 #include "atmosphere/lcm/atmosphere_codec.h"
 #include "lockstep/clock.h"
 #include "lockstep/process_options.h"
@@ -51,12 +52,13 @@ class Flight : public lockstep::ClockWork {
     for (const auto& s : steps) telemetry->push_back(net::to_message(s));
     for (const auto& e : evs) events->push_back(net::to_message(e));
   }
-  std::string summary_json() const override {
+  run_summary_t summary() const override {
     std::ostringstream js;
     SummaryOptions so;
     so.wall_time = wall_time_;
-    write_summary_json(js, sequencer_.setup(), sequencer_.result(), so);
-    return js.str();
+    const RunResult run = sequencer_.result();
+    write_summary_json(js, sequencer_.setup(), run, so);
+    return net::to_message(sequencer_.setup(), run, js.str());
   }
   long steps() const { return sequencer_.result().flight.stats.steps; }
   RunResult result() const { return sequencer_.result(); }
@@ -72,11 +74,13 @@ class Flight : public lockstep::ClockWork {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-integrator")) return 0;
   lockstep::ProcessOptions o;
   lockstep::ClockOptions clock;
   double resend_ms = 20.0;
   po::options_description extra("integrator");
-  extra.add_options()("period", po::value(&clock.period_s), "frame period [s] (the guidance period)")(
+  extra.add_options()("version", "print the version")(
+      "period", po::value(&clock.period_s), "frame period [s] (the guidance period)")(
       "rate", po::value(&clock.rate), "pace frames at this multiple of real time (0: as fast as possible)")(
       "resend-ms", po::value(&resend_ms), "resend an unanswered tick after this long [ms]")(
       "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)");

@@ -19,6 +19,7 @@
 #include <map>
 #include <vector>
 
+#include "marsim/version.h"
 #include "lockstep/node.h"
 #include "logger/frame_log.h"
 #include "lockstep/participant.h"
@@ -45,11 +46,13 @@ const char* phase_name(int p) { return p == 0 ? "burn" : p == 1 ? "coast" : "end
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-logger")) return 0;
   lockstep::ProcessOptions o;
   o.seed = 4;
   std::string out_dir = ".";
   po::options_description extra("logger");
-  extra.add_options()("out", po::value(&out_dir), "output folder");
+  extra.add_options()("version", "print the version")(
+      "out", po::value(&out_dir), "output folder");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-logger", extra, false, o); rc >= 0) return rc;
   const std::int64_t run_id = o.run_id;
   try {
@@ -70,7 +73,7 @@ int main(int argc, char** argv) {
                  "frame,t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,mass_kg,altitude_km,latitude_deg,"
                  "longitude_deg,ground_speed_m_s,inertial_speed_m_s,flight_path_deg,heading_deg,"
                  "mach,dynamic_pressure_Pa,phase\n");
-    std::string summary;
+    run_summary_t summary{};  // the clock's, typed fields and JSON text
     bool summary_written = false;
 
     // The log holds each message as it was sent: with a key, its MAC after
@@ -106,14 +109,13 @@ int main(int argc, char** argv) {
     };
     auto finish = [&](std::int64_t final_frame) {
       if (summary_written) return;
-      run_summary_t m;
+      run_summary_t m = summary;
       m.run_id = run_id;
-      m.summary_json = summary;
       frames.finish(final_frame, m);
       std::fflush(log.getFilePtr());
       std::fclose(csv);
       csv = nullptr;
-      std::ofstream(out_dir + "/summary.json") << summary;
+      std::ofstream(out_dir + "/summary.json") << summary.summary_json;
       summary_written = true;
     };
 
@@ -138,7 +140,7 @@ int main(int argc, char** argv) {
     node.subscribe<run_summary_t>(lockstep::kSummary, [&](const run_summary_t& s, const lcm::ReceiveBuffer&) {
       // The clock sends it just before every final tick until we answer;
       // one that came before (not the run's) is forgotten at each tick.
-      summary = s.summary_json;
+      summary = s;
     });
     lockstep::ParticipantOptions popt;
     popt.timeout_s = o.timeout_s;
@@ -146,14 +148,14 @@ int main(int argc, char** argv) {
         node, popt,
         [&](const frame_tick_t& t, bool) {
           taken(frames.add_tick(t));
-          if (!t.final && final_frame < 0) summary.clear();
+          if (!t.is_final && final_frame < 0) summary = run_summary_t{};
           flush_ready();
-          if (t.final) final_frame = t.frame;
+          if (t.is_final) final_frame = t.frame;
           // Acknowledge frame k once frame k-1 is written.
-          if (!t.final && frames.written() >= t.frame - 1) lockstep::send_ack(node, t.frame);
+          if (!t.is_final && frames.written() >= t.frame - 1) lockstep::send_ack(node, t.frame);
         },
         [&]() {
-          if (final_frame < 0 || frames.written() < final_frame - 1 || summary.empty()) return false;
+          if (final_frame < 0 || frames.written() < final_frame - 1 || summary.summary_json.empty()) return false;
           finish(final_frame);
           return true;
         });

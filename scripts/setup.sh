@@ -3,6 +3,7 @@
 # Usage: scripts/setup.sh [BUILD_DIR [CMAKE OPTIONS...]]   (default: build)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 build="${1:-$here/build}"
 
 packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
@@ -10,6 +11,8 @@ packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
           util-linux nlohmann-json3-dev libsodium-dev)
 # Python log reader (python/marsim_log.py); the live view's browser test (Chromium).
 packages+=(python3-numpy python3-jsonschema chromium)
+# The Java message types and lcm-spy (java/, scripts/spy.sh).
+packages+=(liblcm-java libjchart2d-java default-jdk-headless)
 command -v npm >/dev/null || packages+=(npm)  # three.js for the live view (below)
 missing=()
 for p in "${packages[@]}"; do

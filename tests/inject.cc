@@ -31,6 +31,7 @@
 #include <thread>
 #include <vector>
 
+#include "marsim/version.h"
 #include "lockstep/node.h"
 #include "marsim/abort_t.hpp"
 #include "marsim/atmosphere_query_t.hpp"
@@ -119,7 +120,7 @@ int far_ticks(lcm::LCM& lcm, std::int64_t run_id) {
                                                        : -2 - i;
     t.state.frame = t.frame;
     t.t_s = static_cast<double>(t.frame) * t.period_s;
-    t.final = i % 10 == 0;
+    t.is_final = i % 10 == 0;
     t.prev_telemetry_count = 1000 + i;
     send(lcm, marsim::lockstep::kTick, t);
     ++sent;
@@ -188,7 +189,7 @@ int engine_off(lcm::LCM& lcm, std::int64_t run_id, int n) {
   Follower f(lcm, run_id);
   int sent = 0;
   auto forge = [&](std::int64_t frame) {
-    if (sent >= n || !f.have_tick || f.tick.final) return;
+    if (sent >= n || !f.have_tick || f.tick.is_final) return;
     marsim::guidance_command_t c{};
     c.run_id = run_id;
     c.frame = frame;
@@ -208,7 +209,7 @@ int engine_off(lcm::LCM& lcm, std::int64_t run_id, int n) {
     if (t.frame >= 0) forge(t.frame);
   };
   // An unkeyed run may end (the engine off, the vehicle falls) before all n.
-  f.run_until([&] { return sent >= n || (f.have_tick && f.tick.final); }, kWaitForRunS);
+  f.run_until([&] { return sent >= n || (f.have_tick && f.tick.is_final); }, kWaitForRunS);
   std::printf("marsim-inject: %d forged engine-off commands sent%s\n", sent,
               sent < n ? " (the run ended first)" : "");
   return sent > 0 ? 0 : 1;
@@ -217,6 +218,14 @@ int engine_off(lcm::LCM& lcm, std::int64_t run_id, int n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (marsim::answer_version(argc, argv, "marsim-inject")) return 0;
+  if (marsim::answer_help(argc, argv,
+                          "usage: marsim-inject SECONDS [--lcm-url URL]\n"
+                          "       marsim-inject far-ticks RUN_ID [--lcm-url URL]\n"
+                          "       marsim-inject each-kind RUN_ID [--lcm-url URL]\n"
+                          "       marsim-inject engine-off RUN_ID [N] [--lcm-url URL]\n"
+                          "  a hostile process on a run's bus (see the comment at the top of tests/inject.cc)\n"))
+    return 0;
   std::vector<std::string> pos;
   std::string url;
   for (int i = 1; i < argc; ++i) {

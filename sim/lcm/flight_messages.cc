@@ -1,5 +1,8 @@
 #include "sim/lcm/flight_messages.h"
 
+#include <cmath>
+
+#include "sim/flight/summary.h"
 #include "sim/model/reference_frames.h"
 
 namespace marsim::net {
@@ -52,6 +55,34 @@ event_t to_message(const FlightEvent& e) {
   m.detail = e.detail;
   put_r_v(e.x, m.r_I, m.v_I);
   m.mass_kg = e.x[6];
+  return m;
+}
+
+run_summary_t to_message(const FlightSetup& s, const RunResult& run, const std::string& summary_json) {
+  const auto& f = run.flight;
+  const Derived b = derive(f.burnout.t, f.burnout.x, s.scenario.planet, s.model.atmosphere);
+  const Derived c = derive(f.coast_end.t, f.coast_end.x, s.scenario.planet, s.model.atmosphere);
+  const Kepler k = kepler(f.burnout.x, s.scenario.planet);
+  run_summary_t m{};
+  m.scenario = s.scenario.name;
+  m.integrator = run.method;
+  m.burnout_t_s = f.burnout.t;
+  m.burnout_altitude_km = b.altitude_km;
+  m.burnout_flight_path_deg = b.flight_path_deg;
+  m.burnout_inertial_speed_m_s = b.inertial_speed_m_s;
+  m.burnout_mass_kg = f.burnout.x[6];
+  m.burnout_ended_by = to_string(f.burnout.reason);
+  m.coast_end_t_s = f.coast_end.t;
+  m.coast_end_altitude_km = c.altitude_km;
+  m.coast_ended_by = to_string(f.ended_by);
+  m.planned = planned(s.scenario.coast, f.ended_by);
+  m.apoapsis_km = k.apoapsis_alt_km;
+  m.periapsis_km = k.periapsis_alt_km;
+  m.ascent_propellant_kg = ascent_propellant_kg(s, f);
+  m.circularisation_dv_m_s = f.circularised ? f.circularisation.dv_m_s : std::nan("");
+  m.circularisation_propellant_kg = f.circularised ? f.circularisation.propellant_kg : std::nan("");
+  m.steps = f.stats.steps;
+  m.summary_json = summary_json;
   return m;
 }
 
