@@ -110,8 +110,7 @@ int main(int argc, char** argv) {
                  flight.steps(), node.ignored_report().c_str());
     const RunResult r = flight.result();
     if (!planned(setup.scenario.coast, r.flight.ended_by)) {
-      std::fprintf(stderr, "marsim-integrator: the flight ended by %s, not as the scenario plans%s%s
-",
+      std::fprintf(stderr, "marsim-integrator: the flight ended by %s, not as the scenario plans%s%s\n",
                    to_string(r.flight.ended_by), r.flight.end_detail.empty() ? "" : ": ", r.flight.end_detail.c_str());
       return exit_code::kOffPlan;
     }
