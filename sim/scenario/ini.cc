@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -16,7 +17,64 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// Why `line` is not text a scenario may hold, or "": a control byte (a tab
+// aside, and a CR ending the line), or bytes that are not UTF-8.
+std::string bad_bytes(const std::string& line) {
+  auto at = [&](size_t i, const char* what) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%s 0x%02x at column %zu", what, static_cast<unsigned char>(line[i]), i + 1);
+    return std::string(b);
+  };
+  const size_t n = line.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = static_cast<unsigned char>(line[i]);
+    if (c < 0x80) {
+      const bool final_cr = c == '\r' && i + 1 == n;
+      if ((c < 0x20 && c != '\t' && !final_cr) || c == 0x7f)
+        return at(i, c == 0 ? "a NUL byte" : "a control byte") + " (a scenario is plain text)";
+      ++i;
+      continue;
+    }
+    // UTF-8: the lead byte says how many continuation bytes follow, and
+    // the first of them has a narrower range for E0, ED, F0 and F4
+    // (no overlong forms, no surrogates, nothing above U+10FFFF).
+    size_t more = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) more = 1;
+    else if (c >= 0xE0 && c <= 0xEF) { more = 2; if (c == 0xE0) lo = 0xA0; if (c == 0xED) hi = 0x9F; }
+    else if (c >= 0xF0 && c <= 0xF4) { more = 3; if (c == 0xF0) lo = 0x90; if (c == 0xF4) hi = 0x8F; }
+    else return at(i, "a byte") + " that is not UTF-8";
+    for (size_t k = 1; k <= more; ++k) {
+      const unsigned char d = i + k < n ? static_cast<unsigned char>(line[i + k]) : 0;
+      if (d < (k == 1 ? lo : 0x80) || d > (k == 1 ? hi : 0xBF)) return at(i, "a byte") + " that is not UTF-8";
+    }
+    i += more + 1;
+  }
+  return "";
+}
+
+// Section and key names: letters, digits and _, at most 64 of them.
+bool is_name(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  for (unsigned char c : s)
+    if (!std::isalnum(c) && c != '_') return false;
+  return true;
+}
+
 }  // namespace
+
+std::string excerpt(const std::string& text) {
+  constexpr size_t kMax = 80;
+  size_t n = std::min(kMax, text.size());
+  if (n < text.size())  // not inside a UTF-8 character
+    while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  std::string out = text.substr(0, n);
+  for (char& c : out)  // a control byte never reaches the terminal
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return n < text.size() ? out + "..." : out;
+}
+
+std::string in_quotes(const std::string& text) { return "'" + excerpt(text) + "'"; }
 
 Ini Ini::parse_file(const std::string& path) {
   std::ifstream in(path);
@@ -35,25 +93,29 @@ Ini Ini::parse_string(const std::string& text, const std::string& name) {
   while (std::getline(ss, line)) {
     ++lineno;
     const std::string where = name + ":" + std::to_string(lineno);
+    if (const std::string why = bad_bytes(line); !why.empty()) throw ConfigError(where + ": " + why);
     // Comments: '#' or ';' to the end of the line.
     const auto hash = line.find_first_of("#;");
     std::string s = trim(hash == std::string::npos ? line : line.substr(0, hash));
     if (s.empty()) continue;
     if (s.front() == '[') {
-      if (s.back() != ']') throw ConfigError(where + ": malformed section header '" + s + "'");
+      if (s.back() != ']') throw ConfigError(where + ": malformed section header " + in_quotes(s));
       section = trim(s.substr(1, s.size() - 2));
       if (section.empty()) throw ConfigError(where + ": empty section name");
+      if (!is_name(section))
+        throw ConfigError(where + ": section name " + in_quotes(section) + " is not a name (letters, digits and _, at most 64)");
       ini.data_[section];
       ini.section_origin_.emplace(section, where);
       continue;
     }
     const auto eq = s.find('=');
     if (eq == std::string::npos)
-      throw ConfigError(where + ": expected 'key = value', found '" + s + "'");
+      throw ConfigError(where + ": expected 'key = value', found " + in_quotes(s));
     if (section.empty()) throw ConfigError(where + ": key outside any [section]");
     const std::string key = trim(s.substr(0, eq));
     const std::string value = trim(s.substr(eq + 1));
     if (key.empty()) throw ConfigError(where + ": empty key");
+    if (!is_name(key)) throw ConfigError(where + ": [" + section + "] key " + in_quotes(key) + " is not a name (letters, digits and _, at most 64)");
     auto& sec = ini.data_[section];
     if (sec.count(key))
       throw ConfigError(where + ": [" + section + "] " + key + ": duplicate key (first at " +
@@ -64,17 +126,19 @@ Ini Ini::parse_string(const std::string& text, const std::string& name) {
 }
 
 void Ini::set(const std::string& assignment) {
+  const std::string origin = "--set " + excerpt(assignment);
+  if (const std::string why = bad_bytes(assignment); !why.empty()) throw ConfigError(origin + ": " + why);
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-    throw ConfigError("--set " + assignment + ": expected section.key=value");
+    throw ConfigError(origin + ": expected section.key=value");
   const std::string section = trim(assignment.substr(0, dot));
   const std::string key = trim(assignment.substr(dot + 1, eq - dot - 1));
   const std::string value = trim(assignment.substr(eq + 1));
-  if (section.empty() || key.empty())
-    throw ConfigError("--set " + assignment + ": expected section.key=value");
-  data_[section][key] = IniValue{value, "--set " + assignment, false};
-  section_origin_.emplace(section, "--set " + assignment);
+  if (!is_name(section) || !is_name(key))
+    throw ConfigError(origin + ": expected section.key=value (names of letters, digits and _, at most 64)");
+  data_[section][key] = IniValue{value, origin, false};
+  section_origin_.emplace(section, origin);
 }
 
 bool Ini::has(const std::string& section, const std::string& key) const {

@@ -14,6 +14,13 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Text from the input as an error message shows it: at most ~80 bytes
+// (cut at a character boundary, "..." added), so a huge line is not echoed
+// back whole.
+std::string excerpt(const std::string& text);
+// The same in single quotes: 'text'.
+std::string in_quotes(const std::string& text);
+
 struct IniValue {
   std::string text;
   std::string origin;  // "file:line" or "--set"
@@ -22,7 +29,9 @@ struct IniValue {
 
 class Ini {
  public:
-  // Throws ConfigError for a malformed line or a duplicate key.
+  // Throws ConfigError for a malformed line, a duplicate key, a control
+  // byte (NUL included; a tab and a line's final CR are fine), text that
+  // is not UTF-8, and a section or key name that is not letters, digits and _.
   static Ini parse_file(const std::string& path);
   static Ini parse_string(const std::string& text, const std::string& name);
 

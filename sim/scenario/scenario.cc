@@ -1,21 +1,31 @@
 #include "sim/scenario/scenario.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
+#include "sim/model/constants.h"
 #include "sim/scenario/section_reader.h"
 
 namespace marsim {
 namespace {
 
-constexpr double kInf = HUGE_VAL;
+// A number as messages show it ("%g").
+std::string g(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
 
 Planet read_planet(Ini& ini) {
   SectionReader rd(ini, "planet");
   Planet p;
-  p.mu_m3_s2 = rd.number("mu_m3_s2", p.mu_m3_s2, {0, kInf, false, "must be >= 0 (0: no gravity)"});
-  p.radius_m = rd.number("radius_m", p.radius_m, {0, kInf, true});
+  // Bounds: the Sun's mu is 1.3e20 m^3/s^2 and its radius 7e8 m.
+  p.mu_m3_s2 = rd.number("mu_m3_s2", p.mu_m3_s2, {0, 1e21, false, "must be in [0, 1e21] (0: no gravity)"});
+  p.radius_m = rd.number("radius_m", p.radius_m, {1e3, 1e9});
   p.omega_rad_s = rd.number("omega_rad_s", p.omega_rad_s, {-1e-2, 1e-2});
   return p;
 }
@@ -25,7 +35,7 @@ std::vector<double> stage_masses(SectionReader& rd, const std::string& key) {
   std::vector<double> out;
   for (const std::string& item : rd.list(key)) {
     const double x = rd.parse_number(*rd.raw(key), key, &item);
-    if (!(x > 0)) rd.fail(*rd.raw(key), key, "every stage's mass must be > 0");
+    if (!(x > 0 && x <= 1e10)) rd.fail(*rd.raw(key), key, "every stage's mass must be > 0 and at most 1e10");
     out.push_back(x);
   }
   return out;
@@ -34,8 +44,10 @@ std::vector<double> stage_masses(SectionReader& rd, const std::string& key) {
 void read_vehicle(Ini& ini, Scenario& sc) {
   SectionReader rd(ini, "vehicle");
   auto& veh = sc.vehicle;
-  veh.thrust_N = rd.required("thrust_N", {0, kInf, true, "must be > 0"});
-  veh.isp_s = rd.required("isp_s", {0, kInf, true, "must be > 0"});
+  // Bounds far beyond any engine (the F-1 gave 6.8e6 N; ion engines
+  // reach 1e4 s), so that no product of them overflows.
+  veh.thrust_N = rd.required("thrust_N", {0, 1e10, true, "must be > 0 and at most 1e10"});
+  veh.isp_s = rd.required("isp_s", {0, 1e5, true, "must be > 0 and at most 1e5"});
   const auto stage_prop = stage_masses(rd, "stage_propellant_kg"), stage_dry = stage_masses(rd, "stage_dry_kg");
   if (stage_prop.size() != stage_dry.size()) rd.bad("stage_dry_kg", "must list as many stages as stage_propellant_kg");
   double stacked = 0;
@@ -46,13 +58,13 @@ void read_vehicle(Ini& ini, Scenario& sc) {
   if (!sc.stages.empty() && !rd.has("mass_kg")) {
     veh.mass_kg = stacked;
   } else {
-    veh.mass_kg = rd.required("mass_kg", {0, kInf, true, "must be > 0"});
+    veh.mass_kg = rd.required("mass_kg", {0, 1e10, true, "must be > 0 and at most 1e10"});
     if (!sc.stages.empty() && std::abs(veh.mass_kg - stacked) > 1e-9 * stacked)
       rd.bad("mass_kg", "is not the sum of the stages' masses (" + std::to_string(stacked) + " kg)");
   }
   veh.dry_mass_kg = rd.number("dry_mass_kg", sc.stages.empty() ? 0.0 : sc.stages.back().dry_kg);
   if (veh.dry_mass_kg < 0 || veh.dry_mass_kg >= veh.mass_kg) rd.bad("dry_mass_kg", "must be >= 0 and below mass_kg");
-  veh.reference_area_m2 = rd.number("reference_area_m2", veh.reference_area_m2, {0, kInf, false, "must be >= 0"});
+  veh.reference_area_m2 = rd.number("reference_area_m2", veh.reference_area_m2, {0, 1e4, false, "must be in [0, 1e4]"});
   veh.drag = rd.flag("drag", true);
 }
 
@@ -95,6 +107,9 @@ CoastSpec read_coast(Ini& ini) {
     } else if (eq != std::string::npos && (kind == "altitude_km" || kind == "time_s" || kind == "duration_s")) {
       const double x = rd.parse_number(*v, "until", &value);
       if (kind == "altitude_km") {
+        // The launch altitude's range: a stop no flight reaches is refused,
+        // not turned silently into the time limit.
+        if (!(x >= -20 && x <= 1e5)) rd.fail(*v, "until", "altitude_km must be in [-20, 1e5] km");
         c.until = CoastUntil::kAltitude;
         c.altitude_km = x;
       } else if (!(x > 0)) {
@@ -107,10 +122,15 @@ CoastSpec read_coast(Ini& ini) {
         c.duration_s = x;
       }
     } else {
-      rd.fail(*v, "until", "'" + u + "' is not one of apoapsis, altitude_km=<km>, time_s=<s>, duration_s=<s>");
+      rd.fail(*v, "until", in_quotes(u) + " is not one of apoapsis, altitude_km=<km>, time_s=<s>, duration_s=<s>");
     }
   }
   c.max_time_s = rd.number("max_time_s", c.max_time_s, {0, 1e9, true});
+  // A coast end after the give-up time is never reached.
+  const double end_s = c.until == CoastUntil::kTime ? c.time_s : c.until == CoastUntil::kDuration ? c.duration_s : 0;
+  if (end_s >= c.max_time_s)
+    rd.fail(*rd.raw("until"), "until", "ends at or after max_time_s (" + g(c.max_time_s) +
+                                           " s), where the coast gives up: raise max_time_s");
   return c;
 }
 
@@ -170,19 +190,31 @@ AtmosphereSpec read_atmosphere(Ini& ini, const std::string& scenario_path) {
   return a;
 }
 
-// profile = t_s angle angle; t_s angle angle; ... [s, deg, deg]
-std::vector<ProfilePoint> read_profile(SectionReader& rd) {
+// profile = t_s angle angle; t_s angle angle; ... [s, deg, deg], the
+// angles in the ranges of [burn]: eps_deg, psi_deg (gimbal) or pitch_deg,
+// azimuth_deg (attitude).
+std::vector<ProfilePoint> read_profile(SectionReader& rd, ThrustMode mode) {
   IniValue& v = rd.raw_required("profile");
+  const bool gimbal = mode == ThrustMode::kGimbal;
+  const char* names[] = {"t_s", gimbal ? "eps_deg" : "pitch_deg", gimbal ? "psi_deg" : "azimuth_deg"};
+  const double lo[] = {0, -90, gimbal ? -180.0 : -360.0}, hi[] = {1e6, 90, gimbal ? 180.0 : 360.0};
   std::vector<ProfilePoint> out;
   std::stringstream items(v.text);
   std::string item;
   while (std::getline(items, item, ';')) {
     if (item.find_first_not_of(" \t") == std::string::npos) continue;
     std::istringstream is(item);
-    ProfilePoint p{};
-    std::string extra;
-    if (!(is >> p.t_s >> p.elevation_deg >> p.azimuth_deg) || (is >> extra))
-      rd.fail(v, "profile", "'" + item + "' is not 't_s elevation_deg azimuth_deg'");
+    std::string field[3], extra;
+    if (!(is >> field[0] >> field[1] >> field[2]) || (is >> extra))
+      rd.fail(v, "profile", in_quotes(item) + " is not 't_s elevation_deg azimuth_deg'");
+    double x[3];
+    for (int k = 0; k < 3; ++k) {
+      x[k] = rd.parse_number(v, "profile", &field[k]);
+      if (!(x[k] >= lo[k] && x[k] <= hi[k]))
+        rd.fail(v, "profile", "row " + in_quotes(item) + ": " + names[k] + " " + excerpt(field[k]) + " must be in [" +
+                                  g(lo[k]) + ", " + g(hi[k]) + "]");
+    }
+    const ProfilePoint p{x[0], x[1], x[2]};
     if (!out.empty() && !(p.t_s > out.back().t_s))
       rd.fail(v, "profile", "times must increase (" + std::to_string(p.t_s) + " s after " +
                                 std::to_string(out.back().t_s) + " s)");
@@ -198,9 +230,9 @@ GuidanceSpec read_guidance(Ini& ini) {
   g.mode = rd.choice("mode", g.mode,
                      {{"fixed", GuidanceMode::kFixed}, {"profile", GuidanceMode::kProfile}, {"ascent", GuidanceMode::kAscent}});
   if (g.mode == GuidanceMode::kProfile) {
-    g.profile = read_profile(rd);
     g.profile_mode = rd.choice("profile_mode", g.profile_mode,
                                {{"gimbal", ThrustMode::kGimbal}, {"attitude", ThrustMode::kAttitude}});
+    g.profile = read_profile(rd, g.profile_mode);
   }
   if (g.mode == GuidanceMode::kAscent) {
     g.target_altitude_km = rd.required("target_altitude_km", {0, 1e5, true, "must be above the surface (> 0 km)"});
@@ -229,6 +261,35 @@ ReportedFigures read_reported(Ini& ini) {
   return r;
 }
 
+// The burn asks for no more propellant than exists (docs/model.md,
+// "Validation rules"): the mass flow times duration_s, against mass_kg -
+// dry_mass_kg. With stages, or under closed-loop guidance, duration_s is an
+// upper bound and exhaustion a cut-off by design; in fixed and profile
+// guidance it is the cut-off and may not outlast the propellant by more than
+// a rounding tolerance (1e-4 relative: figures of five digits). In every mode the mass may not reach
+// zero (dry mass 0), and the thrust acceleration at burn-out stays below 1e5
+// m/s^2 (1e4 g; with stages, on the last stage's dry mass).
+void validate_propellant(Ini& ini, const Scenario& sc) {
+  SectionReader burn(ini, "burn");
+  const Vehicle& veh = sc.vehicle;
+  const double mdot = veh.mass_flow_kg_s();
+  const double needed_kg = sc.burn.duration_s * mdot;
+  const double dry_kg = sc.stages.empty() ? veh.dry_mass_kg : sc.stages.back().dry_kg;
+  const double available_kg = veh.mass_kg - dry_kg;
+  const std::string asks = "s at " + g(mdot) + " kg/s burns " + g(needed_kg) + " kg";
+  if (dry_kg <= 0 && needed_kg >= veh.mass_kg)
+    burn.bad("duration_s", asks + ", the whole vehicle's " + g(veh.mass_kg) +
+                               " kg (dry_mass_kg is 0: the mass would reach zero)");
+  const bool upper_bound = !sc.stages.empty() || sc.guidance.mode == GuidanceMode::kAscent;
+  if (!upper_bound && needed_kg > available_kg * (1 + 1e-4))
+    burn.bad("duration_s", asks + ", more than the " + g(available_kg) + " kg of propellant (mass_kg - dry_mass_kg)");
+  // With stages the lightest the vehicle gets is the last stage's dry mass.
+  const double end_kg = sc.stages.empty() ? std::max(dry_kg, veh.mass_kg - needed_kg) : dry_kg;
+  if (sc.burn.duration_s > 0 && veh.thrust_N / end_kg > 1e5)
+    SectionReader(ini, "vehicle").bad("thrust_N", "N on the " + g(end_kg) + " kg left at burn-out is " +
+                                                      g(veh.thrust_N / end_kg) + " m/s^2, above 1e5 m/s^2 (1e4 g)");
+}
+
 // What no single section can check.
 void validate(Ini& ini, const Scenario& sc) {
   // The trajectory frame of gimbal angles needs a velocity direction; an
@@ -243,8 +304,25 @@ void validate(Ini& ini, const Scenario& sc) {
                  {0, 1e5, true, "must be > 0 (the trajectory frame needs a velocity direction)"});
   if (sc.guidance.mode == GuidanceMode::kAscent && sc.guidance.target_altitude_km <= sc.launch.altitude_km)
     SectionReader(ini, "guidance").bad("target_altitude_km", "must be above the launch altitude");
-  if (sc.vehicle.drag && sc.atmosphere.enabled && sc.atmosphere.table.empty())
-    throw ConfigError(sc.path + ": [atmosphere] table: missing required key (drag is on)");
+  if (sc.launch.altitude_km * 1e3 < -0.5 * sc.planet.radius_m)
+    launch.bad("altitude_km", "is more than half the planet's radius below its surface");
+  validate_propellant(ini, sc);
+  // Closed-loop ascent flies into the target plane at once: its
+  // inclination must pass over the launch site, |cos i| <= cos(latitude)
+  // (the same test as guidance's target_plane_normal).
+  if (sc.guidance.mode == GuidanceMode::kAscent && sc.target.inclination_deg) {
+    const double b = std::cos(*sc.target.inclination_deg * kDegToRad) / std::cos(sc.launch.latitude_deg * kDegToRad);
+    if (std::abs(b) > 1.0)
+      SectionReader(ini, "target").bad("inclination_deg", "deg cannot be reached from latitude " +
+                                                            g(sc.launch.latitude_deg) + " deg (the plane must pass over the launch site: " +
+                                                            "|latitude| <= inclination <= 180 - |latitude|)");
+  }
+  if (sc.vehicle.drag && sc.atmosphere.enabled && sc.atmosphere.table.empty()) {
+    // The [atmosphere] header's line, or else the drag key's, or the file.
+    const IniValue* drag = ini.find("vehicle", "drag");
+    const std::string where = ini.has_section("atmosphere") || !drag ? ini.where("atmosphere") : drag->origin;
+    throw ConfigError(where + ": [atmosphere] table: missing required key (drag is on)");
+  }
 }
 
 }  // namespace
@@ -256,7 +334,7 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   sc.path = path;
   SectionReader head(ini, "scenario");
   if (IniValue* v = head.raw("problem"); v && v->text != "flight")
-    head.fail(*v, "problem", "'" + v->text + "' is not a flight (marsim-solo runs decay and shm)");
+    head.fail(*v, "problem", in_quotes(v->text) + " is not a flight (marsim-solo runs decay and shm)");
   for (const std::string s : {"vehicle", "launch", "burn"})
     if (!ini.has_section(s)) throw ConfigError(path + ": missing required section [" + s + "]");
   if (IniValue* v = head.raw("name")) sc.name = v->text;

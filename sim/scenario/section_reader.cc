@@ -20,6 +20,30 @@ std::string trim(const std::string& s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
+// [+-] digits [. digits] [e [+-] digits], or [+-] . digits [e ...]: a
+// decimal number as a scenario writes it (no hexadecimal, inf or nan).
+bool is_decimal(const std::string& t) {
+  size_t i = 0, digits = 0;
+  auto run = [&] {
+    size_t k = 0;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i, ++k;
+    return k;
+  };
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  digits += run();
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    digits += run();
+  }
+  if (digits == 0) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (run() == 0) return false;
+  }
+  return i == t.size();
+}
+
 }  // namespace
 
 std::string SectionReader::one_of(const std::vector<std::string>& names) {
@@ -39,7 +63,7 @@ void SectionReader::fail(const IniValue& v, const std::string& key, const std::s
 }
 
 void SectionReader::bad(const std::string& key, const std::string& what) {
-  if (IniValue* v = raw(key)) fail(*v, key, v->text + " " + what);
+  if (IniValue* v = raw(key)) fail(*v, key, excerpt(v->text) + " " + what);
   throw ConfigError(ini_.name() + ": [" + section_ + "] " + key + ": " + what);
 }
 
@@ -48,9 +72,10 @@ double SectionReader::parse_number(const IniValue& v, const std::string& key, co
   const char* b = t.c_str();
   char* e = nullptr;
   errno = 0;
+  if (!is_decimal(t)) fail(v, key, in_quotes(t) + " is not a number");
   const double x = std::strtod(b, &e);
-  if (t.empty() || e == b || *e != '\0' || errno == ERANGE || !std::isfinite(x))
-    fail(v, key, "'" + t + "' is not a number");
+  // ERANGE: beyond a double, or below its normal range (1e-308).
+  if (errno == ERANGE || !std::isfinite(x)) fail(v, key, in_quotes(t) + " is out of a double's range");
   return x;
 }
 
@@ -94,7 +119,7 @@ bool SectionReader::flag(const std::string& key, bool def) {
   if (!v) return def;
   if (v->text == "on" || v->text == "true" || v->text == "yes" || v->text == "1") return true;
   if (v->text == "off" || v->text == "false" || v->text == "no" || v->text == "0") return false;
-  fail(*v, key, "'" + v->text + "' is not on/off");
+  fail(*v, key, in_quotes(v->text) + " is not on/off");
 }
 
 std::vector<std::string> SectionReader::list(const std::string& key) {

@@ -48,7 +48,7 @@ class SectionReader {
       if (v->text == c.first) return c.second;
     std::vector<std::string> names;
     for (const auto& c : choices) names.emplace_back(c.first);
-    fail(*v, key, "'" + v->text + "' is not " + one_of(names));
+    fail(*v, key, in_quotes(v->text) + " is not " + one_of(names));
   }
   // "a, b, c": the items, trimmed; an empty item is an error.
   std::vector<std::string> list(const std::string& key);

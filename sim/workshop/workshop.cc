@@ -1,11 +1,11 @@
 #include "sim/workshop/workshop.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
+#include <complex>
 #include <set>
 
 #include "sim/rk/stepper.h"
+#include "sim/scenario/section_reader.h"
 #include "sim/taylor/integrator.h"
 
 namespace marsim {
@@ -18,24 +18,64 @@ bool is_workshop_scenario(Ini& ini) {
     v->used = false;  // read again by parse_workshop
     return true;
   }
-  throw ConfigError(v->origin + ": [scenario] problem: '" + v->text + "' is not flight, decay or shm");
+  throw ConfigError(v->origin + ": [scenario] problem: " + in_quotes(v->text) + " is not flight, decay or shm");
 }
 
+namespace {
+
+std::string g(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
+
+// |R(z)| of one step of y' = z y: Euler 1 + z, RK4 the Taylor polynomial of e^z.
+double amplification(const std::string& method, std::complex<double> z) {
+  if (method == "euler") return std::abs(1.0 + z);
+  return std::abs(1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0);
+}
+
+// What makes a problem impossible to run (docs/model.md, "Validation
+// rules"): more than 1e6 fixed steps (each one a row); a span of more than
+// 1e5 natural time scales (lambda t_end or omega t_end: TSI's steps are a
+// fraction of one); a fixed-step method whose amplification over the run
+// overflows a double (the unstable Euler of a stiff decay).
+void check_runnable(Ini& ini, const WorkshopProblem& p) {
+  const bool decay = p.kind == "decay";
+  const std::string sec = decay ? "decay" : "shm";
+  SectionReader rd(ini, sec);
+  const double rate = decay ? std::log(2.0) / p.half_life : p.omega;
+  if (rate * p.t_end > 1e5)
+    rd.bad(decay ? "half_life" : "omega_rad_s", std::string("gives ") + (decay ? "ln 2 t_end / half_life" : "omega t_end_s") +
+                                                    " = " + g(rate * p.t_end) + " natural time scales, more than 1e5");
+  if (p.method == "tsi") return;
+  SectionReader ig(ini, "integrator");
+  // The step's line, or without one, t_end's.
+  auto refuse = [&](const std::string& what) {
+    if (ig.has("fixed_step_s")) ig.bad("fixed_step_s", "s " + what);
+    rd.bad(decay ? "t_end" : "t_end_s", "with the default fixed_step_s of " + g(p.step_s) + " s " + what);
+  };
+  const double steps = std::ceil(p.t_end / p.step_s - 1e-9);
+  if (steps > 1e6) refuse("takes " + g(steps) + " steps to t_end, more than 1e6");
+  const double h = p.t_end / steps;
+  const std::complex<double> z = decay ? std::complex<double>(-rate * h, 0) : std::complex<double>(0, rate * h);
+  const double growth = steps * std::log(amplification(p.method, z));
+  if (growth > 600)
+    refuse("makes " + p.method + " multiply the solution by " + g(amplification(p.method, z)) + " a step, e^" +
+           g(growth) + " over the run: beyond a double");
+}
+
+}  // namespace
+
 WorkshopProblem parse_workshop(Ini& ini) {
+  // lo < x <= hi.
   auto num = [&](const std::string& s, const std::string& k, double def, bool required, double lo, double hi) {
-    IniValue* v = ini.find(s, k);
-    if (!v) {
+    SectionReader rd(ini, s);
+    if (!rd.has(k)) {
       if (required) throw ConfigError(ini.where(s) + ": [" + s + "] " + k + ": missing required key");
       return def;
     }
-    char* e = nullptr;
-    errno = 0;
-    const double x = std::strtod(v->text.c_str(), &e);
-    if (v->text.empty() || *e != '\0' || errno == ERANGE || !std::isfinite(x))
-      throw ConfigError(v->origin + ": [" + s + "] " + k + ": '" + v->text + "' is not a number");
-    if (!(x > lo && x <= hi))
-      throw ConfigError(v->origin + ": [" + s + "] " + k + ": " + v->text + " is out of range");
-    return x;
+    return rd.number(k, def, {lo, hi, true});
   };
   WorkshopProblem p;
   p.kind = ini.get("scenario", "problem").text;
@@ -44,11 +84,12 @@ WorkshopProblem parse_workshop(Ini& ini) {
   p.method = "rk4";
   if (IniValue* v = ini.find("integrator", "method")) {
     if (v->text != "euler" && v->text != "rk4" && v->text != "tsi")
-      throw ConfigError(v->origin + ": [integrator] method: '" + v->text + "' is not euler, rk4 or tsi");
+      throw ConfigError(v->origin + ": [integrator] method: " + in_quotes(v->text) + " is not euler, rk4 or tsi");
     p.method = v->text;
   }
   p.step_s = num("integrator", "fixed_step_s", p.step_s, false, 0, 1e9);
-  p.tolerance = num("integrator", "tolerance", p.tolerance, false, 0, 1e-2);
+  // Below 1e-18 the TSI cannot meet the tolerance in double precision.
+  p.tolerance = num("integrator", "tolerance", p.tolerance, false, 1e-18, 1e-2);
   if (p.kind == "decay") {
     p.half_life = num("decay", "half_life", p.half_life, true, 0, 1e12);
     p.n0 = num("decay", "n0", p.n0, false, 0, 1e30);
@@ -59,6 +100,7 @@ WorkshopProblem parse_workshop(Ini& ini) {
     p.v0 = num("shm", "v0", p.v0, false, -1e12, 1e12);
     p.t_end = num("shm", "t_end_s", 0, true, 0, 1e12);
   }
+  check_runnable(ini, p);
   ini.reject_unused({"scenario", "integrator", "decay", "shm"});
   return p;
 }

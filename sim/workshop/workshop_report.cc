@@ -13,6 +13,25 @@ std::string json_number(double x) {
   return buf;
 }
 
+// A JSON string: quotes, backslashes and control bytes escaped (the name
+// is UTF-8: the scenario reader refuses anything else).
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned char>(c));
+      o += b;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+
 double largest_error(const std::vector<WorkshopRow>& rows) {
   double max_err = 0;
   for (const auto& r : rows)
@@ -43,7 +62,7 @@ void write_workshop_csv(std::FILE* f, const WorkshopProblem& p, const std::vecto
 
 void write_workshop_json(std::ostream& out, const WorkshopProblem& p, const std::vector<WorkshopRow>& rows) {
   const auto& last = rows.back();
-  out << "{\n  \"schema\": \"marsim.workshop.v1\",\n  \"scenario\": \"" << p.name << "\",\n  \"integrator\": \""
+  out << "{\n  \"schema\": \"marsim.workshop.v1\",\n  \"scenario\": " << json_string(p.name) << ",\n  \"integrator\": \""
       << p.method << "\",\n  \"steps\": " << rows.size() - 1 << ",\n  \"t_end\": " << json_number(last.t)
       << ",\n  \"final\": [";
   for (size_t i = 0; i < last.numeric.size(); ++i) out << (i ? ", " : "") << json_number(last.numeric[i]);
