@@ -154,6 +154,16 @@ IntegratorSpec read_integrator(Ini& ini) {
     const double k = rd.parse_number(*v, "order");
     if (k != std::floor(k) || k < 2 || k > 60) rd.fail(*v, "order", "must be 'auto' or a whole number from 2 to 60");
     ig.order = static_cast<int>(k);
+    // The step control's error estimate at order p is its last two
+    // coefficients, so a step is about tol^(1/(p-1)) of the problem's time
+    // scale (order 2: tol itself, and order 3 at 1e-12 a millionth): below
+    // the order where that is 1e-4 a flight takes 1e7 steps and more
+    // (docs/model.md, "Validation rules").
+    const int lowest = std::max(2, 1 + static_cast<int>(std::ceil(-std::log10(ig.tolerance) / 4 - 1e-9)));
+    if (ig.method == "tsi" && ig.order < lowest)
+      rd.fail(*v, "order", std::to_string(ig.order) + " at tolerance " + g(ig.tolerance) + " steps by about tolerance^(1/(order-1)) = " +
+                               g(std::pow(ig.tolerance, 1.0 / (ig.order - 1))) + " of the flight's time scale: the lowest order "
+                               "that works is " + std::to_string(lowest) + " (or 'auto')");
   }
   ig.step_rule = rd.choice("step_rule", ig.step_rule,
                            {{"jorba-zou", taylor::StepRule::kJorbaZou}, {"scott-martini", taylor::StepRule::kScottMartini}});

@@ -87,6 +87,9 @@ TEST(ScenarioHardening, FoundCasesAndImpossibleFlightsNameFileLineAndKey) {
       // Angles out of range.
       {"mars_woolley.ini", "eps_deg = -0.146046932572", "eps_deg = 100", "[burn] eps_deg: 100 must be in [-90, 90]"},
       {"mars_woolley.ini", "flight_path_deg = 89", "flight_path_deg = 90.5", "[launch] flight_path_deg: 90.5 must be in [-90, 90]"},
+      // Orders below the smallest that works (they ran for minutes).
+      {"mars_woolley.ini", "tolerance = 1e-12", "tolerance = 1e-12\norder = 3", "[integrator] order: 3 at tolerance 1e-12 steps by about tolerance^(1/(order-1)) = 1e-06 of the flight's time scale: the lowest order that works is 4", "order"},
+      {"mars_woolley.ini", "tolerance = 1e-12", "tolerance = 1e-6\norder = 2", "the lowest order that works is 3", "order"},
       // Found: the inclination error named no file or line (it came from the guidance).
       {"mars_guided.ini", "latitude_deg = 0", "latitude_deg = 60", "[target] inclination_deg: 45 deg cannot be reached from latitude 60 deg", "inclination_deg"},
   };
@@ -141,6 +144,10 @@ TEST(ScenarioHardening, ShippedScenariosStayValid) {
     EXPECT_EQ(error_of(kDir + "/" + name), "") << name;
   // A launch from rest under closed-loop guidance is legal.
   EXPECT_EQ(error_of(kDir + "/mars_guided.ini", {"launch.ground_speed_m_s=0"}), "");
+  // The lowest orders that work, and any order for Runge-Kutta.
+  EXPECT_EQ(error_of(kDir + "/mars_woolley.ini", {"integrator.order=4"}), "");
+  EXPECT_EQ(error_of(kDir + "/mars_woolley.ini", {"integrator.order=3", "integrator.tolerance=1e-8"}), "");
+  EXPECT_EQ(error_of(kDir + "/mars_woolley.ini", {"integrator.order=2", "integrator.method=rkf78"}), "");
   // The propellant rule's tolerance, in fixed mode: the 142.5 s burn needs
   // 202.0712 kg; a dry mass of 65.33 kg leaves 202.07 kg (5e-6 short: a
   // rounded figure), 65.5 kg leaves 201.9 kg (8e-4 short: refused).
