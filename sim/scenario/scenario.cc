@@ -189,7 +189,13 @@ AtmosphereSpec read_atmosphere(Ini& ini, const std::string& scenario_path) {
     std::filesystem::path p(item);
     if (p.is_relative()) p = std::filesystem::path(scenario_path).parent_path() / p;
     const std::string file = p.lexically_normal().string();
-    if (!std::filesystem::exists(file)) rd.fail(*rd.raw("table"), "table", "no such file: " + file);
+    // status() with an error code: a name too long for the system threw.
+    std::error_code ec;
+    const auto st = std::filesystem::status(file, ec);
+    if (st.type() == std::filesystem::file_type::not_found)
+      rd.fail(*rd.raw("table"), "table", "no such file: " + excerpt(file));
+    if (ec) rd.fail(*rd.raw("table"), "table", "cannot read " + excerpt(file) + ": " + ec.message());
+    if (!std::filesystem::is_regular_file(st)) rd.fail(*rd.raw("table"), "table", "not a regular file: " + excerpt(file));
     a.tables.push_back(file);
   }
   if (!a.tables.empty()) a.table = a.tables.front();

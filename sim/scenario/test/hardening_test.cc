@@ -90,6 +90,10 @@ TEST(ScenarioHardening, FoundCasesAndImpossibleFlightsNameFileLineAndKey) {
       // Orders below the smallest that works (they ran for minutes).
       {"mars_woolley.ini", "tolerance = 1e-12", "tolerance = 1e-12\norder = 3", "[integrator] order: 3 at tolerance 1e-12 steps by about tolerance^(1/(order-1)) = 1e-06 of the flight's time scale: the lowest order that works is 4", "order"},
       {"mars_woolley.ini", "tolerance = 1e-12", "tolerance = 1e-6\norder = 2", "the lowest order that works is 3", "order"},
+      // Found here: a table name too long for the system ended
+      // marsim-solo with an uncaught std::filesystem_error (SIGABRT).
+      {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = " + std::string(5000, 'a'), "[atmosphere] table: cannot read "},
+      {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = /", "[atmosphere] table: not a regular file: /"},
       // Found: the inclination error named no file or line (it came from the guidance).
       {"mars_guided.ini", "latitude_deg = 0", "latitude_deg = 60", "[target] inclination_deg: 45 deg cannot be reached from latitude 60 deg", "inclination_deg"},
   };
