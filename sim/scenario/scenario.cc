@@ -260,7 +260,9 @@ GuidanceSpec read_guidance(Ini& ini) {
     g.vertical_rise_speed_m_s = rd.number("vertical_rise_speed_m_s", g.vertical_rise_speed_m_s, {0, 1e4});
   }
   g.attitude_dynamics = rd.flag("attitude_dynamics", false);
-  g.period_s = rd.number("period_s", g.period_s, {0, 1e4, true});
+  // At least 0.01 s: a poll of 1e-9 s made a flight of 1e11 frames (it
+  // never ended); staged vehicles fly in frames of this period too.
+  g.period_s = rd.number("period_s", g.period_s, {0.01, 1e4, false, "must be in [0.01, 1e4] s"});
   return g;
 }
 

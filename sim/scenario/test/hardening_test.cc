@@ -94,6 +94,8 @@ TEST(ScenarioHardening, FoundCasesAndImpossibleFlightsNameFileLineAndKey) {
       // marsim-solo with an uncaught std::filesystem_error (SIGABRT).
       {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = " + std::string(5000, 'a'), "[atmosphere] table: cannot read "},
       {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = /", "[atmosphere] table: not a regular file: /"},
+      // Found here: a guidance poll of 1e-9 s never ended.
+      {"mars_guided.ini", "period_s = 2", "period_s = 1e-9", "[guidance] period_s: 1e-9 must be in [0.01, 1e4] s"},
       // Found: the inclination error named no file or line (it came from the guidance).
       {"mars_guided.ini", "latitude_deg = 0", "latitude_deg = 60", "[target] inclination_deg: 45 deg cannot be reached from latitude 60 deg", "inclination_deg"},
   };
