@@ -375,6 +375,7 @@ void check_corpus(const std::string& scenario, int seed, std::vector<Accepted>* 
       EXPECT_FALSE(c.nonsense) << label << ": accepted a scenario that is nonsense by construction";
       if (o.code == 0) accepted->push_back({path, scenario, label, c.must_accept});
     }
+    if (o.code != 0) std::remove(path.c_str());  // the accepted ones are flown, then removed
     std::remove((path + ".err").c_str());
   }
   for (const auto& [k, ra] : by_kind)
@@ -408,8 +409,9 @@ TEST_P(ScenarioFuzz, CheckRefusesWithFileAndLineOrAccepts) {
     }
   }
   std::remove(base.c_str());
-  std::printf("%s: flew %d accepted cases and %d reordered ones\n", scenario.c_str(), flown, reordered);
   for (const auto& a : accepted) std::remove(a.path.c_str());
+  ::rmdir(dir.c_str());  // empty now: each case's files are removed
+  std::printf("%s: flew %d accepted cases and %d reordered ones\n", scenario.c_str(), flown, reordered);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ScenarioFuzz, ::testing::ValuesIn(kScenarios),
