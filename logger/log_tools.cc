@@ -26,89 +26,8 @@ bool decode(const lcm::LogEvent* e, M& m) {
   return m.decode(e->data, 0, e->datalen) >= 0;
 }
 
-template <class M>
-bool decodes(const lcm::LogEvent* e) {
-  M m;
-  return decode(e, m);
-}
-
-double poly(const double* c, int order, double tau) {
-  double s = c[order];
-  for (int k = order - 1; k >= 0; --k) s = s * tau + c[k];
-  return s;
-}
 
 }  // namespace
-
-int check_log(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) {
-    std::fprintf(stderr, "marsim-log: cannot read %s\n", path.c_str());
-    return 2;
-  }
-  std::map<std::string, long> per_channel;
-  long malformed = 0;
-  std::map<std::int64_t, frame_tick_t> ticks;
-  std::map<std::int64_t, std::vector<taylor_step_t>> steps;
-  bool summary = false;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    ++per_channel[e->channel];
-    bool ok = true;
-    if (e->channel == lockstep::kTick) {
-      frame_tick_t t;
-      ok = decode(e, t);
-      if (ok) ticks[t.frame] = t;
-    } else if (e->channel == lockstep::kTaylor) {
-      taylor_step_t s;
-      ok = decode(e, s);
-      if (ok) steps[s.frame].push_back(s);
-    } else if (e->channel == lockstep::kCommand) {
-      ok = decodes<guidance_command_t>(e);
-    } else if (e->channel == lockstep::kAtmosphere) {
-      ok = decodes<atmosphere_model_t>(e);
-    } else if (e->channel == lockstep::kEvent) {
-      ok = decodes<event_t>(e);
-    } else if (e->channel == lockstep::kSummary) {
-      summary = ok = decodes<run_summary_t>(e);
-    }
-    if (!ok) ++malformed;
-  }
-  for (const auto& [ch, n] : per_channel) std::printf("%-20s %8ld messages\n", ch.c_str(), n);
-  long missing = 0;
-  const std::int64_t last = ticks.empty() ? -1 : ticks.rbegin()->first;
-  for (std::int64_t k = 0; k <= last; ++k) missing += ticks.count(k) == 0;
-  // Dense output: chain the polynomials.
-  double worst = 0;
-  long checked = 0;
-  for (const auto& [k, list] : steps) {
-    for (size_t i = 0; i < list.size(); ++i) {
-      const auto& s = list[i];
-      const int p1 = s.order + 1;
-      std::vector<double> end(s.n_vars);
-      for (int v = 0; v < s.n_vars; ++v) end[v] = poly(&s.coefficients[v * p1], s.order, s.h_s);
-      const double* next = nullptr;
-      std::vector<double> next_state;
-      if (i + 1 < list.size()) {
-        next_state.resize(s.n_vars);
-        const int q1 = list[i + 1].order + 1;
-        for (int v = 0; v < s.n_vars; ++v) next_state[v] = list[i + 1].coefficients[v * q1];
-        next = next_state.data();
-      } else if (ticks.count(k + 1)) {
-        const auto& st = ticks[k + 1].state;
-        next_state = {st.r_I[0], st.r_I[1], st.r_I[2], st.v_I[0], st.v_I[1], st.v_I[2], st.mass_kg};
-        next = next_state.data();
-      }
-      if (!next) continue;
-      for (int v = 0; v < s.n_vars; ++v)
-        worst = std::max(worst, std::abs(end[v] - next[v]) / std::max(1.0, std::abs(next[v])));
-      ++checked;
-    }
-  }
-  std::printf("frames 0..%lld, missing %ld, malformed %ld, summary %s\n", static_cast<long long>(last),
-              missing, malformed, summary ? "present" : "absent");
-  std::printf("dense output: %ld Taylor steps chained, largest relative mismatch %.3e\n", checked, worst);
-  return (missing == 0 && malformed == 0 && worst <= 1e-12) ? 0 : 1;
-}
 
 // Per Taylor step: start, size, order and, for every order k, the largest
 // |c_ik| h^k over the state (relative to the variable's size): how fast the

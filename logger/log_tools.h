@@ -8,11 +8,15 @@
 
 namespace marsim::logger {
 
-// Decodes every message, checks that the frames are all there, and
-// rebuilds the trajectory between frames from the Taylor telemetry (dense
-// output): each step must start where the one before ended and the last
-// step of a frame must end on the next frame's logged state.
-int check_log(const std::string& path);
+// Is the file one whole run? Its structure (whole events, numbered from 0:
+// not cut, not two logs in one), every message decoding, one run id, no two
+// different messages for one frame, every frame there and whole, the final
+// frame and the summary; and the trajectory rebuilt between frames from the
+// Taylor telemetry (dense output): each step must start where the one
+// before ended and the last step of a frame must end on the next frame's
+// logged state. Resent copies (in an lcm-logger capture) and other channels
+// are counted, not judged. Prints each problem; 0: whole, 1: not, 2: unreadable.
+int check_log(const std::string& path);  // logger/log_check.cc
 
 // Per Taylor step and order k, the largest |c_k| h^k (CSV on stdout).
 int taylor_sizes(const std::string& path);

@@ -1,0 +1,211 @@
+// marsim-log check: is this log one whole run? (logger/log_tools.h)
+// The log's structure (logger/log_scan.h), then what belongs to the run:
+// the record's channels (tick, command, atmosphere, Taylor steps, events,
+// summary), keyed by frame (and index). A message seen twice with the same
+// bytes is a resend (an lcm-logger capture holds every one); two different
+// messages for one key, or two run ids, make a mixed log. Other channels
+// (acknowledgements, the start-up handshake) are counted, not judged.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "lockstep/node.h"
+#include "logger/log_scan.h"
+#include "logger/log_tools.h"
+#include "marsim/abort_t.hpp"
+#include "marsim/atmosphere_model_t.hpp"
+#include "marsim/event_t.hpp"
+#include "marsim/frame_tick_t.hpp"
+#include "marsim/guidance_command_t.hpp"
+#include "marsim/run_summary_t.hpp"
+#include "marsim/taylor_step_t.hpp"
+
+namespace marsim::logger {
+namespace {
+
+constexpr double kDenseTolerance = 1e-12;  // relative; the chained polynomials of one run
+
+template <class M>
+bool decode(const ScannedEvent& e, M& m) {
+  return m.decode(e.data.data(), 0, static_cast<int>(e.data.size())) >= 0;
+}
+
+double poly(const double* c, int order, double tau) {
+  double s = c[order];
+  for (int k = order - 1; k >= 0; --k) s = s * tau + c[k];
+  return s;
+}
+
+// The run's messages by key; resends counted, conflicts reported.
+struct Record {
+  std::map<std::tuple<std::int64_t, std::string, std::int64_t, int>, std::vector<unsigned char>> seen;
+  std::set<std::int64_t> run_ids;
+  long resends = 0, malformed = 0;
+  std::vector<std::string> problems;
+  // true: first time this key is seen (the message is kept).
+  bool add(const ScannedEvent& e, std::int64_t run_id, std::int64_t frame, int index) {
+    run_ids.insert(run_id);
+    auto [it, fresh] = seen.emplace(std::make_tuple(run_id, e.channel, frame, index), e.data);
+    if (fresh) return true;
+    if (it->second == e.data) {
+      ++resends;
+    } else if (problems.size() < 5) {
+      problems.push_back("mixed: two different " + e.channel + " messages for frame " + std::to_string(frame) +
+                         (index >= 0 ? " index " + std::to_string(index) : "") + " (event " +
+                         std::to_string(e.eventnum) + ")");
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+int check_log(const std::string& path) {
+  LogScan scan;
+  try {
+    scan = scan_log(path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "marsim-log: %s\n", e.what());
+    return 2;
+  }
+  std::vector<std::string> problems;
+  if (!scan.problem.empty()) problems.push_back(scan.problem);
+  std::map<std::string, long> per_channel;
+  std::map<std::int64_t, frame_tick_t> ticks;
+  std::map<std::int64_t, std::map<int, taylor_step_t>> steps;
+  std::map<std::int64_t, int> commands, atmospheres, events;
+  std::map<std::int64_t, int> step_counts;
+  long summaries = 0, other = 0;
+  Record rec;
+  for (const ScannedEvent& e : scan.events) {
+    ++per_channel[e.channel];
+    bool ok = true;
+    if (e.channel == lockstep::kTick) {
+      frame_tick_t t;
+      ok = decode(e, t);
+      if (ok && t.frame < 0) continue;  // the start-up handshake (in a capture)
+      if (ok && rec.add(e, t.run_id, t.frame, -1)) ticks[t.frame] = t;
+    } else if (e.channel == lockstep::kTaylor) {
+      taylor_step_t s;
+      ok = decode(e, s) && s.order >= 0 && s.n_vars >= 0 &&
+           static_cast<long>(s.coefficients.size()) >= static_cast<long>(s.n_vars) * (s.order + 1);
+      if (ok && rec.add(e, s.run_id, s.frame, s.index)) steps[s.frame][s.index] = s;
+    } else if (e.channel == lockstep::kCommand) {
+      guidance_command_t c;
+      ok = decode(e, c);
+      if (ok && rec.add(e, c.run_id, c.frame, -1)) ++commands[c.frame];
+    } else if (e.channel == lockstep::kAtmosphere) {
+      atmosphere_model_t a;
+      ok = decode(e, a);
+      if (ok && rec.add(e, a.run_id, a.frame, -1)) ++atmospheres[a.frame];
+    } else if (e.channel == lockstep::kEvent) {
+      event_t v;
+      ok = decode(e, v);
+      if (ok && rec.add(e, v.run_id, v.frame, v.index)) ++events[v.frame];
+    } else if (e.channel == lockstep::kSummary) {
+      run_summary_t m;
+      ok = decode(e, m);
+      if (ok && rec.add(e, m.run_id, -1, -1)) ++summaries;
+    } else if (e.channel == lockstep::kAbort) {
+      abort_t a;
+      ok = decode(e, a);
+      if (ok) rec.run_ids.insert(a.run_id);
+      if (ok && problems.size() < 8) problems.push_back("aborted: " + a.participant + ": " + a.reason);
+    } else {
+      ++other;  // not part of the record (acknowledgements, another tool's channel)
+    }
+    if (!ok) ++rec.malformed;
+  }
+  for (const auto& [ch, n] : per_channel) std::printf("%-20s %8ld messages\n", ch.c_str(), n);
+  if (rec.run_ids.size() > 1) {
+    std::string ids;
+    for (auto id : rec.run_ids) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+    problems.push_back("mixed: messages of " + std::to_string(rec.run_ids.size()) + " runs (run ids " + ids + ")");
+  }
+  problems.insert(problems.end(), rec.problems.begin(), rec.problems.end());
+  if (rec.malformed > 0) problems.push_back("malformed: " + std::to_string(rec.malformed) + " messages do not decode");
+
+  // Every frame there, each whole: its command and atmosphere, and as many
+  // Taylor steps and events as the next tick says.
+  const std::int64_t last = ticks.empty() ? -1 : ticks.rbegin()->first;
+  long missing = 0, incomplete = 0;
+  std::int64_t first_bad = -1;
+  for (std::int64_t k = 0; k <= last; ++k) {
+    if (!ticks.count(k)) {
+      ++missing;
+      continue;
+    }
+    if (k == last) break;
+    const bool whole = commands.count(k) && atmospheres.count(k) && ticks.count(k + 1) &&
+                       static_cast<int>(steps[k].size()) == ticks[k + 1].prev_telemetry_count &&
+                       events[k] == ticks[k + 1].prev_event_count;
+    if (!whole) {
+      ++incomplete;
+      if (first_bad < 0) first_bad = k;
+    }
+  }
+  if (ticks.empty()) problems.push_back("empty: no frame of a run");
+  // (A capture by lcm-logger holds only what reached it: udpm loses packets
+  // a busy receiver does not read in time, which the run itself resends.)
+  if (missing > 0)
+    problems.push_back("incomplete: " + std::to_string(missing) + " frames missing of 0.." + std::to_string(last) +
+                       " (never written, or lost on the way to a capture)");
+  if (incomplete > 0)
+    problems.push_back("incomplete: " + std::to_string(incomplete) + " frames lack a message (first: frame " +
+                       std::to_string(first_bad) + ")");
+  const bool final_seen = !ticks.empty() && ticks.rbegin()->second.final;
+  if (!ticks.empty() && (!final_seen || summaries == 0))
+    problems.push_back(std::string("truncated: ") + (final_seen ? "no summary" : "no final frame") +
+                       " after frame " + std::to_string(last) + " (the run did not finish, or the log is cut)");
+
+  // Dense output: chain the polynomials, in index order within each frame.
+  double worst = 0;
+  long checked = 0;
+  for (const auto& [k, by_index] : steps) {
+    for (auto it = by_index.begin(); it != by_index.end(); ++it) {
+      const taylor_step_t& s = it->second;
+      const int p1 = s.order + 1;
+      std::vector<double> next_state;
+      auto nx = std::next(it);
+      if (nx != by_index.end()) {
+        const taylor_step_t& n = nx->second;
+        if (n.n_vars != s.n_vars) continue;
+        for (int v = 0; v < s.n_vars; ++v) next_state.push_back(n.coefficients[v * (n.order + 1)]);
+      } else if (ticks.count(k + 1) && s.n_vars == 7) {
+        const auto& st = ticks[k + 1].state;
+        next_state = {st.r_I[0], st.r_I[1], st.r_I[2], st.v_I[0], st.v_I[1], st.v_I[2], st.mass_kg};
+      } else {
+        continue;
+      }
+      for (int v = 0; v < s.n_vars; ++v) {
+        const double end = poly(&s.coefficients[v * p1], s.order, s.h_s);
+        worst = std::max(worst, std::abs(end - next_state[v]) / std::max(1.0, std::abs(next_state[v])));
+      }
+      ++checked;
+    }
+  }
+  if (!(worst <= kDenseTolerance)) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "dense output: the Taylor steps do not chain (mismatch %.3e > %.0e)", worst,
+                  kDenseTolerance);
+    problems.push_back(buf);
+  }
+  std::printf("frames 0..%lld, missing %ld, malformed %ld, summary %s\n", static_cast<long long>(last), missing,
+              rec.malformed, summaries > 0 ? "present" : "absent");
+  std::printf("dense output: %ld Taylor steps chained, largest relative mismatch %.3e\n", checked, worst);
+  if (rec.resends > 0 || other > 0)
+    std::printf("resent copies %ld, messages outside the record %ld (ignored)\n", rec.resends, other);
+  for (const auto& p : problems) std::printf("problem: %s\n", p.c_str());
+  if (problems.empty()) {
+    std::printf("log check: ok, one whole run\n");
+    return 0;
+  }
+  std::fprintf(stderr, "marsim-log: %s: %s\n", path.c_str(), problems.front().c_str());
+  return 1;
+}
+
+}  // namespace marsim::logger

@@ -1,0 +1,92 @@
+// scan_log against logs whose structure is known by construction: written
+// with liblcm's writer, then cut, doubled or spoilt byte by byte.
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "logger/log_scan.h"
+
+namespace marsim::logger {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "/log_scan_test_" + name + ".lcmlog";
+}
+
+// Three events on channel "C" of 10, 0 and 5 data bytes (each byte its index).
+std::string write_log(const std::string& name) {
+  const std::string path = temp_path(name);
+  lcm::LogFile log(path, "w");
+  for (int n : {10, 0, 5}) {
+    std::vector<unsigned char> d(n);
+    for (int i = 0; i < n; ++i) d[i] = static_cast<unsigned char>(i);
+    lcm::LogEvent ev;
+    ev.eventnum = 0;
+    ev.timestamp = 1000 * n;
+    ev.channel = "C";
+    ev.datalen = n;
+    ev.data = d.data();
+    EXPECT_EQ(log.writeEvent(&ev), 0);
+  }
+  return path;
+}
+
+std::vector<char> bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void put(const std::string& path, const std::vector<char>& b) {
+  std::ofstream(path, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+}
+
+constexpr long kHeader = 28;  // sync, number, timestamp, two lengths
+
+TEST(LogScan, WholeLogIsThreeNumberedEvents) {
+  const LogScan s = scan_log(write_log("whole"));
+  EXPECT_EQ(s.problem, "");
+  ASSERT_EQ(s.events.size(), 3u);
+  EXPECT_EQ(s.size, 3 * (kHeader + 1) + 10 + 0 + 5);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(s.events[i].eventnum, i);
+  EXPECT_EQ(s.events[2].timestamp_us, 5000);
+  EXPECT_EQ(s.events[0].data.size(), 10u);
+  EXPECT_EQ(s.events[0].data[9], 9);
+}
+
+TEST(LogScan, CutAnywhereInsideTheLastEventIsTruncated) {
+  const std::vector<char> b = bytes(write_log("cut"));
+  const long last = 2 * (kHeader + 1) + 10;  // where the third event starts
+  for (long cut = last + 1; cut < static_cast<long>(b.size()); ++cut) {
+    put(temp_path("cut_n"), std::vector<char>(b.begin(), b.begin() + cut));
+    const LogScan s = scan_log(temp_path("cut_n"));
+    EXPECT_EQ(s.events.size(), 2u) << cut;
+    EXPECT_EQ(s.problem.rfind("truncated:", 0), 0u) << cut << ": " << s.problem;
+  }
+}
+
+TEST(LogScan, TwoLogsInOneFileAreMixed) {
+  std::vector<char> b = bytes(write_log("twice"));
+  const std::vector<char> again = b;
+  b.insert(b.end(), again.begin(), again.end());
+  put(temp_path("twice2"), b);
+  const LogScan s = scan_log(temp_path("twice2"));
+  EXPECT_EQ(s.events.size(), 3u);
+  EXPECT_EQ(s.problem.rfind("mixed: a second log starts at byte " + std::to_string(again.size()), 0), 0u) << s.problem;
+}
+
+TEST(LogScan, ForeignBytesBetweenEventsAreCorrupt) {
+  std::vector<char> b = bytes(write_log("junk"));
+  b.insert(b.begin() + kHeader + 1 + 10, {'x', 'y'});
+  put(temp_path("junk2"), b);
+  const LogScan s = scan_log(temp_path("junk2"));
+  EXPECT_EQ(s.events.size(), 1u);
+  EXPECT_EQ(s.problem.rfind("corrupt: no event at byte " + std::to_string(kHeader + 1 + 10), 0), 0u) << s.problem;
+}
+
+}  // namespace
+}  // namespace marsim::logger
