@@ -1,5 +1,5 @@
 # The executables: each a thin shell of argument parsing and wiring.
-add_executable(marsim-solo marsim_solo.cc)
+add_executable(marsim-solo marsim_solo.cc output_file.cc)
 target_link_libraries(marsim-solo PRIVATE marsim_guidance marsim_workshop Boost::program_options)
 
 add_executable(marsim-integrator marsim_integrator.cc)
@@ -11,7 +11,7 @@ target_link_libraries(marsim-guidance PRIVATE marsim_guidance marsim_flight_lcm 
 add_executable(marsim-atmosphere marsim_atmosphere.cc atmosphere_serve.cc)
 target_link_libraries(marsim-atmosphere PRIVATE marsim_flight marsim_atmosphere_lcm marsim_lockstep)
 
-add_executable(marsim-logger marsim_logger.cc)
+add_executable(marsim-logger marsim_logger.cc output_file.cc)
 target_link_libraries(marsim-logger PRIVATE marsim_logger)
 
 add_executable(marsim-log marsim_log.cc)

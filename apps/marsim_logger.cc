@@ -6,7 +6,11 @@
 //                   timestamps are simulation time [us]
 //   trajectory.csv  one row per frame
 //   summary.json    the run summary (schema marsim.summary.v1)
-// Each frame is flushed as it is written: a log cut by a crash stays readable.
+// Each is written as NAME.part, every write checked, and renamed to NAME
+// only when the run is complete (summary.json last): a folder with
+// summary.json holds one whole run. A failed run leaves its .part files
+// (each frame is flushed as it is written: a log cut by a crash still reads)
+// and exits 5 naming the file when a write failed (docs/exit-codes.md).
 #include <boost/program_options.hpp>
 #include <lcm/lcm-cpp.hpp>
 
@@ -14,12 +18,15 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <cerrno>
+#include <memory>
 #include <iostream>
 #include <map>
 #include <vector>
 
+#include "exit_codes.h"
 #include "lockstep/node.h"
+#include "output_file.h"
 #include "logger/frame_log.h"
 #include "lockstep/participant.h"
 #include "lockstep/process_options.h"
@@ -56,35 +63,56 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-logger: %s\n", e.what());
-    return 2;
+    return exit_code::kIo;
   }
+  const std::string log_path = out_dir + "/run.lcmlog", csv_path = out_dir + "/trajectory.csv",
+                    summary_path = out_dir + "/summary.json";
   try {
     lockstep::Node node(o.node("logger"));
-    lcm::LogFile log(out_dir + "/run.lcmlog", "w");
-    std::FILE* csv = std::fopen((out_dir + "/trajectory.csv").c_str(), "w");
-    if (!log.good() || !csv) {
-      std::fprintf(stderr, "marsim-logger: cannot write into %s\n", out_dir.c_str());
-      return 1;
-    }
-    std::fprintf(csv,
-                 "frame,t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,mass_kg,altitude_km,latitude_deg,"
-                 "longitude_deg,ground_speed_m_s,inertial_speed_m_s,flight_path_deg,heading_deg,"
-                 "mach,dynamic_pressure_Pa,phase\n");
+    // An earlier run's results go first: this folder will hold this run's.
+    for (const auto& p : {summary_path, log_path, csv_path}) output::remove_result(p);
+    output::OutputFile csv(csv_path);
+    csv.keep_partial();
+    auto log = std::make_unique<lcm::LogFile>(log_path + ".part", "w");
+    if (!log->good()) throw output::OutputError("cannot create " + log_path + ".part: " + std::strerror(errno));
+    std::string io_error;  // the first failed write: the run stops on it
+    auto log_failed = [&](const char* what) {
+      if (io_error.empty()) io_error = std::string(what) + " " + log_path + ".part: " + std::strerror(errno);
+    };
+    auto flush_log = [&] {
+      errno = 0;
+      if (std::fflush(log->getFilePtr()) != 0 || std::ferror(log->getFilePtr())) log_failed("cannot write");
+    };
+    auto checked = [&](auto&& f) {  // a write into the CSV, its failure kept
+      if (!io_error.empty()) return;
+      try {
+        f();
+      } catch (const output::OutputError& e) {
+        io_error = e.what();
+      }
+    };
+    csv.write(
+        "frame,t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,mass_kg,altitude_km,latitude_deg,"
+        "longitude_deg,ground_speed_m_s,inertial_speed_m_s,flight_path_deg,heading_deg,"
+        "mach,dynamic_pressure_Pa,phase\n");
     std::string summary;
     bool summary_written = false;
 
     auto write = [&](const logger::RawMessage& r) {
+      if (!io_error.empty()) return;
       lcm::LogEvent ev;
       ev.eventnum = 0;
       ev.timestamp = static_cast<int64_t>(std::llround(r.t_s * 1e6));
       ev.channel = r.channel;
       ev.datalen = static_cast<int32_t>(r.bytes.size());
       ev.data = const_cast<unsigned char*>(r.bytes.data());
-      log.writeEvent(&ev);
+      errno = 0;
+      if (log->writeEvent(&ev) != 0) log_failed("cannot write");
     };
     auto csv_row = [&](const frame_tick_t& t) {
       const auto& s = t.state;
-      std::fprintf(csv, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%s\n",
+      if (!io_error.empty()) return;
+      std::fprintf(csv.get(), "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%s\n",
                    static_cast<long long>(t.frame), s.t_s, s.r_I[0], s.r_I[1], s.r_I[2], s.v_I[0], s.v_I[1],
                    s.v_I[2], s.mass_kg, s.altitude_km, s.latitude_deg, s.longitude_deg, s.ground_speed_m_s,
                    s.inertial_speed_m_s, s.flight_path_deg, s.heading_deg, s.mach, s.dynamic_pressure_Pa,
@@ -94,20 +122,28 @@ int main(int argc, char** argv) {
     // Each frame is flushed as it is written: a log cut by a crash stays readable.
     auto flush_ready = [&]() {
       if (frames.flush_ready() > 0) {
-        std::fflush(log.getFilePtr());
-        std::fflush(csv);
+        flush_log();
+        checked([&] { csv.flush(); });
       }
     };
+    // The whole run is written: close, check and rename into place.
     auto finish = [&](std::int64_t final_frame) {
       if (summary_written) return;
       run_summary_t m;
       m.run_id = run_id;
       m.summary_json = summary;
       frames.finish(final_frame, m);
-      std::fflush(log.getFilePtr());
-      std::fclose(csv);
-      csv = nullptr;
-      std::ofstream(out_dir + "/summary.json") << summary;
+      flush_log();
+      log.reset();  // closes the log (its writes are flushed and checked above)
+      checked([&] { csv.close(); });
+      checked([&] {
+        output::OutputFile js(summary_path);
+        js.write(summary);
+        js.close();
+        output::commit_part(log_path);
+        csv.commit();
+        js.commit();  // last: summary.json says the run is whole
+      });
       summary_written = true;
     };
 
@@ -132,25 +168,35 @@ int main(int argc, char** argv) {
     const int rc = lockstep::run_participant(
         node, popt,
         [&](const frame_tick_t& t, bool) {
+          if (!io_error.empty()) return;  // no acknowledgement: the run cannot be recorded
           frames.add_tick(t);
           flush_ready();
+          if (!io_error.empty()) return;
           if (t.final) final_frame = t.frame;
           // Acknowledge frame k once frame k-1 is written.
           if (!t.final && frames.written() >= t.frame - 1) lockstep::send_ack(node, t.frame);
         },
         [&]() {
+          if (!io_error.empty()) return false;
           if (final_frame < 0 || frames.written() < final_frame - 1 || summary.empty()) return false;
           finish(final_frame);
-          return true;
-        });
+          return io_error.empty();
+        },
+        [&]() { return io_error; });  // a failed write ends the run (an abort naming the file)
+    if (!io_error.empty()) {
+      std::fprintf(stderr, "marsim-logger: the run is not recorded completely: %s\n", io_error.c_str());
+      return exit_code::kIo;
+    }
     if (!summary_written) {
-      if (csv) std::fclose(csv);
-      std::fprintf(stderr, "marsim-logger: the run ended before its summary; %lld frames are in %s/run.lcmlog\n",
-                   static_cast<long long>(frames.written() + 1), out_dir.c_str());
+      std::fprintf(stderr, "marsim-logger: the run ended before its summary; %lld frames are in %s.part\n",
+                   static_cast<long long>(frames.written() + 1), log_path.c_str());
     }
     return rc;
+  } catch (const output::OutputError& e) {
+    std::fprintf(stderr, "marsim-logger: %s\n", e.what());
+    return exit_code::kIo;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-logger: %s\n", e.what());
-    return 1;
+    return exit_code::kFailure;
   }
 }

@@ -4,11 +4,14 @@
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "exit_codes.h"
+#include "output_file.h"
 #include "atmosphere/table.h"
 #include "guidance/fly.h"
 #include "guidance/guidance.h"
@@ -26,8 +29,19 @@ using namespace marsim;
 
 namespace {
 
-constexpr int kExitConfig = 2;
-constexpr int kExitFailure = 1;
+constexpr int kExitConfig = exit_code::kBadInput;
+constexpr int kExitFailure = exit_code::kFailure;
+constexpr int kExitIo = exit_code::kIo;
+
+// The summary JSON, written whole under a temporary name, then renamed.
+template <class Write>
+void write_json_file(const std::string& path, Write&& write) {
+  std::ostringstream js;
+  write(js);
+  output::OutputFile f(path);
+  f.write(js.str());
+  f.commit();
+}
 
 }  // namespace
 
@@ -79,23 +93,26 @@ int main(int argc, char** argv) {
     if (is_workshop_scenario(ini)) {
       const WorkshopProblem p = parse_workshop(ini);
       if (vm.count("check")) return 0;  // read and checked; not run
+      // An earlier run's results go first: a failed run leaves none behind.
+      if (!trajectory_csv.empty()) output::remove_result(trajectory_csv);
+      if (!summary_json.empty()) output::remove_result(summary_json);
       const auto rows = run_workshop(p);
       print_workshop(p, rows);
       if (!trajectory_csv.empty()) {
-        std::FILE* f = std::fopen(trajectory_csv.c_str(), "w");
-        if (!f) { std::fprintf(stderr, "marsim-solo: cannot write %s\n", trajectory_csv.c_str()); return kExitFailure; }
-        write_workshop_csv(f, p, rows);
-        std::fclose(f);
+        output::OutputFile f(trajectory_csv);
+        write_workshop_csv(f.get(), p, rows);
+        f.commit();
       }
-      if (!summary_json.empty()) {
-        std::ofstream out(summary_json);
-        write_workshop_json(out, p, rows);
-      }
+      if (!summary_json.empty())
+        write_json_file(summary_json, [&](std::ostream& out) { write_workshop_json(out, p, rows); });
       return 0;
     }
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitConfig;
+  } catch (const output::OutputError& e) {
+    std::fprintf(stderr, "marsim-solo: %s\n", e.what());
+    return kExitIo;
   }
 
   FlightSetup setup;
@@ -148,29 +165,22 @@ int main(int argc, char** argv) {
                   sol.value, sol.apoapsis_km, km);
       print_validation(setup, sol);
     }
-    std::FILE* csv = nullptr;
+    // An earlier run's results go first: a failed run leaves none behind.
+    if (!summary_json.empty()) output::remove_result(summary_json);
+    std::unique_ptr<output::OutputFile> csv;
     std::unique_ptr<CsvTrajectory> traj;
     if (!trajectory_csv.empty()) {
-      csv = std::fopen(trajectory_csv.c_str(), "w");
-      if (!csv) {
-        std::fprintf(stderr, "marsim-solo: cannot write %s\n", trajectory_csv.c_str());
-        return kExitFailure;
-      }
-      traj = std::make_unique<CsvTrajectory>(csv, setup);
+      csv = std::make_unique<output::OutputFile>(trajectory_csv);
+      traj = std::make_unique<CsvTrajectory>(csv->get(), setup);
       traj->start(setup.x0);
     }
     run = guidance::fly_scenario(setup, frames_s, traj.get());
-    if (csv) std::fclose(csv);
+    if (csv) csv->commit();
     print_summary(setup, run);
     if (!summary_json.empty()) {
-      std::ofstream out(summary_json);
-      if (!out) {
-        std::fprintf(stderr, "marsim-solo: cannot write %s\n", summary_json.c_str());
-        return kExitFailure;
-      }
       SummaryOptions so;
       so.wall_time = !vm.count("no-wall-time");
-      write_summary_json(out, setup, run, so);
+      write_json_file(summary_json, [&](std::ostream& out) { write_summary_json(out, setup, run, so); });
     }
     if (!compare.empty()) {
       FlightSetup other = setup;
@@ -189,6 +199,9 @@ int main(int argc, char** argv) {
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitConfig;
+  } catch (const output::OutputError& e) {
+    std::fprintf(stderr, "marsim-solo: %s\n", e.what());
+    return kExitIo;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitFailure;
