@@ -12,7 +12,7 @@ if [ "${MARSIM_BENCH_NETNS:-}" != 1 ]; then
   exec env MARSIM_BENCH_NETNS=1 BUILD_DIR="$build" unshare -rn -- bash "$0" "$@"
 fi
 ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
-export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0" MARSIM_IN_NETNS=1 BUILD_DIR="$build"
+export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0" MARSIM_SKIP_SETUP=1 BUILD_DIR="$build"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
 
 "$build/bin/marsim-lcm-rtt" pong & pong=$!

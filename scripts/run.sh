@@ -7,15 +7,38 @@
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
 #                  [--period S] [--drop-rate P] [--view] [--view-port P]
 #
-# By default the processes run in a private network namespace with its own
-# loopback multicast route: no setup, and no traffic leaves the machine.
-# --lcm-url runs them on that URL in the current network instead.
+# By default the processes run in a private network and PID namespace with
+# its own loopback multicast route: no setup, no traffic leaves the machine,
+# and when this script dies (even by SIGKILL) the kernel ends every process.
+# --lcm-url runs them on that URL in the current network instead (each then
+# dies with this script through its parent-death signal).
+# A workshop problem (decay.ini, shm.ini: no flight) runs with marsim-solo.
 # Ctrl-C, or any process failing, stops every process this script started.
+# The output folder (--out, default out/NAME) is locked for the run; it holds
+# run.lcmlog, trajectory.csv and summary.json of a whole run, or a FAILED
+# file saying why not (and the .part files of what was written).
+# Exit codes: docs/exit-codes.md (0 only for a complete, correct run).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$here/build}"
 
-if [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
+# The inner run: started by this script (below) in fresh network and PID
+# namespaces, told the outer ones, as the child of the namespace's PID 1
+# (the "marsim-ns" shell). Only then does it set up routes, and only
+# in a namespace that has nothing but loopback: an environment variable
+# alone (set by a user, or left over) never does it.
+inner=""
+if [ -n "${MARSIM_OUTER_NS:-}" ]; then
+  read -r outer_net outer_pid _ <<< "$MARSIM_OUTER_NS" || true
+  if [ "$(readlink /proc/self/ns/net)" != "${outer_net:-}" ] && [ "$(readlink /proc/self/ns/pid)" != "${outer_pid:-}" ] &&
+     [ "$PPID" -eq 1 ] && tr '\0' ' ' < /proc/1/cmdline | grep -q " marsim-ns " &&
+     [ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]; then
+    inner=1
+  fi
+fi
+unset MARSIM_OUTER_NS
+
+if [ -z "$inner" ] && [ "${MARSIM_SKIP_SETUP:-}" != 1 ]; then
   "$here/scripts/setup.sh" "$build" >/dev/null
 fi
 
@@ -25,6 +48,8 @@ view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
 while [ $# -gt 0 ]; do
+  [ "$1" = --view ] || [ "$1" = -h ] || [ "$1" = --help ] || [ $# -ge 2 ] ||
+    { echo "run.sh: $1 needs a value" >&2; exit 2; }
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --integrator) sets+=(--set "integrator.method=$2"); shift 2 ;;
@@ -43,111 +68,47 @@ while [ $# -gt 0 ]; do
 done
 [ -f "$scenario" ] || { echo "run.sh: no such scenario: $scenario" >&2; exit 2; }
 scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
-# One clear error for a bad scenario, before any process starts.
-if [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
-  "$build/bin/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --check || exit 2
-fi
 name="$(basename "$scenario" .ini)"
 [ -n "$out" ] || out="$here/out/$name"
-mkdir -p "$out"
-out="$(cd "$out" && pwd)"
 # The run id: given, or derived from what the run computes (so that a
 # repeated run is byte-for-byte comparable).
 if [ -z "$run_id" ]; then
   run_id=$( (cat "$scenario"; printf '%s\n' "${sets[@]+"${sets[@]}"}") | cksum | cut -d' ' -f1)
 fi
+results=(summary.json run.lcmlog trajectory.csv)  # marsim's own names in an output folder
 
-if [ -z "$url" ] && [ "${MARSIM_IN_NETNS:-}" != 1 ]; then
-  # Re-run inside a private network namespace (as root, or as a user where
-  # the kernel allows unprivileged user namespaces).
-  args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
-        --drop-rate "$drop" "${sets[@]+"${sets[@]}"}")
-  ns=(unshare -n)
-  [ "$(id -u)" -eq 0 ] || ns=(unshare -rn)
-  if ! "${ns[@]}" true 2>/dev/null; then
-    echo "run.sh: cannot make a private network namespace here (${ns[*]} is not permitted);" >&2
-    echo "        run as root, or pass --lcm-url URL to run on a network with a multicast route" >&2
+if [ -z "$inner" ]; then
+  # One clear error for a bad scenario, before any process starts.
+  "$build/bin/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --check || exit 2
+  mkdir -p "$out" || { echo "run.sh: cannot make the output folder $out" >&2; exit 5; }
+  out="$(cd "$out" && pwd)"
+  # One run at a time in a folder: the lock is held (fd 9, inherited by every
+  # process of the run) until the last of them is gone.
+  exec 9>>"$out/.marsim.lock" || { echo "run.sh: cannot write into $out" >&2; exit 5; }
+  if ! flock -n 9; then
+    echo "run.sh: $out is in use by another run (its lock $out/.marsim.lock is held); wait for it or choose another --out" >&2
     exit 2
   fi
-  if [ -n "$view" ]; then  # serve the page out here, relayed from inside the namespace
-    source "$here/view/run_view.sh"; view_outer "$view_port" env MARSIM_IN_NETNS=1 BUILD_DIR="$build" "${ns[@]}" -- "$0" "${args[@]}"; exit $?
-  fi
-  exec env MARSIM_IN_NETNS=1 BUILD_DIR="$build" "${ns[@]}" -- "$0" "${args[@]}"
+  # An earlier run's results go (only marsim's own files); until this run
+  # succeeds, FAILED says it did not finish.
+  for f in "${results[@]}" FAILED; do rm -f "$out/$f" "$out/$f.part"; done
+  printf 'run %s (%s) started %s has not finished: still running, or killed\n' \
+    "$run_id" "$name" "$(date -u +%FT%TZ)" > "$out/FAILED" 2>/dev/null ||
+    echo "run.sh: cannot write $out/FAILED" >&2
 fi
-if [ "${MARSIM_IN_NETNS:-}" = 1 ]; then
-  ip link set lo up
-  ip link set lo multicast on
-  ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
-  url="udpm://239.255.76.67:7667?ttl=0"
-fi
-export LCM_DEFAULT_URL="$url"
 
-common=(--run-id "$run_id" --lcm-url "$url" --timeout "$timeout" --drop-rate "$drop")
-pids=()
-names=()
-status_dir="$(mktemp -d)"
-cleanup() {
-  for p in "${pids[@]+"${pids[@]}"}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$status_dir"
+# failed REASON CODE: marks the folder failed (FAILED says why), says so, exits.
+failed() {
+  # In place: on a full disk the old FAILED's page is what this one needs.
+  printf '%s\n' "$1" > "$out/FAILED" 2>/dev/null || echo "run.sh: cannot write $out/FAILED" >&2
+  echo "run.sh: $1" >&2
+  exit "$2"
 }
-trap 'echo "run.sh: interrupted; stopping every process of run $run_id (what was logged is in $out)" >&2; cleanup; exit 130' INT TERM
-trap cleanup EXIT
-
-start() {  # start NAME CMD...: runs CMD, its exit code lands in $status_dir/NAME
-  local n="$1"; shift
-  (
-    set +e
-    "$@" 2> >(sed "s/^/[$n] /" >&2) &
-    child=$!
-    trap 'kill $child 2>/dev/null' TERM INT
-    wait $child
-    rc=$?
-    # Interrupted by our own trap: the child is still ending, wait for its code.
-    if [ "$rc" -gt 128 ] && kill -0 "$child" 2>/dev/null; then
-      wait $child
-      rc=$?
-    fi
-    echo "$rc" > "$status_dir/$n.tmp" && mv "$status_dir/$n.tmp" "$status_dir/$n"
-  ) &
-  pids+=($!)
-  names+=("$n")
-}
-# The live view (--view, or relaying for the run.sh outside this namespace).
-if [ -n "$view" ] || [ -n "${MARSIM_VIEW_SOCKET:-}" ]; then source "$here/view/run_view.sh"; view_inner "$url" "$view_port" || exit 1; fi
-start logger "$build/bin/marsim-logger" --out "$out" "${common[@]}" --seed 4
-start atmosphere "$build/bin/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
-start guidance "$build/bin/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
-start integrator "$build/bin/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
-  --rate "$rate" --period "$period" --seed 1 --no-wall-time
-
-# Wait for all; the first failure stops the others.
-status=0
-failed=""
-while true; do
-  done_count=0
-  for n in "${names[@]}"; do
-    [ -f "$status_dir/$n" ] || continue
-    done_count=$((done_count + 1))
-    rc=$(cat "$status_dir/$n")
-    if [ "$rc" -ne 0 ] && [ -z "$failed" ]; then
-      failed="$n"
-      status=$rc
-      echo "run.sh: marsim-$n exited with code $rc; stopping the run" >&2
-      for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-    fi
-  done
-  [ "$done_count" -eq ${#names[@]} ] && break
-  sleep 0.02
-done
-wait 2>/dev/null || true
-rm -rf "$status_dir"
-trap - EXIT
-if [ "$status" -ne 0 ]; then
-  echo "run.sh: run $run_id failed ($failed); what was logged is in $out" >&2
-  exit "$status"
-fi
-if [ -f "$out/summary.json" ]; then
+# finished: (the outer run) a whole run: the folder's results are this run's.
+finished() {
+  [ -f "$out/summary.json" ] || failed "run $run_id ended without a summary.json in $out" 1
+  rm -f "$out/FAILED"
+  if [ -n "$workshop" ]; then echo "outputs: $out/trajectory.csv $out/summary.json"; return; fi
   python3 - "$out/summary.json" <<'PY' 2>/dev/null || cat "$out/summary.json"
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -158,6 +119,221 @@ print(f"  {'apoapsis' if 'apoapsis' in s else 'coast end'}  t = {a['t']:.3f} s  
 c = s["circularisation"]
 print(f"  circularisation dV {c['dv']:.4f} m/s, propellant {c['propellant']:.4f} kg")
 PY
+  echo "outputs: $out/run.lcmlog $out/trajectory.csv $out/summary.json"
+}
+
+# A workshop problem is no flight: marsim-solo runs it (no processes).
+workshop=""
+if [ -z "$inner" ]; then
+  problem=$(awk -F= '/^[ \t]*\[/ { s = $0; gsub(/[][ \t]/, "", s) }
+                     s == "scenario" && $1 ~ /^[ \t]*problem[ \t]*$/ { v = $2; sub(/[;#].*/, "", v); gsub(/[ \t\r]/, "", v); p = v }
+                     END { print p }' "$scenario")
+  for s in "${sets[@]+"${sets[@]}"}"; do case "$s" in scenario.problem=*) problem="${s#scenario.problem=}" ;; esac; done
+  case "$problem" in decay|shm) workshop="$problem" ;; esac
 fi
-echo "outputs: $out/run.lcmlog $out/trajectory.csv $out/summary.json"
+if [ -n "$workshop" ]; then
+  echo "run.sh: $name is a workshop problem ($workshop: no flight, no processes); running it with marsim-solo" >&2
+  rc=0
+  "$build/bin/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --no-wall-time \
+    --summary-json "$out/summary.json" --trajectory-csv "$out/trajectory.csv" || rc=$?
+  [ "$rc" -eq 0 ] || failed "run $run_id ($name, marsim-solo) failed with code $rc" "$rc"
+  finished
+  exit 0
+fi
+
+if [ -z "$url" ] && [ -z "$inner" ]; then
+  # Re-run inside private network and PID namespaces (as root, or as a user
+  # where the kernel allows unprivileged user namespaces). The kernel ends
+  # the namespace's processes when its first one (the inner run.sh) dies;
+  # unshare kills that one when it dies, and dies with this script.
+  args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
+        --drop-rate "$drop" "${sets[@]+"${sets[@]}"}")
+  # (--mount-proc: a /proc of the namespace's own PIDs, which run.sh reads.)
+  ns=(unshare -n -p -f --kill-child --mount-proc)
+  [ "$(id -u)" -eq 0 ] || ns=(unshare -r -n -p -f --kill-child --mount-proc)
+  if ! "${ns[@]}" true 2>/dev/null; then
+    failed "cannot make private network and PID namespaces here (${ns[*]} is not permitted); run as root, or pass --lcm-url URL to run on a network with a multicast route" 2
+  fi
+  marker=(env MARSIM_OUTER_NS="$(readlink /proc/self/ns/net) $(readlink /proc/self/ns/pid)" BUILD_DIR="$build")
+  # The namespace's first process (PID 1) is a shell waiting for the inner
+  # run.sh: bash itself as PID 1 loses track of a stopped child.
+  launch=(setpriv --pdeathsig KILL -- "${ns[@]}" -- sh -c '"$@"; exit $?' marsim-ns "${marker[@]}" "$0" "${args[@]}")
+  rc=0
+  if [ -n "$view" ]; then  # serve the page out here, relayed from inside the namespace
+    source "$here/view/run_view.sh"; view_outer "$view_port" "${launch[@]}" || rc=$?
+  else
+    "${launch[@]}" &
+    ns_pid=$!
+    # unshare ignores INT and TERM (and so does the namespace's PID 1): hand
+    # them to the inner run.sh, its child.
+    trap 'for c in $(pgrep -P "$ns_pid"); do pkill -TERM -P "$c" 2>/dev/null || true; done' INT TERM
+    while true; do
+      rc=0
+      wait "$ns_pid" || rc=$?
+      kill -0 "$ns_pid" 2>/dev/null || break  # else a signal interrupted the wait
+    done
+    trap - INT TERM
+  fi
+  if [ "$rc" -ne 0 ]; then
+    # The inner run wrote its reason; if it could not (killed), say so here.
+    if grep -q "has not finished" "$out/FAILED" 2>/dev/null; then
+      failed "run $run_id ended with code $rc before saying why" "$rc"
+    fi
+    exit "$rc"
+  fi
+  finished
+  exit 0
+fi
+
+# The processes (inner run, or --lcm-url).
+if [ -n "$inner" ]; then
+  ip link set lo up
+  ip link set lo multicast on
+  ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
+  url="udpm://239.255.76.67:7667?ttl=0"
+fi
+export LCM_DEFAULT_URL="$url"
+
+common=(--run-id "$run_id" --lcm-url "$url" --timeout "$timeout" --drop-rate "$drop")
+pids=()          # the run's processes, children of this script
+prefixers=()     # their stderr prefixers
+extra_pids=()    # the view's, not children of this script
+declare -A name_of=()
+# Lost participants, as the processes' own messages name them: one line
+# each into a pipe (no file: nothing left behind).
+exec 7<> <(:)
+prefix() {  # prefix NAME: stderr lines as "[NAME] line", noting who was lost
+  local line
+  while IFS= read -r line; do
+    printf '[%s] %s\n' "$1" "$line" >&2
+    case "$line" in
+      *"no answer from "*) line="${line#*no answer from }"; printf '%s\n' "${line%% *}" >&7 ;;
+      *"no tick from the integrator"*) printf 'integrator\n' >&7 ;;
+    esac
+  done
+}
+stop_all() {
+  local p
+  for p in "${pids[@]+"${pids[@]}"}" "${extra_pids[@]+"${extra_pids[@]}"}"; do
+    kill -TERM "$p" 2>/dev/null || true
+    kill -CONT "$p" 2>/dev/null || true  # a stopped process takes its TERM too
+  done
+}
+finish_all() {  # after stop_all: every process gone, every message printed
+  local p
+  for p in "${pids[@]+"${pids[@]}"}"; do wait "$p" 2>/dev/null || true; done
+  for p in "${prefixers[@]+"${prefixers[@]}"}"; do wait "$p" 2>/dev/null || true; done
+}
+trap 'stop_all; finish_all; failed "run $run_id interrupted; every process stopped (what was logged is in $out/*.part)" 130' INT TERM
+
+start() {  # start NAME CMD...: CMD as a child of this script, killed when it dies
+  local n="$1" fd; shift
+  exec {fd}> >(prefix "$n")
+  prefixers+=($!)
+  setpriv --pdeathsig KILL -- "$@" 2>&$fd &
+  pids+=($!)
+  name_of[$!]="$n"
+  exec {fd}>&-
+}
+# The live view (--view, or relaying for the run.sh outside this namespace).
+if [ -n "$view" ] || [ -n "${MARSIM_VIEW_SOCKET:-}" ]; then
+  source "$here/view/run_view.sh"
+  view_inner "$url" "$view_port" || failed "the live view did not start" 1
+  extra_pids=("${pids[@]+"${pids[@]}"}")
+  pids=()
+fi
+start logger "$build/bin/marsim-logger" --out "$out" "${common[@]}" --seed 4
+start atmosphere "$build/bin/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
+start guidance "$build/bin/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
+start integrator "$build/bin/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
+  --rate "$rate" --period "$period" --seed 1 --no-wall-time
+
+# stopped_one: the name of a process of the run that is stopped (SIGSTOP), if any.
+stopped_one() {
+  local p st
+  for p in "${pids[@]}"; do
+    st="$(state_of "$p")"
+    case "$st" in T|t) echo "${name_of[$p]}"; return ;; esac
+  done
+}
+signal_name() { kill -l "$1" 2>/dev/null || echo "$1"; }
+
+# Wait for all. On the first failure the others have a moment to end on
+# their own (an abort ends them all), then are stopped; the cause is judged
+# from every code seen: a stopped or killed process, a failed write, bad
+# input, a process named by a timeout, else the first failure's own code.
+left=("${pids[@]}")
+declare -A code_of=()
+first=""
+state_of() { sed 's/^.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f1 || true; }  # R, S, T, Z, ...; empty: gone
+drop() {  # drop PID CODE: PID has ended with CODE
+  local p rest=()
+  for p in "${left[@]}"; do [ "$p" = "$1" ] || rest+=("$p"); done
+  left=("${rest[@]+"${rest[@]}"}")
+  code_of[$1]=$2
+  [ "$2" -eq 0 ] || [ -n "$first" ] || first="$1"
+}
+reap() {  # reap: waits for the next process to end; its code in code_of
+  local rc=0 who="" p st live=()
+  # Only the running ones: bash loses track of a stopped child.
+  for p in "${left[@]}"; do st="$(state_of "$p")"; [ "$st" = T ] || [ "$st" = t ] || live+=("$p"); done
+  if [ ${#live[@]} -eq 0 ]; then sleep 0.05; return 0; fi
+  wait -n -p who "${live[@]}" || rc=$?
+  if [ -n "${who:-}" ]; then drop "$who" "$rc"; return 0; fi
+  # No child of ours among them any more: drop those gone (their code is lost).
+  for p in "${live[@]}"; do st="$(state_of "$p")"; [ -n "$st" ] && [ "$st" != Z ] || drop "$p" 1; done
+  sleep 0.05
+}
+running() {  # running: processes of the run not yet ended (a stopped one counts), by pid
+  local p st
+  for p in "${left[@]+"${left[@]}"}"; do
+    st="$(state_of "$p")"
+    [ "$st" = Z ] || [ -z "$st" ] || echo "$p"
+  done
+}
+while [ ${#left[@]} -gt 0 ] && [ -z "$first" ]; do reap; done
+status=0 why=""
+if [ -n "$first" ]; then
+  stopped="$(stopped_one)"
+  for _ in $(seq 30); do  # up to 1.5 s
+    [ -n "$(running)" ] || break
+    sleep 0.05
+  done
+  while [ ${#left[@]} -gt 0 ] && [ -z "$(running)" ]; do reap; done
+  stop_all
+  lost=""
+  while read -r -t 0.05 -u 7 l; do [ -n "$lost" ] || lost="$l"; done
+  n="${name_of[$first]}" rc="${code_of[$first]}"
+  killed="" io="" bad=""
+  for p in "${!code_of[@]}"; do
+    c="${code_of[$p]}"
+    if [ "$c" -gt 128 ] && [ "$c" -ne 130 ] && [ "$c" -ne 143 ]; then killed="$p"; fi
+    [ "$c" -ne 5 ] || io="$p"
+    [ "$c" -ne 2 ] || bad="$p"
+  done
+  if [ -n "$stopped" ]; then
+    status=4 why="marsim-$stopped is stopped (SIGSTOP?) and answers no more; marsim-$n exited with code $rc"
+  elif [ -n "$killed" ]; then
+    status=4 why="marsim-${name_of[$killed]} died (SIG$(signal_name $((code_of[$killed] - 128))))"
+  elif [ -n "$io" ]; then
+    status=5 why="marsim-${name_of[$io]} could not write its output (see its message above)"
+  elif [ -n "$bad" ]; then
+    status=2 why="marsim-${name_of[$bad]} refused its input (see its message above)"
+  elif [ "$rc" -eq 130 ] || [ "$rc" -eq 143 ]; then
+    status=130 why="marsim-$n was interrupted (SIG$(signal_name $((rc - 128))))"
+  elif [ -n "$lost" ]; then
+    status=4 why="marsim-$lost stopped answering (marsim-$n exited with code $rc)"
+  else
+    status=$rc why="marsim-$n exited with code $rc"
+  fi
+  echo "run.sh: $why; stopping the run" >&2
+fi
+for _ in $(seq 100); do if [ ${#left[@]} -gt 0 ]; then reap; fi; done  # stopped: at most about 5 s
+for p in "${left[@]+"${left[@]}"}"; do kill -KILL "$p" 2>/dev/null || true; done
+finish_all
+trap - INT TERM
+if [ "$status" -ne 0 ]; then
+  failed "run $run_id failed: $why; what was logged is in $out/run.lcmlog.part" "$status"
+fi
+if [ -z "$inner" ]; then finished; fi
 if [ -n "${view_pid:-}${view_relay_pid:-}" ]; then view_finish; fi

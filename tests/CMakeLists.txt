@@ -1,7 +1,8 @@
 # Multi-process tests: each runs all processes inside a private network
 # namespace (tests/lib.sh).
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
-          replay malformed_messages atmosphere_queries)
+          replay malformed_messages atmosphere_queries output_integrity launcher_killed
+          stopped_participant netns_marker workshop_run log_check)
   add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
                        TIMEOUT 180 LABELS system)

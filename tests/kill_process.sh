@@ -1,14 +1,21 @@
 #!/usr/bin/env bash
 # Killing any one process mid-run ends the run within 10 s with an error
-# naming it, leaves no process behind and a readable log.
+# naming it and exit code 4 (a lost participant), leaves no process behind,
+# a FAILED file, no summary.json, and a log that reads back to where it was
+# cut (marsim-log check: not whole, but nothing corrupt or mixed).
 source "$(dirname "$0")/lib.sh"
+cut_log_reads() {  # cut_log_reads LOG WHAT: the check fails, saying the run is cut, and finds nothing worse
+  if "$build/bin/marsim-log" check "$1" > "$tmp/check.txt"; then cat "$tmp/check.txt"; fail "a cut log checks whole ($2)"; fi
+  grep -q "malformed 0" "$tmp/check.txt" && grep -qE "problem: (truncated|incomplete)" "$tmp/check.txt" &&
+    ! grep -qE "problem: (corrupt|mixed|dense)" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after $2"; }
+}
 for victim in integrator guidance atmosphere logger; do
   id=$((RANDOM + 1000))
   "$runsh" "$woolley" --out "$tmp/$victim" --run-id "$id" --rate 100 > /dev/null 2> "$tmp/$victim.err" &
   runner=$!
   # Wait until the run is under way (frames are being logged).
   for _ in $(seq 100); do
-    [ -s "$tmp/$victim/trajectory.csv" ] && [ "$(wc -l < "$tmp/$victim/trajectory.csv")" -gt 20 ] && break
+    [ -s "$tmp/$victim/trajectory.csv.part" ] && [ "$(wc -l < "$tmp/$victim/trajectory.csv.part")" -gt 20 ] && break
     sleep 0.1
   done
   pid=$(pgrep -f "marsim-$victim .*--run-id $id" | head -1)
@@ -20,17 +27,13 @@ for victim in integrator guidance atmosphere logger; do
   rc=$?
   set -e
   took=$(echo "$(date +%s.%N) - $killed_at" | bc)
-  [ "$rc" -ne 0 ] || fail "run survived killing marsim-$victim"
+  [ "$rc" -eq 4 ] || { cat "$tmp/$victim.err"; fail "run.sh exit code $rc after killing marsim-$victim (4: lost participant)"; }
+  [ -s "$tmp/$victim/FAILED" ] && [ ! -e "$tmp/$victim/summary.json" ] || fail "the folder is not marked failed after killing $victim"
   (( $(echo "$took < 10" | bc) )) || fail "killing marsim-$victim took $took s to end the run"
   grep -q "$victim" "$tmp/$victim.err" || { cat "$tmp/$victim.err"; fail "the error does not name $victim"; }
   sleep 0.2
   if pgrep -f "marsim-.*--run-id $id" > /dev/null; then pgrep -af "marsim-.*--run-id $id"; fail "processes left behind after killing $victim"; fi
-  if [ "$victim" != logger ]; then
-    "$build/bin/marsim-log" check "$tmp/$victim/run.lcmlog" > "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after killing $victim"; }
-  else
-    # The logger itself died: what it wrote up to then still reads.
-    "$build/bin/marsim-log" check "$tmp/$victim/run.lcmlog" > "$tmp/check.txt" || grep -q "malformed 0" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "log unreadable after killing the logger"; }
-  fi
+  cut_log_reads "$tmp/$victim/run.lcmlog.part" "killing $victim"
   echo "killed marsim-$victim: run ended in $took s: $(grep -m1 -E 'no answer|no tick|exited with code' "$tmp/$victim.err")"
 done
 # Without run.sh watching (processes spread over machines), the protocol
@@ -56,5 +59,5 @@ grep -q "no answer from guidance" "$tmp/bare_int.err" || { cat "$tmp/bare_int.er
 [ "$lrc" -eq 3 ] && [ "$arc" -eq 3 ] || fail "logger ($lrc) and atmosphere ($arc) did not end on the abort"
 (( $(echo "$took < 10" | bc) )) || fail "the protocol took $took s to end the run"
 echo "protocol abort in $took s: $(grep -m1 'no answer' "$tmp/bare_int.err")"
-"$build/bin/marsim-log" check "$tmp/bare/run.lcmlog" > /dev/null || fail "log unreadable after the abort"
+cut_log_reads "$tmp/bare/run.lcmlog.part" "the abort"
 pass

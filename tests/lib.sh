@@ -16,8 +16,8 @@ ip link set lo up
 ip link set lo multicast on
 ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0"
-# run.sh, told to use this namespace's URL (it then starts no namespace of its own).
-export MARSIM_IN_NETNS=1
+# run.sh: built already (no setup.sh); it makes its own namespaces inside this one.
+export MARSIM_SKIP_SETUP=1
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 woolley="$here/scenarios/mars_woolley.ini"

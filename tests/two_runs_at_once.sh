@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Two runs started at once on the same LCM URL both complete, each with the
-# results it would have alone: the run id keeps them apart. Both are paced
+# results it would have alone: the run id keeps them apart (one bus:
+# --lcm-url, this namespace's). Both are paced
 # (--rate 300: about 5 s each) so that they surely overlap, even when one
 # starts late on a loaded machine.
 source "$(dirname "$0")/lib.sh"
-"$runsh" "$woolley" --out "$tmp/a" --run-id 101 --rate 300 > /dev/null 2> "$tmp/a.err" &
+"$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/a" --run-id 101 --rate 300 > /dev/null 2> "$tmp/a.err" &
 pa=$!
-"$runsh" "$woolley" --out "$tmp/b" --run-id 202 --integrator rkf78 --rate 300 > /dev/null 2> "$tmp/b.err" &
+"$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/b" --run-id 202 --integrator rkf78 --rate 300 > /dev/null 2> "$tmp/b.err" &
 pb=$!
 wait $pa || { cat "$tmp/a.err"; fail "run a failed"; }
 wait $pb || { cat "$tmp/b.err"; fail "run b failed"; }

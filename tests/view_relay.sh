@@ -22,7 +22,7 @@ wait_final() {  # wait_final URL SECONDS
 # (1) Relayed from a namespace of the run's own, as run.sh --view does it.
 (
   source "$here/view/run_view.sh"
-  MARSIM_VIEW_HOLD=1 view_outer 0 env MARSIM_IN_NETNS=1 unshare -n -- "$runsh" "$woolley" --out "$tmp/run" \
+  MARSIM_VIEW_HOLD=1 view_outer 0 "$runsh" "$woolley" --out "$tmp/run" \
     > "$tmp/outer.out" 2> "$tmp/outer.err"
 ) &
 outer=$!

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# marsim-log check judges whether a log is one whole run: a whole run's log
+# and a user's own lcm-logger capture of one run check clean (resent copies
+# and acknowledgements set aside; or, if the capture lost packets, it says
+# that frames are missing and nothing else); a log cut
+# mid-event, one cut at an event boundary (no summary), two logs in one file
+# and a capture of two runs at once each fail, saying why.
+source "$(dirname "$0")/lib.sh"
+check() { "$build/bin/marsim-log" check "$1" > "$tmp/check.txt" 2>&1; }
+expect_fail() {  # expect_fail LOG PATTERN WHAT
+  if check "$1"; then cat "$tmp/check.txt"; fail "$3 checks whole"; fi
+  grep -qE "problem: $2" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "$3: the check does not say '$2'"; }
+  echo "$3: $(grep -m1 problem: "$tmp/check.txt")"
+}
+"$runsh" "$woolley" --out "$tmp/a" > /dev/null 2> "$tmp/a.err" || { cat "$tmp/a.err"; fail "run a"; }
+log="$tmp/a/run.lcmlog"
+check "$log" || { cat "$tmp/check.txt"; fail "a whole run's log does not check"; }
+grep -q "log check: ok" "$tmp/check.txt" || fail "no verdict"
+
+head -c -100 "$log" > "$tmp/cut.lcmlog"
+expect_fail "$tmp/cut.lcmlog" "truncated: the event at byte" "a log cut mid-event"
+# Cut at an event boundary: the last event (the summary) dropped.
+python3 - "$log" "$tmp/nosummary.lcmlog" <<'PY'
+import struct, sys
+b = open(sys.argv[1], "rb").read()
+at, last = 0, 0
+while at < len(b):
+    clen, dlen = struct.unpack(">ii", b[at + 20:at + 28])
+    last, at = at, at + 28 + clen + dlen
+open(sys.argv[2], "wb").write(b[:last])
+PY
+expect_fail "$tmp/nosummary.lcmlog" "truncated: no summary" "a log without its summary"
+cat "$log" "$log" > "$tmp/twice.lcmlog"
+expect_fail "$tmp/twice.lcmlog" "mixed: a second log starts" "two logs in one file"
+
+# A user's own capture (lcm-logger, on the run's bus, started before it).
+capture() {  # capture FILE RUN-ARGS...: lcm-logger around the runs given
+  local file="$1"; shift
+  lcm-logger --lcm-url="$LCM_DEFAULT_URL" -f "$file" > /dev/null 2>&1 &
+  local lg=$!
+  sleep 0.5
+  "$@"
+  sleep 0.5
+  kill -INT "$lg"; wait "$lg" 2>/dev/null || true
+}
+one_run() { "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/b" --rate 200 > /dev/null 2> "$tmp/b.err" || { cat "$tmp/b.err"; fail "run b"; }; }
+capture "$tmp/capture.lcmlog" one_run
+# Clean, or (when lcm-logger lost packets on a busy machine) failing for
+# exactly that: frames missing, nothing mixed, the steps it has chaining.
+if ! check "$tmp/capture.lcmlog"; then
+  ! grep "problem:" "$tmp/check.txt" | grep -vq "problem: incomplete:" &&
+    grep -q "largest relative mismatch 0.000e+00" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "a capture of one run does not check"; }
+  echo "capture of one run lost messages: $(grep -m1 problem: "$tmp/check.txt")"
+fi
+echo "capture of one run: $(grep -m1 'dense output' "$tmp/check.txt"); $(grep -m1 'resent copies' "$tmp/check.txt" || true)"
+two_runs() {
+  "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/c" --run-id 301 --rate 200 > /dev/null 2>&1 & local c=$!
+  "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/d" --run-id 302 --rate 200 > /dev/null 2>&1 || fail "run d"
+  wait "$c" || fail "run c"
+}
+capture "$tmp/capture2.lcmlog" two_runs
+expect_fail "$tmp/capture2.lcmlog" "mixed: messages of 2 runs" "a capture of two runs"
+pass
