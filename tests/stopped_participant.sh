@@ -13,7 +13,12 @@ done
 pid=$(pgrep -f "marsim-guidance .*--run-id $id" | head -1)
 [ -n "$pid" ] || fail "no marsim-guidance process for run $id"
 kill -STOP "$pid"
-set +e; timeout 30 tail --pid="$runner" -f /dev/null; wait "$runner"; rc=$?; set -e
+timeout 30 tail --pid="$runner" -f /dev/null || true
+if kill -0 "$runner" 2>/dev/null; then
+  kill -CONT "$pid"; kill "$runner"
+  fail "run.sh did not end within 30 s of guidance stopping"
+fi
+set +e; wait "$runner"; rc=$?; set -e
 [ "$rc" -eq 4 ] || { cat "$tmp/run.err"; fail "exit code $rc, not 4 (lost participant)"; }
 grep -q "^run.sh: marsim-guidance is stopped" "$tmp/run.err" || { cat "$tmp/run.err"; fail "run.sh does not name the stopped guidance"; }
 grep -q "marsim-guidance" "$tmp/run/FAILED" || fail "FAILED does not name guidance"
