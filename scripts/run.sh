@@ -144,8 +144,9 @@ fi
 if [ -z "$url" ] && [ -z "$inner" ]; then
   # Re-run inside private network and PID namespaces (as root, or as a user
   # where the kernel allows unprivileged user namespaces). The kernel ends
-  # the namespace's processes when its first one (the inner run.sh) dies;
-  # unshare kills that one when it dies, and dies with this script.
+  # the namespace's processes when its first one (PID 1, the shell running
+  # the inner run.sh) dies; unshare kills that one when it dies, and dies
+  # with this script (its parent-death signal).
   args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
         --drop-rate "$drop" "${sets[@]+"${sets[@]}"}")
   # (--mount-proc: a /proc of the namespace's own PIDs, which run.sh reads.)
@@ -265,7 +266,12 @@ signal_name() { kill -l "$1" 2>/dev/null || echo "$1"; }
 left=("${pids[@]}")
 declare -A code_of=()
 first=""
-state_of() { sed 's/^.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f1 || true; }  # R, S, T, Z, ...; empty: gone
+state_of() {  # state_of PID: R, S, T (stopped), Z, ...; empty: gone (no fork: read, not sed)
+  local line=""
+  { read -r line < "/proc/$1/stat"; } 2>/dev/null || true
+  line="${line##*) }"
+  echo "${line%% *}"
+}
 drop() {  # drop PID CODE: PID has ended with CODE
   local p rest=()
   for p in "${left[@]}"; do [ "$p" = "$1" ] || rest+=("$p"); done
@@ -284,22 +290,22 @@ reap() {  # reap: waits for the next process to end; its code in code_of
   for p in "${live[@]}"; do st="$(state_of "$p")"; [ -n "$st" ] && [ "$st" != Z ] || drop "$p" 1; done
   sleep 0.05
 }
-running() {  # running: processes of the run not yet ended (a stopped one counts), by pid
+running() {  # running: processes of the run still running (not ended, not stopped), by pid
   local p st
   for p in "${left[@]+"${left[@]}"}"; do
     st="$(state_of "$p")"
-    [ "$st" = Z ] || [ -z "$st" ] || echo "$p"
+    case "$st" in Z|T|t|"") ;; *) echo "$p" ;; esac
   done
 }
 while [ ${#left[@]} -gt 0 ] && [ -z "$first" ]; do reap; done
 status=0 why=""
 if [ -n "$first" ]; then
   stopped="$(stopped_one)"
-  for _ in $(seq 30); do  # up to 1.5 s
-    [ -n "$(running)" ] || break
-    sleep 0.05
+  until_s=$(( ${EPOCHREALTIME/[.,]/} / 1000 + 1500 ))  # [ms]: up to 1.5 s
+  while [ -n "$(running)" ] && [ $(( ${EPOCHREALTIME/[.,]/} / 1000 )) -lt "$until_s" ]; do sleep 0.05; done
+  for p in "${left[@]+"${left[@]}"}"; do
+    case "$(state_of "$p")" in Z|"") reap ;; esac  # the ended ones' codes
   done
-  while [ ${#left[@]} -gt 0 ] && [ -z "$(running)" ]; do reap; done
   stop_all
   lost=""
   while read -r -t 0.05 -u 7 l; do [ -n "$lost" ] || lost="$l"; done
@@ -328,7 +334,8 @@ if [ -n "$first" ]; then
   fi
   echo "run.sh: $why; stopping the run" >&2
 fi
-for _ in $(seq 100); do if [ ${#left[@]} -gt 0 ]; then reap; fi; done  # stopped: at most about 5 s
+until_s=$(( ${EPOCHREALTIME/[.,]/} / 1000 + 5000 ))  # [ms]: up to 5 s for the stopped ones to end
+while [ ${#left[@]} -gt 0 ] && [ $(( ${EPOCHREALTIME/[.,]/} / 1000 )) -lt "$until_s" ]; do reap; done
 for p in "${left[@]+"${left[@]}"}"; do kill -KILL "$p" 2>/dev/null || true; done
 finish_all
 trap - INT TERM
