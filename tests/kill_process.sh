@@ -18,7 +18,7 @@ for victim in integrator guidance atmosphere logger; do
     [ -s "$tmp/$victim/trajectory.csv.part" ] && [ "$(wc -l < "$tmp/$victim/trajectory.csv.part")" -gt 20 ] && break
     sleep 0.1
   done
-  pid=$(pgrep -f "marsim-$victim .*--run-id $id" | head -1)
+  pid=$(pgrep -f "marsim-$victim .*--run-id $id" | head -1 || true)
   [ -n "$pid" ] || fail "no marsim-$victim process for run $id"
   killed_at=$(date +%s.%N)
   kill -9 "$pid"

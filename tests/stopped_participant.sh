@@ -10,7 +10,7 @@ for _ in $(seq 100); do
   [ -s "$tmp/run/trajectory.csv.part" ] && [ "$(wc -l < "$tmp/run/trajectory.csv.part")" -gt 10 ] && break
   sleep 0.1
 done
-pid=$(pgrep -f "marsim-guidance .*--run-id $id" | head -1)
+pid=$(pgrep -f "marsim-guidance .*--run-id $id" | head -1 || true)
 [ -n "$pid" ] || fail "no marsim-guidance process for run $id"
 kill -STOP "$pid"
 timeout 30 tail --pid="$runner" -f /dev/null || true
