@@ -81,12 +81,13 @@ lcm-logplayer -s 200 "$tmp/keyed1/run.lcmlog" > /dev/null
 wait $g_pid || { cat "$tmp/replay.err"; fail "keyed replaying guidance failed"; }
 wait $cmp_pid || { cat "$tmp/compare.txt"; fail "replayed commands differ"; }
 
-# Forged engine-off commands with the run's id, sent as the run goes.
+# Forged engine-off commands with the run's id, sent as the run goes (on
+# this namespace's bus, --lcm-url, where the injector is).
 forged() {  # forged NAME [run.sh options]
   local name="$1"; shift
   "$build/bin/marsim-inject" engine-off "$id" 20 > "$tmp/$name.inject" 2>&1 &
   local inj=$!
-  timeout 120 "$runsh" "$woolley" --run-id "$id" --out "$tmp/$name" "$@" > /dev/null 2> "$tmp/$name.err" || true
+  timeout 120 "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --run-id "$id" --out "$tmp/$name" "$@" > /dev/null 2> "$tmp/$name.err" || true
   wait "$inj" || { cat "$tmp/$name.inject"; fail "$name: the injector sent nothing"; }
 }
 forged forged_plain

@@ -13,7 +13,7 @@ run() {  # run NAME [INJECT MODE]: a run of $woolley, with the injector during i
     "$build/bin/marsim-inject" "$1" "$id" > "$tmp/$name.inject" 2>&1 &
     inj=$!
   fi
-  timeout 120 "$runsh" "$woolley" --run-id "$id" --rate 400 --out "$tmp/$name" > /dev/null 2> "$tmp/$name.err" ||
+  timeout 120 "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --run-id "$id" --rate 400 --out "$tmp/$name" > /dev/null 2> "$tmp/$name.err" ||
     { cat "$tmp/$name.err"; fail "$name: the run failed or hung"; }
   if [ -n "$inj" ]; then
     wait "$inj" || { cat "$tmp/$name.inject"; fail "$name: the injector saw no run"; }
