@@ -16,3 +16,6 @@ target_link_libraries(marsim-logger PRIVATE marsim_logger)
 
 add_executable(marsim-log marsim_log.cc)
 target_link_libraries(marsim-log PRIVATE marsim_logger)
+
+add_executable(marsim-sweep marsim_sweep.cc)
+target_link_libraries(marsim-sweep PRIVATE marsim_study Boost::program_options)

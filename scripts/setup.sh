@@ -8,6 +8,8 @@ build="${1:-$here/build}"
 packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
           libboost-program-options-dev libgtest-dev libbenchmark-dev iproute2 bc procps
           util-linux)
+# marsim-sweep over MPI (optional at build time), the study's figures.
+packages+=(libboost-mpi-dev openmpi-bin gnuplot-nox)
 # Python log reader (python/marsim_log.py); the live view's browser test (Chromium).
 packages+=(python3-numpy chromium)
 command -v npm >/dev/null || packages+=(npm)  # three.js for the live view (below)

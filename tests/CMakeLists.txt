@@ -7,6 +7,17 @@ foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_on
                        TIMEOUT 180 LABELS system)
 endforeach()
 
+# marsim-sweep: interrupted and resumed; locally and under mpirun (docs/sweeps.md).
+set(sweep_tests sweep_resume)
+if(MARSIM_HAVE_MPI)
+  list(APPEND sweep_tests sweep_mpi)
+endif()
+foreach(t ${sweep_tests})
+  add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
+  set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
+                       TIMEOUT 180 LABELS system)
+endforeach()
+
 add_executable(marsim-inject inject.cc)
 target_link_libraries(marsim-inject PRIVATE marsim_lockstep)
 

@@ -1,0 +1,17 @@
+# Sweeps and the study (docs/sweeps.md): a sweep file's cases flown in this
+# process on a thread pool, or over MPI ranks when Boost.MPI is found (MPI
+# stays optional: without it marsim-sweep runs on one machine).
+find_package(MPI QUIET COMPONENTS CXX)
+find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
+set(study_sources sweep_file.cc cases.cc ended_by.cc run_case.cc csv_file.cc engine.cc dispersion.cc)
+if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
+  message(STATUS "marsim-sweep: MPI found (Boost.MPI): mpirun -np N marsim-sweep")
+  list(APPEND study_sources mpi_sweep.cc)
+endif()
+marsim_library(marsim_study study SOURCES ${study_sources} DEPENDS marsim_guidance marsim_flight)
+if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
+  target_link_libraries(marsim_study PUBLIC Boost::mpi Boost::serialization MPI::MPI_CXX)
+  target_compile_definitions(marsim_study PUBLIC MARSIM_HAVE_MPI=1)
+  set(MARSIM_HAVE_MPI ON PARENT_SCOPE)
+endif()
+marsim_gtest(study_test test/study_test.cc DEPENDS marsim_study)

@@ -1,0 +1,97 @@
+#include "study/cases.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "sim/scenario/scenario.h"
+
+namespace marsim::study {
+namespace {
+
+long count_or_one(const std::vector<std::string>& v) { return v.empty() ? 1 : static_cast<long>(v.size()); }
+
+}  // namespace
+
+long num_points(const SweepSpec& sp) {
+  long n = 1;
+  for (const Axis& a : sp.axes) n *= static_cast<long>(a.values.size());
+  return sp.samples > 0 ? n * sp.samples : n;
+}
+
+long num_cases(const SweepSpec& sp) { return num_points(sp) * count_or_one(sp.methods) * count_or_one(sp.tolerances); }
+
+Case case_at(const SweepSpec& sp, long index) {
+  if (index < 0 || index >= num_cases(sp)) throw std::out_of_range("case index out of range");
+  Case c;
+  c.index = index;
+  const long nt = count_or_one(sp.tolerances), nm = count_or_one(sp.methods);
+  long rest = index;
+  if (!sp.tolerances.empty()) c.tolerance = sp.tolerances[rest % nt];
+  rest /= nt;
+  if (!sp.methods.empty()) c.method = sp.methods[rest % nm];
+  rest /= nm;
+  c.point = rest;
+  if (sp.samples > 0) {
+    c.sample = rest % sp.samples;
+    rest /= sp.samples;
+    for (std::size_t k = 0; k < sp.dispersions.size(); ++k) {
+      char b[40];
+      std::snprintf(b, sizeof b, "%.17g", sp.dispersions[k].value(sp.seed, c.sample, static_cast<int>(k)));
+      c.draws.push_back(b);
+    }
+  }
+  c.values.resize(sp.axes.size());
+  for (std::size_t k = sp.axes.size(); k-- > 0;) {
+    const long n = static_cast<long>(sp.axes[k].values.size());
+    c.values[k] = sp.axes[k].values[rest % n];
+    rest /= n;
+  }
+  return c;
+}
+
+std::vector<std::string> case_sets(const SweepSpec& sp, const Case& c) {
+  std::vector<std::string> sets = sp.sets;
+  for (std::size_t k = 0; k < sp.axes.size(); ++k) sets.push_back(sp.axes[k].key + "=" + c.values[k]);
+  for (std::size_t k = 0; k < c.draws.size(); ++k) sets.push_back(sp.dispersions[k].key + "=" + c.draws[k]);
+  if (!c.method.empty()) sets.push_back("integrator.method=" + c.method);
+  if (!c.tolerance.empty()) sets.push_back("integrator.tolerance=" + c.tolerance);
+  return sets;
+}
+
+void check_sweep(const SweepSpec& sp) {
+  try {
+    load_scenario(sp.scenario_path, sp.sets);
+  } catch (const ConfigError& e) {
+    throw ConfigError(sp.path + ": [set] or [sweep] scenario: " + e.what());
+  }
+  for (const Axis& a : sp.axes)
+    for (const std::string& v : a.values) {
+      auto sets = sp.sets;
+      sets.push_back(a.key + "=" + v);
+      try {
+        load_scenario(sp.scenario_path, sets);
+      } catch (const ConfigError& e) {
+        throw ConfigError(a.origin + ": [axes] " + a.key + " = " + v + ": " + e.what());
+      }
+    }
+  if (sp.samples > 0) {
+    // The first draw of every dispersed key, all at once.
+    try {
+      load_scenario(sp.scenario_path, case_sets(sp, case_at(sp, 0)));
+    } catch (const ConfigError& e) {
+      throw ConfigError(sp.path + ": [dispersions] (sample 0): " + e.what());
+    }
+  }
+  for (const auto* list : {&sp.methods, &sp.tolerances})
+    for (const std::string& v : *list) {
+      auto sets = sp.sets;
+      sets.push_back((list == &sp.methods ? "integrator.method=" : "integrator.tolerance=") + v);
+      try {
+        load_scenario(sp.scenario_path, sets);
+      } catch (const ConfigError& e) {
+        throw ConfigError(sp.path + ": [sweep] " + (list == &sp.methods ? "methods" : "tolerances") + ": " + e.what());
+      }
+    }
+}
+
+}  // namespace marsim::study

@@ -1,0 +1,138 @@
+#include "study/engine.h"
+
+#include <cmath>
+#include <cstdio>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+namespace marsim::study {
+
+std::atomic<bool> g_stop_requested{false};
+
+void OrderedRows::put(CaseRow row) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const long i = row.index;
+    rows_.emplace(i, std::move(row));
+  }
+  cv_.notify_all();
+}
+
+long OrderedRows::write_ready(CsvFile& out, std::chrono::milliseconds wait, long* failed) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait_for(lock, wait, [&] { return rows_.count(next_) > 0; });
+  long n = 0;
+  for (auto it = rows_.find(next_); it != rows_.end(); it = rows_.find(next_)) {
+    CaseRow row = std::move(it->second);
+    rows_.erase(it);
+    lock.unlock();
+    out.write_row(row.csv);  // only this thread writes; others may put meanwhile
+    if (!row.ok && failed) ++*failed;
+    lock.lock();
+    ++next_;
+    ++n;
+  }
+  return n;
+}
+
+Progress::Progress(long total, long first, bool enabled)
+    : total_(total), first_(first), enabled_(enabled), tty_(isatty(2) != 0),
+      start_(std::chrono::steady_clock::now()), last_(start_) {}
+
+void Progress::update(long done, long failed, bool final) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  const double since_last = std::chrono::duration<double>(now - last_).count();
+  if (!final && since_last < (tty_ ? 0.5 : 10.0)) return;
+  last_ = now;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const long ran = done - first_;
+  const double rate = elapsed > 0 ? ran / elapsed : 0.0;
+  const double left = rate > 0 ? (total_ - done) / rate : NAN;
+  const int width = 30;
+  const int filled = total_ > 0 ? static_cast<int>(width * done / total_) : width;
+  std::string bar(filled, '#');
+  bar.resize(width, '.');
+  char eta[32] = "?";
+  if (std::isfinite(left)) std::snprintf(eta, sizeof eta, "%ldm%02lds", static_cast<long>(left) / 60, static_cast<long>(left) % 60);
+  std::fprintf(stderr, "%s[%s] %ld/%ld done, %ld failed, %.2f cases/s, %s left%s", tty_ ? "\r" : "", bar.c_str(),
+               done, total_, failed, rate, eta, (tty_ && !final) ? "" : "\n");
+  std::fflush(stderr);
+}
+
+std::string csv_header(const SweepSpec& sp) {
+  std::string h;
+  for (const auto& c : csv_columns(sp)) h += (h.empty() ? "" : ",") + csv_field(c);
+  return h;
+}
+
+CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, int repeats) {
+  CaseRow best = run_case(sp, c, refs);
+  for (int k = 1; k < repeats; ++k) {
+    CaseRow r = run_case(sp, c, refs);
+    if (r.wall_s < best.wall_s) best = std::move(r);
+  }
+  return best;
+}
+
+SweepTotals run_local(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt) {
+  SweepTotals tot;
+  tot.cases = num_cases(sp);
+  tot.resumed = out.rows_present();
+  const long first = tot.resumed, end = tot.cases;
+  int workers = opt.timing_repeats > 0 ? 1 : opt.workers;
+  if (workers <= 0) workers = std::max(1u, std::thread::hardware_concurrency());
+  workers = static_cast<int>(std::min<long>(workers, std::max(1L, end - first)));
+
+  ReferenceCache refs;
+  OrderedRows rows(first);
+  // Cases are handed out in order under one lock, and a worker that took
+  // one always finishes it: on a stop the finished cases are a prefix.
+  std::mutex dispatch;
+  long next = first;
+  auto take = [&](long* i) {
+    std::lock_guard<std::mutex> lock(dispatch);
+    if (g_stop_requested.load() || next >= end) return false;
+    *i = next++;
+    return true;
+  };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (long i; take(&i);) {
+        const Case c = case_at(sp, i);
+        rows.put(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, opt.timing_repeats) : run_case(sp, c, &refs));
+      }
+    });
+  Progress progress(end, first, opt.progress);
+  std::exception_ptr io_error;
+  try {
+    for (;;) {
+      rows.write_ready(out, std::chrono::milliseconds(200), &tot.failed);
+      progress.update(rows.next(), tot.failed);
+      long dispatched;
+      {
+        std::lock_guard<std::mutex> lock(dispatch);
+        dispatched = next;
+      }
+      const bool no_more = g_stop_requested.load() || dispatched >= end;
+      if (no_more && rows.next() >= dispatched) {
+        // Every case taken is written, none will be taken: done.
+        std::lock_guard<std::mutex> lock(dispatch);
+        if (next == dispatched) break;
+      }
+    }
+  } catch (...) {
+    io_error = std::current_exception();
+    g_stop_requested = true;
+  }
+  for (auto& t : pool) t.join();
+  if (io_error) std::rethrow_exception(io_error);
+  progress.update(rows.next(), tot.failed, true);
+  tot.run = rows.next() - first;
+  tot.interrupted = rows.next() < end;
+  return tot;
+}
+
+}  // namespace marsim::study

@@ -1,0 +1,72 @@
+// Running a sweep's cases: on a pool of threads in this process (or, in
+// study/mpi_sweep.h, on MPI ranks), the rows written in case order as soon
+// as every earlier case is written, so the file is the same for any number
+// of workers and any order of completion.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "study/csv_file.h"
+#include "study/run_case.h"
+
+namespace marsim::study {
+
+// Rows that finished early wait here until their predecessors are written.
+class OrderedRows {
+ public:
+  explicit OrderedRows(long first) : next_(first) {}
+  void put(CaseRow row);
+  // Writes every row whose predecessors are written; waits up to `wait`
+  // for one. Returns how many it wrote.
+  long write_ready(CsvFile& out, std::chrono::milliseconds wait, long* failed);
+  long next() const { return next_; }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::map<long, CaseRow> rows_;
+  long next_;
+};
+
+// The progress line on stderr: done, failed, rate, time left.
+class Progress {
+ public:
+  Progress(long total, long first, bool enabled);
+  void update(long done, long failed, bool final = false);
+
+ private:
+  long total_, first_;
+  bool enabled_, tty_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+struct SweepOptions {
+  int workers = 0;       // 0: every core
+  bool resume = false;
+  int timing_repeats = 0;  // > 0: --timing serial, one worker, best of this many
+  bool progress = true;
+};
+
+struct SweepTotals {
+  long cases = 0, resumed = 0, run = 0, failed = 0;
+  bool interrupted = false;
+};
+
+// Set from a signal handler: stop handing out cases, finish the running
+// ones, write them, return.
+extern std::atomic<bool> g_stop_requested;
+
+// Runs cases [first, end) of sp on a thread pool, writing rows to out.
+SweepTotals run_local(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt);
+
+// The best (least wall_s) of `repeats` runs of a case: --timing serial.
+CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, int repeats);
+
+std::string csv_header(const SweepSpec& sp);
+
+}  // namespace marsim::study

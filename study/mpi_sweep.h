@@ -1,0 +1,17 @@
+// A sweep over MPI ranks (built when Boost.MPI is found): rank 0 hands out
+// case indices one at a time to whichever rank asks (dynamic load
+// balancing: cases differ a thousandfold in cost), gathers the rows and
+// writes the same file run_local writes; ranks 1..N-1 fly the cases.
+#pragma once
+
+#include <string>
+
+#include "study/engine.h"
+
+namespace marsim::study {
+
+// Returns -1 on rank 0 (totals in *tot: the caller reports), the exit code
+// of the rank otherwise. With one rank, runs locally.
+int run_mpi(const SweepSpec& sp, const std::string& out_path, const SweepOptions& opt, SweepTotals* tot);
+
+}  // namespace marsim::study

@@ -1,0 +1,245 @@
+#include "study/run_case.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+#include "guidance/fly.h"
+#include "sim/flight/run.h"
+#include "sim/flight/solve.h"
+#include "sim/model/reference_frames.h"
+#include "sim/scenario/scenario.h"
+#include "study/ended_by.h"
+
+namespace marsim::study {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Ends a flight that runs past the case's wall-clock limit: checked at
+// every accepted step, it throws out of the propagation.
+struct WallLimitExceeded : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class WallLimit : public StepObserver<double> {
+ public:
+  WallLimit(Clock::time_point start, double limit_s) : start_(start), limit_s_(limit_s) {}
+  void on_step(const double&, const State&) override {
+    if (limit_s_ > 0 && std::chrono::duration<double>(Clock::now() - start_).count() > limit_s_)
+      throw WallLimitExceeded("the case ran past its wall-clock limit of " + num(limit_s_) + " s");
+  }
+  StepObserver<double>* get() { return limit_s_ > 0 ? this : nullptr; }
+  static std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+  }
+
+ private:
+  Clock::time_point start_;
+  double limit_s_;
+};
+
+std::string g17(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char b[40];
+  for (int digits = 15; digits <= 17; ++digits) {  // the shortest that reads back the same
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    if (std::strtod(b, nullptr) == v) break;
+  }
+  return b;
+}
+
+double norm3(double a, double b, double c) { return std::sqrt(a * a + b * b + c * c); }
+
+double target_km(const SweepSpec& sp, const FlightSetup& s) {
+  if (sp.target_apoapsis_km > 0) return sp.target_apoapsis_km;
+  if (s.scenario.target.apoapsis_km) return *s.scenario.target.apoapsis_km;
+  throw ConfigError(sp.path + ": mode = solve needs [sweep] target_apoapsis_km or the scenario's [target] apoapsis_km");
+}
+
+// Re-solves the case's solve_key for the target apoapsis, every trial
+// under the wall-clock limit. burn.eps_deg is set in the prepared flight;
+// any other key re-reads the scenario with the key set.
+SolveResult solve_case(const SweepSpec& sp, const std::vector<std::string>& sets, const FlightSetup& base,
+                       WallLimit* limit) {
+  const double km = target_km(sp, base);
+  auto apo = [&](const RunResult& r) { return apoapsis_km(base, r); };
+  if (sp.solve_key == "burn.eps_deg") {
+    auto fly = [&](double eps) {
+      FlightSetup s = base;
+      s.scenario.burn.eps_deg = eps;
+      s.burn_command.eps_rad = eps * kDegToRad;
+      return guidance::fly_scenario(s, 0.0, limit->get());
+    };
+    // The bracket of solve_eps_for_apoapsis (sim/flight/solve.cc).
+    return solve_for_apoapsis(fly, apo, base.scenario.burn.eps_deg, 0.01, -10.0, 10.0, km);
+  }
+  const std::string section = sp.solve_key.substr(0, sp.solve_key.find('.'));
+  Ini ini = Ini::parse_file(sp.scenario_path);
+  for (const auto& o : sets) ini.set(o);
+  const IniValue* v = ini.find(section, sp.solve_key.substr(sp.solve_key.find('.') + 1));
+  if (!v) throw ConfigError(sp.path + ": [sweep] solve_key " + sp.solve_key + ": the scenario has no such key");
+  const double x0 = std::stod(v->text);
+  auto fly = [&](double x) {
+    auto s2 = sets;
+    s2.push_back(sp.solve_key + "=" + g17(x));
+    return guidance::fly_scenario(prepare_flight(load_scenario(sp.scenario_path, s2)), 0.0, limit->get());
+  };
+  // The first step of guidance::solve_key_for_apoapsis.
+  return solve_for_apoapsis(fly, apo, x0, std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, km);
+}
+
+ReferenceCache::End reference_end(const FlightSetup& s, double tol) {
+  ReferenceCache::End e;
+  try {
+    const FlightResult<quad> ref = run_reference(s, tol);
+    for (int i = 0; i < kStateSize; ++i) e.x[i] = static_cast<double>(ref.coast_end.x[i]);
+    e.ok = true;
+  } catch (const std::exception& ex) {
+    e.error = std::string("reference: ") + ex.what();
+  }
+  return e;
+}
+
+}  // namespace
+
+std::vector<std::string> csv_columns(const SweepSpec& sp) {
+  std::vector<std::string> c{"case", "point"};
+  for (const Axis& a : sp.axes) c.push_back(a.key);
+  if (sp.samples > 0) c.push_back("sample");
+  for (const Dispersion& d : sp.dispersions) c.push_back(d.key);
+  for (const char* n : {"method", "tolerance", "ended_by", "apoapsis_km", "inclination_deg", "t_burnout_s",
+                        "t_end_s", "propellant_kg", "circularisation_dv_m_s", "circularisation_propellant_kg",
+                        "total_propellant_kg", "burnout_altitude_km", "burnout_speed_m_s", "burnout_fpa_deg",
+                        "r_end_x_m", "r_end_y_m", "r_end_z_m", "v_end_x_m_s", "v_end_y_m_s", "v_end_z_m_s",
+                        "mass_end_kg", "solved_value", "simulations", "steps", "rejected", "evaluations",
+                        "event_steps", "error_vs_reference_m", "wall_s", "case_wall_s", "message"})
+    c.push_back(n);
+  return c;
+}
+
+bool is_timing_column(const std::string& name) { return name == "wall_s" || name == "case_wall_s"; }
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) {
+    if (ch == '"') q += "\"\"";
+    else if (ch == '\n' || ch == '\r') q += ' ';
+    else q += ch;
+  }
+  return q + "\"";
+}
+
+CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs) {
+  const auto start = Clock::now();
+  WallLimit limit(start, sp.case_wall_limit_s);
+  const std::vector<std::string> sets = case_sets(sp, c);
+  CaseRow row;
+  row.index = c.index;
+  std::optional<FlightSetup> setup;
+  std::optional<RunResult> run;
+  double solved = NAN;
+  int simulations = 0;
+  std::string message;
+  try {
+    setup = prepare_flight(load_scenario(sp.scenario_path, sets));
+    if (sp.mode == SweepMode::kSolve) {
+      try {
+        SolveResult sol = solve_case(sp, sets, *setup, &limit);
+        solved = sol.value;
+        simulations = sol.simulations;
+        run = std::move(sol.run);
+        if (sp.solve_key == "burn.eps_deg") {
+          setup->scenario.burn.eps_deg = solved;
+          setup->burn_command.eps_rad = solved * kDegToRad;
+        } else {
+          auto s2 = sets;
+          s2.push_back(sp.solve_key + "=" + g17(solved));
+          setup = prepare_flight(load_scenario(sp.scenario_path, s2));
+        }
+        row.ended_by = derive_ended_by(*setup, *run);
+      } catch (const WallLimitExceeded&) {
+        throw;
+      } catch (const ConfigError&) {
+        throw;
+      } catch (const std::runtime_error& e) {
+        row.ended_by = "no_solution";
+        message = e.what();
+      }
+    } else {
+      run = guidance::fly_scenario(*setup, 0.0, limit.get());
+      row.ended_by = derive_ended_by(*setup, *run);
+    }
+  } catch (const WallLimitExceeded& e) {
+    row.ended_by = "wall_limit";
+    message = e.what();
+    run.reset();
+  } catch (const std::exception& e) {
+    row.ended_by = "error";
+    message = e.what();
+    run.reset();
+  }
+  row.ok = run && setup && planned(*setup, row.ended_by);
+
+  double error_m = NAN;
+  if (sp.reference && run && setup) {
+    const FlightSetup& s = *setup;
+    auto compute = [&] { return reference_end(s, sp.reference_tolerance); };
+    std::string key;
+    for (const auto& o : sets)
+      if (o.rfind("integrator.", 0) != 0) key += o + "\n";
+    if (!std::isnan(solved)) key += sp.solve_key + "=" + g17(solved);
+    const ReferenceCache::End ref = refs ? refs->get(key, compute) : compute();
+    if (ref.ok) {
+      const State& x = run->flight.coast_end.x;
+      error_m = norm3(x[0] - ref.x[0], x[1] - ref.x[1], x[2] - ref.x[2]);
+    } else {
+      message += (message.empty() ? "" : "; ") + ref.error;
+    }
+  }
+  const double case_wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+
+  std::vector<std::string> f{std::to_string(c.index), std::to_string(c.point)};
+  for (const auto& v : c.values) f.push_back(v);
+  if (sp.samples > 0) f.push_back(std::to_string(c.sample));
+  for (const auto& v : c.draws) f.push_back(v);
+  f.push_back(c.method.empty() && setup ? setup->scenario.integrator.method : c.method);
+  f.push_back(c.tolerance.empty() && setup ? g17(setup->scenario.integrator.tolerance) : c.tolerance);
+  f.push_back(row.ended_by);
+  if (run && setup) {
+    const auto& fl = run->flight;
+    const State& xb = fl.burnout.x;
+    const State& xe = fl.coast_end.x;
+    const double apo = apoapsis_km(*setup, *run);
+    const double R = setup->scenario.planet.radius_m;
+    const Derived db = derive(fl.burnout.t, xb, setup->scenario.planet, nullptr);
+    const double ascent_kg = setup->x0[6] - xb[6];
+    for (double v : {std::abs(apo) == 1e9 ? NAN : apo, inclination_deg(xe), fl.burnout.t, fl.coast_end.t, ascent_kg,
+                     fl.circularisation.dv_m_s, fl.circularisation.propellant_kg,
+                     ascent_kg + fl.circularisation.propellant_kg, (norm3(xb[0], xb[1], xb[2]) - R) * 1e-3,
+                     norm3(xb[3], xb[4], xb[5]), db.flight_path_deg, xe[0], xe[1], xe[2], xe[3], xe[4], xe[5], xe[6]})
+      f.push_back(g17(v));
+    f.push_back(std::isnan(solved) ? "" : g17(solved));
+    f.push_back(std::to_string(simulations));
+    for (long v : {fl.stats.steps, fl.stats.rejected, fl.stats.rhs_evals, fl.stats.event_steps})
+      f.push_back(std::to_string(v));
+    f.push_back(std::isnan(error_m) ? "" : g17(error_m));
+    f.push_back(g17(run->wall_s));
+    row.wall_s = run->wall_s;
+  } else {
+    for (int i = 0; i < 26; ++i) f.push_back("");
+  }
+  f.push_back(g17(case_wall_s));
+  f.push_back(message);
+  for (std::size_t i = 0; i < f.size(); ++i) row.csv += (i ? "," : "") + csv_field(f[i]);
+  return row;
+}
+
+}  // namespace marsim::study

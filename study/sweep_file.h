@@ -1,0 +1,58 @@
+// A sweep file (docs/sweeps.md): a base scenario, the axes of a grid of
+// cases, the integrators and tolerances to fly each with, and the mode
+// (angles fixed, or re-solved for the target apoapsis). Every error names
+// the sweep file and line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/scenario/ini.h"
+#include "study/dispersion.h"
+
+namespace marsim::study {
+
+// One axis of the grid: a scenario key and its values, as the text each
+// case sets (`--set key=value`).
+struct Axis {
+  std::string key;  // "section.key", e.g. launch.flight_path_deg
+  std::vector<std::string> values;
+  std::string origin;  // file:line
+};
+
+enum class SweepMode { kFixed, kSolve };
+
+struct SweepSpec {
+  std::string path;           // the sweep file
+  std::string scenario_path;  // resolved against the sweep file's folder
+  SweepMode mode = SweepMode::kFixed;
+  std::string solve_key = "burn.eps_deg";  // solve: the input re-solved
+  double target_apoapsis_km = 0;           // solve: 0 = the scenario's [target]
+  std::vector<std::string> methods;     // empty: the scenario's
+  std::vector<std::string> tolerances;  // empty: the scenario's
+  bool reference = false;               // error_vs_reference_m from the float128 reference
+  double reference_tolerance = 1e-28;
+  double case_wall_limit_s = 0;         // 0: none
+  std::vector<std::string> sets;        // [set]: overrides of every case
+  std::vector<Axis> axes;               // [axes], in file order; first axis varies slowest
+  // [dispersions]: `samples` Monte Carlo draws of every point (0: none).
+  long samples = 0;
+  std::uint64_t seed = 1;
+  std::vector<Dispersion> dispersions;
+};
+
+// Throws ConfigError naming file:line.
+SweepSpec parse_sweep_file(const std::string& path);
+SweepSpec parse_sweep_string(const std::string& text, const std::string& name);
+
+// The values of an axis: "a:b:step" (a range, b included when reached),
+// "a:b:N/decade" (N values a decade, logarithmic), or "v1, v2, ...". In a
+// sweep file, a leading '*' makes them factors of the scenario's value.
+std::vector<std::string> axis_values(const std::string& text, const std::string& where);
+
+// Keeps n values of every axis and of the tolerances (the first, the last
+// and evenly between, by index) and at most n samples: a quick look at a
+// big sweep (--thin).
+void thin(SweepSpec* sp, int n);
+
+}  // namespace marsim::study

@@ -1,0 +1,359 @@
+// The sweep engine: axes and cases, the ordered and resumable CSV, rows the
+// same for any number of workers, failed cases as rows.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "guidance/fly.h"
+#include "sim/flight/solve.h"
+#include "sim/scenario/scenario.h"
+#include "study/engine.h"
+#include "study/ended_by.h"
+
+using namespace marsim;
+using namespace marsim::study;
+
+namespace {
+
+const std::string kScenarios = std::string(MARSIM_SOURCE_DIR) + "/scenarios/";
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("marsim_study_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> split(const std::string& line) {  // no quoted fields in these tests
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+// Rows as column -> value maps (header first).
+std::vector<std::map<std::string, std::string>> table(const std::string& text) {
+  std::stringstream ss(text);
+  std::string line;
+  std::getline(ss, line);
+  const auto header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(ss, line)) {
+    const auto f = split(line);
+    std::map<std::string, std::string> r;
+    for (std::size_t i = 0; i < header.size() && i < f.size(); ++i) r[header[i]] = f[i];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// The file with the timing columns blanked.
+std::string without_timing(const std::string& text, const SweepSpec& sp) {
+  const auto cols = csv_columns(sp);
+  std::stringstream ss(text), out;
+  for (std::string line; std::getline(ss, line);) {
+    auto f = split(line);
+    for (std::size_t i = 0; i < cols.size() && i < f.size(); ++i)
+      if (is_timing_column(cols[i]) && f[0] != "case") f[i] = "-";
+    for (std::size_t i = 0; i < f.size(); ++i) out << (i ? "," : "") << f[i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+SweepSpec coast_sweep(const std::string& axes) {
+  return parse_sweep_string("[sweep]\nscenario = " + kScenarios + "coast_only.ini\n[axes]\n" + axes, "t.sweep");
+}
+
+}  // namespace
+
+TEST(AxisValues, RangeIncludesItsEndAndPrintsShortDecimals) {
+  const auto v = axis_values("0:90:5", "f:1");
+  ASSERT_EQ(v.size(), 19u);
+  EXPECT_EQ(v.front(), "0");
+  EXPECT_EQ(v.back(), "90");
+  const auto w = axis_values("0.1:2:0.1", "f:1");
+  ASSERT_EQ(w.size(), 20u);
+  EXPECT_EQ(w[2], "0.3");  // not 0.30000000000000004
+  EXPECT_EQ(w.back(), "2");
+}
+
+TEST(AxisValues, LogarithmicRangeHasNPerDecade) {
+  const auto v = axis_values("1e-4:1:10/decade", "f:1");
+  ASSERT_EQ(v.size(), 41u);
+  EXPECT_DOUBLE_EQ(std::stod(v[10]), 1e-3);
+  EXPECT_DOUBLE_EQ(std::stod(v.back()), 1.0);
+}
+
+TEST(AxisValues, ListsAndErrorsNameTheLine) {
+  EXPECT_EQ(axis_values("1, 2 ,3", "f:1"), (std::vector<std::string>{"1", "2", "3"}));
+  try {
+    parse_sweep_string("[sweep]\nscenario = " + kScenarios + "coast_only.ini\n[axes]\nlaunch.heading_deg = 0:x:5\n", "s.ini");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.ini:4"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_sweep_string("[sweep]\nmode = fast\n", "s.ini"), ConfigError);
+  EXPECT_THROW(parse_sweep_string("[sweep]\nscenario = /nonexistent.ini\n", "s.ini"), ConfigError);
+  EXPECT_THROW(parse_sweep_string("[sweep]\nscenario = " + kScenarios + "coast_only.ini\nmethods = tsi, rkf99\n", "s"), ConfigError);
+}
+
+TEST(Cases, EveryCombinationOnceFirstAxisSlowest) {
+  SweepSpec sp = coast_sweep("launch.heading_deg = 0, 90, 180\nlaunch.altitude_km = 300, 400\n");
+  sp.methods = {"tsi", "rkf78"};
+  sp.tolerances = {"1e-9", "1e-12"};
+  ASSERT_EQ(num_points(sp), 6);
+  ASSERT_EQ(num_cases(sp), 24);
+  std::set<std::string> seen;
+  for (long i = 0; i < num_cases(sp); ++i) {
+    const Case c = case_at(sp, i);
+    EXPECT_EQ(c.point, i / 4);
+    seen.insert(c.values[0] + c.values[1] + c.method + c.tolerance);
+  }
+  EXPECT_EQ(seen.size(), 24u);
+  EXPECT_EQ(case_at(sp, 0).values[0], "0");
+  EXPECT_EQ(case_at(sp, 23).values[0], "180");
+  EXPECT_EQ(case_at(sp, 4).values[1], "400");
+  EXPECT_EQ(case_at(sp, 1).tolerance, "1e-12");
+  EXPECT_EQ(case_at(sp, 2).method, "rkf78");
+}
+
+TEST(Cases, ABadAxisKeyOrValueNamesTheSweepFileLine) {
+  SweepSpec sp = coast_sweep("launch.heading_dgr = 0, 90\n");
+  try {
+    check_sweep(sp);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.sweep:4"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(check_sweep(coast_sweep("launch.latitude_deg = 0, 200\n")), ConfigError);
+}
+
+TEST(OrderedRows, WritesInCaseOrderWhateverTheOrderOfCompletion) {
+  const std::string path = temp_path("ordered.csv");
+  {
+    CsvFile out(path, "case", false);
+    OrderedRows rows(0);
+    long failed = 0;
+    rows.put(CaseRow{2, true, "", "2"});
+    EXPECT_EQ(rows.write_ready(out, std::chrono::milliseconds(0), &failed), 0);
+    rows.put(CaseRow{0, false, "impact", "0"});
+    EXPECT_EQ(rows.write_ready(out, std::chrono::milliseconds(0), &failed), 1);
+    rows.put(CaseRow{1, true, "", "1"});
+    EXPECT_EQ(rows.write_ready(out, std::chrono::milliseconds(0), &failed), 2);
+    EXPECT_EQ(failed, 1);
+    out.close();
+  }
+  EXPECT_EQ(read(path), "case\n0\n1\n2\n");
+  std::filesystem::remove(path);
+}
+
+TEST(CsvFile, ResumeKeepsCompleteRowsAndDropsATruncatedOne) {
+  const std::string path = temp_path("resume.csv");
+  { std::ofstream(path) << "case,x\n0,a\n1,b\n2,trunc"; }
+  {
+    CsvFile out(path, "case,x", true);
+    EXPECT_EQ(out.rows_present(), 2);
+    out.write_row("2,c");
+    out.close();
+  }
+  EXPECT_EQ(read(path), "case,x\n0,a\n1,b\n2,c\n");
+  EXPECT_THROW(CsvFile(path, "case,y", true), std::runtime_error);  // another sweep's file
+  { std::ofstream(path) << "case,x\n0,a\n5,b\n"; }
+  EXPECT_THROW(CsvFile(path, "case,x", true), std::runtime_error);  // not in case order
+  std::filesystem::remove(path);
+}
+
+TEST(CsvField, QuotesCommasAndQuotes) {
+  EXPECT_EQ(csv_field("plain"), "plain");
+  EXPECT_EQ(csv_field("a, \"b\""), "\"a, \"\"b\"\"\"");
+  EXPECT_EQ(csv_field("two\nlines"), "\"two lines\"");
+}
+
+TEST(EndedBy, FromStopReasonsAndSentinels) {
+  FlightSetup s;
+  s.scenario.planet.radius_m = 3.4e6;
+  s.scenario.coast.until = CoastUntil::kApoapsis;
+  RunResult r;
+  r.flight.coast_end.x = {3.5e6, 0, 0, 0, 0, 0, 100};
+  r.flight.burnout.x = r.flight.coast_end.x;
+  r.flight.coast_end.reason = StopReason::kApoapsis;
+  EXPECT_EQ(derive_ended_by(s, r), "apoapsis");
+  EXPECT_TRUE(planned(s, "apoapsis"));
+  r.flight.coast_end.reason = StopReason::kTime;
+  EXPECT_EQ(derive_ended_by(s, r), "time_limit");
+  r.flight.burnout.reason = StopReason::kImpact;
+  EXPECT_EQ(derive_ended_by(s, r), "impact");
+  EXPECT_FALSE(planned(s, "impact"));
+  r.flight.coast_end.x[3] = NAN;
+  EXPECT_EQ(derive_ended_by(s, r), "non_finite");
+}
+
+// Engine off, no drag: the end state does not depend on the mass (the
+// equivalence principle), and the engine must not make it so.
+TEST(RunLocal, MassDoesNotChangeAVacuumCoast) {
+  SweepSpec sp = coast_sweep("vehicle.mass_kg = 50, 100, 400\n");
+  const std::string path = temp_path("mass.csv");
+  {
+    CsvFile out(path, csv_header(sp), false);
+    SweepOptions opt;
+    opt.workers = 2;
+    opt.progress = false;
+    const SweepTotals tot = run_local(sp, out, opt);
+    EXPECT_EQ(tot.run, 3);
+    EXPECT_EQ(tot.failed, 0);
+  }
+  const auto rows = table(read(path));
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.at("ended_by"), "time");
+    EXPECT_EQ(r.at("r_end_x_m"), rows[0].at("r_end_x_m"));
+    EXPECT_EQ(r.at("v_end_z_m_s"), rows[0].at("v_end_z_m_s"));
+    EXPECT_DOUBLE_EQ(std::stod(r.at("t_end_s")), 20.0);  // [coast] until = time_s=20
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(RunLocal, SameFileForOneAndTwoWorkersAndAfterResume) {
+  SweepSpec sp = coast_sweep("launch.heading_deg = 0:330:30\n");
+  sp.methods = {"tsi", "rkf78"};
+  const std::string a = temp_path("w1.csv"), b = temp_path("w2.csv");
+  SweepOptions opt;
+  opt.progress = false;
+  opt.workers = 1;
+  { CsvFile out(a, csv_header(sp), false); run_local(sp, out, opt); }
+  // Two workers, resumed from a file cut inside its sixth row.
+  const std::string full = read(a);
+  std::size_t cut = 0;
+  for (int nl = 0; nl < 6; ++nl) cut = full.find('\n', cut) + 1;
+  { std::ofstream(b, std::ios::binary) << full.substr(0, cut + 10); }
+  opt.workers = 2;
+  opt.resume = true;
+  {
+    CsvFile out(b, csv_header(sp), true);
+    EXPECT_EQ(out.rows_present(), 5);
+    const SweepTotals tot = run_local(sp, out, opt);
+    EXPECT_EQ(tot.resumed, 5);
+    EXPECT_EQ(tot.run, 24 - 5);
+  }
+  EXPECT_EQ(table(full).size(), 24u);
+  EXPECT_EQ(without_timing(read(b), sp), without_timing(full, sp));
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+
+// The row of a case is what flying its scenario with its overrides gives.
+TEST(RunCase, RowIsTheScenarioFlownWithTheCaseOverrides) {
+  SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\nmethods = rkf78\n"
+                                    "[axes]\nlaunch.heading_deg = 80\n", "w.sweep");
+  const CaseRow row = run_case(sp, case_at(sp, 0), nullptr);
+  const FlightSetup s = prepare_flight(load_scenario(kScenarios + "mars_woolley.ini",
+                                                     {"launch.heading_deg=80", "integrator.method=rkf78"}));
+  const RunResult r = guidance::fly_scenario(s);
+  const auto rows = table(csv_header(sp) + "\n" + row.csv + "\n");
+  EXPECT_EQ(std::stod(rows[0].at("apoapsis_km")), apoapsis_km(s, r));
+  EXPECT_EQ(std::stol(rows[0].at("steps")), r.flight.stats.steps);
+  EXPECT_EQ(rows[0].at("method"), "rkf78");
+  EXPECT_EQ(rows[0].at("ended_by"), "apoapsis");
+  EXPECT_EQ(std::stod(rows[0].at("propellant_kg")), s.x0[6] - r.flight.burnout.x[6]);
+}
+
+TEST(RunCase, SolveModeReachesTheTarget) {
+  SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\nmode = solve\n"
+                                    "target_apoapsis_km = 300\n", "w.sweep");
+  const CaseRow row = run_case(sp, case_at(sp, 0), nullptr);
+  const auto rows = table(csv_header(sp) + "\n" + row.csv + "\n");
+  EXPECT_EQ(rows[0].at("ended_by"), "apoapsis");
+  EXPECT_NEAR(std::stod(rows[0].at("apoapsis_km")), 300.0, 1e-3);
+  EXPECT_GT(std::stoi(rows[0].at("simulations")), 2);
+}
+
+TEST(RunCase, ACaseOverItsWallLimitIsARowWithItsReason) {
+  SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\n"
+                                    "case_wall_limit_s = 1e-9\n", "w.sweep");
+  const CaseRow row = run_case(sp, case_at(sp, 0), nullptr);
+  EXPECT_FALSE(row.ok);
+  EXPECT_EQ(row.ended_by, "wall_limit");
+  EXPECT_NE(row.csv.find("wall-clock limit"), std::string::npos);
+}
+
+TEST(AxisValues, FactorsScaleTheScenariosOwnValue) {
+  const SweepSpec sp = parse_sweep_string(
+      "[sweep]\nscenario = " + kScenarios + "coast_only.ini\n[axes]\nvehicle.thrust_N = *0.5:1.5:0.5\n", "f.sweep");
+  ASSERT_EQ(sp.axes[0].values.size(), 3u);  // coast_only: thrust_N = 3560
+  EXPECT_EQ(sp.axes[0].values[0], "1780");
+  EXPECT_EQ(sp.axes[0].values[1], "3560");
+  EXPECT_EQ(sp.axes[0].values[2], "5340");
+  EXPECT_THROW(parse_sweep_string("[sweep]\nscenario = " + kScenarios + "coast_only.ini\n[axes]\nburn.eps_deg = *1\n", "f"),
+               ConfigError);  // coast_only has no eps_deg
+}
+
+TEST(Thin, KeepsFirstMiddleAndLast) {
+  SweepSpec sp = coast_sweep("launch.heading_deg = 0:330:30\nlaunch.altitude_km = 300, 400\n");
+  sp.tolerances = {"1e-5", "1e-6", "1e-7", "1e-8", "1e-9"};
+  thin(&sp, 3);
+  EXPECT_EQ(sp.axes[0].values, (std::vector<std::string>{"0", "180", "330"}));  // 12 values: 0, 5.5 -> 6, 11
+  EXPECT_EQ(sp.axes[1].values.size(), 2u);
+  EXPECT_EQ(sp.tolerances, (std::vector<std::string>{"1e-5", "1e-7", "1e-9"}));
+}
+
+TEST(Dispersion, DrawsHaveTheirDistributionsMoments) {
+  const int n = 200000;
+  double s1 = 0, s2 = 0, u_min = 1, u_max = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = standard_normal(7, i);
+    s1 += z;
+    s2 += z * z;
+    const double u = uniform01(7, i);
+    u_min = std::min(u_min, u);
+    u_max = std::max(u_max, u);
+  }
+  const double mean = s1 / n, var = s2 / n - mean * mean;
+  EXPECT_NEAR(mean, 0.0, 5.0 / std::sqrt(n));  // 5 standard errors
+  EXPECT_NEAR(var, 1.0, 5.0 * std::sqrt(2.0 / n));
+  EXPECT_GE(u_min, 0.0);
+  EXPECT_LT(u_max, 1.0);
+  EXPECT_LT(u_min, 1e-3);
+  EXPECT_GT(u_max, 1.0 - 1e-3);
+}
+
+TEST(Dispersion, RelativeWidthAndReproducibleBySeedAndSample) {
+  const Dispersion d = parse_dispersion("vehicle.thrust_N", "normal(1%)", 3560, "f:1");
+  EXPECT_TRUE(d.relative);
+  double s2 = 0;
+  const int n = 50000;
+  for (int j = 0; j < n; ++j) s2 += std::pow(d.value(3, j, 0) - 3560, 2);
+  EXPECT_NEAR(std::sqrt(s2 / n), 35.6, 35.6 * 5.0 / std::sqrt(2.0 * n));
+  EXPECT_EQ(d.value(3, 17, 0), d.value(3, 17, 0));
+  EXPECT_NE(d.value(3, 17, 0), d.value(4, 17, 0));
+  EXPECT_NE(d.value(3, 17, 0), d.value(3, 17, 1));
+  const Dispersion u = parse_dispersion("launch.altitude_km", "uniform(0.2)", -0.6, "f:1");
+  for (int j = 0; j < 1000; ++j) EXPECT_LE(std::abs(u.value(1, j, 0) + 0.6), 0.2);
+  EXPECT_THROW(parse_dispersion("k.x", "gauss(1)", 1, "f:1"), ConfigError);
+  EXPECT_THROW(parse_dispersion("k.x", "normal(-1)", 1, "f:1"), ConfigError);
+}
+
+TEST(Dispersion, ACasesDrawDependsOnlyOnTheSeedAndItsSample) {
+  const std::string head = "[sweep]\nscenario = " + kScenarios + "coast_only.ini\n";
+  const SweepSpec a = parse_sweep_string(head + "[dispersions]\nseed = 5\nsamples = 10\nvehicle.mass_kg = normal(2%)\n", "a");
+  const SweepSpec b = parse_sweep_string(head + "methods = tsi, rkf78\n[axes]\nlaunch.heading_deg = 0, 90\n"
+                                         "[dispersions]\nseed = 5\nsamples = 10\nvehicle.mass_kg = normal(2%)\n", "b");
+  ASSERT_EQ(num_cases(a), 10);
+  ASSERT_EQ(num_cases(b), 40);
+  for (long i = 0; i < num_cases(b); ++i) {
+    const Case cb = case_at(b, i);
+    EXPECT_EQ(cb.draws, case_at(a, cb.sample).draws);
+  }
+  EXPECT_THROW(parse_sweep_string(head + "[axes]\nvehicle.mass_kg = 1, 2\n[dispersions]\nsamples = 2\nvehicle.mass_kg = normal(1)\n", "c"),
+               ConfigError);
+}

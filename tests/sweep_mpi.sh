@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The same small sweep run locally (two threads) and under mpirun with 2
+# and 3 ranks (rank 0 coordinates, the others fly) gives the same file,
+# timing columns aside.
+source "$(dirname "$0")/lib.sh"
+sweep="$build/bin/marsim-sweep"
+cat > "$tmp/small.sweep" <<INI
+[sweep]
+scenario = $woolley
+methods = tsi, rkf78
+[axes]
+launch.flight_path_deg = 86, 88, 89
+INI
+"$sweep" "$tmp/small.sweep" -o "$tmp/local.csv" --workers 2 --no-progress 2> "$tmp/local.err" ||
+  { cat "$tmp/local.err"; fail "local sweep"; }
+mpi=(mpirun --allow-run-as-root --oversubscribe)
+for np in 2 3; do
+  "${mpi[@]}" -np $np "$sweep" "$tmp/small.sweep" -o "$tmp/mpi$np.csv" --no-progress > "$tmp/mpi$np.out" 2>&1 ||
+    { cat "$tmp/mpi$np.out"; fail "mpirun -np $np"; }
+  python3 "$here/tests/strip_timing.py" "$tmp/local.csv" > "$tmp/local.cmp"
+  python3 "$here/tests/strip_timing.py" "$tmp/mpi$np.csv" > "$tmp/mpi$np.cmp"
+  [ "$(wc -l < "$tmp/local.cmp")" -eq 7 ] || fail "expected a header and 6 rows"
+  diff "$tmp/local.cmp" "$tmp/mpi$np.cmp" || fail "mpirun -np $np: the file differs from the local run's"
+done
+pass
