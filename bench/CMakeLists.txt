@@ -10,3 +10,10 @@ if(benchmark_FOUND)
   target_link_libraries(atmosphere_bench PRIVATE marsim_atmosphere benchmark::benchmark)
   target_compile_definitions(atmosphere_bench PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")
 endif()
+
+if(benchmark_FOUND)
+  # marsim-sweep's throughput against a plain loop (docs/sweeps.md).
+  add_executable(sweep_bench sweep_bench.cc)
+  target_link_libraries(sweep_bench PRIVATE marsim_study benchmark::benchmark)
+  target_compile_definitions(sweep_bench PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")
+endif()
