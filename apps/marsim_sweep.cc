@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   std::string sweep_path, out_path, timing;
   SweepOptions opt;
   int repeats = 3, thin_to = 0;
+  double wall_limit_s = -1;
   po::options_description opts("marsim-sweep SWEEP_FILE [options]");
   opts.add_options()
       ("help,h", "this help")
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
       ("resume", "continue the CSV: run only the cases it does not hold")
       ("timing", po::value(&timing), "serial: one case at a time, best of --repeats (for timing columns)")
       ("repeats", po::value(&repeats), "--timing serial: runs of each case (default 3)")
+      ("case-wall-limit", po::value(&wall_limit_s), "seconds a case may take (overrides [sweep] case_wall_limit_s; 0: none)")
       ("thin", po::value(&thin_to), "keep N values of every axis and of the tolerances (a quick look)")
       ("no-progress", "no progress line on stderr")
       ("strict", "exit 3 when any case ended otherwise than planned")
@@ -82,6 +84,7 @@ int main(int argc, char** argv) {
   try {
     sp = parse_sweep_file(sweep_path);
     if (thin_to > 0) thin(&sp, thin_to);
+    if (wall_limit_s >= 0) sp.case_wall_limit_s = wall_limit_s;
     if (vm.count("list")) {
       std::printf("%ld points, %ld cases\n", num_points(sp), num_cases(sp));
       return exit_code::kOk;

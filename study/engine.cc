@@ -69,7 +69,8 @@ std::string csv_header(const SweepSpec& sp) {
 
 CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, int repeats) {
   CaseRow best = run_case(sp, c, refs);
-  for (int k = 1; k < repeats; ++k) {
+  // A case that did not end as planned (a wall limit) is not timed again.
+  for (int k = 1; k < repeats && best.ok; ++k) {
     CaseRow r = run_case(sp, c, refs);
     if (r.wall_s < best.wall_s) best = std::move(r);
   }

@@ -108,7 +108,9 @@ std::vector<std::string> axis_values(const std::string& text, const std::string&
   const double span = (b - a) / step;
   if (span > 1e6) throw ConfigError(where + ": range has more than a million values");
   const long count = static_cast<long>(std::floor(span + 1e-9)) + 1;
-  for (long i = 0; i < count; ++i) out.push_back(shortest(a + static_cast<double>(i) * step));
+  // Snapped to a billionth of the step: -0.6 + 6 * 0.1 is 0, not 1.1e-16.
+  const double q = step * 1e-9;
+  for (long i = 0; i < count; ++i) out.push_back(shortest(std::round((a + static_cast<double>(i) * step) / q) * q));
   return out;
 }
 

@@ -26,3 +26,11 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME layers.include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/include_graph.py)
 endif()
+
+# The study in its quick form (3 values an axis): every table and figure is
+# made and every case has its row (scripts/study.sh --quick, docs/sweeps.md).
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT AND Python3_EXECUTABLE)
+  add_test(NAME study.quick COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/study.sh --quick ${CMAKE_BINARY_DIR}/study_quick)
+  set_tests_properties(study.quick PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 180)
+endif()

@@ -86,6 +86,7 @@ TEST(AxisValues, RangeIncludesItsEndAndPrintsShortDecimals) {
   ASSERT_EQ(w.size(), 20u);
   EXPECT_EQ(w[2], "0.3");  // not 0.30000000000000004
   EXPECT_EQ(w.back(), "2");
+  EXPECT_EQ(axis_values("-0.6:0.5:0.1", "f:1")[6], "0");  // not 1.11022302462516e-16
 }
 
 TEST(AxisValues, LogarithmicRangeHasNPerDecade) {

@@ -1,0 +1,328 @@
+#!/usr/bin/env python3
+"""Writes the study's Results chapter from the sweep CSVs (scripts/study.sh).
+
+    results.py CSVDIR SWEEPDIR MD_PATH
+
+Reads CSVDIR/<name>.csv for every SWEEPDIR/<name>.sweep, makes one gnuplot
+figure (PNG, beside the CSVs) and one table per sweep, the work-precision
+diagrams and the speed ratio at matched error, and writes MD_PATH. Every
+number in MD_PATH comes from the CSVs: none is typed here. Python's
+standard library only (no numpy/matplotlib in Debian's base).
+"""
+import configparser
+import csv
+import math
+import os
+import subprocess
+import sys
+
+TITLES = {
+    "f1_order": "F.1 Maximum TSI order",
+    "f1_tolerance": "F.1 Error tolerance",
+    "f1_prephase": "F.1 RKF initiator (pre-phase)",
+    "f1_altitude": "F.1 Launch altitude",
+    "f1_site": "F.1 Launch latitude x longitude",
+    "f2_fpa": "F.2 Launch flight-path angle",
+    "f2_heading": "F.2 Launch heading",
+    "f2_ground_speed": "F.2 Launch ground speed",
+    "f2_thrust_angles": "F.2 Thrust elevation x azimuth",
+    "f2_apoapsis": "F.2 Target apoapsis (re-solved)",
+    "f2_inclination": "F.2 Target inclination",
+    "f2_vehicle": "F.2 Thrust x specific impulse",
+    "wp": "Work-precision: TSI against the Runge-Kutta methods",
+    "mc_fixed": "Monte Carlo: fixed-angle ascent",
+    "mc_guided": "Monte Carlo: guided ascent",
+}
+PLANNED = {"apoapsis", "altitude", "time"}
+
+
+def num(s):
+    try:
+        v = float(s)
+        return v if math.isfinite(v) else None
+    except (TypeError, ValueError):
+        return None
+
+
+def fmt(v, digits=6):
+    if v is None:
+        return "-"
+    if v == 0:
+        return "0"
+    if abs(v) >= 1e5 or abs(v) < 1e-3:
+        return "%.*e" % (digits - 3, v)
+    return "%.*g" % (digits, v)
+
+
+def read_sweep(path):
+    """The sweep file's [sweep] scenario and its [axes] keys, in order."""
+    axes, section, scenario = [], None, None
+    for line in open(path):
+        s = line.split("#")[0].split(";")[0].strip()
+        if not s:
+            continue
+        if s.startswith("["):
+            section = s.strip("[]").strip()
+        elif "=" in s:
+            k, v = (x.strip() for x in s.split("=", 1))
+            if section == "axes":
+                axes.append(k)
+            if section == "sweep" and k == "scenario":
+                scenario = os.path.normpath(os.path.join(os.path.dirname(path), v))
+    return scenario, axes
+
+
+def nominal(scenario, key):
+    cp = configparser.ConfigParser(inline_comment_prefixes=("#", ";"))
+    cp.read(scenario)
+    sec, k = key.split(".", 1)
+    return num(cp.get(sec, k, fallback=None))
+
+
+def gnuplot(script):
+    subprocess.run(["gnuplot"], input=script.encode(), check=True)
+
+
+def write_dat(path, rows, cols):
+    with open(path, "w") as f:
+        for r in rows:
+            f.write(" ".join(fmt(r.get(c), 12) if isinstance(r.get(c), float) else str(r.get(c) or "nan") for c in cols) + "\n")
+
+
+def series_plot(png, title, xlabel, series, ylabel, logx=False, logy=False):
+    """series: [(label, [(x, y)])] as one line each."""
+    d = png[:-4]
+    lines = []
+    for i, (label, pts) in enumerate(series):
+        dat = "%s_%d.dat" % (d, i)
+        with open(dat, "w") as f:
+            for x, y in pts:
+                if x is not None and y is not None and (not logy or y > 0) and (not logx or x > 0):
+                    f.write("%.17g %.17g\n" % (x, y))
+        lines.append('"%s" using 1:2 with linespoints title "%s"' % (dat, label))
+    gnuplot("set terminal pngcairo size 900,600 noenhanced\nset output '%s'\nset grid\nset key outside right\n"
+            "set title '%s'\nset xlabel '%s'\nset ylabel '%s'\n%s%splot %s\n"
+            % (png, title, xlabel, ylabel, "set logscale x\n" if logx else "", "set logscale y\n" if logy else "",
+               ", ".join(lines)))
+
+
+def section_for(name, rows, scenario, axes, outdir, mddir):
+    title = TITLES.get(name, name) if name != "wp" else "Work-precision: every case"
+    out = ["## %s" % title, ""]
+    ended = {}
+    for r in rows:
+        ended[r["ended_by"]] = ended.get(r["ended_by"], 0) + 1
+    out.append("%d cases; ended by: %s." % (len(rows), ", ".join("%s %d" % kv for kv in sorted(ended.items()))))
+    out.append("")
+    x = axes[0] if axes else "tolerance"
+    x0 = nominal(scenario, x) if axes else None
+    group = axes[1] if len(axes) > 1 else None
+    methods = sorted({r["method"] for r in rows})
+    tols = sorted({r["tolerance"] for r in rows}, key=lambda t: float(t))
+    # Nominal rows: the scenario's own value of the first axis.
+    nom = {}
+    for r in rows:
+        if x0 is not None and num(r.get(x)) is not None and abs(num(r[x]) - x0) <= 1e-9 * max(1.0, abs(x0)):
+            nom.setdefault((r["method"], r["tolerance"], r.get(group)), r)
+    hdr = [x] + ([group] if group else []) + ["method", "tolerance", "ended_by", "apoapsis_km", "total_propellant_kg",
+                                               "d_propellant_kg", "steps", "evaluations", "error_vs_reference_m", "wall_s"]
+    out.append("| " + " | ".join(hdr) + " |")
+    out.append("|" + "---|" * len(hdr))
+    for r in rows:
+        n = nom.get((r["method"], r["tolerance"], r.get(group)))
+        dp = None
+        if n is not None and num(r["total_propellant_kg"]) is not None and num(n["total_propellant_kg"]) is not None:
+            dp = num(r["total_propellant_kg"]) - num(n["total_propellant_kg"])
+        cells = [r.get(x, r["tolerance"])] + ([r[group]] if group else []) + [
+            r["method"], r["tolerance"], r["ended_by"], fmt(num(r["apoapsis_km"])),
+            fmt(num(r["total_propellant_kg"])), fmt(dp), r["steps"] or "-", r["evaluations"] or "-",
+            fmt(num(r["error_vs_reference_m"]), 3), fmt(num(r["wall_s"]), 3)]
+        out.append("| " + " | ".join(cells) + " |")
+    out.append("")
+    if x0 is not None:
+        out.append("The nominal case (the scenario's %s = %s) is the reference of d_propellant_kg." % (x, fmt(x0)))
+        out.append("")
+    # Figure: total propellant and evaluations against the first axis.
+    series_p, series_e = [], []
+    for m in methods:
+        for t in tols:
+            for g in sorted({r.get(group) for r in rows}, key=lambda v: num(v) if num(v) is not None else 0) if group else [None]:
+                sel = [r for r in rows if r["method"] == m and r["tolerance"] == t and r.get(group) == g]
+                lab = "%s %s%s" % (m, t, (" %s=%s" % (group, g)) if group else "")
+                xs = [num(r.get(x, r["tolerance"])) for r in sel]
+                series_p.append((lab, list(zip(xs, [num(r["total_propellant_kg"]) for r in sel]))))
+                series_e.append((lab, list(zip(xs, [num(r["evaluations"]) for r in sel]))))
+    logx = name in ("f2_ground_speed",) or x == "tolerance"
+    for what, series, ylabel, logy in (("propellant", series_p, "total propellant [kg]", False),
+                                       ("evaluations", series_e, "function evaluations (TSI: tape sweeps)", True)):
+        png = os.path.join(outdir, "%s_%s.png" % (name, what))
+        series_plot(png, "%s: %s" % (title, ylabel), x, series, ylabel, logx=logx, logy=logy)
+        out.append("![%s](%s)" % (what, os.path.relpath(png, mddir)))
+        out.append("")
+    return out
+
+
+def matched_ratio(rows, fast, slow):
+    """At each error of `fast`, slow's time at that error (log-log
+    interpolation) over fast's: [(error_m, t_fast, t_slow, ratio)]."""
+    def curve(m):
+        pts = sorted((num(r["error_vs_reference_m"]), num(r["wall_s"])) for r in rows
+                     if r["method"] == m and r["ended_by"] in PLANNED and num(r["error_vs_reference_m"])
+                     and num(r["wall_s"]))
+        return [p for p in pts if p[0] > 0 and p[1] > 0]
+    a, b = curve(fast), curve(slow)
+    out = []
+    for e, t in a:
+        for (e1, t1), (e2, t2) in zip(b, b[1:]):
+            if e1 <= e <= e2 and e2 > e1:
+                w = (math.log(e) - math.log(e1)) / (math.log(e2) - math.log(e1))
+                ts = math.exp(math.log(t1) + w * (math.log(t2) - math.log(t1)))
+                out.append((e, t, ts, ts / t))
+                break
+    return out
+
+
+def work_precision(rows, outdir, mddir):
+    out = ["## %s" % TITLES["wp"], ""]
+    methods = sorted({r["method"] for r in rows})
+    for xcol, xlabel, what in (("wall_s", "wall time [s] (best of runs, one at a time)", "time"),
+                               ("evaluations", "function evaluations (TSI: tape sweeps)", "evaluations")):
+        series = [(m, sorted((num(r[xcol]), num(r["error_vs_reference_m"])) for r in rows
+                             if r["method"] == m and r["ended_by"] in PLANNED)) for m in methods]
+        png = os.path.join(outdir, "wp_%s.png" % what)
+        series_plot(png, "Work-precision, Woolley ascent: error against the float128 reference", xlabel, series,
+                    "error at the coast end [m]", logx=True, logy=True)
+        out += ["![work-precision %s](%s)" % (what, os.path.relpath(png, mddir)), ""]
+    out += ["Speed of TSI against each Runge-Kutta method at matched error (its time at TSI's error, "
+            "interpolated log-log, over TSI's):", "",
+            "| method | TSI error [m] | TSI wall [s] | method wall [s] | ratio |", "|---|---|---|---|---|"]
+    summary = []
+    for m in methods:
+        if m == "tsi":
+            continue
+        for e, t, ts, q in matched_ratio(rows, "tsi", m):
+            out.append("| %s | %s | %s | %s | %s |" % (m, fmt(e, 3), fmt(t, 3), fmt(ts, 3), fmt(q, 3)))
+            summary.append((m, e, t, ts, q))
+    out.append("")
+    return out, summary
+
+
+def percentile(xs, q):
+    xs = sorted(xs)
+    if not xs:
+        return None
+    k = (len(xs) - 1) * q
+    i = int(math.floor(k))
+    j = min(i + 1, len(xs) - 1)
+    return xs[i] + (xs[j] - xs[i]) * (k - i)
+
+
+def correlation(a, b):
+    n = len(a)
+    if n < 3:
+        return None
+    ma, mb = sum(a) / n, sum(b) / n
+    sa = math.sqrt(sum((x - ma) ** 2 for x in a))
+    sb = math.sqrt(sum((y - mb) ** 2 for y in b))
+    if sa == 0 or sb == 0:
+        return None
+    return sum((x - ma) * (y - mb) for x, y in zip(a, b)) / (sa * sb)
+
+
+def monte_carlo(name, rows, outdir, mddir):
+    title = TITLES.get(name, name)
+    cols = list(rows[0].keys()) if rows else []
+    keys = cols[cols.index("sample") + 1:cols.index("method")] if "sample" in cols else []
+    ok = [r for r in rows if r["ended_by"] in PLANNED]
+    out = ["## %s" % title, "",
+           "%d dispersed cases, %d ended as planned. Dispersed: %s." % (len(rows), len(ok), ", ".join(keys) or "-"), "",
+           "| quantity | mean | sigma | 1 % | 50 % | 99 % |", "|---|---|---|---|---|---|"]
+    stats = {}
+    for q in ("apoapsis_km", "inclination_deg", "total_propellant_kg"):
+        xs = [num(r[q]) for r in ok if num(r[q]) is not None]
+        if not xs:
+            continue
+        m = sum(xs) / len(xs)
+        sd = math.sqrt(sum((x - m) ** 2 for x in xs) / max(1, len(xs) - 1))
+        stats[q] = (m, sd, percentile(xs, 0.01), percentile(xs, 0.5), percentile(xs, 0.99))
+        out.append("| %s | %s |" % (q, " | ".join(fmt(v) for v in stats[q])))
+    out.append("")
+    if "total_propellant_kg" in stats:
+        m, sd, p1, p50, p99 = stats["total_propellant_kg"]
+        out.append("Propellant margin at 99 %%: %s kg over the median %s kg (3 sigma: %s kg)." %
+                   (fmt(p99 - p50), fmt(p50), fmt(3 * sd)))
+        out.append("")
+        prop = [num(r["total_propellant_kg"]) for r in ok]
+        shares = []
+        for k in keys:
+            c = correlation([num(r[k]) for r in ok], prop)
+            if c is not None:
+                shares.append((c * c, k, c))
+        shares.sort(reverse=True)
+        if shares:
+            out += ["Which dispersion drives the propellant (squared correlation: the share of its variance "
+                    "a linear fit in that input alone explains):", "", "| input | r | r^2 |", "|---|---|---|"]
+            out += ["| %s | %s | %s |" % (k, fmt(c, 3), fmt(r2, 3)) for r2, k, c in shares]
+            out += ["", "The largest share: %s (r^2 = %s)." % (shares[0][1], fmt(shares[0][0], 3)), ""]
+        # Histogram of the total propellant.
+        lo, hi = min(prop), max(prop)
+        bins = 30
+        w = (hi - lo) / bins if hi > lo else 1.0
+        counts = [0] * bins
+        for x in prop:
+            counts[min(bins - 1, int((x - lo) / w))] += 1
+        png = os.path.join(outdir, "%s_propellant.png" % name)
+        series_plot(png, "%s: total propellant, %d cases" % (title, len(prop)), "total propellant [kg]",
+                    [("cases a bin", [(lo + (i + 0.5) * w, float(c)) for i, c in enumerate(counts)])], "cases")
+        out += ["![propellant](%s)" % os.path.relpath(png, mddir), ""]
+    return out
+
+
+def main():
+    csvdir, sweepdir, md = sys.argv[1:4]
+    mddir = os.path.dirname(os.path.abspath(md))
+    figdir = os.path.join(csvdir, "figures")
+    os.makedirs(figdir, exist_ok=True)
+    doc = ["# Results: Taylor-series integration against Runge-Kutta for a Mars ascent", "",
+           "Generated by `scripts/study.sh` (`scripts/results.py`) from the sweep CSVs beside the figures; "
+           "every number below is read from them. Vehicle: the Woolley MAV (scenarios/mars_woolley.ini), "
+           "fixed thrust angles unless the sweep re-solves them. The one shipped atmosphere column stands for "
+           "every launch site: the latitude x longitude sweep varies geometry and rotation only.", ""]
+    total, unplanned, summary = 0, 0, []
+    body = []
+    for f in sorted(os.listdir(sweepdir)):
+        if not f.endswith(".sweep"):
+            continue
+        name = f[:-6]
+        path = os.path.join(csvdir, name + ".csv")
+        if not os.path.exists(path):
+            sys.exit("results.py: %s: missing (run scripts/study.sh)" % path)
+        rows = list(csv.DictReader(open(path, newline="")))
+        total += len(rows)
+        unplanned += sum(1 for r in rows if r["ended_by"] not in PLANNED)
+        scenario, axes = read_sweep(os.path.join(sweepdir, f))
+        if name == "wp":
+            sec, summary = work_precision(rows, figdir, mddir)
+            body += sec
+        if name.startswith("mc_"):
+            body += monte_carlo(name, rows, figdir, mddir)
+        else:
+            body += section_for(name, rows, scenario, axes, figdir, mddir)
+    answer = ["## The answer", ""]
+    best = [s for s in summary if s[0] == "rkf78"]
+    if best:
+        lo = min(best, key=lambda s: s[4])
+        hi = max(best, key=lambda s: s[4])
+        answer.append("Against RKF78 at matched error, TSI was %s to %s times as fast (RKF78 time over TSI time: "
+                      "%s at an error of %s m, %s at %s m)." % (fmt(lo[4], 3), fmt(hi[4], 3), fmt(lo[4], 3),
+                                                                  fmt(lo[1], 3), fmt(hi[4], 3), fmt(hi[1], 3)))
+        answer.append("A ratio above 1 means TSI is faster; below 1, RKF78 is.")
+    else:
+        answer.append("The work-precision sweep gave no error range where TSI and RKF78 overlap: no matched ratio.")
+    answer += ["", "%d cases in all, %d of them ended otherwise than planned (their rows say how)." % (total, unplanned), ""]
+    with open(md, "w") as out:
+        out.write("\n".join(doc + answer + body) + "\n")
+
+
+if __name__ == "__main__":
+    main()

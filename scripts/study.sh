@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The study (issue 10, docs/sweeps.md): runs every sweep of study/sweeps/
+# with marsim-sweep into OUTDIR/<name>.csv, then scripts/results.py makes
+# the figures (OUTDIR/figures) and the Results chapter: docs/results.md, or
+# with --quick (3 values per axis and tolerance, one timing run) OUTDIR/
+# results.md, and checks that every table and figure is there and every
+# case has its row with how it ended.
+#   scripts/study.sh [--quick] OUTDIR
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${BUILD_DIR:-$here/build}"
+quick=0
+if [ "${1:-}" = "--quick" ]; then quick=1; shift; fi
+out="${1:?usage: scripts/study.sh [--quick] OUTDIR}"
+sweep="$build/bin/marsim-sweep"
+[ -x "$sweep" ] || { echo "study.sh: no $sweep (build first)" >&2; exit 2; }
+command -v gnuplot > /dev/null || { echo "study.sh: gnuplot missing (apt-get install gnuplot-nox)" >&2; exit 2; }
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+start=$(date +%s)
+for f in "$here"/study/sweeps/*.sweep; do
+  name="$(basename "$f" .sweep)"
+  args=()
+  [ "$name" = wp ] && args+=(--timing serial)
+  # Quick: 3 values an axis, one timing run, and a case may take 2 s
+  # (TSI of order 2 takes minutes: its row then says wall_limit).
+  [ $quick = 1 ] && args+=(--thin 3 --repeats 1 --case-wall-limit 2)
+  "$sweep" "$f" -o "$out/$name.csv" --no-progress "${args[@]}" 2> "$out/$name.log" ||
+    { cat "$out/$name.log" >&2; echo "study.sh: $name failed" >&2; exit 1; }
+  # Every case has its row, and every row says how its case ended.
+  cases=$("$sweep" "$f" --list "${args[@]}" | awk '{print $3}')
+  rows=$(($(wc -l < "$out/$name.csv") - 1))
+  [ "$rows" -eq "$cases" ] || { echo "study.sh: $name: $rows rows for $cases cases" >&2; exit 1; }
+  python3 - "$out/$name.csv" <<'PY' || exit 1
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+bad = [r["case"] for r in rows if not r["ended_by"]]
+if bad:
+    sys.exit("study.sh: %s: cases %s have no ended_by" % (sys.argv[1], bad))
+PY
+done
+md="$here/docs/results.md"
+[ $quick = 1 ] && md="$out/results.md"
+python3 "$here/scripts/results.py" "$out" "$here/study/sweeps" "$md"
+# Every sweep has its section, every figure is a non-empty PNG.
+for f in "$here"/study/sweeps/*.sweep; do
+  name="$(basename "$f" .sweep)"
+  grep -q "${name}_propellant.png" "$md" || { echo "study.sh: $md lacks the $name section" >&2; exit 1; }
+done
+for png in $(grep -o '([^)]*\.png)' "$md" | tr -d '()'); do
+  p="$(dirname "$md")/$png"
+  [ -s "$p" ] && [ "$(head -c 4 "$p" | tail -c 3)" = PNG ] || { echo "study.sh: figure $p missing or not a PNG" >&2; exit 1; }
+done
+echo "study.sh: $(ls "$here"/study/sweeps/*.sweep | wc -l) sweeps in $(($(date +%s) - start)) s; $md"
