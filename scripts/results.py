@@ -30,6 +30,9 @@ TITLES = {
     "f2_inclination": "F.2 Target inclination",
     "f2_vehicle": "F.2 Thrust x specific impulse",
     "wp": "Work-precision: TSI against the Runge-Kutta methods",
+    "wp_60ms": "Work-precision, launched at 60 m/s ground speed",
+    "wp_benito": "Work-precision, the Benito MAV",
+    "wp_step_rules": "Work-precision: the two TSI step rules",
     "mc_fixed": "Monte Carlo: fixed-angle ascent",
     "mc_guided": "Monte Carlo: guided ascent",
 }
@@ -50,7 +53,7 @@ def fmt(v, digits=6):
     if v == 0:
         return "0"
     if abs(v) >= 1e5 or abs(v) < 1e-3:
-        return "%.*e" % (digits - 3, v)
+        return "%.*e" % (max(1, digits - 2), v)
     return "%.*g" % (digits, v)
 
 
@@ -92,22 +95,28 @@ def write_dat(path, rows, cols):
 def series_plot(png, title, xlabel, series, ylabel, logx=False, logy=False):
     """series: [(label, [(x, y)])] as one line each."""
     d = png[:-4]
-    lines = []
+    lines, any_point = [], False
     for i, (label, pts) in enumerate(series):
         dat = "%s_%d.dat" % (d, i)
         with open(dat, "w") as f:
             for x, y in pts:
                 if x is not None and y is not None and (not logy or y > 0) and (not logx or x > 0):
                     f.write("%.17g %.17g\n" % (x, y))
+                    any_point = True
         lines.append('"%s" using 1:2 with linespoints title "%s"' % (dat, label))
+    if not any_point:  # every case failed: an empty frame that says so
+        lines = ["2 notitle"]
+        logx = logy = False
+        title += " (no case has a value)"
     gnuplot("set terminal pngcairo size 900,600 noenhanced\nset output '%s'\nset grid\nset key outside right\n"
             "set title '%s'\nset xlabel '%s'\nset ylabel '%s'\n%s%splot %s\n"
-            % (png, title, xlabel, ylabel, "set logscale x\n" if logx else "", "set logscale y\n" if logy else "",
+            % (png, title, xlabel, ylabel, "set logscale x\n" if logx else "",
+               ("set logscale y\n" if logy else "") + ("" if any_point else "set xrange [0:1]\nset yrange [0:1]\n"),
                ", ".join(lines)))
 
 
 def section_for(name, rows, scenario, axes, outdir, mddir):
-    title = TITLES.get(name, name) if name != "wp" else "Work-precision: every case"
+    title = TITLES.get(name, name) if not name.startswith("wp") else TITLES.get(name, name) + ": every case"
     out = ["## %s" % title, ""]
     ended = {}
     for r in rows:
@@ -115,8 +124,10 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
     out.append("%d cases; ended by: %s." % (len(rows), ", ".join("%s %d" % kv for kv in sorted(ended.items()))))
     out.append("")
     x = axes[0] if axes else "tolerance"
-    x0 = nominal(scenario, x) if axes else None
     group = axes[1] if len(axes) > 1 else None
+    if axes and any(num(r[x]) is None for r in rows):
+        x, group = "tolerance", axes[0]  # a named axis (a step rule): one curve each, over the tolerance
+    x0 = nominal(scenario, x) if x != "tolerance" else None
     methods = sorted({r["method"] for r in rows})
     tols = sorted({r["tolerance"] for r in rows}, key=lambda t: float(t))
     # Nominal rows: the scenario's own value of the first axis.
@@ -124,7 +135,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
     for r in rows:
         if x0 is not None and num(r.get(x)) is not None and abs(num(r[x]) - x0) <= 1e-9 * max(1.0, abs(x0)):
             nom.setdefault((r["method"], r["tolerance"], r.get(group)), r)
-    hdr = [x] + ([group] if group else []) + ["method", "tolerance", "ended_by", "apoapsis_km", "total_propellant_kg",
+    hdr = [x] + ([group] if group else []) + ["method"] + (["tolerance"] if x != "tolerance" else []) + [ "ended_by", "apoapsis_km", "total_propellant_kg",
                                                "d_propellant_kg", "steps", "evaluations", "error_vs_reference_m", "wall_s"]
     out.append("| " + " | ".join(hdr) + " |")
     out.append("|" + "---|" * len(hdr))
@@ -133,8 +144,8 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
         dp = None
         if n is not None and num(r["total_propellant_kg"]) is not None and num(n["total_propellant_kg"]) is not None:
             dp = num(r["total_propellant_kg"]) - num(n["total_propellant_kg"])
-        cells = [r.get(x, r["tolerance"])] + ([r[group]] if group else []) + [
-            r["method"], r["tolerance"], r["ended_by"], fmt(num(r["apoapsis_km"])),
+        cells = [r[x]] + ([r[group]] if group else []) + [
+            r["method"]] + ([r["tolerance"]] if x != "tolerance" else []) + [r["ended_by"], fmt(num(r["apoapsis_km"])),
             fmt(num(r["total_propellant_kg"])), fmt(dp), r["steps"] or "-", r["evaluations"] or "-",
             fmt(num(r["error_vs_reference_m"]), 3), fmt(num(r["wall_s"]), 3)]
         out.append("| " + " | ".join(cells) + " |")
@@ -145,11 +156,11 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
     # Figure: total propellant and evaluations against the first axis.
     series_p, series_e = [], []
     for m in methods:
-        for t in tols:
+        for t in (tols if x != "tolerance" else [None]):
             for g in sorted({r.get(group) for r in rows}, key=lambda v: num(v) if num(v) is not None else 0) if group else [None]:
-                sel = [r for r in rows if r["method"] == m and r["tolerance"] == t and r.get(group) == g]
-                lab = "%s %s%s" % (m, t, (" %s=%s" % (group, g)) if group else "")
-                xs = [num(r.get(x, r["tolerance"])) for r in sel]
+                sel = [r for r in rows if r["method"] == m and t in (None, r["tolerance"]) and r.get(group) == g]
+                lab = "%s%s%s" % (m, " " + t if t else "", (" %s=%s" % (group, g)) if group else "")
+                xs = [num(r[x]) for r in sel]
                 series_p.append((lab, list(zip(xs, [num(r["total_propellant_kg"]) for r in sel]))))
                 series_e.append((lab, list(zip(xs, [num(r["evaluations"]) for r in sel]))))
     logx = name in ("f2_ground_speed",) or x == "tolerance"
@@ -182,30 +193,44 @@ def matched_ratio(rows, fast, slow):
     return out
 
 
-def work_precision(rows, outdir, mddir):
-    out = ["## %s" % TITLES["wp"], ""]
-    methods = sorted({r["method"] for r in rows})
+def label(r):
+    """A curve of a work-precision diagram: the method, and its step rule if swept."""
+    rule = r.get("integrator.step_rule")
+    return r["method"] + (" " + rule if rule else "")
+
+
+def work_precision(name, rows, outdir, mddir):
+    out = ["## %s" % TITLES.get(name, name), ""]
+    for r in rows:
+        r["label"] = label(r)
+    curves = sorted({r["label"] for r in rows})
     for xcol, xlabel, what in (("wall_s", "wall time [s] (best of runs, one at a time)", "time"),
                                ("evaluations", "function evaluations (TSI: tape sweeps)", "evaluations")):
-        series = [(m, sorted((num(r[xcol]), num(r["error_vs_reference_m"])) for r in rows
-                             if r["method"] == m and r["ended_by"] in PLANNED)) for m in methods]
-        png = os.path.join(outdir, "wp_%s.png" % what)
-        series_plot(png, "Work-precision, Woolley ascent: error against the float128 reference", xlabel, series,
+        series = [(c, sorted((num(r[xcol]), num(r["error_vs_reference_m"])) for r in rows
+                             if r["label"] == c and r["ended_by"] in PLANNED)) for c in curves]
+        png = os.path.join(outdir, "%s_%s.png" % (name, what))
+        series_plot(png, "%s: error against the float128 reference" % TITLES.get(name, name), xlabel, series,
                     "error at the coast end [m]", logx=True, logy=True)
         out += ["![work-precision %s](%s)" % (what, os.path.relpath(png, mddir)), ""]
-    out += ["Speed of TSI against each Runge-Kutta method at matched error (its time at TSI's error, "
-            "interpolated log-log, over TSI's):", "",
-            "| method | TSI error [m] | TSI wall [s] | method wall [s] | ratio |", "|---|---|---|---|---|"]
+    fast = [c for c in curves if c.startswith("tsi")][:1]
+    out += ["Speed at matched error: each other curve's time at %s's error (interpolated log-log) over %s's "
+            "(above 1: %s is faster):" % (fast[0], fast[0], fast[0]) if fast else "No TSI curve.", "",
+            "| curve | TSI error [m] | TSI wall [s] | its wall [s] | ratio |", "|---|---|---|---|---|"]
     summary = []
-    for m in methods:
-        if m == "tsi":
+    for c in curves:
+        if not fast or c == fast[0]:
             continue
-        for e, t, ts, q in matched_ratio(rows, "tsi", m):
-            out.append("| %s | %s | %s | %s | %s |" % (m, fmt(e, 3), fmt(t, 3), fmt(ts, 3), fmt(q, 3)))
-            summary.append((m, e, t, ts, q))
+        for r in rows:
+            r["method_saved"], r["method"] = r["method"], r["label"]
+        for e, t, ts, q in matched_ratio(rows, fast[0], c):
+            out.append("| %s | %s | %s | %s | %s |" % (c, fmt(e, 3), fmt(t, 3), fmt(ts, 3), fmt(q, 3)))
+            summary.append((c, e, t, ts, q))
+        for r in rows:
+            r["method"] = r.pop("method_saved")
     out.append("")
+    for r in rows:
+        r.pop("label", None)
     return out, summary
-
 
 def percentile(xs, q):
     xs = sorted(xs)
@@ -301,9 +326,11 @@ def main():
         total += len(rows)
         unplanned += sum(1 for r in rows if r["ended_by"] not in PLANNED)
         scenario, axes = read_sweep(os.path.join(sweepdir, f))
-        if name == "wp":
-            sec, summary = work_precision(rows, figdir, mddir)
+        if name.startswith("wp"):
+            sec, summ = work_precision(name, rows, figdir, mddir)
             body += sec
+            if name == "wp":
+                summary = summ
         if name.startswith("mc_"):
             body += monte_carlo(name, rows, figdir, mddir)
         else:

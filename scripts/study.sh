@@ -5,13 +5,21 @@
 # with --quick (3 values per axis and tolerance, one timing run) OUTDIR/
 # results.md, and checks that every table and figure is there and every
 # case has its row with how it ended.
-#   scripts/study.sh [--quick] OUTDIR
+# --resume continues the CSVs already in OUTDIR (marsim-sweep --resume).
+#   scripts/study.sh [--quick] [--resume] OUTDIR
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$here/build}"
-quick=0
-if [ "${1:-}" = "--quick" ]; then quick=1; shift; fi
-out="${1:?usage: scripts/study.sh [--quick] OUTDIR}"
+quick=0 resume=()
+while [ $# -gt 1 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --resume) resume=(--resume) ;;
+    *) echo "study.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+out="${1:?usage: scripts/study.sh [--quick] [--resume] OUTDIR}"
 sweep="$build/bin/marsim-sweep"
 [ -x "$sweep" ] || { echo "study.sh: no $sweep (build first)" >&2; exit 2; }
 command -v gnuplot > /dev/null || { echo "study.sh: gnuplot missing (apt-get install gnuplot-nox)" >&2; exit 2; }
@@ -21,11 +29,11 @@ start=$(date +%s)
 for f in "$here"/study/sweeps/*.sweep; do
   name="$(basename "$f" .sweep)"
   args=()
-  [ "$name" = wp ] && args+=(--timing serial)
+  case "$name" in wp*) args+=(--timing serial) ;; esac
   # Quick: 3 values an axis, one timing run, and a case may take 2 s
   # (TSI of order 2 takes minutes: its row then says wall_limit).
   [ $quick = 1 ] && args+=(--thin 3 --repeats 1 --case-wall-limit 2)
-  "$sweep" "$f" -o "$out/$name.csv" --no-progress "${args[@]}" 2> "$out/$name.log" ||
+  "$sweep" "$f" -o "$out/$name.csv" --no-progress "${args[@]}" "${resume[@]}" 2> "$out/$name.log" ||
     { cat "$out/$name.log" >&2; echo "study.sh: $name failed" >&2; exit 1; }
   # Every case has its row, and every row says how its case ended.
   cases=$("$sweep" "$f" --list "${args[@]}" | awk '{print $3}')
