@@ -86,6 +86,13 @@ def gnuplot(script):
     subprocess.run(["gnuplot"], input=script.encode(), check=True)
 
 
+def plot_and_clean(png, dats, script):
+    """Plots, then removes the plot's data files: the CSVs hold the data."""
+    gnuplot(script)
+    for dat in dats:
+        os.remove(dat)
+
+
 def write_dat(path, rows, cols):
     with open(path, "w") as f:
         for r in rows:
@@ -95,9 +102,10 @@ def write_dat(path, rows, cols):
 def series_plot(png, title, xlabel, series, ylabel, logx=False, logy=False):
     """series: [(label, [(x, y)])] as one line each."""
     d = png[:-4]
-    lines, any_point = [], False
+    lines, any_point, dats = [], False, []
     for i, (label, pts) in enumerate(series):
         dat = "%s_%d.dat" % (d, i)
+        dats.append(dat)
         with open(dat, "w") as f:
             for x, y in pts:
                 if x is not None and y is not None and (not logy or y > 0) and (not logx or x > 0):
@@ -108,8 +116,8 @@ def series_plot(png, title, xlabel, series, ylabel, logx=False, logy=False):
         lines = ["2 notitle"]
         logx = logy = False
         title += " (no case has a value)"
-    gnuplot("set terminal pngcairo size 900,600 noenhanced\nset output '%s'\nset grid\nset key outside right\n"
-            "set title '%s'\nset xlabel '%s'\nset ylabel '%s'\n%s%splot %s\n"
+    plot_and_clean(png, dats, "set terminal pngcairo size 900,600 noenhanced\nset output '%s'\nset grid\nset key outside right\n"
+            "set format x '%%g'\nset format y '%%g'\nset title '%s'\nset xlabel '%s'\nset ylabel '%s'\n%s%splot %s\n"
             % (png, title, xlabel, ylabel, "set logscale x\n" if logx else "",
                ("set logscale y\n" if logy else "") + ("" if any_point else "set xrange [0:1]\nset yrange [0:1]\n"),
                ", ".join(lines)))
