@@ -17,7 +17,9 @@ target_link_libraries(marsim-logger PRIVATE marsim_logger)
 add_executable(marsim-log marsim_log.cc)
 target_link_libraries(marsim-log PRIVATE marsim_logger)
 
+add_executable(marsim-sweep marsim_sweep.cc)
+target_link_libraries(marsim-sweep PRIVATE marsim_study Boost::program_options)
 # Every tool answers --version and --help (marsim/version.h).
-foreach(t marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log)
+foreach(t marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log marsim-sweep)
   target_link_libraries(${t} PRIVATE marsim_version)
 endforeach()

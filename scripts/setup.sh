@@ -9,6 +9,8 @@ build="${1:-$here/build}"
 packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
           libboost-program-options-dev libgtest-dev libbenchmark-dev iproute2 bc procps
           util-linux nlohmann-json3-dev libsodium-dev)
+# marsim-sweep over MPI (optional at build time), the study's figures.
+packages+=(libboost-mpi-dev openmpi-bin gnuplot-nox)
 # Python log reader (python/marsim_log.py); the live view's browser test (Chromium).
 packages+=(python3-numpy python3-jsonschema chromium)
 # The Java message types and lcm-spy (java/, scripts/spy.sh).

@@ -20,6 +20,16 @@ set_tests_properties(console.summary PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_B
 add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)
 set_tests_properties(tools.help_version PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
                      RESOURCE_LOCK marsim_install)
+# marsim-sweep: interrupted and resumed; locally and under mpirun (docs/sweeps.md).
+set(sweep_tests sweep_resume)
+if(MARSIM_HAVE_MPI)
+  list(APPEND sweep_tests sweep_mpi)
+endif()
+foreach(t ${sweep_tests})
+  add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
+  set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
+                       TIMEOUT 180 LABELS system)
+endforeach()
 
 add_executable(marsim-inject inject.cc)
 target_link_libraries(marsim-inject PRIVATE marsim_lockstep marsim_version)
@@ -36,4 +46,12 @@ if(Python3_FOUND)
   add_test(NAME summary.schema COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/summary_schema.py
            $<TARGET_FILE:marsim-solo> ${CMAKE_SOURCE_DIR})
   set_tests_properties(summary.schema PROPERTIES TIMEOUT 120)
+endif()
+
+# The study in its quick form (3 values an axis): every table and figure is
+# made and every case has its row (scripts/study.sh --quick, docs/sweeps.md).
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT AND Python3_EXECUTABLE)
+  add_test(NAME study.quick COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/study.sh --quick ${CMAKE_BINARY_DIR}/study_quick)
+  set_tests_properties(study.quick PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 180)
 endif()
