@@ -37,7 +37,8 @@ configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/marsimConfig.cmake.in
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/marsimConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/marsimConfig.cmake ${CMAKE_BINARY_DIR}/marsimConfigVersion.cmake
-              ${CMAKE_SOURCE_DIR}/cmake/FindLCM.cmake DESTINATION ${config_dir})
+              ${CMAKE_SOURCE_DIR}/cmake/FindLCM.cmake ${CMAKE_SOURCE_DIR}/cmake/FindSodium.cmake
+              DESTINATION ${config_dir})
 
 # The consumer test: a project outside the tree builds against an install.
 if(MARSIM_BUILD_TESTS)

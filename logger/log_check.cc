@@ -157,7 +157,7 @@ int check_log(const std::string& path) {
   if (incomplete > 0)
     problems.push_back("incomplete: " + std::to_string(incomplete) + " frames lack a message (first: frame " +
                        std::to_string(first_bad) + ")");
-  const bool final_seen = !ticks.empty() && ticks.rbegin()->second.final;
+  const bool final_seen = !ticks.empty() && ticks.rbegin()->second.is_final;
   if (!ticks.empty() && (!final_seen || summaries == 0))
     problems.push_back(std::string("truncated: ") + (final_seen ? "no summary" : "no final frame") +
                        " after frame " + std::to_string(last) + " (the run did not finish, or the log is cut)");

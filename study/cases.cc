@@ -49,13 +49,35 @@ Case case_at(const SweepSpec& sp, long index) {
   return c;
 }
 
+namespace {
+
+// hold = propellant: the burn time that burns the base scenario's
+// propellant at the mass flow of the thrust and Isp in `sets` (the last
+// setting of each wins, as in load_scenario).
+std::vector<std::string> held(const SweepSpec& sp, std::vector<std::string> sets) {
+  if (!sp.hold_propellant) return sets;
+  const Scenario base = load_scenario(sp.scenario_path, sp.sets);
+  const double propellant_kg = base.burn.duration_s * base.vehicle.mass_flow_kg_s();
+  Vehicle v = base.vehicle;
+  for (const std::string& o : sets) {
+    if (o.rfind("vehicle.thrust_N=", 0) == 0) v.thrust_N = std::stod(o.substr(17));
+    if (o.rfind("vehicle.isp_s=", 0) == 0) v.isp_s = std::stod(o.substr(14));
+  }
+  char b[48];
+  std::snprintf(b, sizeof b, "burn.duration_s=%.17g", propellant_kg / v.mass_flow_kg_s());
+  sets.push_back(b);
+  return sets;
+}
+
+}  // namespace
+
 std::vector<std::string> case_sets(const SweepSpec& sp, const Case& c) {
   std::vector<std::string> sets = sp.sets;
   for (std::size_t k = 0; k < sp.axes.size(); ++k) sets.push_back(sp.axes[k].key + "=" + c.values[k]);
   for (std::size_t k = 0; k < c.draws.size(); ++k) sets.push_back(sp.dispersions[k].key + "=" + c.draws[k]);
   if (!c.method.empty()) sets.push_back("integrator.method=" + c.method);
   if (!c.tolerance.empty()) sets.push_back("integrator.tolerance=" + c.tolerance);
-  return sets;
+  return held(sp, sets);
 }
 
 void check_sweep(const SweepSpec& sp) {
@@ -69,7 +91,7 @@ void check_sweep(const SweepSpec& sp) {
       auto sets = sp.sets;
       sets.push_back(a.key + "=" + v);
       try {
-        load_scenario(sp.scenario_path, sets);
+        load_scenario(sp.scenario_path, held(sp, sets));
       } catch (const ConfigError& e) {
         throw ConfigError(a.origin + ": [axes] " + a.key + " = " + v + ": " + e.what());
       }

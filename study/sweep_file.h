@@ -33,6 +33,9 @@ struct SweepSpec {
   bool reference = false;               // error_vs_reference_m from the float128 reference
   double reference_tolerance = 1e-28;
   double case_wall_limit_s = 0;         // 0: none
+  // hold = propellant: every case's burn time is the base scenario's
+  // propellant over the case's own mass flow (thrust and Isp axes).
+  bool hold_propellant = false;
   std::vector<std::string> sets;        // [set]: overrides of every case
   std::vector<Axis> axes;               // [axes], in file order; first axis varies slowest
   // [dispersions]: `samples` Monte Carlo draws of every point (0: none).

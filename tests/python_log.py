@@ -96,19 +96,22 @@ expect(len(run.commands) == counted.get("MARSIM_COMMAND") and run.commands["engi
 summary = json.load(open(os.path.join(run_dir, "summary.json")))
 expect(run.summary_json is not None and json.loads(run.summary_json) == summary, "summary equals summary.json")
 # The typed fields (what lcm-spy shows) say what the JSON says, to the bit
-# (the JSON prints 17 digits); one stage, so no dry mass is dropped.
+# (the JSON prints the shortest form that reads back to the same double);
+# one stage, so no dry mass is dropped.
 m = run.summary
-typed = [(m.burnout_t_s, summary["burnout"]["t"]), (m.burnout_mass_kg, summary["burnout"]["mass"]),
+typed = [(m.burnout_t_s, summary["burnout"]["t_s"]), (m.burnout_mass_kg, summary["burnout"]["mass_kg"]),
          (m.burnout_altitude_km, summary["burnout"]["altitude_km"]),
          (m.burnout_flight_path_deg, summary["burnout"]["flight_path_deg"]),
-         (m.burnout_ended_by, summary["burnout"]["ended_by"]),
-         (m.coast_end_t_s, summary["apoapsis"]["t"]), (m.coast_ended_by, summary["apoapsis"]["ended_by"]),
+         (m.burnout_inertial_speed_m_s, summary["burnout"]["inertial_speed_m_s"]),
+         (m.coast_end_t_s, summary["apoapsis"]["t_s"]), (m.coast_ended_by, summary["ended_by"]),
+         (m.planned, summary["planned"]),
          (m.coast_end_altitude_km, summary["apoapsis"]["altitude_km"]),
-         (m.apoapsis_km, summary["orbit"]["apoapsis_km"]), (m.periapsis_km, summary["orbit"]["periapsis_km"]),
-         (m.circularisation_dv_m_s, summary["circularisation"]["dv"]),
-         (m.circularisation_propellant_kg, summary["circularisation"]["propellant"]),
-         (m.ascent_propellant_kg, summary["ascent_propellant"]), (m.steps, summary["stats"]["steps"]),
-         (m.scenario, summary["scenario"]), (m.integrator, summary["integrator"])]
+         (m.apoapsis_km, summary["orbit_at_burnout"]["apoapsis_km"]),
+         (m.periapsis_km, summary["orbit_at_burnout"]["periapsis_km"]),
+         (m.circularisation_dv_m_s, summary["circularisation"]["dv_m_s"]),
+         (m.circularisation_propellant_kg, summary["circularisation"]["propellant_kg"]),
+         (m.ascent_propellant_kg, summary["ascent_propellant_kg"]), (m.steps, summary["stats"]["steps"]),
+         (m.scenario, summary["scenario"]), (m.integrator, summary["integrator"]["method"])]
 expect(all(a == b for a, b in typed), "typed summary fields equal summary.json: %s" %
        [(a, b) for a, b in typed if a != b])
 apo = run.events[run.events["kind"] == "apoapsis"]

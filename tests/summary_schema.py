@@ -25,7 +25,8 @@ cases += [
     ("mars_woolley", ["integrator.max_steps=50"]),                    # step cap in the burn
     ("mars_woolley", ["launch.flight_path_deg=60", "burn.eps_deg=10"]),  # stalled: velocity vertical
     ("mars_woolley", ["coast.max_time_s=300"]),                       # the escape guard
-    ("mars_woolley", ["vehicle.thrust_N=8.5e305"]),                   # non-finite
+    ("coast_only", ["launch.altitude_km=0", "launch.flight_path_deg=90", "planet.omega_rad_s=0",
+                    "coast.until=impact"]),                           # a planned impact
 ]
 with tempfile.TemporaryDirectory() as tmp:
     for name, sets in cases:

@@ -96,9 +96,14 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   const FlightModel* model = nullptr;
   int* section = nullptr;  // atmosphere region at the last step end
   Guard* guard = nullptr;
+  bool observer_threw = false;
   void on_step(const S& t, const StateT<S>& x) override {
     guard->accept(t, x);
-    if (forward) forward->on_step(t, x);
+    if (forward) {
+      observer_threw = true;  // an observer's exception is its own: advance() lets it pass
+      forward->on_step(t, x);
+      observer_threw = false;
+    }
     if (model && model->atmosphere && section) {
       // Steps end exactly on section bounds (TSI by its event polynomials,
       // Runge-Kutta by locating them), so a change shows at a step end.
@@ -115,7 +120,11 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   }
 
   void on_taylor_step(const S& t0, const S& h, int order, const std::array<const S*, kStateSize>& c) override {
-    if (forward) forward->on_taylor_step(t0, h, order, c);
+    if (forward) {
+      observer_threw = true;
+      forward->on_taylor_step(t0, h, order, c);
+      observer_threw = false;
+    }
     if (!telemetry) return;
     TaylorStepRecord r;
     r.t0_s = static_cast<double>(t0);
@@ -138,8 +147,8 @@ FlightSequencer<S>::FlightSequencer(const FlightSetup& setup, const IntegratorSp
   // A launch from rest through the air: the drag's |v - omega x r| has no
   // Taylor series at airspeed 0 (its derivatives are infinite there), so a
   // TSI flight starts with the Runge-Kutta pre-phase (RKF78 at 1e-15) for
-  // its first 0.01 s (docs/tsi.md). The float128 reference has no
-  // pre-phase: it ends such a flight as non_finite.
+  // its first 0.01 s (docs/tsi.md). (The float128 reference's airspeed at
+  // launch is a rounding residue, not 0.)
   if (std::is_same_v<S, double> && spec_.method == "tsi" && spec_.prephase_s == 0 && setup.model.vehicle.drag && setup.model.atmosphere &&
       setup.scenario.launch.ground_speed_m_s == 0)
     spec_.prephase_s = kLaunchFromRestPrephase_s;
@@ -345,6 +354,7 @@ void FlightSequencer<S>::advance(double t_next, const FrameCommand& cmd, const a
     }
     end_off_plan(e.why, detail, events);
   } catch (const std::runtime_error& e) {
+    if (rec.observer_threw) throw;
     // The integrator gave up; a non-finite derivative at the last good
     // state is the likeliest cause, and the one a user can act on.
     State dx{};

@@ -197,9 +197,15 @@ AtmosphereSpec read_atmosphere(Ini& ini, const std::string& scenario_path) {
     std::vector<std::string> tried;
     const auto file = resolve_data_path(item, scenario_path, &tried);
     if (!file) {
+      std::error_code ec;
+      const std::filesystem::path beside = std::filesystem::path(item).is_absolute()
+                                               ? std::filesystem::path(item)
+                                               : std::filesystem::path(scenario_path).parent_path() / item;
+      if (std::filesystem::is_directory(beside, ec))
+        rd.fail(*rd.raw("table"), "table", "not a regular file: " + excerpt(beside.lexically_normal().string()));
       std::string where;
-      for (const auto& t : tried) where += (where.empty() ? "" : ", ") + t;
-      rd.fail(*rd.raw("table"), "table", "no such file: " + excerpt(item) + " (looked for " + excerpt(where) + ")");
+      for (const auto& t : tried) where += (where.empty() ? "" : ", ") + excerpt(t);
+      rd.fail(*rd.raw("table"), "table", "no such file: " + excerpt(item) + " (looked for " + where + ")");
     }
     a.tables.push_back(*file);
   }

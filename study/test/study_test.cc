@@ -181,23 +181,20 @@ TEST(CsvField, QuotesCommasAndQuotes) {
   EXPECT_EQ(csv_field("two\nlines"), "\"two lines\"");
 }
 
-TEST(EndedBy, FromStopReasonsAndSentinels) {
+TEST(EndedBy, TheFlightsOwnEndAndWhetherItWasThePlan) {
   FlightSetup s;
-  s.scenario.planet.radius_m = 3.4e6;
   s.scenario.coast.until = CoastUntil::kApoapsis;
   RunResult r;
-  r.flight.coast_end.x = {3.5e6, 0, 0, 0, 0, 0, 100};
-  r.flight.burnout.x = r.flight.coast_end.x;
-  r.flight.coast_end.reason = StopReason::kApoapsis;
+  r.flight.ended_by = EndedBy::kApoapsis;
   EXPECT_EQ(derive_ended_by(s, r), "apoapsis");
   EXPECT_TRUE(planned(s, "apoapsis"));
-  r.flight.coast_end.reason = StopReason::kTime;
-  EXPECT_EQ(derive_ended_by(s, r), "time_limit");
-  r.flight.burnout.reason = StopReason::kImpact;
-  EXPECT_EQ(derive_ended_by(s, r), "impact");
+  r.flight.ended_by = EndedBy::kMaxTime;
+  EXPECT_EQ(derive_ended_by(s, r), "max_time");
+  EXPECT_FALSE(planned(s, "max_time"));
   EXPECT_FALSE(planned(s, "impact"));
-  r.flight.coast_end.x[3] = NAN;
-  EXPECT_EQ(derive_ended_by(s, r), "non_finite");
+  EXPECT_FALSE(planned(s, "wall_limit"));
+  s.scenario.coast.until = CoastUntil::kImpact;
+  EXPECT_TRUE(planned(s, "impact"));
 }
 
 // Engine off, no drag: the end state does not depend on the mass (the

@@ -86,22 +86,25 @@ TEST(Ending, StepCapEndsTheFlightAfterExactlyThatManySteps) {
   EXPECT_FALSE(r.flight.circularised);
 }
 
-// TSI at order 3 and 1e-12 takes steps of ~1e-6 s (a million steps for
-// half a second); the wall-clock cap ends it.
+// RK4 at a fixed 1e-5 s takes 14 million steps to Woolley's burn-out; the
+// wall-clock cap ends it.
 TEST(Ending, WallClockCapEndsAFlightThatWouldTakeTooLong) {
-  const FlightSetup s = setup("mars_woolley.ini", {"integrator.order=3", "integrator.max_wall_s=0.05",
-                                                   "integrator.max_steps=1e12"});
+  const FlightSetup s = setup("mars_woolley.ini", {"integrator.method=rk4", "integrator.fixed_step_s=1e-5",
+                                                   "integrator.max_wall_s=0.05", "integrator.max_steps=1e12"});
   const RunResult r = run_flight(s);
   EXPECT_EQ(r.flight.ended_by, EndedBy::kWallCap);
   EXPECT_GT(r.flight.stats.steps, 256);
+  EXPECT_TRUE(r.flight.ended_in_burn);
 }
 
-// Thrust of 8.5e305 N: the acceleration overflows. The flight ends at the
-// last finite state, naming the quantity.
+// Thrust of 8.5e305 N (the scenario reader refuses it; set here behind its
+// back): the acceleration overflows. The flight ends at the last finite
+// state, naming the quantity; NaN never leaves the sequencer.
 TEST(Ending, NonFiniteStateEndsTheFlightAtTheLastFiniteOne) {
-  const FlightSetup s = setup("mars_woolley.ini", {"vehicle.thrust_N=8.5e305"});
+  FlightSetup s = setup("mars_woolley.ini");
+  s.scenario.vehicle.thrust_N = s.model.vehicle.thrust_N = 8.5e305;
   const RunResult r = run_flight(s);
-  EXPECT_EQ(r.flight.ended_by, EndedBy::kNonFinite);
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kNonFinite) << r.flight.end_detail;
   EXPECT_TRUE(finite(r.flight.coast_end.x));
   EXPECT_FALSE(r.flight.end_detail.empty());
 }

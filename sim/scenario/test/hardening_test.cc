@@ -92,7 +92,7 @@ TEST(ScenarioHardening, FoundCasesAndImpossibleFlightsNameFileLineAndKey) {
       {"mars_woolley.ini", "tolerance = 1e-12", "tolerance = 1e-6\norder = 2", "the lowest order that works is 3", "order"},
       // Found here: a table name too long for the system ended
       // marsim-solo with an uncaught std::filesystem_error (SIGABRT).
-      {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = " + std::string(5000, 'a'), "[atmosphere] table: cannot read "},
+      {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = " + std::string(5000, 'a'), "[atmosphere] table: no such file: aaaa"},
       {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = /", "[atmosphere] table: not a regular file: /"},
       // Found here: a guidance poll of 1e-9 s never ended.
       {"mars_guided.ini", "period_s = 2", "period_s = 1e-9", "[guidance] period_s: 1e-9 must be in [0.01, 1e4] s"},

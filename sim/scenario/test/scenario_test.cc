@@ -192,7 +192,7 @@ TEST(MarsimSolo, SameScenarioTwiceGivesIdenticalSummaryAndCsv) {
     const std::string j0 = read(tmp + "_0.json"), j1 = read(tmp + "_1.json");
     const std::string c0 = read(tmp + "_0.csv"), c1 = read(tmp + "_1.csv");
     EXPECT_FALSE(j0.empty());
-    EXPECT_NE(j0.find("\"schema\": \"marsim.summary.v1\""), std::string::npos);
+    EXPECT_NE(j0.find("\"schema\": \"marsim.summary.v2\""), std::string::npos);
     EXPECT_GT(c0.size(), 1000u);
     EXPECT_EQ(j0, j1) << method;
     EXPECT_EQ(c0, c1) << method;
