@@ -7,11 +7,7 @@
 # its ascent propellant is the stages' propellant (the scenario's
 # stage_propellant_kg), not the mass lost with the dropped dry stage; the
 # one-column Mars table is a single notice, not a warning.
-set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${BUILD_DIR:-$here/build}"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/preamble.sh"
 solo="$build/bin/marsim-solo"
 sc="$here/scenarios"
 failed=0 passed=0

@@ -4,12 +4,7 @@
 # marsim::sim, and flies the installed mars_woolley.ini: its apoapsis is the
 # installed marsim-solo's to the bit and the scenario's target, 390 km, to
 # 1 km. The install holds what docs/install.md lists.
-set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${BUILD_DIR:-$here/build}"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/preamble.sh"
 prefix="$tmp/prefix"
 cmake --install "$build" --prefix "$prefix" > "$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install failed"; }
 for f in bin/marsim-solo bin/marsim-integrator bin/marsim-log include/sim/flight/run.h \

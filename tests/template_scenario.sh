@@ -3,12 +3,7 @@
 # it flies to its own [target] apoapsis_km (to 1 km), and a copy of it in a
 # folder outside the tree flies to the same summary (its table found in the
 # data folder, not beside it).
-set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${BUILD_DIR:-$here/build}"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/preamble.sh"
 solo="$build/bin/marsim-solo"
 tpl="$here/scenarios/template.ini"
 "$solo" "$tpl" --check || fail "marsim-solo --check rejects the template"
