@@ -60,6 +60,7 @@ class Flight : public lockstep::ClockWork {
     write_summary_json(js, sequencer_.setup(), run, so);
     return net::to_message(sequencer_.setup(), run, js.str());
   }
+  bool accepts(const atmosphere_model_t& am) const override { return net::usable(am); }
   long steps() const { return sequencer_.result().flight.stats.steps; }
   RunResult result() const { return sequencer_.result(); }
 

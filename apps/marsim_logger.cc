@@ -24,6 +24,7 @@
 #include <map>
 #include <vector>
 
+#include "atmosphere/lcm/atmosphere_codec.h"
 #include "exit_codes.h"
 #include "marsim/version.h"
 #include "lockstep/node.h"
@@ -165,6 +166,12 @@ int main(int argc, char** argv) {
       taken(frames.add_command(c.frame, raw(lockstep::kCommand, rb, c.t_s)));
     });
     node.subscribe<atmosphere_model_t>(lockstep::kAtmosphere, [&](const atmosphere_model_t& a, const lcm::ReceiveBuffer& rb) {
+      // One that decodes but cannot be flown is ignored, as the clock
+      // ignores it: the log holds what was flown.
+      if (!net::usable(a)) {
+        node.count_malformed();
+        return;
+      }
       taken(frames.add_atmosphere(a.frame, raw(lockstep::kAtmosphere, rb, 0.0)));
     });
     node.subscribe<taylor_step_t>(lockstep::kTaylor, [&](const taylor_step_t& s, const lcm::ReceiveBuffer& rb) {

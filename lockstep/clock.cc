@@ -73,7 +73,7 @@ struct Inbox {
   }
 };
 
-void subscribe(Node& node, Inbox& in) {
+void subscribe(Node& node, Inbox& in, const ClockWork& work) {
   in.node = &node;
   node.subscribe<frame_ack_t>(kAck, [&in](const frame_ack_t& a, const lcm::ReceiveBuffer&) {
     if (!Inbox::participant(a.participant)) {
@@ -90,8 +90,15 @@ void subscribe(Node& node, Inbox& in) {
   node.subscribe<guidance_command_t>(kCommand, [&in](const guidance_command_t& c, const lcm::ReceiveBuffer&) {
     if (in.take("guidance", c.frame) && !in.command) in.command = c;
   });
-  node.subscribe<atmosphere_model_t>(kAtmosphere, [&in](const atmosphere_model_t& m, const lcm::ReceiveBuffer&) {
-    if (in.take("atmosphere", m.frame) && !in.atmosphere) in.atmosphere = m;
+  node.subscribe<atmosphere_model_t>(kAtmosphere, [&in, &work](const atmosphere_model_t& m, const lcm::ReceiveBuffer&) {
+    if (!in.take("atmosphere", m.frame) || in.atmosphere) return;
+    // Decoded but unusable (sections not contiguous, degrees out of range):
+    // counted as malformed and ignored, never flown.
+    if (!work.accepts(m)) {
+      in.node->count_malformed();
+      return;
+    }
+    in.atmosphere = m;
   });
   const std::string me = node.options().name;
   node.subscribe<abort_t>(kAbort, [&in, me](const abort_t& a, const lcm::ReceiveBuffer&) {
@@ -134,7 +141,7 @@ int handshake(Node& node, const ClockOptions& opt, ClockWork& work, Inbox& in) {
 int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport* report) {
   const std::int64_t run_id = node.options().run_id;
   Inbox in;
-  subscribe(node, in);
+  subscribe(node, in, work);
   if (int rc = handshake(node, opt, work, in); rc != 0) return rc;
 
   std::vector<taylor_step_t> prev_telemetry;

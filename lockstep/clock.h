@@ -37,6 +37,12 @@ class ClockWork {
   // The run summary (typed fields and the JSON text), once ended; run id is
   // the clock's to set.
   virtual run_summary_t summary() const = 0;
+  // Whether an atmosphere answer can be flown (a well-formed message may
+  // still describe no atmosphere); one that cannot is ignored.
+  virtual bool accepts(const atmosphere_model_t& atmosphere) const {
+    (void)atmosphere;
+    return true;
+  }
 };
 
 struct ClockOptions {

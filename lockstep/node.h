@@ -114,6 +114,7 @@ class Node {
   // A participant's own filters (a frame far outside the window, a summary
   // before the final tick) count what they ignore here, to be reported.
   void count_out_of_window() { ++out_of_window_; }
+  void count_malformed() { ++malformed_; }
 
   // Handles messages until `until_s` (now_s() clock) or until stop() says
   // so after a message; returns whether stop() became true.

@@ -3,7 +3,10 @@
 # 8, section 4): 100 ticks far ahead (some final) and negative, and one
 # forged message of each kind. Every process counts them as out of window
 # and ignores them: no crash, no deadlock (the logger hung on such ticks),
-# and the result is byte-identical to a clean run.
+# and the result is byte-identical to a clean run. Atmosphere models for the
+# current frame that decode but cannot be flown (the integrator died on
+# them) are ignored as malformed, whichever comes first, the server's or
+# the forger's.
 source "$(dirname "$0")/lib.sh"
 id=4242
 run() {  # run NAME [INJECT MODE]: a run of $woolley, with the injector during it
@@ -20,7 +23,7 @@ run() {  # run NAME [INJECT MODE]: a run of $woolley, with the injector during i
   fi
 }
 run clean
-for mode in far-ticks each-kind; do
+for mode in far-ticks each-kind bad-atmosphere; do
   run "$mode" "$mode"
   for f in summary.json trajectory.csv run.lcmlog; do
     cmp "$tmp/clean/$f" "$tmp/$mode/$f" || fail "$mode: $f differs from the clean run"

@@ -17,6 +17,9 @@
 //       follows the run and sends N (20) engine-off commands with its id,
 //       each for the frame about to be ticked, from the first frame on,
 //       until N are sent or the run ended
+//   marsim-inject bad-atmosphere RUN_ID [N] [--lcm-url URL]
+//       likewise N (20) atmosphere models that decode but cannot be flown
+//       (sections that do not meet, a degree beyond any fit's)
 // None has a key: in a keyed run all of it is unauthenticated.
 #include <lcm/lcm-cpp.hpp>
 
@@ -185,11 +188,43 @@ int each_kind(lcm::LCM& lcm, std::int64_t run_id) {
   return 0;
 }
 
-int engine_off(lcm::LCM& lcm, std::int64_t run_id, int n) {
+// An atmosphere that decodes but cannot be flown: two sections that do not
+// meet, the second's degree beyond any fit's.
+marsim::atmosphere_model_t unusable_atmosphere(std::int64_t run_id, std::int64_t frame) {
+  marsim::atmosphere_model_t m{};
+  m.run_id = run_id;
+  m.frame = frame;
+  m.mu_m3_s2 = 4.28e13;
+  m.radius_m = 3.396e6;
+  m.gas_constant_J_kgK = 191.8;
+  m.gamma = 1.3;
+  m.n_sections = 2;
+  m.h_lo_m = {0.0, 5e4};
+  m.h_hi_m = {1e4, 4e4};
+  m.t_mid_m = {5e3, 4.5e4};
+  m.t_half_m = {5e3, 5e3};
+  m.t_degree = {0, 99};
+  m.ln_rho_mid_m = m.t_mid_m;
+  m.ln_rho_half_m = m.t_half_m;
+  m.ln_rho_degree = {0, 0};
+  m.n_coefficients = 4;
+  m.coefficients = {200.0, -4.0, 200.0, -6.0};
+  return m;
+}
+
+// engine-off: forged commands; bad-atmosphere: forged unusable atmospheres,
+// each for the frame about to be ticked.
+int follow_and_forge(lcm::LCM& lcm, std::int64_t run_id, int n, bool atmosphere) {
   Follower f(lcm, run_id);
   int sent = 0;
   auto forge = [&](std::int64_t frame) {
     if (sent >= n || !f.have_tick || f.tick.is_final) return;
+    if (atmosphere) {
+      const marsim::atmosphere_model_t m = unusable_atmosphere(run_id, frame);
+      lcm.publish(marsim::lockstep::kAtmosphere, &m);
+      ++sent;
+      return;
+    }
     marsim::guidance_command_t c{};
     c.run_id = run_id;
     c.frame = frame;
@@ -210,8 +245,8 @@ int engine_off(lcm::LCM& lcm, std::int64_t run_id, int n) {
   };
   // An unkeyed run may end (the engine off, the vehicle falls) before all n.
   f.run_until([&] { return sent >= n || (f.have_tick && f.tick.is_final); }, kWaitForRunS);
-  std::printf("marsim-inject: %d forged engine-off commands sent%s\n", sent,
-              sent < n ? " (the run ended first)" : "");
+  std::printf("marsim-inject: %d forged %s sent%s\n", sent,
+              atmosphere ? "unusable atmospheres" : "engine-off commands", sent < n ? " (the run ended first)" : "");
   return sent > 0 ? 0 : 1;
 }
 
@@ -224,6 +259,7 @@ int main(int argc, char** argv) {
                           "       marsim-inject far-ticks RUN_ID [--lcm-url URL]\n"
                           "       marsim-inject each-kind RUN_ID [--lcm-url URL]\n"
                           "       marsim-inject engine-off RUN_ID [N] [--lcm-url URL]\n"
+                          "       marsim-inject bad-atmosphere RUN_ID [N] [--lcm-url URL]\n"
                           "  a hostile process on a run's bus (see the comment at the top of tests/inject.cc)\n"))
     return 0;
   std::vector<std::string> pos;
@@ -235,7 +271,7 @@ int main(int argc, char** argv) {
   lcm::LCM lcm(url);
   if (!lcm.good()) return 1;
   const std::string mode = pos.empty() ? "3" : pos[0];
-  if (mode == "far-ticks" || mode == "each-kind" || mode == "engine-off") {
+  if (mode == "far-ticks" || mode == "each-kind" || mode == "engine-off" || mode == "bad-atmosphere") {
     if (pos.size() < 2) {
       std::fprintf(stderr, "marsim-inject: %s needs the run id\n", mode.c_str());
       return 2;
@@ -243,7 +279,7 @@ int main(int argc, char** argv) {
     const std::int64_t run_id = std::strtoll(pos[1].c_str(), nullptr, 10);
     if (mode == "far-ticks") return far_ticks(lcm, run_id);
     if (mode == "each-kind") return each_kind(lcm, run_id);
-    return engine_off(lcm, run_id, pos.size() > 2 ? std::atoi(pos[2].c_str()) : 20);
+    return follow_and_forge(lcm, run_id, pos.size() > 2 ? std::atoi(pos[2].c_str()) : 20, mode == "bad-atmosphere");
   }
   const double seconds = std::atof(mode.c_str());
   // A valid command, then its truncated and corrupted versions.

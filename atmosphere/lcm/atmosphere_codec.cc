@@ -59,6 +59,16 @@ atmosphere::Profile from_message(const atmosphere_model_t& m) {
   return p;
 }
 
+bool usable(const atmosphere_model_t& m) {
+  if (m.n_sections == 0) return true;
+  try {
+    from_message(m);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 bool same_profile(const atmosphere_model_t& a, const atmosphere_model_t& b) {
   return a.table_checksum == b.table_checksum && a.latitude_deg == b.latitude_deg &&
          a.longitude_deg == b.longitude_deg && a.clamped == b.clamped && a.mu_m3_s2 == b.mu_m3_s2 &&

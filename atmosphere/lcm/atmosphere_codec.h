@@ -10,6 +10,9 @@ namespace marsim::net {
 atmosphere_model_t to_message(const atmosphere::Profile& p);
 // Throws std::invalid_argument for a message that is not a valid profile.
 atmosphere::Profile from_message(const atmosphere_model_t& m);
+// Whether m can be flown: no sections (vacuum, drag off), or sections
+// from_message accepts.
+bool usable(const atmosphere_model_t& m);
 
 // The same profile (every field but run id and frame): the integrator then
 // keeps the one it rebuilt.
