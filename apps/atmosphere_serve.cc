@@ -88,7 +88,7 @@ int ask(int argc, char** argv) {
   }
   if (!got) {
     std::fprintf(stderr, "marsim-atmosphere ask: no server answered within %.1f s\n", wait_s);
-    return 3;
+    return 4;  // docs/exit-codes.md: no process answered
   }
   std::printf("height %.6g km MOLA: density %.6e kg/m^3, temperature %.4f K, pressure %.6e Pa, "
               "speed of sound %.4f m/s%s\n", h, reply.density_kg_m3, reply.temperature_K, reply.pressure_Pa,

@@ -15,7 +15,7 @@
 namespace marsim::lockstep {
 namespace {
 
-constexpr int kExitAbort = 3;
+constexpr int kExitAbort = 4;  // docs/exit-codes.md: a lost participant
 
 // Who answers a frame, and with what: guidance a command, the atmosphere
 // server a model, the logger an acknowledgement (it holds frame k-1).

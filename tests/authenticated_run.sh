@@ -104,7 +104,7 @@ grep -E "^\[integrator\] .*unauthenticated [1-9]" "$tmp/forged_keyed.err" > /dev
 srv=$!
 "$build/bin/marsim-atmosphere" ask --height-km 37.5 --key "$key" > /dev/null || { cat "$tmp/serve.err"; fail "a keyed query got no answer"; }
 rc=0; "$build/bin/marsim-atmosphere" ask --height-km 37.5 --wait 1 > /dev/null 2>&1 || rc=$?
-[ "$rc" -eq 3 ] || fail "a keyed server answered a query without a MAC (ask exit $rc)"
+[ "$rc" -eq 4 ] || fail "a keyed server answered a query without a MAC (ask exit $rc)"
 wait $srv || true
 grep -q "unauthenticated [1-9]" "$tmp/serve.err" || { cat "$tmp/serve.err"; fail "the server did not report the unauthenticated query"; }
 

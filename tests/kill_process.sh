@@ -54,9 +54,9 @@ wait $lp; lrc=$?
 wait $ap; arc=$?
 set -e
 took=$(echo "$(date +%s.%N) - $killed_at" | bc)
-[ "$irc" -eq 3 ] || { cat "$tmp/bare_int.err"; fail "integrator exit code $irc after guidance died"; }
+[ "$irc" -eq 4 ] || { cat "$tmp/bare_int.err"; fail "integrator exit code $irc after guidance died"; }
 grep -q "no answer from guidance" "$tmp/bare_int.err" || { cat "$tmp/bare_int.err"; fail "the abort does not name guidance"; }
-[ "$lrc" -eq 3 ] && [ "$arc" -eq 3 ] || fail "logger ($lrc) and atmosphere ($arc) did not end on the abort"
+[ "$lrc" -eq 4 ] && [ "$arc" -eq 4 ] || fail "logger ($lrc) and atmosphere ($arc) did not end on the abort"
 (( $(echo "$took < 10" | bc) )) || fail "the protocol took $took s to end the run"
 echo "protocol abort in $took s: $(grep -m1 'no answer' "$tmp/bare_int.err")"
 cut_log_reads "$tmp/bare/run.lcmlog.part" "the abort"
