@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "lockstep/auth.h"
+#include "lockstep/counts.h"
 
 namespace marsim::lockstep {
 
@@ -71,7 +72,9 @@ class Node {
       // negative string length or array count behind a valid fingerprint.
       bool ok = false;
       try {
-        ok = m.decode(rb.data, 0, rb.data_size) >= 0;
+        ok = counts_fit(static_cast<const Msg*>(nullptr), static_cast<const unsigned char*>(rb.data),
+                        static_cast<std::size_t>(rb.data_size)) &&
+             m.decode(rb.data, 0, rb.data_size) >= 0;
       } catch (const std::exception&) {
         ok = false;
       }

@@ -4,7 +4,8 @@
 //       malformed messages on every channel for SECONDS: bytes with a wrong
 //       fingerprint, well-formed messages cut short, and messages with a
 //       valid fingerprint whose string length or array count is negative
-//       (lcm-gen's decoders throw on those)
+//       (lcm-gen's decoders throw on those), and random bodies behind each
+//       channel's own fingerprint, up to 70 kB
 //   marsim-inject far-ticks RUN_ID [--lcm-url URL]
 //       once the run is at frame 5: 100 ticks with the run's id, frames far
 //       ahead (some final) and negative
@@ -30,6 +31,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -313,9 +315,32 @@ int main(int argc, char** argv) {
   const char* channels[] = {marsim::lockstep::kTick, marsim::lockstep::kAck, marsim::lockstep::kCommand,
                             marsim::lockstep::kAtmosphere, marsim::lockstep::kTaylor, marsim::lockstep::kEvent,
                             marsim::lockstep::kSummary, marsim::lockstep::kAbort};
-  long sent = 0;
+  // Random bodies behind each channel's own fingerprint (the first 8 bytes
+  // of its type), of random lengths up to 2 kB, and every tenth round one of
+  // 70 kB (fragmented by udpm): they ended in liblcm's ringbuffer assertion.
+  const std::pair<const char*, std::vector<unsigned char>> typed[] = {
+      {marsim::lockstep::kTick, encoded(marsim::frame_tick_t{})},
+      {marsim::lockstep::kAck, encoded(marsim::frame_ack_t{})},
+      {marsim::lockstep::kCommand, encoded(marsim::guidance_command_t{})},
+      {marsim::lockstep::kAtmosphere, encoded(marsim::atmosphere_model_t{})},
+      {marsim::lockstep::kTaylor, encoded(marsim::taylor_step_t{})},
+      {marsim::lockstep::kEvent, encoded(marsim::event_t{})},
+      {marsim::lockstep::kSummary, encoded(marsim::run_summary_t{})},
+      {marsim::lockstep::kAbort, encoded(marsim::abort_t{})}};
+  std::mt19937_64 rng(20261213);
+  auto random_body = [&](const std::vector<unsigned char>& of, size_t n) {
+    std::vector<unsigned char> b(of.begin(), of.begin() + 8);
+    for (size_t i = 0; i < n; ++i) b.push_back(static_cast<unsigned char>(rng()));
+    return b;
+  };
+  long sent = 0, round = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {
+    for (const auto& [ch, of] : typed) {
+      const auto body = random_body(of, ++round % 10 == 0 ? 70000 : rng() % 2048);
+      lcm.publish(ch, body.data(), static_cast<unsigned>(body.size()));
+      ++sent;
+    }
     for (const char* ch : channels) {
       lcm.publish(ch, ok.data(), static_cast<unsigned>(ok.size() / 2));  // truncated
       lcm.publish(ch, wrong_fingerprint.data(), static_cast<unsigned>(wrong_fingerprint.size()));
