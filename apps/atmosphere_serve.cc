@@ -127,8 +127,8 @@ int serve(int argc, char** argv) {
         if (clamped && !told_clamped) {
           if (atm.grid->latitudes().size() == 1 && atm.grid->longitudes().size() == 1)
             std::fprintf(stderr,
-                         "marsim-atmosphere: the table is one column (lat %.4f, lon %.4f); it stands for "
-                         "the atmosphere everywhere (every message says clamped)\n",
+                         "marsim-atmosphere: notice: one table column (lat %.4f, lon %.4f) stands for "
+                         "the atmosphere everywhere, as expected for a single-site table\n",
                          b.lat_used_deg, b.lon_used_deg);
           else
             std::fprintf(stderr,
