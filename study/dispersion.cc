@@ -30,6 +30,7 @@ double standard_normal(std::uint64_t seed, std::uint64_t counter) {
 
 double Dispersion::value(std::uint64_t seed, long sample, int place) const {
   const std::uint64_t counter = static_cast<std::uint64_t>(sample) * 1024u + static_cast<std::uint64_t>(place);
+  if (kind == kInteger) return std::floor(uniform01(seed, counter) * 2147483647.0);  // exact in a double
   const double w = relative ? width * 0.01 * std::abs(nominal) : width;
   const double z = kind == kNormal ? standard_normal(seed, counter) : 2.0 * uniform01(seed, counter) - 1.0;
   return nominal + w * z;
@@ -43,12 +44,16 @@ Dispersion parse_dispersion(const std::string& key, const std::string& text, dou
   const auto open = text.find('('), close = text.rfind(')');
   const std::string ctx = where + ": [dispersions] " + key + ": ";
   if (open == std::string::npos || close != text.size() - 1 || close < open)
-    throw ConfigError(ctx + "expected normal(SIGMA) or uniform(HALF_WIDTH), SIGMA with an optional %, found '" + text + "'");
+    throw ConfigError(ctx + "expected normal(SIGMA), uniform(HALF_WIDTH) or integer(), SIGMA with an optional %, found '" + text + "'");
   const std::string kind = text.substr(0, open);
   std::string arg = text.substr(open + 1, close - open - 1);
   if (kind == "normal") d.kind = Dispersion::kNormal;
   else if (kind == "uniform") d.kind = Dispersion::kUniform;
-  else throw ConfigError(ctx + "unknown distribution '" + kind + "' (normal, uniform)");
+  else if (kind == "integer") {
+    if (!arg.empty()) throw ConfigError(ctx + "integer() takes no width, found '" + arg + "'");
+    d.kind = Dispersion::kInteger;
+    return d;
+  } else throw ConfigError(ctx + "unknown distribution '" + kind + "' (normal, uniform, integer)");
   if (!arg.empty() && arg.back() == '%') {
     d.relative = true;
     arg.pop_back();

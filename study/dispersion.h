@@ -13,7 +13,7 @@ namespace marsim::study {
 
 struct Dispersion {
   std::string key;      // section.key
-  enum Kind { kNormal, kUniform } kind = kNormal;
+  enum Kind { kNormal, kUniform, kInteger } kind = kNormal;  // kInteger: a whole number in [0, 2^31 - 1), no nominal
   double width = 0;     // normal: sigma; uniform: half-width
   bool relative = false;  // width in % of the scenario's value
   double nominal = 0;   // the scenario's value
@@ -23,7 +23,8 @@ struct Dispersion {
 };
 
 // "normal(SIGMA)", "uniform(HALF)", either with a trailing % for a
-// fraction of the nominal. Throws ConfigError naming `where`.
+// fraction of the nominal; "integer()", a whole number drawn uniformly
+// from [0, 2^31 - 1) per sample (a seed, e.g. atmosphere.density_seed). Throws ConfigError naming `where`.
 Dispersion parse_dispersion(const std::string& key, const std::string& text, double nominal, const std::string& where);
 
 // Uniform in [0, 1) and standard normal draws from a counter.
