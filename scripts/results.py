@@ -18,8 +18,12 @@ import sys
 
 TITLES = {
     "f1_order": "F.1 Maximum TSI order",
+    "f1_order_benito": "F.1 Maximum TSI order, the Benito MAV",
     "f1_tolerance": "F.1 Error tolerance",
+    "f1_tolerance_benito": "F.1 Error tolerance, the Benito MAV",
     "f1_prephase": "F.1 RKF initiator (pre-phase)",
+    "f1_atmosphere_fit": "Atmosphere fit: the ln(rho) tolerance",
+    "f1_rk_knots": "Atmosphere fit: RKF78 knots stopped or ignored",
     "f1_altitude": "F.1 Launch altitude",
     "f1_site": "F.1 Launch latitude x longitude",
     "f2_fpa": "F.2 Launch flight-path angle",
@@ -29,6 +33,8 @@ TITLES = {
     "f2_apoapsis": "F.2 Target apoapsis (re-solved)",
     "f2_inclination": "F.2 Target inclination",
     "f2_vehicle": "F.2 Thrust x specific impulse",
+    "f2_glom": "F.2 GLOM, propellant held",
+    "f2_burn_time": "F.2 Burn time, coast to a common altitude",
     "wp": "Work-precision: TSI against the Runge-Kutta methods",
     "wp_60ms": "Work-precision, launched at 60 m/s ground speed",
     "wp_benito": "Work-precision, the Benito MAV",
@@ -37,6 +43,7 @@ TITLES = {
     "mc_guided": "Monte Carlo: guided ascent",
 }
 PLANNED = {"apoapsis", "altitude", "time"}
+MC_SUMMARY = {}  # name -> (margin at 99 % kg, median kg, 3 sigma kg, driver, its share)
 
 
 def num(s):
@@ -123,6 +130,11 @@ def series_plot(png, title, xlabel, series, ylabel, logx=False, logy=False):
                ", ".join(lines)))
 
 
+def auto_order(tol):
+    """The TSI order of `order = auto` (docs/scenarios.md, [integrator]): ceil(-ln(tol)/2 + 1)."""
+    return math.ceil(-math.log(tol) / 2 + 1)
+
+
 def section_for(name, rows, scenario, axes, outdir, mddir):
     title = TITLES.get(name, name) if not name.startswith("wp") else TITLES.get(name, name) + ": every case"
     out = ["## %s" % title, ""]
@@ -171,6 +183,17 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
                 xs = [num(r[x]) for r in sel]
                 series_p.append((lab, list(zip(xs, [num(r["total_propellant_kg"]) for r in sel]))))
                 series_e.append((lab, list(zip(xs, [num(r["evaluations"]) for r in sel]))))
+    if x == "integrator.order":  # the automatic order of each tolerance, marked as a point of its own
+        marks = []
+        for t in tols:
+            at = [r for r in rows if r["tolerance"] == t and num(r[x]) == auto_order(float(t))]
+            for r in at:
+                series_p.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["total_propellant_kg"]))]))
+                series_e.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["evaluations"]))]))
+                marks.append("%d at %s (steps %s, evaluations %s, wall %s s)" % (auto_order(float(t)), t, r["steps"] or "-",
+                                                                           r["evaluations"] or "-", fmt(num(r["wall_s"]), 3)))
+        if marks:
+            out += ["The automatic order (`order = auto`: ceil(-ln(tol)/2 + 1)), marked in the figures: " + "; ".join(marks) + ".", ""]
     logx = name in ("f2_ground_speed",) or x == "tolerance"
     for what, series, ylabel, logy in (("propellant", series_p, "total propellant [kg]", False),
                                        ("evaluations", series_e, "function evaluations (TSI: tape sweeps)", True)):
@@ -262,6 +285,42 @@ def correlation(a, b):
     return sum((x - ma) * (y - mb) for x, y in zip(a, b)) / (sa * sb)
 
 
+def r_squared(xs_cols, y):
+    """R^2 of the least-squares fit of y on the columns xs_cols and a constant
+    (normal equations, Gauss-Jordan with partial pivoting)."""
+    n, k = len(y), len(xs_cols) + 1
+    if n <= k:
+        return None
+    # Centre and scale every column: the normal equations stay well conditioned.
+    cols = []
+    for c in xs_cols:
+        m = sum(c) / n
+        sd = math.sqrt(sum((v - m) ** 2 for v in c) / n)
+        if sd == 0:
+            continue
+        cols.append([(v - m) / sd for v in c])
+    my = sum(y) / n
+    yc = [v - my for v in y]
+    syy = sum(v * v for v in yc)
+    if syy == 0 or not cols:
+        return None
+    p = len(cols)
+    a = [[sum(cols[i][t] * cols[j][t] for t in range(n)) for j in range(p)] + [sum(cols[i][t] * yc[t] for t in range(n))]
+         for i in range(p)]
+    for i in range(p):
+        piv = max(range(i, p), key=lambda r: abs(a[r][i]))
+        a[i], a[piv] = a[piv], a[i]
+        if a[i][i] == 0:
+            return None
+        for r in range(p):
+            if r != i:
+                f = a[r][i] / a[i][i]
+                a[r] = [x - f * z for x, z in zip(a[r], a[i])]
+    beta = [a[i][p] / a[i][i] for i in range(p)]
+    res = sum((yc[t] - sum(beta[i] * cols[i][t] for i in range(p))) ** 2 for t in range(n))
+    return 1 - res / syy
+
+
 def monte_carlo(name, rows, outdir, mddir):
     title = TITLES.get(name, name)
     cols = list(rows[0].keys()) if rows else []
@@ -287,7 +346,11 @@ def monte_carlo(name, rows, outdir, mddir):
         out.append("")
         prop = [num(r["total_propellant_kg"]) for r in ok]
         shares = []
-        for k in keys:
+        # A seed (atmosphere.density_seed: one density profile a case) is no
+        # quantity to correlate: its share is what the scalar inputs leave.
+        seeds = [k for k in keys if k.endswith("_seed")]
+        scalars = [k for k in keys if k not in seeds]
+        for k in scalars:
             c = correlation([num(r[k]) for r in ok], prop)
             if c is not None:
                 shares.append((c * c, k, c))
@@ -296,7 +359,17 @@ def monte_carlo(name, rows, outdir, mddir):
             out += ["Which dispersion drives the propellant (squared correlation: the share of its variance "
                     "a linear fit in that input alone explains):", "", "| input | r | r^2 |", "|---|---|---|"]
             out += ["| %s | %s | %s |" % (k, fmt(c, 3), fmt(r2, 3)) for r2, k, c in shares]
-            out += ["", "The largest share: %s (r^2 = %s)." % (shares[0][1], fmt(shares[0][0], 3)), ""]
+            out += [""]
+            joint = r_squared([[num(r[k]) for r in ok] for k in scalars], prop) if seeds else None
+            if joint is not None:
+                rest = 1 - joint
+                out += ["A linear fit in all of %s together explains r^2 = %s of the propellant's variance; the rest, "
+                        "%s, is the density profile (%s: no number to fit, one profile a case) and any non-linearity "
+                        "of the others." % (", ".join(scalars), fmt(joint, 3), fmt(rest, 3), ", ".join(seeds)), ""]
+                shares.append((rest, "density profile (%s, what the linear fit leaves)" % ", ".join(seeds), None))
+                shares.sort(key=lambda s: s[0], reverse=True)
+            out += ["The largest share: %s (r^2 = %s): it drives the propellant margin." % (shares[0][1], fmt(shares[0][0], 3)), ""]
+            MC_SUMMARY[name] = (p99 - p50, p50, 3 * sd, shares[0][1], shares[0][0])
         # Histogram of the total propellant.
         lo, hi = min(prop), max(prop)
         bins = 30
@@ -321,7 +394,7 @@ def main():
            "every number below is read from them. Vehicle: the Woolley MAV (scenarios/mars_woolley.ini), "
            "fixed thrust angles unless the sweep re-solves them. The one shipped atmosphere column stands for "
            "every launch site: the latitude x longitude sweep varies geometry and rotation only.", ""]
-    total, unplanned, summary = 0, 0, []
+    total, unplanned, summary, wp_rows = 0, 0, [], []
     body = []
     for f in sorted(os.listdir(sweepdir)):
         if not f.endswith(".sweep"):
@@ -338,7 +411,7 @@ def main():
             sec, summ = work_precision(name, rows, figdir, mddir)
             body += sec
             if name == "wp":
-                summary = summ
+                summary, wp_rows = summ, rows
         if name.startswith("mc_"):
             body += monte_carlo(name, rows, figdir, mddir)
         else:
@@ -354,6 +427,17 @@ def main():
         answer.append("A ratio above 1 means TSI is faster; below 1, RKF78 is.")
     else:
         answer.append("The work-precision sweep gave no error range where TSI and RKF78 overlap: no matched ratio.")
+    if wp_rows:
+        for m in ("tsi", "rkf78"):
+            errs = [num(r["error_vs_reference_m"]) for r in wp_rows if r["method"] == m and r["ended_by"] in PLANNED
+                    and num(r["error_vs_reference_m"]) is not None]
+            if errs:
+                answer.append("The smallest error against the float128 reference %s reached in the work-precision sweep: %s m." %
+                              ("TSI" if m == "tsi" else "RKF78", fmt(min(errs), 3)))
+    for name, (margin, p50, s3, driver, share) in sorted(MC_SUMMARY.items()):
+        answer.append("%s: the total propellant's 99 %% point lies %s kg over its median %s kg (3 sigma: %s kg); "
+                      "the largest share of its variance is %s (%s)." % (TITLES.get(name, name), fmt(margin, 3), fmt(p50),
+                                                                         fmt(s3, 3), driver, fmt(share, 3)))
     answer += ["", "%d cases in all, %d of them ended otherwise than planned (their rows say how)." % (total, unplanned), ""]
     with open(md, "w") as out:
         out.write("\n".join(doc + answer + body) + "\n")

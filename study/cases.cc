@@ -1,5 +1,6 @@
 #include "study/cases.h"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -69,6 +70,27 @@ std::vector<std::string> held(const SweepSpec& sp, std::vector<std::string> sets
   return sets;
 }
 
+// heading = inclination: the launch azimuth (from north, clockwise) of the
+// plane of the case's target inclination through its launch site, on the
+// northbound branch: sin(az) = cos(i) / cos(phi), az in [-90, 90] deg,
+// written in [0, 360). An inclination the site cannot reach is a
+// ConfigError (the case's row says so).
+std::vector<std::string> headed(const SweepSpec& sp, std::vector<std::string> sets) {
+  if (!sp.heading_from_inclination) return sets;
+  const Scenario sc = load_scenario(sp.scenario_path, sets);
+  if (!sc.target.inclination_deg) throw ConfigError(sp.path + ": [sweep] heading = inclination: the case has no target.inclination_deg");
+  const double d = M_PI / 180.0, b = std::cos(*sc.target.inclination_deg * d) / std::cos(sc.launch.latitude_deg * d);
+  if (!(std::abs(b) <= 1.0))
+    throw ConfigError(sp.path + ": [sweep] heading = inclination: inclination " + std::to_string(*sc.target.inclination_deg) +
+                      " deg cannot be reached from latitude " + std::to_string(sc.launch.latitude_deg) + " deg");
+  double az_deg = std::asin(b) / d;
+  if (az_deg < 0) az_deg += 360.0;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "launch.heading_deg=%.17g", az_deg);
+  sets.push_back(buf);
+  return sets;
+}
+
 }  // namespace
 
 std::vector<std::string> case_sets(const SweepSpec& sp, const Case& c) {
@@ -77,7 +99,7 @@ std::vector<std::string> case_sets(const SweepSpec& sp, const Case& c) {
   for (std::size_t k = 0; k < c.draws.size(); ++k) sets.push_back(sp.dispersions[k].key + "=" + c.draws[k]);
   if (!c.method.empty()) sets.push_back("integrator.method=" + c.method);
   if (!c.tolerance.empty()) sets.push_back("integrator.tolerance=" + c.tolerance);
-  return held(sp, sets);
+  return headed(sp, held(sp, sets));
 }
 
 void check_sweep(const SweepSpec& sp) {
@@ -91,7 +113,7 @@ void check_sweep(const SweepSpec& sp) {
       auto sets = sp.sets;
       sets.push_back(a.key + "=" + v);
       try {
-        load_scenario(sp.scenario_path, held(sp, sets));
+        load_scenario(sp.scenario_path, headed(sp, held(sp, sets)));
       } catch (const ConfigError& e) {
         throw ConfigError(a.origin + ": [axes] " + a.key + " = " + v + ": " + e.what());
       }

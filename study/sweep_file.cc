@@ -186,6 +186,9 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
     } else if (l.key == "hold") {
       if (l.value != "propellant") throw ConfigError(ctx + ": '" + l.value + "' is not propellant (the one quantity a sweep holds)");
       sp.hold_propellant = true;
+    } else if (l.key == "heading") {
+      if (l.value != "inclination") throw ConfigError(ctx + ": '" + l.value + "' is not inclination (the one rule the heading follows)");
+      sp.heading_from_inclination = true;
     } else if (l.key == "reference") {
       if (l.value != "on" && l.value != "off") throw ConfigError(ctx + ": '" + l.value + "' is not one of on, off");
       sp.reference = l.value == "on";
@@ -197,7 +200,7 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
       if (!(sp.case_wall_limit_s >= 0)) throw ConfigError(ctx + ": must be >= 0 (0: none)");
     } else {
       throw ConfigError(ctx + ": unknown key (scenario, mode, solve_key, target_apoapsis_km, methods, tolerances, "
-                        "reference, reference_tolerance, case_wall_limit_s, hold)");
+                        "reference, reference_tolerance, case_wall_limit_s, hold, heading)");
     }
   }
   if (!have_scenario) throw ConfigError(name + ": [sweep] scenario: missing required key");

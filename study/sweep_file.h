@@ -36,6 +36,10 @@ struct SweepSpec {
   // hold = propellant: every case's burn time is the base scenario's
   // propellant over the case's own mass flow (thrust and Isp axes).
   bool hold_propellant = false;
+  // heading = inclination: every case's launch.heading_deg is the
+  // northbound azimuth to its target.inclination_deg from its latitude,
+  // sin(az) = cos(i) / cos(phi), az = asin(...) in [-90, 90] (as 0-360).
+  bool heading_from_inclination = false;
   std::vector<std::string> sets;        // [set]: overrides of every case
   std::vector<Axis> axes;               // [axes], in file order; first axis varies slowest
   // [dispersions]: `samples` Monte Carlo draws of every point (0: none).

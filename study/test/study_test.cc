@@ -355,3 +355,52 @@ TEST(Dispersion, ACasesDrawDependsOnlyOnTheSeedAndItsSample) {
   EXPECT_THROW(parse_sweep_string(head + "[axes]\nvehicle.mass_kg = 1, 2\n[dispersions]\nsamples = 2\nvehicle.mass_kg = normal(1)\n", "c"),
                ConfigError);
 }
+
+TEST(Dispersion, IntegerDrawsAreWholeSeedsSpreadOverTheirRange) {
+  const Dispersion d = parse_dispersion("atmosphere.density_seed", "integer()", 0, "f:1");
+  EXPECT_EQ(d.kind, Dispersion::kInteger);
+  std::set<double> seen;
+  double sum = 0;
+  const int n = 20000;
+  for (int j = 0; j < n; ++j) {
+    const double v = d.value(9, j, 3);
+    ASSERT_EQ(v, std::floor(v));
+    ASSERT_GE(v, 0.0);
+    ASSERT_LT(v, 2147483647.0);
+    seen.insert(v);
+    sum += v;
+  }
+  EXPECT_GT(seen.size(), static_cast<std::size_t>(n - 2));  // distinct seeds (a collision in 2^31 is rare)
+  // Uniform on [0, 2^31 - 1): mean 2^30 - 1/2, sigma of the mean (2^31 / sqrt(12)) / sqrt(n).
+  EXPECT_NEAR(sum / n, 1073741823.5, 5.0 * 2147483647.0 / std::sqrt(12.0 * n));
+  EXPECT_EQ(d.value(9, 5, 3), d.value(9, 5, 3));
+  EXPECT_THROW(parse_dispersion("atmosphere.density_seed", "integer(3)", 0, "f:1"), ConfigError);
+}
+
+namespace {
+
+double set_value(const std::vector<std::string>& sets, const std::string& key) {
+  double v = NAN;
+  for (const std::string& s : sets)
+    if (s.rfind(key + "=", 0) == 0) v = std::stod(s.substr(key.size() + 1));  // the last one wins
+  return v;
+}
+
+}  // namespace
+
+TEST(Cases, HeadingFromInclinationIsTheNorthboundAzimuth) {
+  const std::string head = "[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\nheading = inclination\n";
+  const SweepSpec eq = parse_sweep_string(head + "[axes]\ntarget.inclination_deg = 0, 90, 160\n", "eq");
+  // Equator: sin(az) = cos(i), az = 90 - i on the northbound branch, 160 deg -> -70 = 290.
+  EXPECT_NEAR(set_value(case_sets(eq, case_at(eq, 0)), "launch.heading_deg"), 90.0, 1e-12);
+  EXPECT_NEAR(set_value(case_sets(eq, case_at(eq, 1)), "launch.heading_deg"), 0.0, 1e-12);
+  EXPECT_NEAR(set_value(case_sets(eq, case_at(eq, 2)), "launch.heading_deg"), 290.0, 1e-12);
+  // Latitude 60: cos(60) = 1/2, so i = 60 is due east and i = 90 due north.
+  const SweepSpec hi = parse_sweep_string(head + "[set]\nlaunch.latitude_deg = 60\n[axes]\ntarget.inclination_deg = 60, 90\n", "hi");
+  EXPECT_NEAR(set_value(case_sets(hi, case_at(hi, 0)), "launch.heading_deg"), 90.0, 1e-6);
+  EXPECT_NEAR(set_value(case_sets(hi, case_at(hi, 1)), "launch.heading_deg"), 0.0, 1e-12);
+  // Below the latitude the plane cannot pass over the site: refused, naming the axis line.
+  EXPECT_THROW(check_sweep(parse_sweep_string(head + "[set]\nlaunch.latitude_deg = 60\n[axes]\ntarget.inclination_deg = 30\n", "lo")),
+               ConfigError);
+  EXPECT_THROW(parse_sweep_string(head.substr(0, head.size() - 12) + "north\n", "bad"), ConfigError);
+}
