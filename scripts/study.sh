@@ -45,6 +45,8 @@ rows = list(csv.DictReader(open(sys.argv[1], newline="")))
 bad = [r["case"] for r in rows if not r["ended_by"]]
 if bad:
     sys.exit("study.sh: %s: cases %s have no ended_by" % (sys.argv[1], bad))
+if [r["case"] for r in rows] != [str(i) for i in range(len(rows))]:
+    sys.exit("study.sh: %s: the rows are not cases 0..%d, once each" % (sys.argv[1], len(rows) - 1))
 PY
 done
 md="$here/docs/results.md"
@@ -60,3 +62,4 @@ for png in $(grep -o '([^)]*\.png)' "$md" | tr -d '()'); do
   [ -s "$p" ] && [ "$(head -c 4 "$p" | tail -c 3)" = PNG ] || { echo "study.sh: figure $p missing or not a PNG" >&2; exit 1; }
 done
 echo "study.sh: $(ls "$here"/study/sweeps/*.sweep | wc -l) sweeps in $(($(date +%s) - start)) s; $md"
+rm -f "$out"/*.log  # each sweep's stderr, kept only to show a failure
