@@ -67,8 +67,8 @@ def fmt(v, digits=6):
 
 
 def read_sweep(path):
-    """The sweep file's [sweep] scenario and its [axes] keys, in order."""
-    axes, section, scenario = [], None, None
+    """The sweep file's [sweep] scenario, its [axes] keys in order and its [set] values."""
+    axes, section, scenario, sets = [], None, None, {}
     for line in open(path):
         s = line.split("#")[0].split(";")[0].strip()
         if not s:
@@ -79,16 +79,20 @@ def read_sweep(path):
             k, v = (x.strip() for x in s.split("=", 1))
             if section == "axes":
                 axes.append(k)
+            if section == "set":
+                sets[k] = v
             if section == "sweep" and k == "scenario":
                 scenario = os.path.normpath(os.path.join(os.path.dirname(path), v))
-    return scenario, axes
+    return scenario, axes, sets
 
 
-def nominal(scenario, key):
+def nominal(scenario, key, sets=None):
+    """The scenario's value of key, or the sweep's [set] one where the scenario has none (a default)."""
     cp = configparser.ConfigParser(inline_comment_prefixes=("#", ";"))
     cp.read(scenario)
     sec, k = key.split(".", 1)
-    return num(cp.get(sec, k, fallback=None))
+    v = num(cp.get(sec, k, fallback=None))
+    return v if v is not None or not sets else num(sets.get(key))
 
 
 def gnuplot(script):
@@ -137,7 +141,7 @@ def auto_order(tol):
     return math.ceil(-math.log(tol) / 2 + 1)
 
 
-def section_for(name, rows, scenario, axes, outdir, mddir):
+def section_for(name, rows, scenario, axes, outdir, mddir, sets=None):
     title = TITLES.get(name, name) if not name.startswith("wp") else TITLES.get(name, name) + ": every case"
     out = ["## %s" % title, ""]
     ended = {}
@@ -149,7 +153,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
     group = axes[1] if len(axes) > 1 else None
     if axes and any(num(r[x]) is None for r in rows):
         x, group = "tolerance", axes[0]  # a named axis (a step rule): one curve each, over the tolerance
-    x0 = nominal(scenario, x) if x != "tolerance" else None
+    x0 = nominal(scenario, x, sets) if x != "tolerance" else None
     methods = sorted({r["method"] for r in rows})
     tols = sorted({r["tolerance"] for r in rows}, key=lambda t: float(t))
     # Nominal rows: the scenario's own value of the first axis.
@@ -158,7 +162,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
         if x0 is not None and num(r.get(x)) is not None and abs(num(r[x]) - x0) <= 1e-9 * max(1.0, abs(x0)):
             nom.setdefault((r["method"], r["tolerance"], r.get(group)), r)
     hdr = [x] + ([group] if group else []) + ["method"] + (["tolerance"] if x != "tolerance" else []) + [ "ended_by", "apoapsis_km", "total_propellant_kg",
-                                               "d_propellant_kg", "steps", "evaluations", "error_vs_reference_m", "wall_s"]
+                                               "d_propellant_kg", "steps", "rejected", "event_steps", "evaluations", "error_vs_reference_m", "wall_s"]
     out.append("| " + " | ".join(hdr) + " |")
     out.append("|" + "---|" * len(hdr))
     for r in rows:
@@ -168,7 +172,8 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
             dp = num(r["total_propellant_kg"]) - num(n["total_propellant_kg"])
         cells = [r[x]] + ([r[group]] if group else []) + [
             r["method"]] + ([r["tolerance"]] if x != "tolerance" else []) + [r["ended_by"], fmt(num(r["apoapsis_km"])),
-            fmt(num(r["total_propellant_kg"])), fmt(dp), r["steps"] or "-", r["evaluations"] or "-",
+            fmt(num(r["total_propellant_kg"])), fmt(dp), r["steps"] or "-", r["rejected"] or "-", r["event_steps"] or "-",
+            r["evaluations"] or "-",
             fmt(num(r["error_vs_reference_m"]), 3), fmt(num(r["wall_s"]), 3)]
         out.append("| " + " | ".join(cells) + " |")
     out.append("")
@@ -414,7 +419,7 @@ def main():
         total += len(rows)
         case_wall += sum(num(r["case_wall_s"]) or 0.0 for r in rows)
         unplanned += sum(1 for r in rows if r["ended_by"] not in PLANNED)
-        scenario, axes = read_sweep(os.path.join(sweepdir, f))
+        scenario, axes, sets = read_sweep(os.path.join(sweepdir, f))
         if name.startswith("wp"):
             sec, summ = work_precision(name, rows, figdir, mddir)
             body += sec
@@ -423,7 +428,7 @@ def main():
         if name.startswith("mc_"):
             body += monte_carlo(name, rows, figdir, mddir)
         else:
-            body += section_for(name, rows, scenario, axes, figdir, mddir)
+            body += section_for(name, rows, scenario, axes, figdir, mddir, sets)
     answer = ["## The answer", ""]
     best = [s for s in summary if s[0] == "rkf78"]
     if best:
