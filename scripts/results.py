@@ -181,7 +181,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir, sets=None):
         out.append("The nominal case (the scenario's %s = %s) is the reference of d_propellant_kg." % (x, fmt(x0)))
         out.append("")
     # Figure: total propellant and evaluations against the first axis.
-    series_p, series_e = [], []
+    series_p, series_e, series_s, series_w = [], [], [], []
     for m in methods:
         for t in (tols if x != "tolerance" else [None]):
             for g in sorted({r.get(group) for r in rows}, key=lambda v: num(v) if num(v) is not None else 0) if group else [None]:
@@ -190,6 +190,8 @@ def section_for(name, rows, scenario, axes, outdir, mddir, sets=None):
                 xs = [num(r[x]) for r in sel]
                 series_p.append((lab, list(zip(xs, [num(r["total_propellant_kg"]) for r in sel]))))
                 series_e.append((lab, list(zip(xs, [num(r["evaluations"]) for r in sel]))))
+                series_s.append((lab, list(zip(xs, [num(r["steps"]) for r in sel]))))
+                series_w.append((lab, list(zip(xs, [num(r["wall_s"]) for r in sel]))))
     if x == "integrator.order":  # the automatic order of each tolerance, marked as a point of its own
         marks = []
         for t in tols:
@@ -197,13 +199,18 @@ def section_for(name, rows, scenario, axes, outdir, mddir, sets=None):
             for r in at:
                 series_p.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["total_propellant_kg"]))]))
                 series_e.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["evaluations"]))]))
+                series_s.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["steps"]))]))
+                series_w.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["wall_s"]))]))
                 marks.append("%d at %s (steps %s, evaluations %s, wall %s s)" % (auto_order(float(t)), t, r["steps"] or "-",
                                                                            r["evaluations"] or "-", fmt(num(r["wall_s"]), 3)))
         if marks:
             out += ["The automatic order (`order = auto`: ceil(-ln(tol)/2 + 1)), marked in the figures: " + "; ".join(marks) + ".", ""]
     logx = name in ("f2_ground_speed",) or x == "tolerance"
-    for what, series, ylabel, logy in (("propellant", series_p, "total propellant [kg]", False),
-                                       ("evaluations", series_e, "function evaluations (TSI: tape sweeps)", True)):
+    figures = [("propellant", series_p, "total propellant [kg]", False),
+               ("evaluations", series_e, "function evaluations (TSI: tape sweeps)", True)]
+    if x == "integrator.order":  # the order study: steps and time against the order too
+        figures += [("steps", series_s, "steps", True), ("wall", series_w, "wall time [s] (the machine was shared)", True)]
+    for what, series, ylabel, logy in figures:
         png = os.path.join(outdir, "%s_%s.png" % (name, what))
         series_plot(png, "%s: %s" % (title, ylabel), x, series, ylabel, logx=logx, logy=logy)
         out.append("![%s](%s)" % (what, os.path.relpath(png, mddir)))
