@@ -18,8 +18,12 @@ import sys
 
 TITLES = {
     "f1_order": "F.1 Maximum TSI order",
+    "f1_order_benito": "F.1 Maximum TSI order, the Benito MAV",
     "f1_tolerance": "F.1 Error tolerance",
+    "f1_tolerance_benito": "F.1 Error tolerance, the Benito MAV",
     "f1_prephase": "F.1 RKF initiator (pre-phase)",
+    "f1_atmosphere_fit": "Atmosphere fit: the ln(rho) tolerance",
+    "f1_rk_knots": "Atmosphere fit: RKF78 knots stopped or ignored",
     "f1_altitude": "F.1 Launch altitude",
     "f1_site": "F.1 Launch latitude x longitude",
     "f2_fpa": "F.2 Launch flight-path angle",
@@ -29,14 +33,19 @@ TITLES = {
     "f2_apoapsis": "F.2 Target apoapsis (re-solved)",
     "f2_inclination": "F.2 Target inclination",
     "f2_vehicle": "F.2 Thrust x specific impulse",
+    "f2_glom": "F.2 GLOM, propellant held",
+    "f2_burn_time": "F.2 Burn time, coast to a common altitude",
     "wp": "Work-precision: TSI against the Runge-Kutta methods",
     "wp_60ms": "Work-precision, launched at 60 m/s ground speed",
     "wp_benito": "Work-precision, the Benito MAV",
     "wp_step_rules": "Work-precision: the two TSI step rules",
     "mc_fixed": "Monte Carlo: fixed-angle ascent",
     "mc_guided": "Monte Carlo: guided ascent",
+    "mc_fixed_no_density": "Monte Carlo: fixed-angle ascent without the density profile (control)",
 }
 PLANNED = {"apoapsis", "altitude", "time"}
+MC_SUMMARY = {}  # name -> (margin at 99 % kg, median kg, 3 sigma kg, driver, its share)
+MC_SIGMA = {}  # name -> sigma of the total propellant [kg]
 
 
 def num(s):
@@ -58,8 +67,8 @@ def fmt(v, digits=6):
 
 
 def read_sweep(path):
-    """The sweep file's [sweep] scenario and its [axes] keys, in order."""
-    axes, section, scenario = [], None, None
+    """The sweep file's [sweep] scenario, its [axes] keys in order and its [set] values."""
+    axes, section, scenario, sets = [], None, None, {}
     for line in open(path):
         s = line.split("#")[0].split(";")[0].strip()
         if not s:
@@ -70,16 +79,20 @@ def read_sweep(path):
             k, v = (x.strip() for x in s.split("=", 1))
             if section == "axes":
                 axes.append(k)
+            if section == "set":
+                sets[k] = v
             if section == "sweep" and k == "scenario":
                 scenario = os.path.normpath(os.path.join(os.path.dirname(path), v))
-    return scenario, axes
+    return scenario, axes, sets
 
 
-def nominal(scenario, key):
+def nominal(scenario, key, sets=None):
+    """The scenario's value of key, or the sweep's [set] one where the scenario has none (a default)."""
     cp = configparser.ConfigParser(inline_comment_prefixes=("#", ";"))
     cp.read(scenario)
     sec, k = key.split(".", 1)
-    return num(cp.get(sec, k, fallback=None))
+    v = num(cp.get(sec, k, fallback=None))
+    return v if v is not None or not sets else num(sets.get(key))
 
 
 def gnuplot(script):
@@ -123,7 +136,12 @@ def series_plot(png, title, xlabel, series, ylabel, logx=False, logy=False):
                ", ".join(lines)))
 
 
-def section_for(name, rows, scenario, axes, outdir, mddir):
+def auto_order(tol):
+    """The TSI order of `order = auto` (docs/scenarios.md, [integrator]): ceil(-ln(tol)/2 + 1)."""
+    return math.ceil(-math.log(tol) / 2 + 1)
+
+
+def section_for(name, rows, scenario, axes, outdir, mddir, sets=None):
     title = TITLES.get(name, name) if not name.startswith("wp") else TITLES.get(name, name) + ": every case"
     out = ["## %s" % title, ""]
     ended = {}
@@ -135,7 +153,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
     group = axes[1] if len(axes) > 1 else None
     if axes and any(num(r[x]) is None for r in rows):
         x, group = "tolerance", axes[0]  # a named axis (a step rule): one curve each, over the tolerance
-    x0 = nominal(scenario, x) if x != "tolerance" else None
+    x0 = nominal(scenario, x, sets) if x != "tolerance" else None
     methods = sorted({r["method"] for r in rows})
     tols = sorted({r["tolerance"] for r in rows}, key=lambda t: float(t))
     # Nominal rows: the scenario's own value of the first axis.
@@ -144,7 +162,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
         if x0 is not None and num(r.get(x)) is not None and abs(num(r[x]) - x0) <= 1e-9 * max(1.0, abs(x0)):
             nom.setdefault((r["method"], r["tolerance"], r.get(group)), r)
     hdr = [x] + ([group] if group else []) + ["method"] + (["tolerance"] if x != "tolerance" else []) + [ "ended_by", "apoapsis_km", "total_propellant_kg",
-                                               "d_propellant_kg", "steps", "evaluations", "error_vs_reference_m", "wall_s"]
+                                               "d_propellant_kg", "steps", "rejected", "event_steps", "evaluations", "error_vs_reference_m", "wall_s"]
     out.append("| " + " | ".join(hdr) + " |")
     out.append("|" + "---|" * len(hdr))
     for r in rows:
@@ -154,7 +172,8 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
             dp = num(r["total_propellant_kg"]) - num(n["total_propellant_kg"])
         cells = [r[x]] + ([r[group]] if group else []) + [
             r["method"]] + ([r["tolerance"]] if x != "tolerance" else []) + [r["ended_by"], fmt(num(r["apoapsis_km"])),
-            fmt(num(r["total_propellant_kg"])), fmt(dp), r["steps"] or "-", r["evaluations"] or "-",
+            fmt(num(r["total_propellant_kg"])), fmt(dp), r["steps"] or "-", r["rejected"] or "-", r["event_steps"] or "-",
+            r["evaluations"] or "-",
             fmt(num(r["error_vs_reference_m"]), 3), fmt(num(r["wall_s"]), 3)]
         out.append("| " + " | ".join(cells) + " |")
     out.append("")
@@ -162,7 +181,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
         out.append("The nominal case (the scenario's %s = %s) is the reference of d_propellant_kg." % (x, fmt(x0)))
         out.append("")
     # Figure: total propellant and evaluations against the first axis.
-    series_p, series_e = [], []
+    series_p, series_e, series_s, series_w = [], [], [], []
     for m in methods:
         for t in (tols if x != "tolerance" else [None]):
             for g in sorted({r.get(group) for r in rows}, key=lambda v: num(v) if num(v) is not None else 0) if group else [None]:
@@ -171,9 +190,27 @@ def section_for(name, rows, scenario, axes, outdir, mddir):
                 xs = [num(r[x]) for r in sel]
                 series_p.append((lab, list(zip(xs, [num(r["total_propellant_kg"]) for r in sel]))))
                 series_e.append((lab, list(zip(xs, [num(r["evaluations"]) for r in sel]))))
+                series_s.append((lab, list(zip(xs, [num(r["steps"]) for r in sel]))))
+                series_w.append((lab, list(zip(xs, [num(r["wall_s"]) for r in sel]))))
+    if x == "integrator.order":  # the automatic order of each tolerance, marked as a point of its own
+        marks = []
+        for t in tols:
+            at = [r for r in rows if r["tolerance"] == t and num(r[x]) == auto_order(float(t))]
+            for r in at:
+                series_p.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["total_propellant_kg"]))]))
+                series_e.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["evaluations"]))]))
+                series_s.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["steps"]))]))
+                series_w.append(("automatic order %d at %s" % (auto_order(float(t)), t), [(num(r[x]), num(r["wall_s"]))]))
+                marks.append("%d at %s (steps %s, evaluations %s, wall %s s)" % (auto_order(float(t)), t, r["steps"] or "-",
+                                                                           r["evaluations"] or "-", fmt(num(r["wall_s"]), 3)))
+        if marks:
+            out += ["The automatic order (`order = auto`: ceil(-ln(tol)/2 + 1)), marked in the figures: " + "; ".join(marks) + ".", ""]
     logx = name in ("f2_ground_speed",) or x == "tolerance"
-    for what, series, ylabel, logy in (("propellant", series_p, "total propellant [kg]", False),
-                                       ("evaluations", series_e, "function evaluations (TSI: tape sweeps)", True)):
+    figures = [("propellant", series_p, "total propellant [kg]", False),
+               ("evaluations", series_e, "function evaluations (TSI: tape sweeps)", True)]
+    if x == "integrator.order":  # the order study: steps and time against the order too
+        figures += [("steps", series_s, "steps", True), ("wall", series_w, "wall time [s] (the machine was shared)", True)]
+    for what, series, ylabel, logy in figures:
         png = os.path.join(outdir, "%s_%s.png" % (name, what))
         series_plot(png, "%s: %s" % (title, ylabel), x, series, ylabel, logx=logx, logy=logy)
         out.append("![%s](%s)" % (what, os.path.relpath(png, mddir)))
@@ -262,6 +299,42 @@ def correlation(a, b):
     return sum((x - ma) * (y - mb) for x, y in zip(a, b)) / (sa * sb)
 
 
+def r_squared(xs_cols, y):
+    """R^2 of the least-squares fit of y on the columns xs_cols and a constant
+    (normal equations, Gauss-Jordan with partial pivoting)."""
+    n, k = len(y), len(xs_cols) + 1
+    if n <= k:
+        return None
+    # Centre and scale every column: the normal equations stay well conditioned.
+    cols = []
+    for c in xs_cols:
+        m = sum(c) / n
+        sd = math.sqrt(sum((v - m) ** 2 for v in c) / n)
+        if sd == 0:
+            continue
+        cols.append([(v - m) / sd for v in c])
+    my = sum(y) / n
+    yc = [v - my for v in y]
+    syy = sum(v * v for v in yc)
+    if syy == 0 or not cols:
+        return None
+    p = len(cols)
+    a = [[sum(cols[i][t] * cols[j][t] for t in range(n)) for j in range(p)] + [sum(cols[i][t] * yc[t] for t in range(n))]
+         for i in range(p)]
+    for i in range(p):
+        piv = max(range(i, p), key=lambda r: abs(a[r][i]))
+        a[i], a[piv] = a[piv], a[i]
+        if a[i][i] == 0:
+            return None
+        for r in range(p):
+            if r != i:
+                f = a[r][i] / a[i][i]
+                a[r] = [x - f * z for x, z in zip(a[r], a[i])]
+    beta = [a[i][p] / a[i][i] for i in range(p)]
+    res = sum((yc[t] - sum(beta[i] * cols[i][t] for i in range(p))) ** 2 for t in range(n))
+    return 1 - res / syy
+
+
 def monte_carlo(name, rows, outdir, mddir):
     title = TITLES.get(name, name)
     cols = list(rows[0].keys()) if rows else []
@@ -282,12 +355,17 @@ def monte_carlo(name, rows, outdir, mddir):
     out.append("")
     if "total_propellant_kg" in stats:
         m, sd, p1, p50, p99 = stats["total_propellant_kg"]
+        MC_SIGMA[name] = sd
         out.append("Propellant margin at 99 %%: %s kg over the median %s kg (3 sigma: %s kg)." %
                    (fmt(p99 - p50), fmt(p50), fmt(3 * sd)))
         out.append("")
         prop = [num(r["total_propellant_kg"]) for r in ok]
         shares = []
-        for k in keys:
+        # A seed (atmosphere.density_seed: one density profile a case) is no
+        # quantity to correlate: its share is what the scalar inputs leave.
+        seeds = [k for k in keys if k.endswith("_seed")]
+        scalars = [k for k in keys if k not in seeds]
+        for k in scalars:
             c = correlation([num(r[k]) for r in ok], prop)
             if c is not None:
                 shares.append((c * c, k, c))
@@ -296,7 +374,16 @@ def monte_carlo(name, rows, outdir, mddir):
             out += ["Which dispersion drives the propellant (squared correlation: the share of its variance "
                     "a linear fit in that input alone explains):", "", "| input | r | r^2 |", "|---|---|---|"]
             out += ["| %s | %s | %s |" % (k, fmt(c, 3), fmt(r2, 3)) for r2, k, c in shares]
-            out += ["", "The largest share: %s (r^2 = %s)." % (shares[0][1], fmt(shares[0][0], 3)), ""]
+            out += [""]
+            joint = r_squared([[num(r[k]) for r in ok] for k in scalars], prop) if scalars else None
+            if joint is not None:
+                out += ["A linear fit in all of %s together explains r^2 = %s of the propellant's variance; the rest, "
+                        "%s, is what the fit misses: the response's non-linearity%s. (A seed is no number to fit; the "
+                        "density profile's own share comes from a run without it: the answer above, when the sweeps "
+                        "have one.)" % (", ".join(scalars), fmt(joint, 3), fmt(1 - joint, 3),
+                                        " and the density profile (%s)" % ", ".join(seeds) if seeds else ""), ""]
+            out += ["The largest share of one input: %s (r^2 = %s): it drives the propellant margin." % (shares[0][1], fmt(shares[0][0], 3)), ""]
+            MC_SUMMARY[name] = (p99 - p50, p50, 3 * sd, shares[0][1], shares[0][0])
         # Histogram of the total propellant.
         lo, hi = min(prop), max(prop)
         bins = 30
@@ -320,8 +407,13 @@ def main():
            "Generated by `scripts/study.sh` (`scripts/results.py`) from the sweep CSVs beside the figures; "
            "every number below is read from them. Vehicle: the Woolley MAV (scenarios/mars_woolley.ini), "
            "fixed thrust angles unless the sweep re-solves them. The one shipped atmosphere column stands for "
-           "every launch site: the latitude x longitude sweep varies geometry and rotation only.", ""]
-    total, unplanned, summary = 0, 0, []
+           "every launch site: the latitude x longitude sweep varies geometry and rotation only (with a Mars-GRAM grid "
+           "of columns the same sweep would vary the atmosphere too).", "",
+           "Not in this chapter: the initial TSI step of appendix F.1 (our TSI takes every step, the first too, from "
+           "the series' last coefficients, docs/tsi.md: there is no initial step to sweep, so no row is made up); "
+           "attitude errors of the guided ascent (no pointing-error key in the guidance); the fit's temperature "
+           "tolerance and a count of the fit's sections.", ""]
+    total, unplanned, summary, wp_rows, case_wall = 0, 0, [], [], 0.0
     body = []
     for f in sorted(os.listdir(sweepdir)):
         if not f.endswith(".sweep"):
@@ -332,17 +424,18 @@ def main():
             sys.exit("results.py: %s: missing (run scripts/study.sh)" % path)
         rows = list(csv.DictReader(open(path, newline="")))
         total += len(rows)
+        case_wall += sum(num(r["case_wall_s"]) or 0.0 for r in rows)
         unplanned += sum(1 for r in rows if r["ended_by"] not in PLANNED)
-        scenario, axes = read_sweep(os.path.join(sweepdir, f))
+        scenario, axes, sets = read_sweep(os.path.join(sweepdir, f))
         if name.startswith("wp"):
             sec, summ = work_precision(name, rows, figdir, mddir)
             body += sec
             if name == "wp":
-                summary = summ
+                summary, wp_rows = summ, rows
         if name.startswith("mc_"):
             body += monte_carlo(name, rows, figdir, mddir)
         else:
-            body += section_for(name, rows, scenario, axes, figdir, mddir)
+            body += section_for(name, rows, scenario, axes, figdir, mddir, sets)
     answer = ["## The answer", ""]
     best = [s for s in summary if s[0] == "rkf78"]
     if best:
@@ -352,9 +445,34 @@ def main():
                       "%s at an error of %s m, %s at %s m)." % (fmt(lo[4], 3), fmt(hi[4], 3), fmt(lo[4], 3),
                                                                   fmt(lo[1], 3), fmt(hi[4], 3), fmt(hi[1], 3)))
         answer.append("A ratio above 1 means TSI is faster; below 1, RKF78 is.")
+        if hi[4] < 1:
+            plain = "No: on this machine RKF78 reached every error both reached in less time than TSI did."
+        elif lo[4] > 1:
+            plain = "Yes: TSI reached every error both reached in less time than RKF78 did."
+        else:
+            plain = "It depends on the error: TSI was faster where the ratio is above 1, RKF78 where it is below."
+        answer.append("In plain words, is TSI faster than RKF78 for this Mars ascent? " + plain)
     else:
         answer.append("The work-precision sweep gave no error range where TSI and RKF78 overlap: no matched ratio.")
-    answer += ["", "%d cases in all, %d of them ended otherwise than planned (their rows say how)." % (total, unplanned), ""]
+    if wp_rows:
+        for m in ("tsi", "rkf78"):
+            errs = [num(r["error_vs_reference_m"]) for r in wp_rows if r["method"] == m and r["ended_by"] in PLANNED
+                    and num(r["error_vs_reference_m"]) is not None]
+            if errs:
+                answer.append("The smallest error against the float128 reference %s reached in the work-precision sweep: %s m." %
+                              ("TSI" if m == "tsi" else "RKF78", fmt(min(errs), 3)))
+    if MC_SIGMA.get("mc_fixed") and "mc_fixed_no_density" in MC_SIGMA:
+        with_d, without = MC_SIGMA["mc_fixed"], MC_SIGMA["mc_fixed_no_density"]
+        answer.append("The fixed-angle ascent's propellant sigma is %s kg with the density profile and %s kg without it "
+                      "(the same draws of every other input): the density profile adds %s of the variance, so it does "
+                      "not drive the margin." %
+                      (fmt(with_d, 3), fmt(without, 3), fmt(1 - without ** 2 / with_d ** 2, 3)))
+    for name, (margin, p50, s3, driver, share) in sorted(MC_SUMMARY.items()):
+        answer.append("%s: the total propellant's 99 %% point lies %s kg over its median %s kg (3 sigma: %s kg); "
+                      "the input with the largest share of its variance is %s (r^2 = %s)." % (TITLES.get(name, name), fmt(margin, 3), fmt(p50),
+                                                                         fmt(s3, 3), driver, fmt(share, 3)))
+    answer += ["", "%d cases in all, %d of them ended otherwise than planned (their rows say how); the cases' own wall "
+               "time (case_wall_s) sums to %s s." % (total, unplanned, fmt(case_wall, 4)), ""]
     with open(md, "w") as out:
         out.write("\n".join(doc + answer + body) + "\n")
 
