@@ -12,7 +12,7 @@ add_executable(marsim-atmosphere marsim_atmosphere.cc atmosphere_serve.cc)
 target_link_libraries(marsim-atmosphere PRIVATE marsim_flight marsim_atmosphere_lcm marsim_lockstep)
 
 add_executable(marsim-logger marsim_logger.cc output_file.cc)
-target_link_libraries(marsim-logger PRIVATE marsim_logger marsim_atmosphere_lcm)
+target_link_libraries(marsim-logger PRIVATE marsim_logger marsim_atmosphere_lcm marsim_flight_lcm marsim_flight)
 
 add_executable(marsim-log marsim_log.cc)
 target_link_libraries(marsim-log PRIVATE marsim_logger)

@@ -4,7 +4,10 @@
 // missing and two runs give the same bytes:
 //   run.lcmlog      every message of the run (lcm-logplayer replays it);
 //                   timestamps are simulation time [us]
-//   trajectory.csv  one row per frame
+//   trajectory.csv  the trajectory sampled from the Taylor telemetry every
+//                   --sample-s seconds plus every event, as marsim-solo
+//                   writes it (docs/trajectory.md); derived quantities need
+//                   the planet and atmosphere of --scenario
 //   summary.json    the run summary (schema marsim.summary.v2, docs/summary.md)
 // Each is written as NAME.part, every write checked, and renamed to NAME
 // only when the run is complete (summary.json last): a folder with
@@ -38,6 +41,9 @@
 #include "marsim/guidance_command_t.hpp"
 #include "marsim/run_summary_t.hpp"
 #include "marsim/taylor_step_t.hpp"
+#include "sim/flight/setup.h"
+#include "sim/flight/trajectory_csv.h"
+#include "sim/lcm/flight_messages.h"
 
 namespace po = boost::program_options;
 using namespace marsim;
@@ -49,21 +55,38 @@ logger::RawMessage raw(const char* channel, const lcm::ReceiveBuffer& rb, double
   return {channel, std::vector<unsigned char>(p, p + rb.data_size), t};
 }
 
-const char* phase_name(int p) { return p == 0 ? "burn" : p == 1 ? "coast" : "ended"; }
-
 }  // namespace
 
 int main(int argc, char** argv) {
   if (answer_version(argc, argv, "marsim-logger")) return 0;
   lockstep::ProcessOptions o;
   o.seed = 4;
-  std::string out_dir = ".";
+  std::string out_dir = ".", scenario_path;
+  std::vector<std::string> sets;
+  double sample_s = 1.0;
   po::options_description extra("logger");
   extra.add_options()("version", "print the version")(
-      "out", po::value(&out_dir), "output folder");
+      "out", po::value(&out_dir), "output folder")(
+      "scenario", po::value(&scenario_path), "the run's scenario: planet and atmosphere of trajectory.csv's derived columns")(
+      "set", po::value(&sets)->composing(), "the run's overrides of the scenario: section.key=value (repeatable)")(
+      "sample-s", po::value(&sample_s), "trajectory.csv: a row every S seconds, plus every event; 0: every step");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-logger", extra, false, o); rc >= 0) return rc;
   const std::int64_t run_id = o.run_id;
-  try {
+  if (!(sample_s >= 0) || !std::isfinite(sample_s)) {
+    std::fprintf(stderr, "marsim-logger: --sample-s %g: must be a finite number >= 0 [s]\n", sample_s);
+    return exit_code::kBadInput;
+  }
+  // The planet and atmosphere of the derived columns: the scenario's, as
+  // marsim-solo uses them; without one, Mars in vacuum (Mach and q zero).
+  FlightSetup setup;
+  if (!scenario_path.empty()) {
+    try {
+      setup = prepare_flight(load_scenario(scenario_path, sets));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "marsim-logger: %s\n", e.what());
+      return exit_code::kBadInput;
+    }
+  }  try {
     std::filesystem::create_directories(out_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-logger: %s\n", e.what());
@@ -95,10 +118,13 @@ int main(int argc, char** argv) {
         io_error = e.what();
       }
     };
-    csv.write(
-        "frame,t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,mass_kg,altitude_km,latitude_deg,"
-        "longitude_deg,ground_speed_m_s,inertial_speed_m_s,flight_path_deg,heading_deg,"
-        "mach,dynamic_pressure_Pa,phase\n");
+    TrajectoryCsv trajectory(csv.get(), setup.scenario.planet, setup.model.atmosphere, sample_s);
+    // The frame being logged: its start, Taylor steps and events.
+    bool started = false;
+    double frame_t_s = 0;
+    State frame_x{};
+    std::vector<TaylorStepRecord> frame_steps;
+    std::vector<FlightEvent> frame_events;
     run_summary_t summary{};  // the clock's, typed fields and JSON text
     bool summary_written = false;
 
@@ -107,6 +133,14 @@ int main(int argc, char** argv) {
     // the tick and the summary).
     auto write = [&](const logger::RawMessage& r) {
       if (!io_error.empty()) return;
+      const int n = static_cast<int>(r.bytes.size());
+      if (r.channel == lockstep::kTaylor) {
+        taylor_step_t m;
+        if (m.decode(r.bytes.data(), 0, n) == n) frame_steps.push_back(net::from_message(m));
+      } else if (r.channel == lockstep::kEvent) {
+        event_t m;
+        if (m.decode(r.bytes.data(), 0, n) == n) frame_events.push_back(net::from_message(m));
+      }
       std::vector<unsigned char> bytes = r.bytes;
       const std::vector<unsigned char> tag = node.mac_of(r.channel, r.bytes);
       bytes.insert(bytes.end(), tag.begin(), tag.end());
@@ -119,14 +153,23 @@ int main(int argc, char** argv) {
       errno = 0;
       if (log->writeEvent(&ev) != 0) log_failed("cannot write");
     };
+    // Each tick starts a frame: the one before it is complete.
     auto csv_row = [&](const frame_tick_t& t) {
-      const auto& s = t.state;
       if (!io_error.empty()) return;
-      std::fprintf(csv.get(), "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%s\n",
-                   static_cast<long long>(t.frame), s.t_s, s.r_I[0], s.r_I[1], s.r_I[2], s.v_I[0], s.v_I[1],
-                   s.v_I[2], s.mass_kg, s.altitude_km, s.latitude_deg, s.longitude_deg, s.ground_speed_m_s,
-                   s.inertial_speed_m_s, s.flight_path_deg, s.heading_deg, s.mach, s.dynamic_pressure_Pa,
-                   phase_name(s.phase));
+      const auto& st = t.state;
+      checked([&] {
+        if (started) trajectory.frame(frame_t_s, frame_x, frame_steps, frame_events);
+        frame_t_s = st.t_s;
+        for (int i = 0; i < 3; ++i) {
+          frame_x[i] = st.r_I[i];
+          frame_x[3 + i] = st.v_I[i];
+        }
+        frame_x[6] = st.mass_kg;
+        if (!started) trajectory.start(frame_x);
+        started = true;
+      });
+      frame_steps.clear();
+      frame_events.clear();
     };
     logger::FrameLog frames(write, csv_row);
     // Each frame is flushed as it is written: a log cut by a crash stays readable.

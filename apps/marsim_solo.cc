@@ -23,6 +23,7 @@
 #include "sim/flight/solve.h"
 #include "sim/flight/console.h"
 #include "sim/flight/summary.h"
+#include "sim/flight/trajectory_csv.h"
 #include "sim/workshop/workshop.h"
 #include "exit_codes.h"
 
@@ -50,7 +51,7 @@ void write_json_file(const std::string& path, Write&& write) {
 int main(int argc, char** argv) {
   if (answer_version(argc, argv, "marsim-solo")) return 0;
   std::string scenario_path, integrator, summary_json, trajectory_csv, compare, solve, target;
-  double tol = 0, frames_s = 0;
+  double tol = 0, frames_s = 0, sample_s = 1.0;
   std::vector<std::string> sets;
   po::options_description opts("marsim-solo SCENARIO [options]");
   opts.add_options()
@@ -61,7 +62,8 @@ int main(int argc, char** argv) {
       ("tol", po::value(&tol), "tolerance (overrides [integrator] tolerance)")
       ("set", po::value(&sets)->composing(), "override a key: section.key=value (repeatable)")
       ("summary-json", po::value(&summary_json), "write the summary JSON here")
-      ("trajectory-csv", po::value(&trajectory_csv), "write one CSV row per step here")
+      ("trajectory-csv", po::value(&trajectory_csv), "write the trajectory CSV here (docs/trajectory.md)")
+      ("sample-s", po::value(&sample_s), "trajectory.csv: a row every S seconds of the dense output, plus every event; 0: every step (default 1)")
       ("compare", po::value(&compare), "also run METHOD and compare the end states")
       ("reference", "also run the float128 TSI reference and print the relative errors")
       ("solve", po::value(&solve), "solve for a variable: eps_deg, or any section.key of the scenario")
@@ -173,13 +175,24 @@ int main(int argc, char** argv) {
     // An earlier run's results go first: a failed run leaves none behind.
     if (!summary_json.empty()) output::remove_result(summary_json);
     std::unique_ptr<output::OutputFile> csv;
-    std::unique_ptr<CsvTrajectory> traj;
+    std::unique_ptr<TrajectoryCsv> traj;
+    std::unique_ptr<TrajectoryStepRows> step_rows;
     if (!trajectory_csv.empty()) {
+      if (!(sample_s >= 0) || !std::isfinite(sample_s)) {
+        std::fprintf(stderr, "marsim-solo: --sample-s %g: must be a finite number >= 0 [s]\n", sample_s);
+        return kExitConfig;
+      }
       csv = std::make_unique<output::OutputFile>(trajectory_csv);
-      traj = std::make_unique<CsvTrajectory>(csv->get(), setup);
+      traj = std::make_unique<TrajectoryCsv>(csv->get(), setup.scenario.planet, setup.model.atmosphere, sample_s);
       traj->start(setup.x0);
+      // Runge-Kutta has no dense output: its rows are its step ends.
+      if (setup.scenario.integrator.method != "tsi") step_rows = std::make_unique<TrajectoryStepRows>(*traj);
+      run = guidance::fly_scenario(setup, frames_s, step_rows.get(),
+                                   [&](double t, const State& x, const std::vector<TaylorStepRecord>& steps,
+                                       const std::vector<FlightEvent>& events) { traj->frame(t, x, steps, events); });
+    } else {
+      run = guidance::fly_scenario(setup, frames_s);
     }
-    run = guidance::fly_scenario(setup, frames_s, traj.get());
     if (csv) csv->commit();
     print_summary(setup, run);
     if (!summary_json.empty()) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/flight/recorded.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
 
@@ -15,6 +16,10 @@ namespace marsim::guidance {
 // guidance finds its target out of reach in flight.
 RunResult fly_scenario(const FlightSetup& setup, double frames_s = 0.0,
                        StepObserver<double>* observer = nullptr);
+// The same flight, each frame's Taylor steps and events handed to `sink`
+// (marsim-solo's trajectory.csv): the same results to the bit.
+RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<double>* observer,
+                       const FrameSink& sink);
 
 // Solves for any number of a scenario ("section.key", e.g. a guidance
 // target) that makes the flight reach an apoapsis of target_km: each trial

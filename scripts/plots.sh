@@ -23,8 +23,8 @@ for m in euler rk4; do
   "$solo" "$sc/decay.ini" --integrator "$m" --trajectory-csv "$d/decay_$m.csv" > /dev/null
   "$solo" "$sc/shm.ini" --integrator "$m" --set integrator.fixed_step_s=0.25 --trajectory-csv "$d/shm_$m.csv" > /dev/null
 done
-"$solo" "$sc/lunar_ascent.ini" --trajectory-csv "$d/lunar.csv" > /dev/null
-"$solo" "$sc/mars_woolley.ini" --trajectory-csv "$d/woolley.csv" > /dev/null
+"$solo" "$sc/lunar_ascent.ini" --sample-s 0.1 --trajectory-csv "$d/lunar.csv" > /dev/null
+"$solo" "$sc/mars_woolley.ini" --sample-s 0.5 --trajectory-csv "$d/woolley.csv" > /dev/null
 "$solo" "$sc/staging_one.ini" --trajectory-csv "$d/staging_one.csv" > /dev/null
 "$solo" "$sc/staging_two.ini" --trajectory-csv "$d/staging_two.csv" > /dev/null
 "$here/scripts/run.sh" "$sc/mars_woolley.ini" --out "$d/woolley_run" > /dev/null 2>&1

@@ -6,8 +6,11 @@
 #   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--rate R]
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
 #                  [--period S] [--drop-rate P] [--view] [--view-port P]
-#                  [--key FILE|generate]
+#                  [--key FILE|generate] [--sample-s S]
 #
+# trajectory.csv holds a row every S seconds of simulation time (default 1;
+# 0: every integrator step) from the Taylor telemetry, plus every event, in
+# marsim-solo's layout (docs/trajectory.md).
 # By default the processes run in a private network and PID namespace with
 # its own loopback multicast route: no setup, no traffic leaves the machine,
 # and when this script dies (even by SIGKILL) the kernel ends every process.
@@ -49,7 +52,7 @@ fi
 
 scenario="$here/scenarios/mars_woolley.ini"
 out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2 key=""
-view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
+sample_s=1 view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
 while [ $# -gt 0 ]; do
@@ -68,6 +71,7 @@ while [ $# -gt 0 ]; do
     --view) view=1; shift ;;
     --view-port) view=1; view_port="$2"; shift 2 ;;
     --key) key="$2"; shift 2 ;;
+    --sample-s) sample_s="$2"; shift 2 ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
@@ -265,7 +269,8 @@ if [ -n "$view" ] || [ -n "${MARSIM_VIEW_SOCKET:-}" ]; then
   extra_pids=("${pids[@]+"${pids[@]}"}")
   pids=()
 fi
-start logger "$build/bin/marsim-logger" --out "$out" "${common[@]}" --seed 4
+start logger "$build/bin/marsim-logger" --out "$out" --scenario "$scenario" "${sets[@]+"${sets[@]}"}" \
+  --sample-s "$sample_s" "${common[@]}" --seed 4
 start atmosphere "$build/bin/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
 start guidance "$build/bin/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
 start integrator "$build/bin/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \

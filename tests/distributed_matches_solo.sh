@@ -2,16 +2,30 @@
 # The Woolley ascent through all processes gives the summary of marsim-solo
 # flying the same frames, to the bit (burn-out and apoapsis states included),
 # and a log whose Taylor telemetry chains exactly onto the logged states.
+# Its trajectory.csv (sampled from the Taylor telemetry) is marsim-solo's
+# --frames 2 --trajectory-csv byte for byte; a row every second of
+# simulation time, and one per event.
 source "$(dirname "$0")/lib.sh"
 for method in tsi rkf78; do
   "$runsh" "$woolley" --integrator "$method" --out "$tmp/$method" > "$tmp/$method.out" 2> "$tmp/$method.err" \
     || { cat "$tmp/$method.err"; fail "run.sh failed ($method)"; }
-  "$solo" "$woolley" --integrator "$method" --frames 2 --no-wall-time --summary-json "$tmp/solo_$method.json" > /dev/null
+  "$solo" "$woolley" --integrator "$method" --frames 2 --no-wall-time --summary-json "$tmp/solo_$method.json" \
+    --trajectory-csv "$tmp/solo_$method.csv" > /dev/null
   cmp "$tmp/solo_$method.json" "$tmp/$method/summary.json" || fail "$method: summary.json differs from marsim-solo --frames 2"
   grep -q '"apoapsis"' "$tmp/$method/summary.json" || fail "$method: no apoapsis in the summary"
   "$build/bin/marsim-log" check "$tmp/$method/run.lcmlog" > "$tmp/check_$method.txt" || { cat "$tmp/check_$method.txt"; fail "$method: log check"; }
-  lines=$(wc -l < "$tmp/$method/trajectory.csv")
-  [ "$lines" -gt 700 ] || fail "$method: trajectory.csv has $lines lines"
+  csv="$tmp/$method/trajectory.csv"
+  # Times never go back; the flight's end is the last row.
+  awk -F, 'NR > 2 && $1 < t { bad = 1 } NR > 1 { t = $1 } END { exit bad }' "$csv" || fail "$method: trajectory.csv goes back in time"
+  t_end=$(tail -1 "$csv" | cut -d, -f1)
+  events=$(awk -F, 'NR > 2 && $19 != "" { n++ } END { print n + 0 }' "$csv")
+  [ "$events" -ge 3 ] || fail "$method: $events event rows"
+  if [ "$method" = tsi ]; then
+    cmp "$tmp/solo_$method.csv" "$csv" || fail "tsi: trajectory.csv differs from marsim-solo --frames 2 --trajectory-csv"
+    # The samples are t = 1, 2, ... s, each once, up to the end.
+    awk -F, -v end="$t_end" 'NR > 2 && $19 == "" { k++; if ($1 != k) bad = 1 } END { exit bad || k != int(end) - (int(end) == end) }' "$csv" ||
+      fail "tsi: the samples of trajectory.csv are not one a second up to $t_end s"
+  fi
 done
 grep -q "Taylor steps chained, largest relative mismatch 0.000e+00" "$tmp/check_tsi.txt" || { cat "$tmp/check_tsi.txt"; fail "dense output"; }
 # Closed-loop guidance polled in the guidance process; a staged vehicle.

@@ -38,19 +38,23 @@ for line in open(check_txt):
 expect(counted and run.channels == counted,
        "messages per channel as marsim-log check: %s" % sorted(run.channels.items()))
 
-# States: trajectory.csv prints t, r, v and mass with 17 digits (exact); the
-# logger writes one row per frame from the ticks it decoded.
+# trajectory.csv prints t, r, v and mass with 17 digits (exact): its first
+# row is the first tick's state, its event rows are the log's events, in order.
 rows = list(csv.DictReader(open(os.path.join(run_dir, "trajectory.csv"))))
-expect(len(rows) == len(run.states) > 100, "%d states, %d csv rows" % (len(run.states), len(rows)))
-exact = len(rows) == len(run.states)
-for row, s in zip(rows, run.states):
-    want = [float(row[k]) for k in ("t_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "mass_kg")]
-    got = [s["t_s"], *s["r_I"], *s["v_I"], s["mass_kg"]]
-    if int(row["frame"]) != s["frame"] or want != got or row["phase"] != marsim_log.PHASES[int(s["phase"])]:
+fields = ("t_s", "x_I_m", "y_I_m", "z_I_m", "vx_I_m_s", "vy_I_m_s", "vz_I_m_s", "mass_kg")
+s0 = run.states[0]
+expect([float(rows[0][k]) for k in fields] == [s0["t_s"], *s0["r_I"], *s0["v_I"], s0["mass_kg"]],
+       "the launch row is the first tick's state bit for bit")
+event_rows = [r for r in rows[1:] if r["event"]]
+exact = len(event_rows) == len(run.events) > 2
+for row, e in zip(event_rows, run.events):
+    want = [float(row[k]) for k in fields]
+    got = [e["t_s"], *e["r_I"], *e["v_I"], e["mass_kg"]]
+    if want != got or row["event"] != e["kind"]:
         exact = False
-        print("  frame %s: csv %s, reader %s" % (row["frame"], want, got))
+        print("  event %s: csv %s, reader %s" % (e["kind"], want, got))
         break
-expect(exact, "every state equals trajectory.csv bit for bit (t, r, v, mass, phase)")
+expect(exact, "%d event rows equal the log's %d events bit for bit" % (len(event_rows), len(run.events)))
 expect(bool(run.states["is_final"][-1]) and not run.states["is_final"][:-1].any(), "only the last tick is final")
 
 # Taylor steps: the same per-order figures, formatted as marsim-log prints them.

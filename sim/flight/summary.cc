@@ -105,29 +105,4 @@ void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& 
   o << j.dump(2) << "\n";
 }
 
-CsvTrajectory::CsvTrajectory(std::FILE* f, const FlightSetup& setup) : f_(f), setup_(setup) {}
-
-void CsvTrajectory::start(const State& x0) {
-  std::fprintf(f_,
-               "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,mass_kg,altitude_km,latitude_deg,"
-               "longitude_deg,ground_speed_m_s,inertial_speed_m_s,flight_path_deg,heading_deg,"
-               "mach,dynamic_pressure_Pa,phase\n");
-  row(0.0, x0);
-}
-
-void CsvTrajectory::on_step(const double& t, const State& x) { row(t, x); }
-
-// The phase of the step that ended at a row: burning while the mass falls.
-
-void CsvTrajectory::row(double t, const State& x) {
-  const Derived d = derive(t, x, setup_.scenario.planet, setup_.model.atmosphere);
-  std::fprintf(f_, "%.17g", t);
-  for (double v : x) std::fprintf(f_, ",%.17g", v);
-  const char* phase = t == 0.0 ? "launch" : x[6] < last_mass_ ? "burn" : "coast";
-  last_mass_ = x[6];
-  std::fprintf(f_, ",%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%s\n", d.altitude_km,
-               d.latitude_deg, d.longitude_deg, d.ground_speed_m_s, d.inertial_speed_m_s,
-               d.flight_path_deg, d.heading_deg, d.mach, d.dynamic_pressure_Pa, phase);
-}
-
 }  // namespace marsim

@@ -1,5 +1,5 @@
-// The run summary (schema "marsim.summary.v2", docs/summary.md) and the
-// trajectory CSV.
+// The run summary (schema "marsim.summary.v2", docs/summary.md); the
+// trajectory CSV is trajectory_csv.h.
 #pragma once
 
 #include <cmath>
@@ -22,20 +22,6 @@ void write_summary_json(std::ostream& out, const FlightSetup& setup, const RunRe
 // Lift-off mass less the mass at burn-out less the dry mass of the stages
 // dropped on the way [kg].
 double ascent_propellant_kg(const FlightSetup& setup, const FlightResult<double>& f);
-
-// One row per accepted step: time, inertial state, derived quantities, phase.
-class CsvTrajectory : public StepObserver<double> {
- public:
-  CsvTrajectory(std::FILE* f, const FlightSetup& setup);
-  void start(const State& x0);
-  void on_step(const double& t, const State& x) override;
-
- private:
-  void row(double t, const State& x);
-  std::FILE* f_;
-  const FlightSetup& setup_;
-  double last_mass_ = HUGE_VAL;
-};
 
 std::string fmt17(double x);  // shortest round-trip form ("%.17g")
 

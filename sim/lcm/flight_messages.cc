@@ -58,6 +58,28 @@ event_t to_message(const FlightEvent& e) {
   return m;
 }
 
+TaylorStepRecord from_message(const taylor_step_t& m) {
+  TaylorStepRecord s;
+  s.t0_s = m.t0_s;
+  s.h_s = m.h_s;
+  s.order = m.order;
+  s.coefficients = m.coefficients;
+  return s;
+}
+
+FlightEvent from_message(const event_t& m) {
+  FlightEvent e;
+  e.t_s = m.t_s;
+  e.kind = m.kind;
+  e.detail = m.detail;
+  for (int i = 0; i < 3; ++i) {
+    e.x[i] = m.r_I[i];
+    e.x[3 + i] = m.v_I[i];
+  }
+  e.x[6] = m.mass_kg;
+  return e;
+}
+
 run_summary_t to_message(const FlightSetup& s, const RunResult& run, const std::string& summary_json) {
   const auto& f = run.flight;
   const Derived b = derive(f.burnout.t, f.burnout.x, s.scenario.planet, s.model.atmosphere);

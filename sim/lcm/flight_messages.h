@@ -16,6 +16,9 @@ namespace marsim::net {
 vehicle_state_t to_message(double t_s, const State& x, const FlightSetup& setup, FlightPhase phase);
 taylor_step_t to_message(const TaylorStepRecord& step);
 event_t to_message(const FlightEvent& event);
+// And back (the logger's trajectory.csv).
+TaylorStepRecord from_message(const taylor_step_t& step);
+FlightEvent from_message(const event_t& event);
 // The run's summary as typed fields, with summary.json's text beside them.
 run_summary_t to_message(const FlightSetup& setup, const RunResult& run, const std::string& summary_json);
 
