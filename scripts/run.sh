@@ -6,7 +6,15 @@
 #   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--rate R]
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
 #                  [--period S] [--drop-rate P] [--view] [--view-port P]
-#                  [--key FILE|generate] [--sample-s S]
+#                  [--key FILE|generate] [--sample-s S] [--only P,P...]
+#
+# Setup (scripts/setup.sh: packages, configure, build) runs only when a file
+# of the source tree is newer than the last setup that succeeded for this
+# build (its stamp, BUILD_DIR/.marsim-setup-stamp); --help never runs it;
+# MARSIM_SKIP_SETUP=1 skips it. BUILD_DIR: the build folder (default build).
+# --only logger,atmosphere,guidance,integrator starts those processes only,
+# on --lcm-url (required): the others run elsewhere, e.g. on another machine
+# with the same scenario, --set, --run-id and URL (docs/tools.md).
 #
 # trajectory.csv holds a row every S seconds of simulation time (default 1;
 # 0: every integrator step) from the Taylor telemetry, plus every event, in
@@ -46,13 +54,29 @@ if [ -n "${MARSIM_OUTER_NS:-}" ]; then
 fi
 unset MARSIM_OUTER_NS
 
-if [ -z "$inner" ] && [ "${MARSIM_SKIP_SETUP:-}" != 1 ]; then
+# Setup when the build is not current: a file of the source tree (not the
+# builds, outputs, git's own files) newer than the stamp of the last setup.
+asks_help=""
+for a in "$@"; do case "$a" in -h|--help) asks_help=1 ;; esac; done
+setup_if_stale() {
+  local stamp="$build/.marsim-setup-stamp" newer=""
+  if [ -f "$stamp" ] && [ -x "$build/bin/marsim-solo" ]; then
+    newer="$(find "$here" \( -path "$build" -o -path "$here/build*" -o -path "$here/out" -o -path "$here/.git" \
+      -o -path "$here/view/node_modules" -o -name __pycache__ \) -prune -o -type f -newer "$stamp" -print -quit)"
+    [ -n "$newer" ] || return 0
+  fi
+  mkdir -p "$build"
+  touch "$stamp.new"  # before the build: a file changed during it is seen next time
   "$here/scripts/setup.sh" "$build" >/dev/null
+  mv -f "$stamp.new" "$stamp"
+}
+if [ -z "$inner" ] && [ -z "$asks_help" ] && [ "${MARSIM_SKIP_SETUP:-}" != 1 ]; then
+  setup_if_stale
 fi
 
 scenario="$here/scenarios/mars_woolley.ini"
 out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2 key=""
-sample_s=1 view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
+sample_s=1 only="" view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
 while [ $# -gt 0 ]; do
@@ -72,11 +96,22 @@ while [ $# -gt 0 ]; do
     --view-port) view=1; view_port="$2"; shift 2 ;;
     --key) key="$2"; shift 2 ;;
     --sample-s) sample_s="$2"; shift 2 ;;
+    --only) only="$2"; shift 2 ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
 [ -f "$scenario" ] || { echo "run.sh: no such scenario: $scenario" >&2; exit 2; }
+# --only: a subset of the processes, the rest elsewhere on the same URL.
+if [ -n "$only" ]; then
+  [ -n "$url" ] || { echo "run.sh: --only needs --lcm-url URL (the other processes join the run there)" >&2; exit 2; }
+  for p in ${only//,/ }; do
+    case "$p" in logger|atmosphere|guidance|integrator) ;;
+      *) echo "run.sh: --only: unknown process '$p' (logger, atmosphere, guidance, integrator)" >&2; exit 2 ;;
+    esac
+  done
+fi
+wants() { [ -z "$only" ] || [[ ",$only," == *",$1,"* ]]; }
 scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 name="$(basename "$scenario" .ini)"
 [ -n "$out" ] || out="$here/out/$name"
@@ -269,12 +304,20 @@ if [ -n "$view" ] || [ -n "${MARSIM_VIEW_SOCKET:-}" ]; then
   extra_pids=("${pids[@]+"${pids[@]}"}")
   pids=()
 fi
-start logger "$build/bin/marsim-logger" --out "$out" --scenario "$scenario" "${sets[@]+"${sets[@]}"}" \
-  --sample-s "$sample_s" "${common[@]}" --seed 4
-start atmosphere "$build/bin/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
-start guidance "$build/bin/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
-start integrator "$build/bin/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
-  --rate "$rate" --period "$period" --seed 1 --no-wall-time
+if wants logger; then
+  start logger "$build/bin/marsim-logger" --out "$out" --scenario "$scenario" "${sets[@]+"${sets[@]}"}" \
+    --sample-s "$sample_s" "${common[@]}" --seed 4
+fi
+if wants atmosphere; then
+  start atmosphere "$build/bin/marsim-atmosphere" serve "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 3
+fi
+if wants guidance; then
+  start guidance "$build/bin/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
+fi
+if wants integrator; then
+  start integrator "$build/bin/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
+    --rate "$rate" --period "$period" --seed 1 --no-wall-time
+fi
 
 # stopped_one: the name of a process of the run that is stopped (SIGSTOP), if any.
 stopped_one() {
@@ -371,6 +414,13 @@ trap - INT TERM
 if [ "$status" -ne 0 ]; then
   failed "run $run_id failed: $why; what was logged is in $out/run.lcmlog.part" "$status"
 fi
-if [ -z "$inner" ]; then finished; fi
+if [ -z "$inner" ]; then
+  if wants logger; then
+    finished
+  else  # the results are the logger's, on its machine
+    rm -f "$out/FAILED"
+    echo "run.sh: marsim-{${only}} of run $run_id ended; the logger elsewhere holds the results"
+  fi
+fi
 if [ -n "${view_pid:-}${view_relay_pid:-}" ]; then view_finish; fi
 if [ -n "$off_plan" ]; then exit 3; fi
