@@ -2,7 +2,7 @@
 add_executable(marsim-solo marsim_solo.cc output_file.cc)
 target_link_libraries(marsim-solo PRIVATE marsim_guidance marsim_workshop Boost::program_options)
 
-add_executable(marsim-integrator marsim_integrator.cc)
+add_executable(marsim-integrator marsim_integrator.cc progress.cc)
 target_link_libraries(marsim-integrator PRIVATE marsim_flight_lcm marsim_atmosphere_lcm marsim_lockstep)
 
 add_executable(marsim-guidance marsim_guidance.cc)

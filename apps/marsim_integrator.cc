@@ -19,6 +19,7 @@
 #include "sim/lcm/command_codec.h"
 #include "sim/lcm/flight_messages.h"
 #include "exit_codes.h"
+#include "progress.h"
 
 namespace po = boost::program_options;
 using namespace marsim;
@@ -29,7 +30,8 @@ constexpr int kExitConfig = exit_code::kBadInput;
 
 class Flight : public lockstep::ClockWork {
  public:
-  Flight(const FlightSetup& setup, bool wall_time) : sequencer_(setup), wall_time_(wall_time) {}
+  Flight(const FlightSetup& setup, bool wall_time, Progress* progress)
+      : sequencer_(setup), wall_time_(wall_time), progress_(progress) {}
 
   bool ended() const override { return sequencer_.ended(); }
   double t_s() const override { return sequencer_.t(); }
@@ -51,6 +53,7 @@ class Flight : public lockstep::ClockWork {
     sequencer_.advance(t_next_s, net::from_message(command), atm_.get(), &steps, &evs);
     for (const auto& s : steps) telemetry->push_back(net::to_message(s));
     for (const auto& e : evs) events->push_back(net::to_message(e));
+    progress_->frame(sequencer_.t(), sequencer_.x(), sequencer_.phase());
   }
   run_summary_t summary() const override {
     std::ostringstream js;
@@ -67,6 +70,7 @@ class Flight : public lockstep::ClockWork {
  private:
   FlightSequencer<double> sequencer_;
   bool wall_time_;
+  Progress* progress_;
   std::unique_ptr<atmosphere::Profile> atm_;
   atmosphere_model_t last_atm_msg_{};
   bool have_atm_msg_ = false;
@@ -79,13 +83,19 @@ int main(int argc, char** argv) {
   lockstep::ProcessOptions o;
   lockstep::ClockOptions clock;
   double resend_ms = 20.0;
+  std::string progress_mode = "none";
   po::options_description extra("integrator");
   extra.add_options()("version", "print the version")(
       "period", po::value(&clock.period_s), "frame period [s] (the guidance period)")(
       "rate", po::value(&clock.rate), "pace frames at this multiple of real time (0: as fast as possible)")(
       "resend-ms", po::value(&resend_ms), "resend an unanswered tick after this long [ms]")(
+      "progress", po::value(&progress_mode), "status line on stdout: tty (rewritten in place), lines (every 5 s) or none")(
       "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-integrator", extra, true, o); rc >= 0) return rc;
+  if (progress_mode != "tty" && progress_mode != "lines" && progress_mode != "none") {
+    std::fprintf(stderr, "marsim-integrator: --progress %s: tty, lines or none\n", progress_mode.c_str());
+    return kExitConfig;
+  }
   clock.resend_s = resend_ms * 1e-3;
   clock.timeout_s = o.timeout_s;
   FlightSetup setup;
@@ -98,9 +108,12 @@ int main(int argc, char** argv) {
   }
   try {
     lockstep::Node node(o.node("integrator"));
-    Flight flight(setup, !o.vm.count("no-wall-time"));
+    Progress progress(progress_mode, setup);
+    Flight flight(setup, !o.vm.count("no-wall-time"), &progress);
     lockstep::ClockReport report;
-    if (int rc = lockstep::run_clock(node, clock, flight, &report); rc != 0) {
+    const int clock_rc = lockstep::run_clock(node, clock, flight, &report);
+    progress.done();
+    if (int rc = clock_rc; rc != 0) {
       if (node.ignored_any())
         std::fprintf(stderr, "marsim-integrator: ignored messages: %s\n", node.ignored_report().c_str());
       return rc;

@@ -314,9 +314,13 @@ fi
 if wants guidance; then
   start guidance "$build/bin/marsim-guidance" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" --seed 2
 fi
+# The integrator's status line on stdout: in place on a terminal, else a
+# line every 5 s when paced (--rate R > 0).
+progress=none
+if [ -t 1 ]; then progress=tty; elif [ "$rate" != 0 ]; then progress=lines; fi
 if wants integrator; then
   start integrator "$build/bin/marsim-integrator" "$scenario" "${sets[@]+"${sets[@]}"}" "${common[@]}" \
-    --rate "$rate" --period "$period" --seed 1 --no-wall-time
+    --rate "$rate" --period "$period" --seed 1 --no-wall-time --progress "$progress"
 fi
 
 # stopped_one: the name of a process of the run that is stopped (SIGSTOP), if any.
