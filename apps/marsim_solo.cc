@@ -144,6 +144,10 @@ int main(int argc, char** argv) {
   bool off_plan = false;
   try {
     RunResult run;
+    // What --solve is doing: each trial as it ends, on stderr.
+    const SolveTrace trace = [&](int n, double x, double apo_km) {
+      std::fprintf(stderr, "solve: trial %d: %s = %.12g -> apoapsis %.6f km\n", n, solve.c_str(), x, apo_km);
+    };
     if (!solve.empty() && solve != "eps_deg") {
       // Any number of the scenario ("section.key"), e.g. a guidance target:
       // each trial flies the scenario with that key set.
@@ -152,7 +156,7 @@ int main(int argc, char** argv) {
         return kExitConfig;
       }
       const double km = std::stod(target.substr(target.find('=') + 1));
-      const SolveResult sol = guidance::solve_key_for_apoapsis(scenario_path, sets, solve, km);
+      const SolveResult sol = guidance::solve_key_for_apoapsis(scenario_path, sets, solve, km, trace);
       std::printf("solved: %s = %.12g reaches apoapsis %.6f km MOLA (target %g km) with %d simulations\n",
                   solve.c_str(), sol.value, sol.apoapsis_km, km, sol.simulations);
       char buf[48];
@@ -165,7 +169,7 @@ int main(int argc, char** argv) {
         return kExitConfig;
       }
       const double km = std::stod(target.substr(target.find('=') + 1));
-      SolveResult sol = solve_eps_for_apoapsis(setup, km);
+      SolveResult sol = solve_eps_for_apoapsis(setup, km, trace);
       setup.scenario.burn.eps_deg = sol.value;
       setup.burn_command.eps_rad = sol.value * kDegToRad;
       std::printf("solved: eps_T = %.12f deg reaches apoapsis %.6f km MOLA (target %g km)\n",

@@ -43,7 +43,8 @@ RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<d
 }
 
 SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,
-                                   const std::string& section_key, double target_km) {
+                                   const std::string& section_key, double target_km,
+                                   const SolveTrace& trace) {
   const std::string section = section_key.substr(0, section_key.find('.'));
   const std::string key = section_key.substr(section_key.find('.') + 1);
   Ini ini = Ini::parse_file(scenario_path);
@@ -60,7 +61,7 @@ SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::
     return fly_scenario(prepare_flight(load_scenario(scenario_path, s2)));
   };
   return solve_for_apoapsis(fly, [&](const RunResult& r) { return apoapsis_km(base, r); }, x0,
-                            std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, target_km);
+                            std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, target_km, trace);
 }
 
 }  // namespace marsim::guidance

@@ -26,6 +26,7 @@ RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<d
 // flies the scenario file with `sets` and the key set. Throws ConfigError
 // when the scenario has no such key.
 SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,
-                                   const std::string& section_key, double target_km);
+                                   const std::string& section_key, double target_km,
+                                   const SolveTrace& trace = {});
 
 }  // namespace marsim::guidance

@@ -75,13 +75,15 @@ struct TrialLog {
 
 SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
                                const std::function<double(const RunResult&)>& apoapsis, double x0,
-                               double step0, double lo, double hi, double target_km) {
+                               double step0, double lo, double hi, double target_km, const SolveTrace& trace) {
   SolveResult out;
   TrialLog log;
   auto f = [&](double x) {
     ++out.simulations;
     const RunResult r = fly(x);
-    const double d = apoapsis(r) - target_km;
+    const double apo_km = apoapsis(r);
+    if (trace) trace(out.simulations, x, apo_km);
+    const double d = apo_km - target_km;
     ++log.n;
     ++log.ended_by[to_string(r.flight.ended_by)];
     (d < 0 ? log.below : log.above) += std::isfinite(d) ? 1 : 0;
@@ -129,10 +131,10 @@ SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
   return out;
 }
 
-SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km) {
+SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km, const SolveTrace& trace) {
   return solve_for_apoapsis([&](double eps) { return run_flight(with_eps(base, eps)); },
                             [&](const RunResult& r) { return apoapsis_km(base, r); },
-                            base.scenario.burn.eps_deg, 0.01, -10.0, 10.0, target_km);
+                            base.scenario.burn.eps_deg, 0.01, -10.0, 10.0, target_km, trace);
 }
 
 }  // namespace marsim

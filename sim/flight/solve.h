@@ -30,16 +30,20 @@ struct SolveFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Told of each trial as it ends: its number (from 1), input and apoapsis [km].
+using SolveTrace = std::function<void(int trial, double x, double apoapsis_km)>;
+
 // Finds x near x0 with apoapsis(fly(x)) = target_km. `step0` is the first
 // bracketing step; at most 81 bracketing trials and 200 root-finding ones.
 // Throws SolveFailure without a bracket in [lo, hi], or when a trial inside
 // the bracket ends without an apoapsis.
 SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
                                const std::function<double(const RunResult&)>& apoapsis, double x0,
-                               double step0, double lo, double hi, double target_km);
+                               double step0, double lo, double hi, double target_km,
+                               const SolveTrace& trace = {});
 
 // The thrust elevation (fixed-angle flights).
 double apoapsis_for_eps(const FlightSetup& base, double eps_deg, RunResult* run = nullptr);
-SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km);
+SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km, const SolveTrace& trace = {});
 
 }  // namespace marsim

@@ -331,5 +331,22 @@ TEST(Circularisation, DeltaVAndPropellant) {
   EXPECT_NEAR(c.propellant_kg, 65.0 * (1 - std::exp(-dv / (kG0_m_s2 * 256))), 1e-12);
 }
 
+// --solve's progress: every trial is told, with its input and apoapsis, as
+// many as the result counts (a linear "apoapsis" 2 x + 1, root at x = 2).
+TEST(Solve, TraceTellsEveryTrial) {
+  double last_x = 0;
+  std::vector<std::pair<double, double>> told;
+  const SolveResult sol = solve_for_apoapsis(
+      [&](double x) { last_x = x; return RunResult{}; }, [&](const RunResult&) { return 2 * last_x + 1; },
+      0.0, 0.5, -10, 10, 5.0, [&](int n, double x, double apo) {
+        EXPECT_EQ(n, static_cast<int>(told.size()) + 1);
+        told.emplace_back(x, apo);
+      });
+  EXPECT_NEAR(sol.value, 2.0, 1e-12);
+  ASSERT_EQ(static_cast<int>(told.size()) + 1, sol.simulations);  // the last flight, at the solution, is no trial
+  for (const auto& [x, apo] : told) EXPECT_EQ(apo, 2 * x + 1);
+}
+
 }  // namespace
 }  // namespace marsim
+
