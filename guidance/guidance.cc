@@ -117,6 +117,9 @@ FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
   c.thrust.mode = ThrustMode::kAttitude;
   direction_to_attitude(Vec3<double>{x[0], x[1], x[2]}, last_.direction, c.thrust.pitch_rad,
                         c.thrust.azimuth_rad);
+  // The vehicle points where it is told, give or take its pointing error.
+  c.thrust.pitch_rad += sc_.guidance.pointing_error_pitch_deg * kDegToRad;
+  c.thrust.azimuth_rad += sc_.guidance.pointing_error_azimuth_deg * kDegToRad;
   c.cutoff_t_s = last_.cutoff_t_s;
   if (c.thrust.engine_on && sc_.burn.duration_s < t_k + period_s)
     c.cutoff_t_s = c.cutoff_t_s >= 0 ? std::min(c.cutoff_t_s, sc_.burn.duration_s) : sc_.burn.duration_s;

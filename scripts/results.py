@@ -411,8 +411,7 @@ def main():
            "of columns the same sweep would vary the atmosphere too).", "",
            "Not in this chapter: the initial TSI step of appendix F.1 (our TSI takes every step, the first too, from "
            "the series' last coefficients, docs/tsi.md: there is no initial step to sweep, so no row is made up); "
-           "attitude errors of the guided ascent (no pointing-error key in the guidance); the fit's temperature "
-           "tolerance and a count of the fit's sections.", ""]
+           "the fit's temperature tolerance and a count of the fit's sections.", ""]
     total, unplanned, summary, wp_rows, case_wall = 0, 0, [], [], 0.0
     body = []
     for f in sorted(os.listdir(sweepdir)):

@@ -209,6 +209,28 @@ TEST(GuidedMars, ReachesTheTargetApoapsisAndInclination) {
   EXPECT_GT(r.flight.burnout.x[6], s.scenario.vehicle.dry_mass_kg);
 }
 
+// A pointing error is added to every commanded attitude, the command
+// itself unchanged: the same poll with and without it differs by exactly
+// the error (the law sees the same state).
+TEST(GuidedMars, PointingErrorOffsetsEveryCommandedAttitude) {
+  FlightSetup s = prepare_flight(load_scenario(kDir + "/mars_guided.ini"));
+  FlightSetup e = prepare_flight(load_scenario(kDir + "/mars_guided.ini", {"guidance.pointing_error_pitch_deg=0.5",
+                                                                           "guidance.pointing_error_azimuth_deg=-0.25"}));
+  Guidance a(s.scenario), b(e.scenario);
+  State x = s.x0;
+  int checked = 0;
+  for (double t : {0.0, 2.0, 4.0, 20.0}) {  // vertical rise, then the law (same state each time)
+    const FrameCommand ca = a.command(t, 2.0, x), cb = b.command(t, 2.0, x);
+    if (!ca.thrust.engine_on || ca.thrust.mode != ThrustMode::kAttitude) continue;
+    ++checked;
+    EXPECT_NEAR(cb.thrust.pitch_rad - ca.thrust.pitch_rad, 0.5 * kDegToRad, 1e-15) << t;
+    EXPECT_NEAR(cb.thrust.azimuth_rad - ca.thrust.azimuth_rad, -0.25 * kDegToRad, 1e-15) << t;
+  }
+  EXPECT_GT(checked, 0);
+  const RunResult ra = fly_scenario(s), rb = fly_scenario(e);
+  EXPECT_NE(ra.flight.coast_end.x[0], rb.flight.coast_end.x[0]);
+}
+
 TEST(Profile, InterpolatesTheAnglesLinearlyInTime) {
   const Scenario sc = load_scenario(kDir + "/mars_woolley.ini",
                                     {"guidance.mode=profile", "guidance.profile=0 -0.2 0; 50 -1.2 0.5; 100 -1.2 1.5"});

@@ -273,6 +273,8 @@ GuidanceSpec read_guidance(Ini& ini) {
     g.k_b_m_s3 = rd.number("k_b_m_s3", g.k_b_m_s3, {0, 1e3});
     g.vertical_rise_s = rd.number("vertical_rise_s", g.vertical_rise_s, {0, 1e4});
     g.vertical_rise_speed_m_s = rd.number("vertical_rise_speed_m_s", g.vertical_rise_speed_m_s, {0, 1e4});
+    g.pointing_error_pitch_deg = rd.number("pointing_error_pitch_deg", 0.0, {-10, 10});
+    g.pointing_error_azimuth_deg = rd.number("pointing_error_azimuth_deg", 0.0, {-10, 10});
   }
   g.attitude_dynamics = rd.flag("attitude_dynamics", false);
   // At least 0.01 s: a poll of 1e-9 s made a flight of 1e11 frames (it

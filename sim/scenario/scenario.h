@@ -89,6 +89,11 @@ struct GuidanceSpec {
   // The vehicle turns to a commanded attitude with constant angular
   // acceleration over the poll (docs/guidance.md, Attitude dynamics); off: it points at once.
   bool attitude_dynamics = false;
+  // kAscent: a constant error of the vehicle's pointing, added to every
+  // commanded pitch and azimuth (a misaligned IMU or thrust axis; Monte
+  // Carlo dispersions) [deg].
+  double pointing_error_pitch_deg = 0.0;
+  double pointing_error_azimuth_deg = 0.0;
 };
 
 // Figures a publication reports for this case, to print beside ours.
