@@ -22,6 +22,7 @@ TITLES = {
     "f1_tolerance": "F.1 Error tolerance",
     "f1_tolerance_benito": "F.1 Error tolerance, the Benito MAV",
     "f1_prephase": "F.1 RKF initiator (pre-phase)",
+    "f1_prephase_benito": "F.1 RKF initiator (pre-phase), the Benito MAV",
     "f1_atmosphere_fit": "Atmosphere fit: the ln(rho) tolerance",
     "f1_rk_knots": "Atmosphere fit: RKF78 knots stopped or ignored",
     "f1_altitude": "F.1 Launch altitude",
@@ -162,7 +163,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir, sets=None):
         if x0 is not None and num(r.get(x)) is not None and abs(num(r[x]) - x0) <= 1e-9 * max(1.0, abs(x0)):
             nom.setdefault((r["method"], r["tolerance"], r.get(group)), r)
     hdr = [x] + ([group] if group else []) + ["method"] + (["tolerance"] if x != "tolerance" else []) + [ "ended_by", "apoapsis_km", "total_propellant_kg",
-                                               "d_propellant_kg", "steps", "rejected", "event_steps", "evaluations", "error_vs_reference_m", "wall_s"]
+                                               "d_propellant_kg", "steps", "rejected", "event_steps", "atm_sections", "evaluations", "error_vs_reference_m", "wall_s"]
     out.append("| " + " | ".join(hdr) + " |")
     out.append("|" + "---|" * len(hdr))
     for r in rows:
@@ -173,7 +174,7 @@ def section_for(name, rows, scenario, axes, outdir, mddir, sets=None):
         cells = [r[x]] + ([r[group]] if group else []) + [
             r["method"]] + ([r["tolerance"]] if x != "tolerance" else []) + [r["ended_by"], fmt(num(r["apoapsis_km"])),
             fmt(num(r["total_propellant_kg"])), fmt(dp), r["steps"] or "-", r["rejected"] or "-", r["event_steps"] or "-",
-            r["evaluations"] or "-",
+            r.get("atm_sections") or "-", r["evaluations"] or "-",
             fmt(num(r["error_vs_reference_m"]), 3), fmt(num(r["wall_s"]), 3)]
         out.append("| " + " | ".join(cells) + " |")
     out.append("")
@@ -411,7 +412,7 @@ def main():
            "of columns the same sweep would vary the atmosphere too).", "",
            "Not in this chapter: the initial TSI step of appendix F.1 (our TSI takes every step, the first too, from "
            "the series' last coefficients, docs/tsi.md: there is no initial step to sweep, so no row is made up); "
-           "the fit's temperature tolerance and a count of the fit's sections.", ""]
+           "the fit's temperature tolerance.", ""]
     total, unplanned, summary, wp_rows, case_wall = 0, 0, [], [], 0.0
     body = []
     for f in sorted(os.listdir(sweepdir)):

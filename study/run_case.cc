@@ -119,7 +119,7 @@ std::vector<std::string> csv_columns(const SweepSpec& sp) {
                         "total_propellant_kg", "burnout_altitude_km", "burnout_speed_m_s", "burnout_fpa_deg",
                         "r_end_x_m", "r_end_y_m", "r_end_z_m", "v_end_x_m_s", "v_end_y_m_s", "v_end_z_m_s",
                         "mass_end_kg", "solved_value", "simulations", "steps", "rejected", "evaluations",
-                        "event_steps", "error_vs_reference_m", "wall_s", "case_wall_s", "message"})
+                        "event_steps", "atm_sections", "error_vs_reference_m", "wall_s", "case_wall_s", "message"})
     c.push_back(n);
   return c;
 }
@@ -230,11 +230,13 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs) {
     f.push_back(std::to_string(simulations));
     for (long v : {fl.stats.steps, fl.stats.rejected, fl.stats.rhs_evals, fl.stats.event_steps})
       f.push_back(std::to_string(v));
+    // The fitted atmosphere's sections at the launch site (0: vacuum).
+    f.push_back(std::to_string(setup->atmosphere ? setup->atmosphere->num_sections() : 0));
     f.push_back(std::isnan(error_m) ? "" : g17(error_m));
     f.push_back(g17(run->wall_s));
     row.wall_s = run->wall_s;
   } else {
-    for (int i = 0; i < 26; ++i) f.push_back("");
+    for (int i = 0; i < 27; ++i) f.push_back("");
   }
   f.push_back(g17(case_wall_s));
   f.push_back(message);
