@@ -16,4 +16,5 @@ target_link_libraries(scenario_fuzz_test PRIVATE GTest::gtest_main)
 target_compile_definitions(scenario_fuzz_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
                            MARSIM_SOLO="$<TARGET_FILE:marsim-solo>")
 add_dependencies(scenario_fuzz_test marsim-solo)
-gtest_discover_tests(scenario_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+# Under the sanitizers a scenario's 110 cases take about 95 s (2 s without): room for a slower machine.
+gtest_discover_tests(scenario_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
