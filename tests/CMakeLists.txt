@@ -53,5 +53,5 @@ endif()
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT AND Python3_EXECUTABLE)
   add_test(NAME study.quick COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/study.sh --quick ${CMAKE_BINARY_DIR}/study_quick)
-  set_tests_properties(study.quick PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 180)
+  set_tests_properties(study.quick PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 900)  # under the sanitizers several times slower
 endif()
