@@ -328,7 +328,9 @@ stopped_one() {
   local p st
   for p in "${pids[@]}"; do
     st="$(state_of "$p")"
-    case "$st" in T|t) echo "${name_of[$p]}"; return ;; esac
+    # T: stopped by a signal. (t, a tracing stop, is LeakSanitizer checking an
+    # exiting process under scripts/test.sh --sanitize, not a stopped one.)
+    case "$st" in T) echo "${name_of[$p]}"; return ;; esac
   done
 }
 signal_name() { kill -l "$1" 2>/dev/null || echo "$1"; }
