@@ -191,9 +191,9 @@ int main(int argc, char** argv) {
       traj->start(setup.x0);
       // Runge-Kutta has no dense output: its rows are its step ends.
       if (setup.scenario.integrator.method != "tsi") step_rows = std::make_unique<TrajectoryStepRows>(*traj);
-      run = guidance::fly_scenario(setup, frames_s, step_rows.get(),
-                                   [&](double t, const State& x, const std::vector<TaylorStepRecord>& steps,
-                                       const std::vector<FlightEvent>& events) { traj->frame(t, x, steps, events); });
+      const FrameSink sink = [&](double t, const State& x, const std::vector<TaylorStepRecord>& steps,
+                                 const std::vector<FlightEvent>& events) { traj->frame(t, x, steps, events); };
+      run = guidance::fly_scenario(setup, frames_s, step_rows.get(), &sink);
     } else {
       run = guidance::fly_scenario(setup, frames_s);
     }

@@ -18,28 +18,17 @@ double frame_period_s(const Scenario& sc, double frames_s) {
 
 }  // namespace
 
-RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<double>* observer) {
+RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<double>* observer,
+                       const FrameSink* sink) {
   const Scenario& sc = setup.scenario;
   frames_s = frame_period_s(sc, frames_s);
-  if (frames_s <= 0) return run_flight(setup, observer);
+  if (frames_s <= 0) return run_flight(setup, observer, sink);
   Guidance g(sc);
   return run_framed(setup, frames_s, [&](double t, double p, const State& x) {
     const FrameCommand c = g.command(t, p, x);
     if (!g.failure().empty()) throw std::runtime_error("guidance: " + g.failure());
     return c;
-  }, observer);
-}
-
-RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<double>* observer,
-                       const FrameSink& sink) {
-  const Scenario& sc = setup.scenario;
-  frames_s = frame_period_s(sc, frames_s);
-  Guidance g(sc);
-  return run_recorded(setup, frames_s, [&](double t, double p, const State& x) {
-    const FrameCommand c = g.command(t, p, x);
-    if (!g.failure().empty()) throw std::runtime_error("guidance: " + g.failure());
-    return c;
-  }, sink, observer);
+  }, observer, sink);
 }
 
 SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,

@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "sim/flight/recorded.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
 
@@ -12,14 +11,12 @@ namespace marsim::guidance {
 
 // Flies a scenario as marsim-solo does: in frames of `frames_s` (or of the
 // guidance period when the guidance must be polled or the vehicle stages),
-// else in one propagation per phase. Throws std::runtime_error when the
-// guidance finds its target out of reach in flight.
+// else in one propagation per phase; each frame's Taylor steps and events
+// handed to `sink` when given (marsim-solo's trajectory.csv; the same
+// results to the bit). Throws std::runtime_error when the guidance finds
+// its target out of reach in flight.
 RunResult fly_scenario(const FlightSetup& setup, double frames_s = 0.0,
-                       StepObserver<double>* observer = nullptr);
-// The same flight, each frame's Taylor steps and events handed to `sink`
-// (marsim-solo's trajectory.csv): the same results to the bit.
-RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<double>* observer,
-                       const FrameSink& sink);
+                       StepObserver<double>* observer = nullptr, const FrameSink* sink = nullptr);
 
 // Solves for any number of a scenario ("section.key", e.g. a guidance
 // target) that makes the flight reach an apoapsis of target_km: each trial

@@ -53,19 +53,15 @@ Case case_at(const SweepSpec& sp, long index) {
 namespace {
 
 // hold = propellant: the burn time that burns the base scenario's
-// propellant at the mass flow of the thrust and Isp in `sets` (the last
-// setting of each wins, as in load_scenario).
+// propellant at the case's own mass flow (its vehicle read with a
+// provisional 1 ms burn, which no propellant rule refuses).
 std::vector<std::string> held(const SweepSpec& sp, std::vector<std::string> sets) {
   if (!sp.hold_propellant) return sets;
-  const Scenario base = load_scenario(sp.scenario_path, sp.sets);
-  const double propellant_kg = base.burn.duration_s * base.vehicle.mass_flow_kg_s();
-  Vehicle v = base.vehicle;
-  for (const std::string& o : sets) {
-    if (o.rfind("vehicle.thrust_N=", 0) == 0) v.thrust_N = std::stod(o.substr(17));
-    if (o.rfind("vehicle.isp_s=", 0) == 0) v.isp_s = std::stod(o.substr(14));
-  }
+  auto provisional = sets;
+  provisional.push_back("burn.duration_s=1e-3");
+  const double mdot_kg_s = load_scenario(sp.scenario_path, provisional).vehicle.mass_flow_kg_s();
   char b[48];
-  std::snprintf(b, sizeof b, "burn.duration_s=%.17g", propellant_kg / v.mass_flow_kg_s());
+  std::snprintf(b, sizeof b, "burn.duration_s=%.17g", sp.held_propellant_kg / mdot_kg_s);
   sets.push_back(b);
   return sets;
 }

@@ -11,6 +11,7 @@
 #include "guidance/fly.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
+#include "sim/flight/summary.h"
 #include "sim/model/reference_frames.h"
 #include "sim/scenario/scenario.h"
 #include "study/ended_by.h"
@@ -220,7 +221,7 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs) {
     const double apo = apoapsis_km(*setup, *run);
     const double R = setup->scenario.planet.radius_m;
     const Derived db = derive(fl.burnout.t, xb, setup->scenario.planet, nullptr);
-    const double ascent_kg = setup->x0[6] - xb[6];
+    const double ascent_kg = ascent_propellant_kg(*setup, fl);
     for (double v : {std::abs(apo) == 1e9 ? NAN : apo, inclination_deg(xe), fl.burnout.t, fl.coast_end.t, ascent_kg,
                      fl.circularisation.dv_m_s, fl.circularisation.propellant_kg,
                      ascent_kg + fl.circularisation.propellant_kg, (norm3(xb[0], xb[1], xb[2]) - R) * 1e-3,

@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "sim/scenario/scenario.h"
+
 namespace marsim::study {
 namespace {
 
@@ -220,6 +222,10 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
     sp.axes.push_back(a);
   }
   read_dispersions(sections["dispersions"], &sp);
+  if (sp.hold_propellant) {
+    const Scenario base = load_scenario(sp.scenario_path, sp.sets);
+    sp.held_propellant_kg = base.burn.duration_s * base.vehicle.mass_flow_kg_s();
+  }
   return sp;
 }
 

@@ -36,6 +36,7 @@ struct SweepSpec {
   // hold = propellant: every case's burn time is the base scenario's
   // propellant over the case's own mass flow (thrust and Isp axes).
   bool hold_propellant = false;
+  double held_propellant_kg = 0;  // hold = propellant: the base scenario's burn time x mass flow
   // heading = inclination: every case's launch.heading_deg is the
   // northbound azimuth to its target.inclination_deg from its latitude,
   // sin(az) = cos(i) / cos(phi), az = asin(...) in [-90, 90] (as 0-360).

@@ -1,6 +1,7 @@
 #include "atmosphere/lcm/atmosphere_codec.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace marsim::net {
 
@@ -27,8 +28,28 @@ atmosphere_model_t to_message(const atmosphere::Profile& p) {
   return m;
 }
 
+namespace {
+
+// Why m cannot be flown, or empty: what from_message and usable check.
+std::string unusable_because(const atmosphere_model_t& m) {
+  if (m.n_sections < 1) return "atmosphere model: no sections";
+  size_t at = 0;
+  for (int i = 0; i < m.n_sections; ++i) {
+    const int dt = m.t_degree[i], dl = m.ln_rho_degree[i];
+    if (dt < 0 || dl < 0 || dt > atmosphere::kMaxDegree || dl > atmosphere::kMaxDegree ||
+        at + dt + dl + 2 > m.coefficients.size() || !(m.h_hi_m[i] > m.h_lo_m[i]))
+      return "atmosphere model: section " + std::to_string(i) + " is malformed";
+    if (i > 0 && m.h_lo_m[i] != m.h_hi_m[i - 1])
+      return "atmosphere model: sections are not contiguous at " + std::to_string(i);
+    at += dt + dl + 2;
+  }
+  return "";
+}
+
+}  // namespace
+
 atmosphere::Profile from_message(const atmosphere_model_t& m) {
-  if (m.n_sections < 1) throw std::invalid_argument("atmosphere model: no sections");
+  if (const std::string why = unusable_because(m); !why.empty()) throw std::invalid_argument(why);
   atmosphere::Profile p;
   p.mu_m3_s2 = m.mu_m3_s2;
   p.radius_m = m.radius_m;
@@ -40,11 +61,6 @@ atmosphere::Profile from_message(const atmosphere_model_t& m) {
     s.h_lo_m = m.h_lo_m[i];
     s.h_hi_m = m.h_hi_m[i];
     const int dt = m.t_degree[i], dl = m.ln_rho_degree[i];
-    if (dt < 0 || dl < 0 || dt > atmosphere::kMaxDegree || dl > atmosphere::kMaxDegree ||
-        at + dt + dl + 2 > m.coefficients.size() || !(s.h_hi_m > s.h_lo_m))
-      throw std::invalid_argument("atmosphere model: section " + std::to_string(i) + " is malformed");
-    if (i > 0 && s.h_lo_m != p.sections.back().h_hi_m)
-      throw std::invalid_argument("atmosphere model: sections are not contiguous at " + std::to_string(i));
     s.temperature_K.mid_m = m.t_mid_m[i];
     s.temperature_K.half_m = m.t_half_m[i];
     s.temperature_K.c.assign(m.coefficients.begin() + at, m.coefficients.begin() + at + dt + 1);
@@ -59,15 +75,7 @@ atmosphere::Profile from_message(const atmosphere_model_t& m) {
   return p;
 }
 
-bool usable(const atmosphere_model_t& m) {
-  if (m.n_sections == 0) return true;
-  try {
-    from_message(m);
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool usable(const atmosphere_model_t& m) { return m.n_sections == 0 || unusable_because(m).empty(); }
 
 bool same_profile(const atmosphere_model_t& a, const atmosphere_model_t& b) {
   return a.table_checksum == b.table_checksum && a.latitude_deg == b.latitude_deg &&

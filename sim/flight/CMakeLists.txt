@@ -1,7 +1,7 @@
 # A scenario made ready and flown: setup, the flight sequencer (burn,
 # staging, coast, circularisation in frames), runs by method, summary,
 # targeting.
-marsim_library(marsim_flight sim/flight SOURCES setup.cc ending.cc sequencer.cc run.cc recorded.cc trajectory_csv.cc summary.cc solve.cc console.cc
+marsim_library(marsim_flight sim/flight SOURCES setup.cc ending.cc sequencer.cc run.cc trajectory_csv.cc summary.cc solve.cc console.cc
                DEPENDS marsim_scenario marsim_propagators marsim_atmosphere ${QUADMATH_LIBRARY})
 target_link_libraries(marsim_flight PRIVATE nlohmann_json::nlohmann_json)  # summary.cc only
 marsim_gtest(flight_test test/flight_test.cc DEPENDS marsim_flight)

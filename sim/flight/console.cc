@@ -6,6 +6,7 @@
 #include "sim/flight/run.h"
 #include "sim/flight/summary.h"
 #include "sim/model/reference_frames.h"
+#include "sim/propagators/rk_propagator.h"
 
 namespace marsim {
 namespace {
@@ -15,17 +16,6 @@ void print_point(const char* label, const PhaseEnd<double>& p, const FlightSetup
   std::printf("  %-10s t = %10.3f s  h = %9.3f km  V = %8.2f m/s  FPA = %8.4f deg  m = %8.3f kg  (%s)\n",
               label, p.t, d.altitude_km, d.inertial_speed_m_s, d.flight_path_deg, p.x[6],
               why ? why : to_string(p.reason));
-}
-
-// RK4 and Euler step at a fixed size; the others control their error.
-bool is_fixed_step(const std::string& method) { return method == "rk4" || method == "euler"; }
-
-// The dry mass of the stages separated before burn-out [kg]: every stage
-// that burnt but the last.
-double dropped_dry_kg(const FlightSetup& s, const FlightResult<double>& f) {
-  double kg = 0.0;
-  for (size_t i = 0; i + 1 < f.stages.size() && i < s.scenario.stages.size(); ++i) kg += s.scenario.stages[i].dry_kg;
-  return kg;
 }
 
 // A fixed step is coarse for the flight when halving it moves the coast's
@@ -68,7 +58,7 @@ void note_one_column(const FlightSetup& s) {
 
 void print_summary(const FlightSetup& s, const RunResult& r) {
   const auto& f = r.flight;
-  const bool fixed = is_fixed_step(r.method);
+  const bool fixed = is_fixed_step_method(r.method);
   if (fixed)
     std::printf("%s: %s, fixed step %g s\n", s.scenario.name.c_str(), r.method.c_str(),
                 s.scenario.integrator.fixed_step_s);

@@ -4,10 +4,13 @@
 
 namespace marsim {
 
-RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer) {
+RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer, const FrameSink* sink) {
   FlightSequencer<double> fs(setup);
   fs.set_observer(observer);
-  fs.advance(HUGE_VAL, unframed_command(setup), nullptr, nullptr, nullptr);
+  std::vector<TaylorStepRecord> steps;
+  std::vector<FlightEvent> events;
+  fs.advance(HUGE_VAL, unframed_command(setup), nullptr, sink ? &steps : nullptr, sink ? &events : nullptr);
+  if (sink) (*sink)(0.0, setup.x0, steps, events);
   return fs.result();
 }
 

@@ -7,7 +7,9 @@
 namespace marsim {
 
 // The scenario's method, tolerance and TSI options ([integrator]).
-RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer = nullptr);
+// The flight as one frame, handed to `sink` when given.
+RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer = nullptr,
+                     const FrameSink* sink = nullptr);
 
 // TSI in quad precision (float128) at `tolerance`: the accuracy reference.
 FlightResult<quad> run_reference(const FlightSetup& setup, double tolerance = 1e-28);

@@ -96,14 +96,9 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   const FlightModel* model = nullptr;
   int* section = nullptr;  // atmosphere region at the last step end
   Guard* guard = nullptr;
-  bool observer_threw = false;
   void on_step(const S& t, const StateT<S>& x) override {
     guard->accept(t, x);
-    if (forward) {
-      observer_threw = true;  // an observer's exception is its own: advance() lets it pass
-      forward->on_step(t, x);
-      observer_threw = false;
-    }
+    if (forward) forward->on_step(t, x);
     if (model && model->atmosphere && section) {
       // Steps end exactly on section bounds (TSI by its event polynomials,
       // Runge-Kutta by locating them), so a change shows at a step end.
@@ -120,11 +115,7 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   }
 
   void on_taylor_step(const S& t0, const S& h, int order, const std::array<const S*, kStateSize>& c) override {
-    if (forward) {
-      observer_threw = true;
-      forward->on_taylor_step(t0, h, order, c);
-      observer_threw = false;
-    }
+    if (forward) forward->on_taylor_step(t0, h, order, c);
     if (!telemetry) return;
     TaylorStepRecord r;
     r.t0_s = static_cast<double>(t0);
@@ -305,6 +296,7 @@ void FlightSequencer<S>::advance(double t_next, const FrameCommand& cmd, const a
             // Separation: the spent stage's dry mass goes.
             x_[6] -= S(sc.stages[stage_].dry_kg);
             ++stage_;
+            result_.stages_separated = stage_;
             stage_start_t_ = t_;
             stage_start_mass_ = x_[6];
             char d[96];
@@ -353,9 +345,8 @@ void FlightSequencer<S>::advance(double t_next, const FrameCommand& cmd, const a
       }
     }
     end_off_plan(e.why, detail, events);
-  } catch (const std::runtime_error& e) {
-    if (rec.observer_threw) throw;
-    // The integrator gave up; a non-finite derivative at the last good
+  } catch (const StepFailure& e) {
+    // The integrator gave up (an observer's own exceptions pass); a non-finite derivative at the last good
     // state is the likeliest cause, and the one a user can act on.
     State dx{};
     const State x = to_double(guard_->last_x);
@@ -461,18 +452,24 @@ FrameCommand unframed_command(const FlightSetup& setup) {
 }
 
 RunResult run_framed(const FlightSetup& setup, double period_s, const GuidanceFunction& guidance,
-                     StepObserver<double>* observer) {
+                     StepObserver<double>* observer, const FrameSink* sink) {
   FlightSequencer<double> fs(setup);
   fs.set_observer(observer);
+  std::vector<TaylorStepRecord> steps;
+  std::vector<FlightEvent> events;
   for (long k = 0; !fs.ended(); ++k) {
     const double t_k = fs.t();
-    const FrameCommand cmd = guidance(t_k, period_s, fs.x());
+    const State x_k = fs.x();
+    const FrameCommand cmd = guidance(t_k, period_s, x_k);
     std::shared_ptr<const atmosphere::Profile> atm;
     if (setup.grid) {
-      const Derived d = derive(t_k, fs.x(), setup.scenario.planet, nullptr);
+      const Derived d = derive(t_k, x_k, setup.scenario.planet, nullptr);
       atm = setup.grid->at(d.latitude_deg, d.longitude_deg).profile;
     }
-    fs.advance(frame_time(k + 1, period_s), cmd, atm.get(), nullptr, nullptr);
+    steps.clear();
+    events.clear();
+    fs.advance(frame_time(k + 1, period_s), cmd, atm.get(), sink ? &steps : nullptr, sink ? &events : nullptr);
+    if (sink) (*sink)(t_k, x_k, steps, events);
   }
   return fs.result();
 }

@@ -118,9 +118,16 @@ FrameCommand unframed_command(const FlightSetup& setup);
 // A guidance computer: the command for the frame starting at t_k.
 using GuidanceFunction = std::function<FrameCommand(double t_k, double period_s, const State& x)>;
 
+// Each frame's start, Taylor steps and events, as the distributed
+// integrator publishes them (marsim-solo's trajectory.csv).
+using FrameSink = std::function<void(double t_start_s, const State& x_start,
+                                     const std::vector<TaylorStepRecord>& steps,
+                                     const std::vector<FlightEvent>& events)>;
+
 // The whole flight in frames of `period_s`, in one process (marsim-solo
-// --frames): guidance and atmosphere as the distributed run computes them.
+// --frames): guidance and atmosphere as the distributed run computes them;
+// each frame handed to `sink` when given.
 RunResult run_framed(const FlightSetup& setup, double period_s, const GuidanceFunction& guidance,
-                     StepObserver<double>* observer = nullptr);
+                     StepObserver<double>* observer = nullptr, const FrameSink* sink = nullptr);
 
 }  // namespace marsim

@@ -64,6 +64,7 @@ struct StageResult {
 template <class S>
 struct FlightResult {
   std::vector<StageResult> stages;  // multi-stage vehicles
+  int stages_separated = 0;         // spent stages dropped (their dry mass gone)
   PhaseEnd<S> burnout;
   PhaseEnd<S> coast_end;  // the apoapsis (or altitude, time) of the coast; the end state
   Circularisation circularisation;  // only when circularised

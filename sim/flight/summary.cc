@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/model/reference_frames.h"
+#include "sim/propagators/rk_propagator.h"
 
 namespace marsim {
 
@@ -38,18 +39,19 @@ Json point(const PhaseEnd<double>& p, const FlightSetup& s) {
   return j;
 }
 
-bool fixed_step(const std::string& method) { return method == "rk4" || method == "euler"; }
-
 }  // namespace
 
 // The propellant burnt in the ascent: lift-off mass less the mass at the
 // end of the burn less the dry mass of the stages dropped on the way.
+double dropped_dry_kg(const FlightSetup& s, const FlightResult<double>& f) {
+  double kg = 0;
+  for (int k = 0; k < f.stages_separated; ++k) kg += s.scenario.stages[k].dry_kg;
+  return kg;
+}
+
 double ascent_propellant_kg(const FlightSetup& s, const FlightResult<double>& f) {
   const PhaseEnd<double>& end = f.ended_in_burn ? f.coast_end : f.burnout;
-  double dropped = 0;
-  const auto& stages = s.scenario.stages;
-  for (size_t k = 0; k + 1 < stages.size() && k + 1 < f.stages.size(); ++k) dropped += stages[k].dry_kg;
-  return s.scenario.vehicle.mass_kg - end.x[6] - dropped;
+  return s.scenario.vehicle.mass_kg - end.x[6] - dropped_dry_kg(s, f);
 }
 
 void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& run,
@@ -61,7 +63,7 @@ void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& 
   j["scenario"] = sc.name;
   Json ig;
   ig["method"] = run.method;
-  if (fixed_step(run.method)) {
+  if (is_fixed_step_method(run.method)) {
     ig["fixed_step_s"] = number(sc.integrator.fixed_step_s);
   } else {
     ig["tolerance"] = number(run.tolerance);

@@ -19,8 +19,10 @@ struct SummaryOptions {
 void write_summary_json(std::ostream& out, const FlightSetup& setup, const RunResult& run,
                         const SummaryOptions& opt = {});
 
-// Lift-off mass less the mass at burn-out less the dry mass of the stages
-// dropped on the way [kg].
+// The dry mass of the stages separated on the way [kg].
+double dropped_dry_kg(const FlightSetup& setup, const FlightResult<double>& f);
+// Lift-off mass less the mass at burn-out (or at the end, for a flight that
+// ended in the burn) less the dropped dry mass [kg].
 double ascent_propellant_kg(const FlightSetup& setup, const FlightResult<double>& f);
 
 std::string fmt17(double x);  // shortest round-trip form ("%.17g")

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,12 @@
 namespace marsim {
 
 enum class StopReason { kTime, kApoapsis, kAltitude, kImpact };
+
+// A propagator gave up: its step size underflowed or collapsed (NaN in the
+// series or the error estimate). The flight sequencer ends the flight on it.
+struct StepFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 inline const char* to_string(StopReason r) {
   switch (r) {
     case StopReason::kTime: return "time";

@@ -97,7 +97,7 @@ class RkPropagatorBase : public Propagator<double> {
         ++stats_.rejected;
         dt_ = h;
         if (!(dt_ > 1e-14 * std::max(1.0, std::abs(t))))
-          throw std::runtime_error(name() + ": step size underflow at t = " + std::to_string(t));
+          throw StepFailure(name() + ": step size underflow at t = " + std::to_string(t));
         continue;
       }
       // attempt() advanced t and x and proposed the next step in h.
@@ -314,6 +314,8 @@ bool is_rk_method(const std::string& m) {
   return m == "euler" || m == "rk4" || m == "rkf45" || m == "rkf56" || m == "dopri87" ||
          m == "rkf78";
 }
+
+bool is_fixed_step_method(const std::string& m) { return m == "rk4" || m == "euler"; }
 
 std::unique_ptr<Propagator<double>> make_rk_propagator(const std::string& method,
                                                        const FlightModel& fm,

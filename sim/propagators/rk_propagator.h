@@ -34,5 +34,7 @@ std::unique_ptr<Propagator<double>> make_rk_propagator(const std::string& method
                                                        const RkOptions& opt);
 
 bool is_rk_method(const std::string& method);
+// RK4 and Euler step at a fixed size (fixed_step_s); the others control their error.
+bool is_fixed_step_method(const std::string& method);
 
 }  // namespace marsim

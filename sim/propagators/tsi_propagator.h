@@ -181,7 +181,7 @@ class TsiPropagator : public Propagator<S> {
       series_.compute(t, x.data(), order_);
       this->stats_.rhs_evals += order_ + 1;
       S h = taylor::step_size(series_, order_, S(opt_.tolerance), opt_.rule, previous_step);
-      if (!(h > S(0))) throw std::runtime_error("tsi: step size collapsed at t = " +
+      if (!(h > S(0))) throw StepFailure("tsi: step size collapsed at t = " +
                                                 std::to_string(static_cast<double>(t)));
       if (with_drag) {
         h = std::min(h, drag_limited_step(tape, h));

@@ -69,5 +69,29 @@ TEST(AtmosphereMessage, RejectsMalformedContents) {
   EXPECT_LT(back.decode(buf.data(), 0, static_cast<int>(buf.size())), 0);  // fingerprint
 }
 
+// usable() says, without building the profile, what from_message accepts:
+// a shipped fit and no sections (vacuum) yes; sections that do not meet,
+// a degree past any fit's, too few coefficients no.
+TEST(AtmosphereMessage, UsableIsWhatFromMessageAccepts) {
+  const auto cols = atmosphere::read_table(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt");
+  const atmosphere::Grid grid(cols, atmosphere::GridOptions{}, "shipped");
+  const atmosphere_model_t good = to_message(*grid.at(0, 0).profile);
+  ASSERT_GE(good.n_sections, 2);
+  EXPECT_TRUE(usable(good));
+  EXPECT_NO_THROW(from_message(good));
+  EXPECT_TRUE(usable(atmosphere_model_t{}));
+  atmosphere_model_t gap = good;
+  gap.h_lo_m[1] += 1.0;
+  atmosphere_model_t degree = good;
+  degree.t_degree[0] = atmosphere::kMaxDegree + 1;
+  atmosphere_model_t few = good;
+  few.coefficients.resize(3);
+  few.n_coefficients = 3;
+  for (const atmosphere_model_t* m : {&gap, &degree, &few}) {
+    EXPECT_FALSE(usable(*m));
+    EXPECT_THROW(from_message(*m), std::invalid_argument);
+  }
+}
+
 }  // namespace
 }  // namespace marsim::net
