@@ -16,6 +16,10 @@ set_tests_properties(scenarios.template PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAK
 add_test(NAME console.summary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/console_summary.sh)
 set_tests_properties(console.summary PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 120)
 
+# scripts/plots.sh makes every figure of docs/figures.md.
+add_test(NAME figures.plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh)
+set_tests_properties(figures.plots PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)
+
 # Every tool answers --help and --version (docs/tools.md).
 add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)
 set_tests_properties(tools.help_version PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
