@@ -20,6 +20,8 @@ d="$out/data"
 solo="$build/bin/marsim-solo"
 sc="$here/scenarios"
 
+say() { echo "plots: $*" >&2; }
+say "workshop 2.1-2.3: Euler and RK4 on decay and SHM"
 # Workshop figs. 2.1-2.3: Euler at several step sizes against the exact
 # solution; Euler against RK4 at equal numbers of evaluations (RK4 takes
 # four a step, so its step is four times Euler's).
@@ -30,11 +32,13 @@ for h in 0.01 0.05 0.1; do
   "$solo" "$sc/shm.ini" --integrator euler --set integrator.fixed_step_s=$h --trajectory-csv "$d/shm_euler_$h.csv" > /dev/null
 done
 "$solo" "$sc/shm.ini" --integrator rk4 --set integrator.fixed_step_s=0.4 --trajectory-csv "$d/shm_rk4_0.4.csv" > /dev/null
+say "lunar ascent, Woolley, staging (marsim-solo)"
 # Smooth curves: the trajectories are sampled from TSI's dense output.
 "$solo" "$sc/lunar_ascent.ini" --sample-s 0.1 --trajectory-csv "$d/lunar.csv" > /dev/null
 "$solo" "$sc/mars_woolley.ini" --sample-s 0.5 --trajectory-csv "$d/woolley.csv" > /dev/null
 "$solo" "$sc/staging_one.ini" --trajectory-csv "$d/staging_one.csv" > /dev/null
 "$solo" "$sc/staging_two.ini" --trajectory-csv "$d/staging_two.csv" > /dev/null
+say "Woolley through all processes, for its Taylor steps (scripts/run.sh)"
 "$here/scripts/run.sh" "$sc/mars_woolley.ini" --out "$d/woolley_run" > /dev/null 2>&1
 "$build/bin/marsim-log" taylor "$d/woolley_run/run.lcmlog" > "$d/taylor.csv"
 # Four Taylor steps of that run, one gnuplot block each: the first step
@@ -54,6 +58,7 @@ awk -F, -v picks="0 70 140 900" '
   }' "$d/taylor.csv" > "$d/taylor_steps.csv"
 { echo "array T[4]"; grep '^#' "$d/taylor_steps.csv" | sed 's/^# //' | awk '{ printf "T[%d] = \"%s\"\n", NR, $0 }'; } > "$d/taylor_steps.gp"
 
+say "drawing (gnuplot)"
 cd "$d"
 gnuplot <<'GP'
 set datafile separator ","
