@@ -7,7 +7,9 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 build="${BUILD_DIR:-$here/build}"
-out="${1:?usage: scripts/plots.sh OUTDIR}"
+bench=1
+if [ "${1:-}" = "--no-bench" ]; then bench=0; shift; fi
+out="${1:?usage: scripts/plots.sh [--no-bench] OUTDIR}"
 # MARSIM_SKIP_SETUP=1 (the test suite): the build is current, do not rebuild.
 [ "${MARSIM_SKIP_SETUP:-}" = 1 ] || "$here/scripts/setup.sh" "$build" > /dev/null
 if ! command -v gnuplot > /dev/null; then
@@ -58,6 +60,12 @@ awk -F, -v picks="0 70 140 900" '
   }' "$d/taylor.csv" > "$d/taylor_steps.csv"
 { echo "array T[4]"; grep '^#' "$d/taylor_steps.csv" | sed 's/^# //' | awk '{ printf "T[%d] = \"%s\"\n", NR, $0 }'; } > "$d/taylor_steps.gp"
 
+if [ "$bench" = 1 ]; then
+  say "work-precision: bench/tsi_vs_rkf78 --quick (about 30 s)"
+  "$build/bin/tsi_vs_rkf78" --quick > "$d/tsi_vs_rkf78.txt"
+  # The benchmark's flight rows: vehicle launch method tol steps evals cpu_us error.
+  awk 'NF == 8 && $1 ~ /^mars_/ && $4 ~ /^1e-/' "$d/tsi_vs_rkf78.txt" > "$d/work_precision.dat"
+fi
 say "drawing (gnuplot)"
 cd "$d"
 gnuplot <<'GP'
@@ -179,5 +187,27 @@ load "taylor_steps.gp"
 plot for [i=0:3] "taylor_steps.csv" index i using 1:2 with linespoints lw 2 pt 7 ps 0.8 title T[i+1], \
      1e-12 with lines dt 2 lc rgb "black" title "tolerance"
 GP
+if [ "$bench" = 1 ]; then
+gnuplot <<'GP'
+set terminal pngcairo size 1200,900 enhanced font ",10"
+set output "../work_precision.png"
+set multiplot layout 2,2 title "Work against precision: end-state error against CPU time (bench/tsi_vs_rkf78 --quick, tolerances 1e-6 to 1e-15)" noenhanced
+set logscale xy; set format y "10^{%L}"; set grid
+set xlabel "CPU time a flight [us]"; set ylabel "relative end-state error [dimensionless]"
+set key bottom left box opaque font ",9"
+array M[6] = ["tsi", "tsi-int", "rkf78", "rkf78-loc", "rkf78-kn", "dopri87"]
+array N[6] = ["TSI (compiled)", "TSI (interpreter)", "RKF78 through kinks", "RKF78 located", "RKF78 knot-aware", "DOPRI87"]
+array V[4] = ["mars_woolley", "mars_woolley", "mars_benito", "mars_benito"]
+array L[4] = ["thesis_1e-5kms_89deg", "60ms_75deg", "thesis_1e-5kms_89deg", "60ms_75deg"]
+array T[4] = ["Woolley, thesis launch (0.01 m/s, 89 deg)", "Woolley, 60 m/s, 75 deg", "Benito, thesis launch", "Benito, 60 m/s, 75 deg"]
+sel(c, v, l, m) = (strcol(1) eq v && strcol(2) eq l && strcol(3) eq m) ? column(c) : 1/0
+do for [j=1:4] {
+  set title T[j]
+  plot for [i=1:6] "work_precision.dat" using (sel(7, V[j], L[j], M[i])):(sel(8, V[j], L[j], M[i])) \
+       with linespoints lw 2 pt (i+4) ps 0.9 title N[i]
+}
+unset multiplot
+GP
+fi
 echo "figures in $out:"
 ls "$out"/*.png

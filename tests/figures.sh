@@ -3,7 +3,18 @@
 # PNG, and the Taylor-coefficient figure draws four chosen steps.
 source "$(dirname "$0")/lib.sh"
 command -v gnuplot > /dev/null || fail "gnuplot is missing (scripts/setup.sh installs gnuplot-nox)"
-"$here/scripts/plots.sh" "$tmp/figs" > "$tmp/plots.out" 2>&1 || { cat "$tmp/plots.out"; fail "plots.sh"; }
+# Under the sanitizers the benchmark's float128 references take minutes:
+# the work-precision figure is made in the normal build only.
+opts=(); figures=(work_precision)
+if grep -q '^MARSIM_SANITIZE:BOOL=ON' "$build/CMakeCache.txt"; then opts=(--no-bench); figures=(); fi
+"$here/scripts/plots.sh" "${opts[@]}" "$tmp/figs" > "$tmp/plots.out" 2>&1 || { cat "$tmp/plots.out"; fail "plots.sh"; }
+for f in "${figures[@]}"; do
+  size="$(python3 -c 'import struct,sys; b=open(sys.argv[1],"rb").read(24); print(*struct.unpack(">II", b[16:24]))' "$tmp/figs/$f.png")"
+  [ "$size" = "1200 900" ] || fail "$f.png: $size, not 1200x900"
+  grep -q "figures/$f.png" "$here/docs/figures.md" || fail "docs/figures.md does not show $f.png"
+  # Six methods drawn from the benchmark's rows: 4 cases x 8 methods x 10 tolerances.
+  [ "$(wc -l < "$tmp/figs/data/work_precision.dat")" -eq 320 ] || fail "work_precision.dat: expected 320 rows"
+done
 for f in fig2_1_decay fig2_2_shm fig2_3_euler_vs_rk4 fig2_4_lunar_rise fig2_5_lunar_burn fig2_6_lunar_orbit \
          fig7_1_woolley_3d fig7_2_woolley_yz fig7_3_woolley_xz fig7_4_woolley_xy staging taylor_coefficients; do
   png="$tmp/figs/$f.png"
@@ -14,7 +25,7 @@ b = open(sys.argv[1], "rb").read(24)
 assert b[:8] == b"\x89PNG\r\n\x1a\n" and b[12:16] == b"IHDR", "not a PNG"
 assert struct.unpack(">II", b[16:24]) == (900, 600), struct.unpack(">II", b[16:24])
 PY
-  grep -q "(docs/figures/\|figures/$f.png" "$here/docs/figures.md" || fail "docs/figures.md does not show $f.png"
+  grep -q "figures/$f.png" "$here/docs/figures.md" || fail "docs/figures.md does not show $f.png"
 done
 # Four steps, one block each, from k = 0 to the step's order.
 [ "$(grep -c '^# t0 = ' "$tmp/figs/data/taylor_steps.csv")" -eq 4 ] || fail "expected four Taylor steps"

@@ -14,6 +14,14 @@ INI
 "$sweep" "$tmp/small.sweep" -o "$tmp/local.csv" --workers 2 --no-progress 2> "$tmp/local.err" ||
   { cat "$tmp/local.err"; fail "local sweep"; }
 mpi=(mpirun --allow-run-as-root --oversubscribe)
+# Under the sanitizers (scripts/test.sh --sanitize): Open MPI's runtime keeps
+# buffers past MPI_Finalize, suppressed by library name (scripts/sanitizer.supp).
+# Its libraries have no frame pointers, so the fast unwinder stops one frame
+# above malloc, in a plugin already unloaded, and no name matches; the slow
+# unwinder reaches libopen-rte and the others.
+if [ -n "${ASAN_OPTIONS:-}" ]; then
+  mpi=(env "ASAN_OPTIONS=$ASAN_OPTIONS:fast_unwind_on_malloc=0" "${mpi[@]}")
+fi
 for np in 2 3; do
   "${mpi[@]}" -np $np "$sweep" "$tmp/small.sweep" -o "$tmp/mpi$np.csv" --no-progress > "$tmp/mpi$np.out" 2>&1 ||
     { cat "$tmp/mpi$np.out"; fail "mpirun -np $np"; }
