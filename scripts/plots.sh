@@ -44,7 +44,7 @@ say "Woolley through all processes, for its Taylor steps (scripts/run.sh)"
 "$here/scripts/run.sh" "$sc/mars_woolley.ini" --out "$d/woolley_run" > /dev/null 2>&1
 "$build/bin/marsim-log" taylor "$d/woolley_run/run.lcmlog" > "$d/taylor.csv"
 # Four Taylor steps of that run, one gnuplot block each: the first step
-# after launch, mid-burn, the last step before burn-out and mid-coast.
+# after launch, mid-burn, just before burn-out (142.5 s) and mid-coast.
 awk -F, -v picks="0 70 140 900" '
   NR == 1 { next }
   { if (n == 0 || $1 != last) { n++; t0[n] = $1; h[n] = $2; p[n] = $3; last = $1 } c[n, $4] = $5 }
