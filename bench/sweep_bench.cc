@@ -1,7 +1,7 @@
 // marsim-sweep's throughput: the Woolley fixed-angle ascent (TSI 1e-12) at
 // 16 launch flight-path angles, through the sweep engine at 1 and 2
 // workers, against the same cases back to back in a plain loop (read the
-// scenario, prepare, fly). cases_per_s_per_core of the engine at 1 worker
+// scenario, prepare, fly), with and without the atmosphere cache. cases_per_s_per_core of the engine at 1 worker
 // over the loop's is the engine's cost; at 2 workers, over twice the
 // loop's, the parallel efficiency. BM_RunCaseLoop is run_case alone, no
 // pool. cpu_ms_per_case counts every thread's CPU time: on a shared
@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "guidance/fly.h"
+#include "sim/flight/atmosphere_cache.h"
 #include "sim/scenario/scenario.h"
 #include "study/engine.h"
 
@@ -37,13 +38,17 @@ SweepSpec woolley_sweep() {
                             "bench.sweep");
 }
 
+// Arg 1: with an atmosphere cache, as the engine's workers run (the table
+// fitted once); 0: every case fits its own.
 void BM_PlainLoop(benchmark::State& state) {
   const SweepSpec sp = woolley_sweep();
   const long n = num_cases(sp);
   const double cpu0 = process_cpu_s();
+  AtmosphereCache atm;
+  AtmosphereCache* cache = state.range(0) ? &atm : nullptr;
   for (auto _ : state) {
     for (long i = 0; i < n; ++i) {
-      const FlightSetup s = prepare_flight(load_scenario(sp.scenario_path, case_sets(sp, case_at(sp, i))));
+      const FlightSetup s = prepare_flight(load_scenario(sp.scenario_path, case_sets(sp, case_at(sp, i))), cache);
       benchmark::DoNotOptimize(guidance::fly_scenario(s));
     }
   }
@@ -74,7 +79,7 @@ void BM_Engine(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_PlainLoop)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_PlainLoop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_Engine)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 

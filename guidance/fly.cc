@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "guidance/guidance.h"
+#include "sim/flight/atmosphere_cache.h"
 
 namespace marsim::guidance {
 
@@ -41,13 +42,14 @@ SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::
   const IniValue* v = ini.find(section, key);
   if (!v) throw ConfigError("--solve " + section_key + ": the scenario has no such key");
   const double x0 = std::stod(v->text);
-  const FlightSetup base = prepare_flight(load_scenario(scenario_path, sets));
+  AtmosphereCache atm;  // the trials share the atmosphere unless they vary it
+  const FlightSetup base = prepare_flight(load_scenario(scenario_path, sets), &atm);
   auto fly = [&](double x) {
     char buf[48];
     std::snprintf(buf, sizeof buf, "%.17g", x);
     auto s2 = sets;
     s2.push_back(section_key + "=" + buf);
-    return fly_scenario(prepare_flight(load_scenario(scenario_path, s2)));
+    return fly_scenario(prepare_flight(load_scenario(scenario_path, s2), &atm));
   };
   return solve_for_apoapsis(fly, [&](const RunResult& r) { return apoapsis_km(base, r); }, x0,
                             std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, target_km, trace);

@@ -67,11 +67,12 @@ std::string csv_header(const SweepSpec& sp) {
   return h;
 }
 
-CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, int repeats) {
-  CaseRow best = run_case(sp, c, refs);
+CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm,
+                       int repeats) {
+  CaseRow best = run_case(sp, c, refs, atm);
   // A case that did not end as planned (a wall limit) is not timed again.
   for (int k = 1; k < repeats && best.ok; ++k) {
-    CaseRow r = run_case(sp, c, refs);
+    CaseRow r = run_case(sp, c, refs, atm);
     if (r.wall_s < best.wall_s) best = std::move(r);
   }
   return best;
@@ -101,9 +102,11 @@ SweepTotals run_local(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w)
     pool.emplace_back([&] {
+      AtmosphereCache atm;  // one a worker: Grid::at is not thread-safe
       for (long i; take(&i);) {
         const Case c = case_at(sp, i);
-        rows.put(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, opt.timing_repeats) : run_case(sp, c, &refs));
+        rows.put(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, &atm, opt.timing_repeats)
+                                        : run_case(sp, c, &refs, &atm));
       }
     });
   Progress progress(end, first, opt.progress);

@@ -65,7 +65,7 @@ extern std::atomic<bool> g_stop_requested;
 SweepTotals run_local(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt);
 
 // The best (least wall_s) of `repeats` runs of a case: --timing serial.
-CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, int repeats);
+CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm, int repeats);
 
 std::string csv_header(const SweepSpec& sp);
 

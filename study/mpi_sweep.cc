@@ -60,6 +60,7 @@ void coordinate(const mpi::communicator& world, const SweepSpec& sp, CsvFile& ou
 
 void work(const mpi::communicator& world, const SweepSpec& sp, const SweepOptions& opt) {
   ReferenceCache refs;
+  AtmosphereCache atm;
   std::string msg;  // empty: the first request
   for (;;) {
     world.send(0, kResult, msg);
@@ -67,7 +68,8 @@ void work(const mpi::communicator& world, const SweepSpec& sp, const SweepOption
     world.recv(0, kAssign, i);
     if (i < 0) return;
     const Case c = case_at(sp, i);
-    msg = encode(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, opt.timing_repeats) : run_case(sp, c, &refs));
+    msg = encode(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, &atm, opt.timing_repeats)
+                                        : run_case(sp, c, &refs, &atm));
   }
 }
 

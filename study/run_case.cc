@@ -68,7 +68,7 @@ double target_km(const SweepSpec& sp, const FlightSetup& s) {
 // under the wall-clock limit. burn.eps_deg is set in the prepared flight;
 // any other key re-reads the scenario with the key set.
 SolveResult solve_case(const SweepSpec& sp, const std::vector<std::string>& sets, const FlightSetup& base,
-                       WallLimit* limit) {
+                       WallLimit* limit, AtmosphereCache* atm) {
   const double km = target_km(sp, base);
   auto apo = [&](const RunResult& r) { return apoapsis_km(base, r); };
   if (sp.solve_key == "burn.eps_deg") {
@@ -90,7 +90,7 @@ SolveResult solve_case(const SweepSpec& sp, const std::vector<std::string>& sets
   auto fly = [&](double x) {
     auto s2 = sets;
     s2.push_back(sp.solve_key + "=" + g17(x));
-    return guidance::fly_scenario(prepare_flight(load_scenario(sp.scenario_path, s2)), 0.0, limit->get());
+    return guidance::fly_scenario(prepare_flight(load_scenario(sp.scenario_path, s2), atm), 0.0, limit->get());
   };
   // The first step of guidance::solve_key_for_apoapsis.
   return solve_for_apoapsis(fly, apo, x0, std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, km);
@@ -138,7 +138,7 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs) {
+CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm) {
   const auto start = Clock::now();
   WallLimit limit(start, sp.case_wall_limit_s);
   const std::vector<std::string> sets = case_sets(sp, c);
@@ -150,10 +150,10 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs) {
   int simulations = 0;
   std::string message;
   try {
-    setup = prepare_flight(load_scenario(sp.scenario_path, sets));
+    setup = prepare_flight(load_scenario(sp.scenario_path, sets), atm);
     if (sp.mode == SweepMode::kSolve) {
       try {
-        SolveResult sol = solve_case(sp, sets, *setup, &limit);
+        SolveResult sol = solve_case(sp, sets, *setup, &limit, atm);
         solved = sol.value;
         simulations = sol.simulations;
         run = std::move(sol.run);
@@ -163,7 +163,7 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs) {
         } else {
           auto s2 = sets;
           s2.push_back(sp.solve_key + "=" + g17(solved));
-          setup = prepare_flight(load_scenario(sp.scenario_path, s2));
+          setup = prepare_flight(load_scenario(sp.scenario_path, s2), atm);
         }
         row.ended_by = derive_ended_by(*setup, *run);
       } catch (const WallLimitExceeded&) {

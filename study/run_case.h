@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/flight/atmosphere_cache.h"
 #include "sim/model/flight_model.h"
 #include "study/cases.h"
 
@@ -47,7 +48,9 @@ class ReferenceCache {
   std::map<std::string, std::shared_future<End>> ends_;
 };
 
-CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs);
+// atm: the worker's atmosphere cache (sim/flight/atmosphere_cache.h; one a
+// thread), or null to fit each case's atmosphere afresh.
+CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm = nullptr);
 
 // CSV field quoting (RFC 4180): quoted when it holds a comma, quote or newline.
 std::string csv_field(const std::string& s);

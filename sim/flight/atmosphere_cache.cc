@@ -1,0 +1,48 @@
+#include "sim/flight/atmosphere_cache.h"
+
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace marsim {
+
+std::string AtmosphereCache::key_of(const Scenario& sc) {
+  const AtmosphereSpec& a = sc.atmosphere;
+  std::ostringstream k;
+  k << std::hexfloat << a.model << '\n'
+    << a.stride << '\n'
+    << a.temperature_tol_K << '\n'
+    << a.density_tol << '\n'
+    << a.density_dispersion << '\n'
+    << a.density_correlation_km << '\n'
+    << a.density_seed << '\n'
+    << sc.planet.mu_m3_s2 << '\n'
+    << sc.planet.radius_m << '\n'
+    << a.table << '\n';
+  for (const std::string& path : a.tables) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "";
+    k << path << '\n' << in.rdbuf() << '\0';
+    if (!k || in.bad()) return "";  // an empty or unreadable table: not cached
+  }
+  return k.str();
+}
+
+const FlightAtmosphere* AtmosphereCache::find(const std::string& key) {
+  if (key.empty()) return nullptr;
+  auto it = entries_.find(key);
+  if (it == entries_.end()) {
+    ++misses_;
+    return nullptr;
+  }
+  ++hits_;
+  return &it->second;
+}
+
+void AtmosphereCache::put(const std::string& key, FlightAtmosphere a) {
+  if (key.empty()) return;
+  if (static_cast<int>(entries_.size()) >= kMaxEntries) entries_.clear();
+  entries_[key] = std::move(a);
+}
+
+}  // namespace marsim

@@ -1,0 +1,43 @@
+// Fitted atmospheres kept across flights. A sweep's cases differ mostly in
+// launch, vehicle and integrator, not in the atmosphere; reading the table
+// and fitting its sections (a least-squares QR per section and candidate
+// degree) costs several milliseconds a case, about ten times the flight.
+// The cache keeps the site-independent part (the fitted grid, or the
+// stand-in spline) under a key of everything prepare_atmosphere reads: the
+// tables' paths and bytes, the fit and dispersion settings, the planet's
+// mu and radius. A hit gives the very objects a fresh fit would equal, so
+// flights are the same to the bit.
+//
+// Not thread-safe (nor is Grid::at): one cache a thread.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "sim/flight/setup.h"
+
+namespace marsim {
+
+class AtmosphereCache {
+ public:
+  // At most this many atmospheres are kept; a new one beyond clears them
+  // (a Monte Carlo over density seeds never hits, and must not grow).
+  static constexpr int kMaxEntries = 4;
+
+  // The key of a scenario's atmosphere; empty when it cannot be made (an
+  // unreadable table: the uncached path then reports the error).
+  static std::string key_of(const Scenario& sc);
+
+  const FlightAtmosphere* find(const std::string& key);
+  void put(const std::string& key, FlightAtmosphere a);
+
+  long hits() const { return hits_; }
+  long misses() const { return misses_; }
+  size_t size() const { return entries_.size(); }
+
+ private:
+  std::map<std::string, FlightAtmosphere> entries_;
+  long hits_ = 0, misses_ = 0;
+};
+
+}  // namespace marsim

@@ -1,0 +1,129 @@
+// The atmosphere cache (sim/flight/atmosphere_cache.h): flights that share
+// an atmosphere fit it once and fly exactly as with a fresh fit; anything
+// the atmosphere depends on (its settings, the table's bytes, the planet)
+// makes a new fit.
+#include "sim/flight/atmosphere_cache.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/flight/run.h"
+
+namespace marsim {
+namespace {
+
+const std::string kScenarios = std::string(MARSIM_SOURCE_DIR) + "/scenarios/";
+const std::string kWoolley = kScenarios + "mars_woolley.ini";
+
+FlightSetup setup(const std::vector<std::string>& sets, AtmosphereCache* cache,
+                  const std::string& path = kWoolley) {
+  return prepare_flight(load_scenario(path, sets), cache);
+}
+
+void expect_same_flight(const FlightSetup& a, const FlightSetup& b) {
+  const RunResult ra = run_flight(a), rb = run_flight(b);
+  EXPECT_EQ(ra.flight.stats.steps, rb.flight.stats.steps);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(ra.flight.coast_end.x[i], rb.flight.coast_end.x[i]) << "component " << i;
+  EXPECT_EQ(ra.flight.coast_end.t, rb.flight.coast_end.t);
+}
+
+void expect_same_profile(const atmosphere::Profile& a, const atmosphere::Profile& b) {
+  ASSERT_EQ(a.sections.size(), b.sections.size());
+  for (size_t i = 0; i < a.sections.size(); ++i) {
+    const auto& sa = a.sections[i];
+    const auto& sb = b.sections[i];
+    EXPECT_EQ(sa.h_lo_m, sb.h_lo_m);
+    EXPECT_EQ(sa.h_hi_m, sb.h_hi_m);
+    EXPECT_EQ(sa.temperature_K.c, sb.temperature_K.c);
+    EXPECT_EQ(sa.ln_density.c, sb.ln_density.c);
+  }
+}
+
+// Cases of a sweep (other launch, vehicle, integrator) share the fit, and
+// each flies to the bit as it does with its own fresh fit.
+TEST(AtmosphereCache, CasesSharingTheAtmosphereFitOnceAndFlyToTheBit) {
+  AtmosphereCache cache;
+  const FlightSetup first = setup({"launch.flight_path_deg=88"}, &cache);
+  EXPECT_EQ(cache.misses(), 1);
+  EXPECT_EQ(cache.hits(), 0);
+  const std::vector<std::string> other{"launch.flight_path_deg=87", "vehicle.thrust_N=3600",
+                                       "integrator.tolerance=1e-10", "launch.longitude_deg=80"};
+  const FlightSetup cached = setup(other, &cache);
+  EXPECT_EQ(cache.hits(), 1);
+  EXPECT_EQ(cached.grid, first.grid);  // the same fitted object
+  const FlightSetup fresh = setup(other, nullptr);
+  EXPECT_NE(fresh.grid, first.grid);
+  expect_same_profile(*cached.atmosphere, *fresh.atmosphere);
+  expect_same_flight(cached, fresh);
+  expect_same_flight(first, setup({"launch.flight_path_deg=88"}, nullptr));
+}
+
+// Each setting the fit reads, and the planet's radius, make a new fit.
+TEST(AtmosphereCache, EverySettingTheFitReadsMakesANewFit) {
+  for (const std::string c : {"atmosphere.density_tol=0.03", "atmosphere.temperature_tol_K=2.5",
+                              "atmosphere.density_dispersion=1", "planet.radius_m=3397000"}) {
+    AtmosphereCache cache;
+    const FlightSetup base = setup({}, &cache);
+    const FlightSetup changed = setup({c}, &cache);
+    EXPECT_EQ(cache.misses(), 2) << c;
+    EXPECT_EQ(cache.hits(), 0) << c;
+    EXPECT_NE(changed.grid, base.grid) << c;
+  }
+  // Dispersed atmospheres differ by their seed.
+  AtmosphereCache seeds;
+  setup({"atmosphere.density_dispersion=1", "atmosphere.density_seed=1"}, &seeds);
+  setup({"atmosphere.density_dispersion=1", "atmosphere.density_seed=2"}, &seeds);
+  setup({"atmosphere.density_dispersion=1", "atmosphere.density_seed=1"}, &seeds);
+  EXPECT_EQ(seeds.misses(), 2);
+  EXPECT_EQ(seeds.hits(), 1);
+}
+
+// The key holds the table's bytes, not its name: a table changed on disk
+// between two flights is fitted again.
+TEST(AtmosphereCache, ATableChangedOnDiskIsFittedAgain) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("marsim_atm_cache_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path table = dir / "table.txt";
+  fs::copy_file(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt", table,
+                fs::copy_options::overwrite_existing);
+  const std::vector<std::string> sets{"atmosphere.table=" + table.string()};
+  AtmosphereCache cache;
+  const FlightSetup before = setup(sets, &cache);
+  // Other bytes (an empty line at the end), the same numbers.
+  std::stringstream text;
+  text << std::ifstream(table).rdbuf();
+  const std::string original = text.str();
+  std::ofstream(table, std::ios::app) << "\n";
+  const FlightSetup after = setup(sets, &cache);
+  EXPECT_EQ(cache.misses(), 2);
+  EXPECT_NE(after.grid, before.grid);
+  expect_same_profile(*after.atmosphere, *before.atmosphere);
+  std::ofstream(table, std::ios::trunc) << original;
+  const FlightSetup again = setup(sets, &cache);
+  EXPECT_EQ(cache.hits(), 1);
+  EXPECT_EQ(again.grid, before.grid);
+  fs::remove_all(dir);
+}
+
+// An unreadable table is not cached: the error is the uncached one.
+TEST(AtmosphereCache, AnUnreadableTableGivesTheUsualError) {
+  AtmosphereCache cache;
+  EXPECT_THROW(setup({"atmosphere.table=/nonexistent/table.txt"}, &cache), std::exception);
+  EXPECT_EQ(cache.hits(), 0);
+}
+
+// Bounded: a Monte Carlo over density seeds never hits and must not grow.
+TEST(AtmosphereCache, KeepsAtMostItsBound) {
+  AtmosphereCache cache;
+  for (int seed = 1; seed <= AtmosphereCache::kMaxEntries + 2; ++seed)
+    setup({"atmosphere.density_dispersion=1", "atmosphere.density_seed=" + std::to_string(seed)}, &cache);
+  EXPECT_EQ(cache.misses(), AtmosphereCache::kMaxEntries + 2);
+  EXPECT_LE(cache.size(), static_cast<size_t>(AtmosphereCache::kMaxEntries));
+}
+
+}  // namespace
+}  // namespace marsim
