@@ -38,15 +38,15 @@ SweepSpec woolley_sweep() {
                             "bench.sweep");
 }
 
-// Arg 1: with an atmosphere cache, as the engine's workers run (the table
-// fitted once); 0: every case fits its own.
+// Arg 1: with an atmosphere cache, as each of the engine's workers runs a
+// sweep (the table fitted once a sweep); 0: every case fits its own.
 void BM_PlainLoop(benchmark::State& state) {
   const SweepSpec sp = woolley_sweep();
   const long n = num_cases(sp);
   const double cpu0 = process_cpu_s();
-  AtmosphereCache atm;
-  AtmosphereCache* cache = state.range(0) ? &atm : nullptr;
   for (auto _ : state) {
+    AtmosphereCache atm;
+    AtmosphereCache* cache = state.range(0) ? &atm : nullptr;
     for (long i = 0; i < n; ++i) {
       const FlightSetup s = prepare_flight(load_scenario(sp.scenario_path, case_sets(sp, case_at(sp, i))), cache);
       benchmark::DoNotOptimize(guidance::fly_scenario(s));
