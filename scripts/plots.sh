@@ -41,7 +41,8 @@ say "lunar ascent, Woolley, staging (marsim-solo)"
 "$solo" "$sc/staging_one.ini" --trajectory-csv "$d/staging_one.csv" > /dev/null
 "$solo" "$sc/staging_two.ini" --trajectory-csv "$d/staging_two.csv" > /dev/null
 say "Woolley through all processes, for its Taylor steps (scripts/run.sh)"
-"$here/scripts/run.sh" "$sc/mars_woolley.ini" --out "$d/woolley_run" > /dev/null 2>&1
+"$here/scripts/run.sh" "$sc/mars_woolley.ini" --out "$d/woolley_run" > "$d/woolley_run.log" 2>&1 ||
+  { cat "$d/woolley_run.log" >&2; exit 1; }
 "$build/bin/marsim-log" taylor "$d/woolley_run/run.lcmlog" > "$d/taylor.csv"
 # Four Taylor steps of that run, one gnuplot block each: the first step
 # after launch, mid-burn, just before burn-out (142.5 s) and mid-coast.
@@ -60,6 +61,10 @@ awk -F, -v picks="0 70 140 900" '
   }' "$d/taylor.csv" > "$d/taylor_steps.csv"
 { echo "array T[4]"; grep '^#' "$d/taylor_steps.csv" | sed 's/^# //' | awk '{ printf "T[%d] = \"%s\"\n", NR, $0 }'; } > "$d/taylor_steps.gp"
 
+if [ "$bench" = 1 ] && [ ! -x "$build/bin/tsi_vs_rkf78" ]; then
+  say "no work-precision figure: $build/bin/tsi_vs_rkf78 is not built (-DMARSIM_BUILD_BENCHMARKS=ON builds it)"
+  bench=0
+fi
 if [ "$bench" = 1 ]; then
   say "work-precision: bench/tsi_vs_rkf78 --quick (about 30 s)"
   "$build/bin/tsi_vs_rkf78" --quick > "$d/tsi_vs_rkf78.txt"

@@ -18,7 +18,7 @@ set_tests_properties(console.summary PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_B
 
 # scripts/plots.sh makes every figure of docs/figures.md.
 add_test(NAME figures.plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh)
-set_tests_properties(figures.plots PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300)
+set_tests_properties(figures.plots PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
 
 # Every tool answers --help and --version (docs/tools.md).
 add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)

@@ -5,8 +5,11 @@ source "$(dirname "$0")/lib.sh"
 command -v gnuplot > /dev/null || fail "gnuplot is missing (scripts/setup.sh installs gnuplot-nox)"
 # Under the sanitizers the benchmark's float128 references take minutes:
 # the work-precision figure is made in the normal build only.
+# Without the benchmarks built (-DMARSIM_BUILD_BENCHMARKS=OFF) plots.sh
+# leaves it out by itself.
 opts=(); figures=(work_precision)
 if grep -q '^MARSIM_SANITIZE:BOOL=ON' "$build/CMakeCache.txt"; then opts=(--no-bench); figures=(); fi
+[ -x "$build/bin/tsi_vs_rkf78" ] || figures=()
 "$here/scripts/plots.sh" "${opts[@]}" "$tmp/figs" > "$tmp/plots.out" 2>&1 || { cat "$tmp/plots.out"; fail "plots.sh"; }
 for f in "${figures[@]}"; do
   size="$(python3 -c 'import struct,sys; b=open(sys.argv[1],"rb").read(24); print(*struct.unpack(">II", b[16:24]))' "$tmp/figs/$f.png")"

@@ -19,8 +19,8 @@ mpi=(mpirun --allow-run-as-root --oversubscribe)
 # Its libraries have no frame pointers, so the fast unwinder stops one frame
 # above malloc, in a plugin already unloaded, and no name matches; the slow
 # unwinder reaches libopen-rte and the others.
-if [ -n "${ASAN_OPTIONS:-}" ]; then
-  mpi=(env "ASAN_OPTIONS=$ASAN_OPTIONS:fast_unwind_on_malloc=0" "${mpi[@]}")
+if grep -q '^MARSIM_SANITIZE:BOOL=ON' "$build/CMakeCache.txt"; then
+  mpi=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0" "${mpi[@]}")
 fi
 for np in 2 3; do
   "${mpi[@]}" -np $np "$sweep" "$tmp/small.sweep" -o "$tmp/mpi$np.csv" --no-progress > "$tmp/mpi$np.out" 2>&1 ||

@@ -6,7 +6,11 @@
 // stand-in spline) under a key of everything prepare_atmosphere reads: the
 // tables' paths and bytes, the fit and dispersion settings, the planet's
 // mu and radius. A hit gives the very objects a fresh fit would equal, so
-// flights are the same to the bit.
+// flights are the same to the bit. Not in the key: the Mars-GRAM namelist
+// beside a table, which read_table reads to check the table is whole (the
+// check runs at the first fit); and a table rewritten while the process
+// runs, between the key's read and the fit's, is kept under the bytes
+// the key read.
 //
 // Not thread-safe (nor is Grid::at): one cache a thread.
 #pragma once

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "sim/flight/run.h"
 
 namespace marsim {
@@ -109,11 +111,29 @@ TEST(AtmosphereCache, ATableChangedOnDiskIsFittedAgain) {
   fs::remove_all(dir);
 }
 
-// An unreadable table is not cached: the error is the uncached one.
-TEST(AtmosphereCache, AnUnreadableTableGivesTheUsualError) {
+// A table the key cannot hold (an empty file) is not cached: the flight
+// gets the error a fresh fit gives, every time.
+TEST(AtmosphereCache, AnEmptyTableIsNotCachedAndGivesTheUncachedError) {
+  namespace fs = std::filesystem;
+  const fs::path table = fs::temp_directory_path() / ("marsim_empty_table_" + std::to_string(::getpid()) + ".txt");
+  std::ofstream(table, std::ios::trunc).close();
+  const std::vector<std::string> sets{"atmosphere.table=" + table.string()};
+  EXPECT_EQ(AtmosphereCache::key_of(load_scenario(kWoolley, sets)), "");
+  auto error_of = [&](AtmosphereCache* cache) {
+    try {
+      setup(sets, cache);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string fresh = error_of(nullptr);
+  EXPECT_NE(fresh, "no error");
   AtmosphereCache cache;
-  EXPECT_THROW(setup({"atmosphere.table=/nonexistent/table.txt"}, &cache), std::exception);
-  EXPECT_EQ(cache.hits(), 0);
+  EXPECT_EQ(error_of(&cache), fresh);
+  EXPECT_EQ(error_of(&cache), fresh);
+  EXPECT_EQ(cache.size(), 0u);
+  fs::remove(table);
 }
 
 // Bounded: a Monte Carlo over density seeds never hits and must not grow.
