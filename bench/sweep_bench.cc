@@ -1,5 +1,5 @@
 // marsim-sweep's throughput: the Woolley fixed-angle ascent (TSI 1e-12) at
-// 16 launch flight-path angles, through the sweep engine at 1 and 2
+// 61 launch headings (82 to 97 deg), through the sweep engine at 1 and 2
 // workers, against the same cases back to back in a plain loop (read the
 // scenario, prepare, fly), with and without the atmosphere cache. cases_per_s_per_core of the engine at 1 worker
 // over the loop's is the engine's cost; at 2 workers, over twice the
@@ -34,7 +34,7 @@ const std::string kWoolley = std::string(MARSIM_SOURCE_DIR) + "/scenarios/mars_w
 
 SweepSpec woolley_sweep() {
   return parse_sweep_string("[sweep]\nscenario = " + kWoolley +
-                                "\nmethods = tsi\ntolerances = 1e-12\n[axes]\nlaunch.heading_deg = 82:97:1\n",
+                                "\nmethods = tsi\ntolerances = 1e-12\n[axes]\nlaunch.heading_deg = 82:97:0.25\n",
                             "bench.sweep");
 }
 
