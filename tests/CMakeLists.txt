@@ -16,6 +16,10 @@ set_tests_properties(scenarios.template PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAK
 add_test(NAME console.summary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/console_summary.sh)
 set_tests_properties(console.summary PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 120)
 
+# -DMARSIM_BUILD_TESTS=OFF and -DMARSIM_BUILD_BENCHMARKS=OFF configure (docs/install.md).
+add_test(NAME build.options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_options.sh)
+set_tests_properties(build.options PROPERTIES TIMEOUT 300)
+
 # scripts/plots.sh makes every figure of docs/figures.md.
 add_test(NAME figures.plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh)
 set_tests_properties(figures.plots PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)

@@ -9,12 +9,14 @@ marsim_gtest(scenario_test test/scenario_test.cc DEPENDS marsim_scenario
 marsim_gtest(scenario_hardening_test test/hardening_test.cc DEPENDS marsim_scenario
              DEFINES MARSIM_SOLO="$<TARGET_FILE:marsim-solo>")
 
-# The scenario fuzz corpus, run through marsim-solo as a process (bounded:
-# a few seconds a scenario; timeout(1) catches a hang).
-add_executable(scenario_fuzz_test test/scenario_fuzz_test.cc)
-target_link_libraries(scenario_fuzz_test PRIVATE GTest::gtest_main)
-target_compile_definitions(scenario_fuzz_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
-                           MARSIM_SOLO="$<TARGET_FILE:marsim-solo>")
-add_dependencies(scenario_fuzz_test marsim-solo)
-# Under the sanitizers a scenario's 110 cases take about 95 s (2 s without): room for a slower machine.
-gtest_discover_tests(scenario_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+if(MARSIM_BUILD_TESTS)
+  # The scenario fuzz corpus, run through marsim-solo as a process (bounded:
+  # a few seconds a scenario; timeout(1) catches a hang).
+  add_executable(scenario_fuzz_test test/scenario_fuzz_test.cc)
+  target_link_libraries(scenario_fuzz_test PRIVATE GTest::gtest_main)
+  target_compile_definitions(scenario_fuzz_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
+                             MARSIM_SOLO="$<TARGET_FILE:marsim-solo>")
+  add_dependencies(scenario_fuzz_test marsim-solo)
+  # Under the sanitizers a scenario's 110 cases take about 95 s (2 s without): room for a slower machine.
+  gtest_discover_tests(scenario_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
