@@ -2,7 +2,6 @@
 
 namespace marsim::study {
 
-std::string derive_ended_by(const FlightSetup&, const RunResult& run) { return to_string(run.flight.ended_by); }
 
 bool planned(const FlightSetup& setup, const std::string& ended_by) {
   for (EndedBy e : {EndedBy::kApoapsis, EndedBy::kAltitude, EndedBy::kTime, EndedBy::kImpact})

@@ -11,8 +11,6 @@
 
 namespace marsim::study {
 
-std::string derive_ended_by(const FlightSetup& setup, const RunResult& run);
-
 // Whether ended_by is the end the scenario planned ([coast] until).
 bool planned(const FlightSetup& setup, const std::string& ended_by);
 

@@ -165,7 +165,7 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, Atmos
           s2.push_back(sp.solve_key + "=" + g17(solved));
           setup = prepare_flight(load_scenario(sp.scenario_path, s2), atm);
         }
-        row.ended_by = derive_ended_by(*setup, *run);
+        row.ended_by = to_string(run->flight.ended_by);
       } catch (const WallLimitExceeded&) {
         throw;
       } catch (const ConfigError&) {
@@ -176,7 +176,7 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, Atmos
       }
     } else {
       run = guidance::fly_scenario(*setup, 0.0, limit.get());
-      row.ended_by = derive_ended_by(*setup, *run);
+      row.ended_by = to_string(run->flight.ended_by);
     }
   } catch (const WallLimitExceeded& e) {
     row.ended_by = "wall_limit";

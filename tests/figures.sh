@@ -8,7 +8,7 @@ command -v gnuplot > /dev/null || fail "gnuplot is missing (scripts/setup.sh ins
 # Without the benchmarks built (-DMARSIM_BUILD_BENCHMARKS=OFF) plots.sh
 # leaves it out by itself.
 opts=(); figures=(work_precision)
-if grep -q '^MARSIM_SANITIZE:BOOL=ON' "$build/CMakeCache.txt"; then opts=(--no-bench); figures=(); fi
+if sanitized_build; then opts=(--no-bench); figures=(); fi
 [ -x "$build/bin/tsi_vs_rkf78" ] || figures=()
 "$here/scripts/plots.sh" "${opts[@]}" "$tmp/figs" > "$tmp/plots.out" 2>&1 || { cat "$tmp/plots.out"; fail "plots.sh"; }
 for f in "${figures[@]}"; do

@@ -25,4 +25,6 @@ solo="$build/bin/marsim-solo"
 runsh="$here/scripts/run.sh"
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# The build under test was made with -DMARSIM_SANITIZE=ON.
+sanitized_build() { grep -q '^MARSIM_SANITIZE:BOOL=ON' "$build/CMakeCache.txt"; }
 pass() { echo "1 passed, 0 failed"; }

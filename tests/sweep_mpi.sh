@@ -19,7 +19,7 @@ mpi=(mpirun --allow-run-as-root --oversubscribe)
 # Its libraries have no frame pointers, so the fast unwinder stops one frame
 # above malloc, in a plugin already unloaded, and no name matches; the slow
 # unwinder reaches libopen-rte and the others.
-if grep -q '^MARSIM_SANITIZE:BOOL=ON' "$build/CMakeCache.txt"; then
+if sanitized_build; then
   mpi=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0" "${mpi[@]}")
 fi
 for np in 2 3; do

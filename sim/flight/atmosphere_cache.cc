@@ -1,7 +1,6 @@
 #include "sim/flight/atmosphere_cache.h"
 
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 namespace marsim {
@@ -19,13 +18,22 @@ std::string AtmosphereCache::key_of(const Scenario& sc) {
     << sc.planet.mu_m3_s2 << '\n'
     << sc.planet.radius_m << '\n'
     << a.table << '\n';
+  std::string key = k.str();
+  // The tables' bytes, read whole (one read a table: the key is made for
+  // every case of a sweep).
   for (const std::string& path : a.tables) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return "";
-    k << path << '\n' << in.rdbuf() << '\0';
-    if (!k || in.bad()) return "";  // an empty or unreadable table: not cached
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : -1;
+    if (size <= 0) return "";  // an empty or unreadable table: not cached
+    key += path;
+    key += '\n';
+    const size_t at = key.size();
+    key.resize(at + static_cast<size_t>(size));
+    in.seekg(0);
+    if (!in.read(&key[at], size)) return "";
+    key += '\0';
   }
-  return k.str();
+  return key;
 }
 
 const FlightAtmosphere* AtmosphereCache::find(const std::string& key) {
