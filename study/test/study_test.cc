@@ -186,10 +186,10 @@ TEST(EndedBy, TheFlightsOwnEndAndWhetherItWasThePlan) {
   s.scenario.coast.until = CoastUntil::kApoapsis;
   RunResult r;
   r.flight.ended_by = EndedBy::kApoapsis;
-  EXPECT_EQ(to_string(r.flight.ended_by), "apoapsis");
+  EXPECT_EQ(std::string(to_string(r.flight.ended_by)), "apoapsis");
   EXPECT_TRUE(planned(s, "apoapsis"));
   r.flight.ended_by = EndedBy::kMaxTime;
-  EXPECT_EQ(to_string(r.flight.ended_by), "max_time");
+  EXPECT_EQ(std::string(to_string(r.flight.ended_by)), "max_time");
   EXPECT_FALSE(planned(s, "max_time"));
   EXPECT_FALSE(planned(s, "impact"));
   EXPECT_FALSE(planned(s, "wall_limit"));
