@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
         return kExitConfig;
       }
       const double km = std::stod(target.substr(target.find('=') + 1));
-      const SolveResult sol = guidance::solve_key_for_apoapsis(scenario_path, sets, solve, km, trace);
+      const SolveResult sol = guidance::solve_key_for_apoapsis(scenario_path, sets, solve, km, guidance::SolveOptions{trace});
       std::printf("solved: %s = %.12g reaches apoapsis %.6f km MOLA (target %g km) with %d simulations\n",
                   solve.c_str(), sol.value, sol.apoapsis_km, km, sol.simulations);
       char buf[48];

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/flight/atmosphere_cache.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
 
@@ -18,12 +19,20 @@ namespace marsim::guidance {
 RunResult fly_scenario(const FlightSetup& setup, double frames_s = 0.0,
                        StepObserver<double>* observer = nullptr, const FrameSink* sink = nullptr);
 
+// How a solve flies its trials.
+struct SolveOptions {
+  SolveTrace trace;                          // told of each trial as it ends
+  StepObserver<double>* observer = nullptr;  // sees every trial's steps (a wall-clock limit, say)
+  AtmosphereCache* atmosphere = nullptr;     // shared with the caller; the solve's own when null
+  std::string asked_by = "--solve";          // who asked, for the error of a missing key
+};
+
 // Solves for any number of a scenario ("section.key", e.g. a guidance
 // target) that makes the flight reach an apoapsis of target_km: each trial
-// flies the scenario file with `sets` and the key set. Throws ConfigError
-// when the scenario has no such key.
+// flies the scenario file with `sets` and the key set, as fly_scenario
+// does. Throws ConfigError when the scenario has no such key.
 SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,
                                    const std::string& section_key, double target_km,
-                                   const SolveTrace& trace = {});
+                                   const SolveOptions& options = {});
 
 }  // namespace marsim::guidance

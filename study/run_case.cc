@@ -70,30 +70,15 @@ double target_km(const SweepSpec& sp, const FlightSetup& s) {
 SolveResult solve_case(const SweepSpec& sp, const std::vector<std::string>& sets, const FlightSetup& base,
                        WallLimit* limit, AtmosphereCache* atm) {
   const double km = target_km(sp, base);
-  auto apo = [&](const RunResult& r) { return apoapsis_km(base, r); };
-  if (sp.solve_key == "burn.eps_deg") {
-    auto fly = [&](double eps) {
-      FlightSetup s = base;
-      s.scenario.burn.eps_deg = eps;
-      s.burn_command.eps_rad = eps * kDegToRad;
+  if (sp.solve_key == "burn.eps_deg")
+    return solve_eps_for_apoapsis(base, km, {}, [&](const FlightSetup& s) {
       return guidance::fly_scenario(s, 0.0, limit->get());
-    };
-    // The bracket of solve_eps_for_apoapsis (sim/flight/solve.cc).
-    return solve_for_apoapsis(fly, apo, base.scenario.burn.eps_deg, 0.01, -10.0, 10.0, km);
-  }
-  const std::string section = sp.solve_key.substr(0, sp.solve_key.find('.'));
-  Ini ini = Ini::parse_file(sp.scenario_path);
-  for (const auto& o : sets) ini.set(o);
-  const IniValue* v = ini.find(section, sp.solve_key.substr(sp.solve_key.find('.') + 1));
-  if (!v) throw ConfigError(sp.path + ": [sweep] solve_key " + sp.solve_key + ": the scenario has no such key");
-  const double x0 = std::stod(v->text);
-  auto fly = [&](double x) {
-    auto s2 = sets;
-    s2.push_back(sp.solve_key + "=" + g17(x));
-    return guidance::fly_scenario(prepare_flight(load_scenario(sp.scenario_path, s2), atm), 0.0, limit->get());
-  };
-  // The first step of guidance::solve_key_for_apoapsis.
-  return solve_for_apoapsis(fly, apo, x0, std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, km);
+    });
+  guidance::SolveOptions o;
+  o.observer = limit->get();
+  o.atmosphere = atm;
+  o.asked_by = sp.path + ": [sweep] solve_key";
+  return guidance::solve_key_for_apoapsis(sp.scenario_path, sets, sp.solve_key, km, o);
 }
 
 ReferenceCache::End reference_end(const FlightSetup& s, double tol) {

@@ -131,8 +131,9 @@ SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
   return out;
 }
 
-SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km, const SolveTrace& trace) {
-  return solve_for_apoapsis([&](double eps) { return run_flight(with_eps(base, eps)); },
+SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km, const SolveTrace& trace,
+                                   const FlySetup& fly) {
+  return solve_for_apoapsis([&](double eps) { return fly ? fly(with_eps(base, eps)) : run_flight(with_eps(base, eps)); },
                             [&](const RunResult& r) { return apoapsis_km(base, r); },
                             base.scenario.burn.eps_deg, 0.01, -10.0, 10.0, target_km, trace);
 }

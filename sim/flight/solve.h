@@ -44,6 +44,10 @@ SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
 
 // The thrust elevation (fixed-angle flights).
 double apoapsis_for_eps(const FlightSetup& base, double eps_deg, RunResult* run = nullptr);
-SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km, const SolveTrace& trace = {});
+// Each trial is flown by `fly` (run_flight when empty), e.g. with the
+// guidance computer in the loop or under a wall-clock limit.
+using FlySetup = std::function<RunResult(const FlightSetup&)>;
+SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km, const SolveTrace& trace = {},
+                                   const FlySetup& fly = {});
 
 }  // namespace marsim

@@ -73,7 +73,9 @@ TEST(Ending, VerticalVelocityUnderGimbalThrustStallsAndSaysWhy) {
     EXPECT_FALSE(planned(s.scenario.coast, r.flight.ended_by));
     EXPECT_TRUE(r.flight.ended_in_burn);
     EXPECT_TRUE(finite(r.flight.coast_end.x));
-    if (r.flight.ended_by == EndedBy::kStalled) EXPECT_NE(r.flight.end_detail.find("vertical"), std::string::npos);
+    if (r.flight.ended_by == EndedBy::kStalled) {
+      EXPECT_NE(r.flight.end_detail.find("vertical"), std::string::npos);
+    }
   }
 }
 
