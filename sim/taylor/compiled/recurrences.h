@@ -1,8 +1,10 @@
 // The recurrences generated kernels call, with the order K a template
 // argument. Exact forms are series.h's own (detail::), bit for bit; the fast
 // forms differ only in rounding: a quotient's divisor is inverted once per
-// step (order 0) instead of divided by at every order, and 1/K is a
-// constant. Both are the same formulas, thesis eqs. 5.88-5.94.
+// step (order 0) instead of divided by at every order, 1/K is a constant,
+// and the sums of products run a vector register's width of terms at a
+// time (GCC vector extensions: four with x86-64-v3's AVX2, two with the
+// baseline's SSE2). Both are the same formulas, thesis eqs. 5.88-5.94.
 #pragma once
 
 #include <cmath>
@@ -12,54 +14,121 @@
 
 namespace marsim::taylor::compiled::rec {
 
-using taylor::detail::dot;
-using taylor::detail::wdot;
+namespace vec {
+
+// A vector register of doubles, loaded from any address a double may
+// have: four with AVX (x86-64-v3), else two (SSE2, the x86-64 baseline).
+// GCC's vector extensions (any target: without SSE2 GCC splits them).
+#ifdef __AVX__
+inline constexpr int kWidth = 4;
+typedef double V __attribute__((vector_size(32), aligned(8), may_alias));
+typedef long long I __attribute__((vector_size(32)));
+[[gnu::always_inline]] inline V reversed(V a) { return __builtin_shuffle(a, I{3, 2, 1, 0}); }
+[[gnu::always_inline]] inline double sum(V a) { return (a[0] + a[1]) + (a[2] + a[3]); }
+template <int J>
+[[gnu::always_inline]] inline V weights() { return V{double(J), double(J + 1), double(J + 2), double(J + 3)}; }
+#else
+inline constexpr int kWidth = 2;
+typedef double V __attribute__((vector_size(16), aligned(8), may_alias));
+typedef long long I __attribute__((vector_size(16)));
+[[gnu::always_inline]] inline V reversed(V a) { return __builtin_shuffle(a, I{1, 0}); }
+[[gnu::always_inline]] inline double sum(V a) { return a[0] + a[1]; }
+template <int J>
+[[gnu::always_inline]] inline V weights() { return V{double(J), double(J + 1)}; }
+#endif
+// Sums of fewer blocks than this run as series.h's scalar sums (four
+// accumulators): by tsi_vs_rkf78's per-sweep figures, vectors from 2 blocks
+// on were slower at orders 10-12, and from 3 blocks on the fastest of 2-4.
+inline constexpr int kMinBlocks = 3;
+[[gnu::always_inline]] inline V load(const double* p) { return *reinterpret_cast<const V*>(p); }
+
+// sum_{j=Lo}^{Hi} w_j f[j] g[K-j] (zero when Hi < Lo), w_j = j when
+// Weighted, else 1: blocks of kWidth terms in two vector accumulators
+// (alternating, so consecutive blocks do not wait on each other), then the
+// rest one by one.
+template <int Lo, int Hi, int K, bool Weighted, int B = 0>
+[[gnu::always_inline]] inline void blocks(const double* f, const double* g, V& a0, V& a1) {
+  constexpr int j = Lo + kWidth * B;
+  if constexpr (j + kWidth - 1 <= Hi) {
+    V t = load(f + j) * reversed(load(g + K - j - (kWidth - 1)));
+    if constexpr (Weighted) t *= weights<j>();
+    if constexpr (B % 2 == 0) a0 += t; else a1 += t;
+    blocks<Lo, Hi, K, Weighted, B + 1>(f, g, a0, a1);
+  }
+}
+template <int Lo, int Hi, int K, bool Weighted>
+[[gnu::always_inline]] inline double sum_of_products(const double* f, const double* g) {
+  constexpr int n = Hi >= Lo ? (Hi - Lo + 1) / kWidth : 0, tail = Lo + kWidth * n;
+  if constexpr (n < kMinBlocks)
+    return Weighted ? taylor::detail::wdot(f, g, Lo, Hi, K) : taylor::detail::dot(f, g, Lo, Hi, K);
+  double s = 0.0;
+  if constexpr (n > 0) {
+    V a0 = {}, a1 = {};
+    blocks<Lo, Hi, K, Weighted>(f, g, a0, a1);
+    s = sum(a0 + a1);
+  }
+#pragma GCC unroll 4
+  for (int j = tail; j <= Hi; ++j) s += (Weighted ? double(j) : 1.0) * f[j] * g[K - j];
+  return s;
+}
+
+}  // namespace vec
+
+// sum_{j=Lo}^{Hi} f[j] g[K-j], and the same weighted by j.
+template <int Lo, int Hi, int K>
+[[gnu::always_inline]] inline double dot(const double* f, const double* g) {
+  return vec::sum_of_products<Lo, Hi, K, false>(f, g);
+}
+template <int Lo, int Hi, int K>
+[[gnu::always_inline]] inline double wdot(const double* f, const double* g) {
+  return vec::sum_of_products<Lo, Hi, K, true>(f, g);
+}
 
 template <int K>
 [[gnu::always_inline]] inline double mul(const double* f, const double* g) {
-  return dot(f, g, 0, K, K);
+  return dot<0, K, K>(f, g);
 }
 template <int K>
 [[gnu::always_inline]] inline double sqr(const double* f) {
-  double s = 2.0 * dot(f, f, 0, (K + 1) / 2 - 1, K);
+  double s = 2.0 * dot<0, (K + 1) / 2 - 1, K>(f, f);
   if constexpr (K % 2 == 0) s += f[K / 2] * f[K / 2];
   return s;
 }
 // w = f / g, r = 1 / g[0].
 template <int K>
 [[gnu::always_inline]] inline double div(const double* f, const double* g, const double* w, double r) {
-  return (f[K] - dot(g, w, 1, K, K)) * r;
+  return (f[K] - dot<1, K, K>(g, w)) * r;
 }
 // w = c / g (K >= 1), r = 1 / g[0].
 template <int K>
 [[gnu::always_inline]] inline double cdiv(const double* g, const double* w, double r) {
-  return -dot(g, w, 1, K, K) * r;
+  return -dot<1, K, K>(g, w) * r;
 }
 // w = sqrt(f), r = 1 / (2 w[0]).
 template <int K>
 [[gnu::always_inline]] inline double sqrt(const double* f, const double* w, double r) {
-  double s = 2.0 * dot(w, w, 1, (K + 1) / 2 - 1, K);
+  double s = 2.0 * dot<1, (K + 1) / 2 - 1, K>(w, w);
   if constexpr (K % 2 == 0) s += w[K / 2] * w[K / 2];
   return (f[K] - s) * r;
 }
 // w = f^alpha, r = 1 / f[0].
 template <int K>
 [[gnu::always_inline]] inline double pow(const double* f, const double* w, double alpha, double r) {
-  const double plain = dot(w, f, 0, K - 1, K), weighted = wdot(w, f, 0, K - 1, K);
+  const double plain = dot<0, K - 1, K>(w, f), weighted = wdot<0, K - 1, K>(w, f);
   return (K * alpha * plain - (alpha + 1.0) * weighted) * (1.0 / K) * r;
 }
 template <int K>
 [[gnu::always_inline]] inline double exp(const double* f, const double* w) {
-  return wdot(f, w, 1, K, K) * (1.0 / K);
+  return wdot<1, K, K>(f, w) * (1.0 / K);
 }
 // w = log(f), r = 1 / f[0].
 template <int K>
 [[gnu::always_inline]] inline double log(const double* f, const double* w, double r) {
-  return (f[K] - wdot(w, f, 1, K - 1, K) * (1.0 / K)) * r;
+  return (f[K] - wdot<1, K - 1, K>(w, f) * (1.0 / K)) * r;
 }
 template <int K>
 [[gnu::always_inline]] inline double sin_from_cos(const double* f, const double* c) {
-  return wdot(f, c, 1, K, K) * (1.0 / K);
+  return wdot<1, K, K>(f, c) * (1.0 / K);
 }
 
 }  // namespace marsim::taylor::compiled::rec
