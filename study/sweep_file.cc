@@ -1,5 +1,6 @@
 #include "study/sweep_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -158,6 +159,7 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
   SweepSpec sp;
   sp.path = name;
   bool have_scenario = false;
+  std::string solve_key_where;
   for (const Line& l : sections["sweep"]) {
     const std::string ctx = l.where + ": [sweep] " + l.key;
     if (l.key == "scenario") {
@@ -173,6 +175,7 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
     } else if (l.key == "solve_key") {
       if (l.value.find('.') == std::string::npos) throw ConfigError(ctx + ": expected section.key");
       sp.solve_key = l.value;
+      solve_key_where = l.where;
     } else if (l.key == "target_apoapsis_km") {
       sp.target_apoapsis_km = number(l.value, l.where, "[sweep] target_apoapsis_km");
       if (!(sp.target_apoapsis_km > 0)) throw ConfigError(ctx + ": must be above the surface (> 0 km MOLA)");
@@ -222,6 +225,11 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
     sp.axes.push_back(a);
   }
   read_dispersions(sections["dispersions"], &sp);
+  // A solve starts from the scenario's value of its key (burn.eps_deg has
+  // a default); an axis may give it instead.
+  if (sp.mode == SweepMode::kSolve && sp.solve_key != "burn.eps_deg" &&
+      std::none_of(sp.axes.begin(), sp.axes.end(), [&](const Axis& a) { return a.key == sp.solve_key; }))
+    scenario_value(sp, sp.solve_key, solve_key_where, "[sweep] solve_key: a solve starts from its value and would");
   if (sp.hold_propellant) {
     const Scenario base = load_scenario(sp.scenario_path, sp.sets);
     sp.held_propellant_kg = base.burn.duration_s * base.vehicle.mass_flow_kg_s();

@@ -276,6 +276,24 @@ TEST(RunCase, SolveModeReachesTheTarget) {
   EXPECT_GT(std::stoi(rows[0].at("simulations")), 2);
 }
 
+TEST(SweepFile, ASolveKeyTheScenarioLacksNamesTheSweepFileLine) {
+  try {
+    parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\nmode = solve\n"
+                       "solve_key = launch.flight_path_dgr\ntarget_apoapsis_km = 300\n", "w.sweep");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("w.sweep:4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("launch.flight_path_dgr"), std::string::npos) << e.what();
+  }
+  // An axis may give the value the solve starts from (mars_woolley.ini has
+  // no [guidance] section).
+  EXPECT_NO_THROW(parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\nmode = solve\n"
+                                     "solve_key = guidance.period_s\n[axes]\nguidance.period_s = 1, 2\n", "w.sweep"));
+  EXPECT_THROW(parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\nmode = solve\n"
+                                  "solve_key = guidance.period_s\n", "w.sweep"),
+               ConfigError);
+}
+
 TEST(RunCase, ACaseOverItsWallLimitIsARowWithItsReason) {
   SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\n"
                                     "case_wall_limit_s = 1e-9\n", "w.sweep");
