@@ -133,7 +133,11 @@ SolveResult solve_for_apoapsis(const std::function<RunResult(double)>& fly,
 
 SolveResult solve_eps_for_apoapsis(const FlightSetup& base, double target_km, const SolveTrace& trace,
                                    const FlySetup& fly) {
-  return solve_for_apoapsis([&](double eps) { return fly ? fly(with_eps(base, eps)) : run_flight(with_eps(base, eps)); },
+  auto trial = [&](double eps) {
+    const FlightSetup s = with_eps(base, eps);
+    return fly ? fly(s) : run_flight(s);
+  };
+  return solve_for_apoapsis(trial,
                             [&](const RunResult& r) { return apoapsis_km(base, r); },
                             base.scenario.burn.eps_deg, 0.01, -10.0, 10.0, target_km, trace);
 }

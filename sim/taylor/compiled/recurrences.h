@@ -3,8 +3,8 @@
 // forms differ only in rounding: a quotient's divisor is inverted once per
 // step (order 0) instead of divided by at every order, 1/K is a constant,
 // and the sums of products run a vector register's width of terms at a
-// time (GCC vector extensions: four with x86-64-v3's AVX2, two with the
-// baseline's SSE2). Both are the same formulas, thesis eqs. 5.88-5.94.
+// time (GCC vector extensions: four with AVX, which x86-64-v3 has, two
+// with the baseline's SSE2). Both are the same formulas, thesis eqs. 5.88-5.94.
 #pragma once
 
 #include <cmath>
@@ -59,17 +59,16 @@ template <int Lo, int Hi, int K, bool Weighted, int B = 0>
 template <int Lo, int Hi, int K, bool Weighted>
 [[gnu::always_inline]] inline double sum_of_products(const double* f, const double* g) {
   constexpr int n = Hi >= Lo ? (Hi - Lo + 1) / kWidth : 0, tail = Lo + kWidth * n;
-  if constexpr (n < kMinBlocks)
+  if constexpr (n < kMinBlocks) {
     return Weighted ? taylor::detail::wdot(f, g, Lo, Hi, K) : taylor::detail::dot(f, g, Lo, Hi, K);
-  double s = 0.0;
-  if constexpr (n > 0) {
+  } else {
     V a0 = {}, a1 = {};
     blocks<Lo, Hi, K, Weighted>(f, g, a0, a1);
-    s = sum(a0 + a1);
-  }
+    double s = sum(a0 + a1);
 #pragma GCC unroll 4
-  for (int j = tail; j <= Hi; ++j) s += (Weighted ? double(j) : 1.0) * f[j] * g[K - j];
-  return s;
+    for (int j = tail; j <= Hi; ++j) s += (Weighted ? double(j) : 1.0) * f[j] * g[K - j];
+    return s;
+  }
 }
 
 }  // namespace vec
