@@ -13,8 +13,9 @@
 // dopri87 (knots located).
 //
 // Prints the table, the speed ratios at matched error (1e-9, 1e-12, the
-// tightest both reach), ns per tape node and order of one Taylor sweep, and
-// last the ratio against the faster RKF78 variant on the Woolley 60 m/s
+// tightest both reach), ns per tape node and order of one Taylor sweep, the
+// step anatomy at 1e-12 (where each method's steps go, which limit set
+// TSI's), and last the ratio against the faster RKF78 variant on the Woolley 60 m/s
 // launch at the tightest matched error.
 //
 //   bench/tsi_vs_rkf78 [SCENARIO ...] [--quick]
@@ -138,6 +139,61 @@ void per_node_figures(const FlightSetup& setup, double min_total) {
   }
 }
 
+// Where a flight's steps go: each accepted step counted by where it ends.
+// Stretches: lift-off (the first 10 s), below 50 km, 50 km to the top of
+// the atmosphere table (thin air, drag still on), above the table.
+class StepAnatomy : public StepObserver<double> {
+ public:
+  static constexpr int kStretches = 4;
+  StepAnatomy(double radius_m, double top_m) : radius_m_(radius_m), top_m_(top_m) {}
+  void on_step(const double& t, const State& x) override {
+    const double alt = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - radius_m_;
+    const int k = t < 10.0 ? 0 : alt < 50e3 ? 1 : alt < top_m_ ? 2 : 3;
+    ++steps[k];
+    // Lift-off: the step against the time flown so far (t0 = 0).
+    if (k == 0 && t_prev_ > 0) liftoff_ratios.push_back((t - t_prev_) / t_prev_);
+    t_prev_ = t;
+  }
+  long steps[kStretches] = {0, 0, 0, 0};
+  std::vector<double> liftoff_ratios;
+
+ private:
+  double radius_m_, top_m_, t_prev_ = 0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Step anatomy of each method at one tolerance: where the steps go, and for
+// TSI which limit set them (the state's step rule, the drag or Mach series'
+// own convergence, an event or knot ending the step).
+void step_anatomy(const FlightSetup& base, const std::string& vehicle, const char* launch, double tol) {
+  for (const Method& m : kMethods) {
+    const std::string name = m.name;
+    if (name != "tsi" && name != "rkf78-loc" && name != "rkf78-kn" && name != "dopri87") continue;
+    FlightSetup s = base;
+    auto& ig = s.scenario.integrator;
+    ig.method = m.integrator;
+    ig.tolerance = tol;
+    ig.tsi_compiled = m.compiled;
+    ig.order = m.order;
+    ig.rk_stop_at_knots = std::strcmp(m.knots, "ignore") != 0;
+    ig.rk_predict_knots = std::strcmp(m.knots, "predict") == 0;
+    StepAnatomy a(s.model.planet.radius_m, s.model.atmosphere ? s.model.atmosphere->top_m() : 0.0);
+    const RunResult r = run_flight(s, &a);
+    const auto& st = r.flight.stats;
+    std::printf("%-14s %-22s %-9s %7ld %8ld %8ld %8ld %8ld %7ld", vehicle.c_str(), launch, m.name,
+                st.steps, a.steps[0], a.steps[1], a.steps[2], a.steps[3], st.event_steps);
+    if (name == "tsi")
+      std::printf(" %6ld %6ld %6ld %8.3f", st.steps - st.event_steps - st.drag_limited_steps - st.mach_limited_steps,
+                  st.drag_limited_steps, st.mach_limited_steps, median(a.liftoff_ratios));
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -167,6 +223,8 @@ int main(int argc, char** argv) {
   std::printf("%-14s %-22s %-9s %8s %7s %9s %12s %12s\n", "vehicle", "launch", "method", "tol",
               "steps", "rhs_evals", "cpu_us", "rel_error");
   const long fallbacks0 = taylor::compiled::CompiledSeries::num_fallbacks();
+  struct Flown { FlightSetup setup; std::string vehicle; const char* launch; };
+  std::vector<Flown> flown;  // for the step anatomy after the tables
   std::vector<std::string> vehicles;
   for (const auto& path : paths) {
     for (const auto& l : launches) {
@@ -177,6 +235,7 @@ int main(int argc, char** argv) {
         vehicles.push_back(vehicle);
       FlightSetup base = prepare_flight(sc);
       const auto ref = run_reference(base, 1e-30);
+      flown.push_back({base, vehicle, l.name});
       if (vehicle == vehicles.front() && std::string(l.name) == "60ms_75deg")
         per_node_figures(base, min_total), std::printf("\n");
       for (const Method& m : kMethods) {
@@ -247,6 +306,14 @@ int main(int argc, char** argv) {
               std::printf(" %.2f", q.wall_s / r.wall_s);
       std::printf("\n");
     }
+
+  std::printf("\nstep anatomy at tol 1e-12: steps ending in each stretch (liftoff: t < 10 s; "
+              "dense: below 50 km; thin: 50 km to the table's top; above), event-ended steps; TSI:\n"
+              "the steps each limit set (state rule, drag series, Mach series), and at lift-off the "
+              "median step / time flown\n");
+  std::printf("%-14s %-22s %-9s %7s %8s %8s %8s %8s %7s %6s %6s %6s %8s\n", "vehicle", "launch", "method",
+              "steps", "liftoff", "dense", "thin", "above", "events", "state", "drag", "mach", "h/t");
+  for (const auto& f : flown) step_anatomy(f.setup, f.vehicle, f.launch, 1e-12);
 
   // Headline: the first vehicle's 60 m/s launch, against the faster RKF78
   // variant at the tightest error both reach.

@@ -115,9 +115,15 @@ struct IntegratorStats {
   long rejected = 0;     // rejected steps (step-size control)
   long rhs_evals = 0;    // right-hand-side evaluations (TSI: tape sweeps)
   long event_steps = 0;  // steps shortened to end on an event or a knot
+  // TSI: steps whose length the drag acceleration's or the Mach number's
+  // own series set, not the state's (the step rule's other limits).
+  long drag_limited_steps = 0;
+  long mach_limited_steps = 0;
   void add(const IntegratorStats& o) {
     steps += o.steps; rejected += o.rejected; rhs_evals += o.rhs_evals;
     event_steps += o.event_steps;
+    drag_limited_steps += o.drag_limited_steps;
+    mach_limited_steps += o.mach_limited_steps;
   }
 };
 

@@ -183,9 +183,12 @@ class TsiPropagator : public Propagator<S> {
       S h = taylor::step_size(series_, order_, S(opt_.tolerance), opt_.rule, previous_step);
       if (!(h > S(0))) throw StepFailure("tsi: step size collapsed at t = " +
                                                 std::to_string(static_cast<double>(t)));
+      enum class Limit { kState, kDrag, kMach } limit = Limit::kState;
       if (with_drag) {
-        h = std::min(h, drag_limited_step(tape, h));
-        h = std::min(h, mach_limited_step(tape, regime));
+        const S h_drag = drag_limited_step(tape, h);
+        if (h_drag < h) h = h_drag, limit = Limit::kDrag;
+        const S h_mach = mach_limited_step(tape, regime);
+        if (h_mach < h) h = h_mach, limit = Limit::kMach;
       }
       h = std::min(h, S(opt_.max_step_s));
       bool to_end = false;
@@ -213,6 +216,8 @@ class TsiPropagator : public Propagator<S> {
       previous_step = h;
       ++this->stats_.steps;
       if (hit) ++this->stats_.event_steps;
+      else if (!to_end && limit == Limit::kDrag) ++this->stats_.drag_limited_steps;
+      else if (!to_end && limit == Limit::kMach) ++this->stats_.mach_limited_steps;
       if (observer) observer->on_step(t, x);
       if (hit && hit->stops) return {t, x, hit->stop};
       if (hit) {

@@ -307,6 +307,28 @@ TEST(Woolley, TsiEndsStepsOnKnotsAndBounds) {
   EXPECT_GE(r.flight.stats.event_steps, count.changes);
 }
 
+TEST(Woolley, TsiCountsTheStepsItsDragAndMachSeriesCut) {
+  // Without drag no step is cut by the drag or Mach series; with it, at
+  // 1e-12, the Mach series cuts steps short of the knots it approaches
+  // (the benchmark's step anatomy), and no step is counted twice.
+  const std::vector<std::string> launch = {"launch.ground_speed_m_s=60", "launch.flight_path_deg=75",
+                                           "integrator.tolerance=1e-12"};
+  FlightSetup s = woolley(launch);
+  const IntegratorStats with = run_flight(s).flight.stats;
+  EXPECT_GT(with.mach_limited_steps, 0);
+  EXPECT_LE(with.event_steps + with.drag_limited_steps + with.mach_limited_steps, with.steps);
+  std::vector<std::string> vacuum = launch;
+  vacuum.push_back("vehicle.drag=off");
+  const IntegratorStats without = run_flight(woolley(vacuum)).flight.stats;
+  EXPECT_EQ(without.drag_limited_steps, 0);
+  EXPECT_EQ(without.mach_limited_steps, 0);
+  EXPECT_LT(without.steps, with.steps);
+  // Runge-Kutta has no such limits.
+  s.scenario.integrator.method = "rkf78";
+  const IntegratorStats rk = run_flight(s).flight.stats;
+  EXPECT_EQ(rk.drag_limited_steps + rk.mach_limited_steps, 0);
+}
+
 TEST(Solve, ThrustElevationReachesTheTargetApoapsis) {
   FlightSetup s = woolley({"burn.eps_deg=-0.3"});
   const SolveResult sol = solve_eps_for_apoapsis(s, 390.0);
