@@ -99,6 +99,19 @@ const Method kMethods[] = {{"tsi", "tsi", "stop", true, 0},          {"tsi-int",
                            {"rkf78", "rkf78", "ignore", false, 0},   {"rkf78-loc", "rkf78", "stop", false, 0},
                            {"rkf78-kn", "rkf78", "predict", false, 0}, {"dopri87", "dopri87", "stop", false, 0}};
 
+// The flight `base` flown by method m at tolerance tol.
+FlightSetup with_method(const FlightSetup& base, const Method& m, double tol) {
+  FlightSetup s = base;
+  auto& ig = s.scenario.integrator;
+  ig.method = m.integrator;
+  ig.tolerance = tol;
+  ig.tsi_compiled = m.compiled;
+  ig.order = m.order;
+  ig.rk_stop_at_knots = std::strcmp(m.knots, "ignore") != 0;
+  ig.rk_predict_knots = std::strcmp(m.knots, "predict") == 0;
+  return s;
+}
+
 // Time of one Taylor sweep set (all orders to p) of the burn tape in a
 // section, compiled and interpreted, per computed node and order.
 void per_node_figures(const FlightSetup& setup, double min_total) {
@@ -174,14 +187,7 @@ void step_anatomy(const FlightSetup& base, const std::string& vehicle, const cha
   for (const Method& m : kMethods) {
     const std::string name = m.name;
     if (name != "tsi" && name != "rkf78-loc" && name != "rkf78-kn" && name != "dopri87") continue;
-    FlightSetup s = base;
-    auto& ig = s.scenario.integrator;
-    ig.method = m.integrator;
-    ig.tolerance = tol;
-    ig.tsi_compiled = m.compiled;
-    ig.order = m.order;
-    ig.rk_stop_at_knots = std::strcmp(m.knots, "ignore") != 0;
-    ig.rk_predict_knots = std::strcmp(m.knots, "predict") == 0;
+    const FlightSetup s = with_method(base, m, tol);
     StepAnatomy a(s.model.planet.radius_m, s.model.atmosphere ? s.model.atmosphere->top_m() : 0.0);
     const RunResult r = run_flight(s, &a);
     const auto& st = r.flight.stats;
@@ -240,16 +246,9 @@ int main(int argc, char** argv) {
         per_node_figures(base, min_total), std::printf("\n");
       for (const Method& m : kMethods) {
         for (int e = 6; e <= 15; ++e) {
-          FlightSetup s = base;
-          auto& ig = s.scenario.integrator;
-          ig.method = m.integrator;
-          ig.tolerance = std::pow(10.0, -e);
-          ig.tsi_compiled = m.compiled;
-          ig.order = m.order;
-          ig.rk_stop_at_knots = std::strcmp(m.knots, "ignore") != 0;
-          ig.rk_predict_knots = std::strcmp(m.knots, "predict") == 0;
+          const FlightSetup s = with_method(base, m, std::pow(10.0, -e));
           const RunResult r = run_flight(s);
-          Row row{vehicle, l.name, m.name, ig.tolerance, r.flight.stats.steps,
+          Row row{vehicle, l.name, m.name, s.scenario.integrator.tolerance, r.flight.stats.steps,
                   r.flight.stats.rhs_evals, best_time([&] { run_flight(s); }, min_total),
                   rel_error(r.flight, ref)};
           rows.push_back(row);
