@@ -308,8 +308,8 @@ int main(int argc, char** argv) {
 
   std::printf("\nstep anatomy at tol 1e-12: steps ending in each stretch (liftoff: t < 10 s; "
               "dense: below 50 km; thin: 50 km to the table's top; above), event-ended steps; TSI:\n"
-              "the steps each limit set (state rule, drag series, Mach series), and at lift-off the "
-              "median step / time flown\n");
+              "the steps each limit set (state: the state's step rule, or an end time such as cut-off; drag series; "
+              "Mach series), and at lift-off the median step / time flown\n");
   std::printf("%-14s %-22s %-9s %7s %8s %8s %8s %8s %7s %6s %6s %6s %8s\n", "vehicle", "launch", "method",
               "steps", "liftoff", "dense", "thin", "above", "events", "state", "drag", "mach", "h/t");
   for (const auto& f : flown) step_anatomy(f.setup, f.vehicle, f.launch, 1e-12);

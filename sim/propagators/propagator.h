@@ -116,7 +116,8 @@ struct IntegratorStats {
   long rhs_evals = 0;    // right-hand-side evaluations (TSI: tape sweeps)
   long event_steps = 0;  // steps shortened to end on an event or a knot
   // TSI: steps whose length the drag acceleration's or the Mach number's
-  // own series set, not the state's (the step rule's other limits).
+  // own series set (not the state's step rule or max_step_s). A step an
+  // event or the request's end cuts short counts as neither.
   long drag_limited_steps = 0;
   long mach_limited_steps = 0;
   void add(const IntegratorStats& o) {

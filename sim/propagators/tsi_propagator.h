@@ -190,7 +190,7 @@ class TsiPropagator : public Propagator<S> {
         const S h_mach = mach_limited_step(tape, regime);
         if (h_mach < h) h = h_mach, limit = Limit::kMach;
       }
-      h = std::min(h, S(opt_.max_step_s));
+      if (S(opt_.max_step_s) < h) h = S(opt_.max_step_s), limit = Limit::kState;
       bool to_end = false;
       if (t + h >= t_end) { h = t_end - t; to_end = true; }
 

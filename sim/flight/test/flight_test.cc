@@ -327,6 +327,26 @@ TEST(Woolley, TsiCountsTheStepsItsDragAndMachSeriesCut) {
   s.scenario.integrator.method = "rkf78";
   const IntegratorStats rk = run_flight(s).flight.stats;
   EXPECT_EQ(rk.drag_limited_steps + rk.mach_limited_steps, 0);
+
+  // A cap on the step shorter than either series' limit sets every step the
+  // events leave alone: none is counted as drag- or Mach-limited, and the
+  // burn's 100 s take at least 100 / cap steps.
+  TsiOptions o;
+  o.tolerance = 1e-12;
+  o.max_step_s = 0.05;
+  TsiPropagator<double> capped(s.model, o);
+  StopRequest stop;
+  stop.t_end_s = 100.0;
+  const Stop<double> end = capped.propagate(s.burn_command, 0.0, s.x0, stop, nullptr);
+  EXPECT_EQ(end.reason, StopReason::kTime);
+  EXPECT_GE(capped.stats().steps, 2000);
+  EXPECT_EQ(capped.stats().drag_limited_steps, 0);
+  EXPECT_EQ(capped.stats().mach_limited_steps, 0);
+  // Uncapped over the same 100 s, the Mach series does cut steps.
+  o.max_step_s = HUGE_VAL;
+  TsiPropagator<double> free(s.model, o);
+  free.propagate(s.burn_command, 0.0, s.x0, stop, nullptr);
+  EXPECT_GT(free.stats().mach_limited_steps, 0);
 }
 
 TEST(Solve, ThrustElevationReachesTheTargetApoapsis) {
