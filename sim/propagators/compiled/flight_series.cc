@@ -69,10 +69,33 @@ std::atomic<long> compiled_count{0}, fallback_count{0};
 using Key = std::tuple<double, double, double, double, double, bool, bool, bool, int, bool, int,
                        int, bool>;
 
+// Row arrays of the series that ended in this thread, by kernel, for the
+// next ones. A flight makes a series per shape it meets, each with a zeroed
+// array of about 50 KB (185 rows of 32); allocated and freed flight after
+// flight, they sat at the top of the heap, which glibc gave back to the
+// system after each flight and took again, page by page, in the next:
+// 49,234 page faults in one `tsi_vs_rkf78 --quick`, TSI flights up to 1.6x
+// slower, against 345 with the arrays handed on. An array is handed on only
+// to a series of the same kernel, whose rows that are constant series are
+// zero above order 0 in it as in a new one (no kernel writes them), and
+// rows above the order a series computes are never read.
+struct RowPool {
+  std::vector<std::pair<const Prepared*, std::unique_ptr<double[]>>> free;
+  ~RowPool();
+};
+thread_local bool row_pool_gone = false;  // trivially destructible: readable to the thread's end
+thread_local RowPool row_pool;
+RowPool::~RowPool() { row_pool_gone = true; }
+constexpr size_t kMaxPooledArrays = 64;
+
 }  // namespace
 
 CompiledSeries::CompiledSeries() = default;
-CompiledSeries::~CompiledSeries() = default;
+CompiledSeries::~CompiledSeries() {
+  if (row_pool_gone) return;
+  for (auto& s : storage_)
+    if (row_pool.free.size() < kMaxPooledArrays) row_pool.free.push_back(std::move(s));
+}
 
 const Tape<double>& CompiledSeries::kernel_tape() const { return *prep_->tape; }
 const Kernel& CompiledSeries::kernel() const { return *prep_->kernel; }
@@ -143,9 +166,19 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
   for (const auto& b : buffers_)
     if (b.first == prep) rows = b.second;
   if (rows == nullptr) {
-    const int n = prep->tape->size();
-    storage_.emplace_back(new double[static_cast<size_t>(n) * kStride + 8]());
-    auto addr = reinterpret_cast<std::uintptr_t>(storage_.back().get());
+    std::unique_ptr<double[]> array;
+    if (!row_pool_gone) {
+      auto& pool = row_pool.free;
+      for (size_t i = pool.size(); i-- > 0;)
+        if (pool[i].first == prep) {
+          array = std::move(pool[i].second);
+          pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(i));
+          break;
+        }
+    }
+    if (!array) array.reset(new double[static_cast<size_t>(prep->tape->size()) * kStride + 8]());
+    storage_.emplace_back(prep, std::move(array));
+    auto addr = reinterpret_cast<std::uintptr_t>(storage_.back().second.get());
     rows = reinterpret_cast<Rows>((addr + 63) & ~std::uintptr_t(63));  // 64-byte aligned rows
     buffers_.emplace_back(prep, rows);
   }
