@@ -342,6 +342,46 @@ TEST(CompiledKernels, PaddedDegreesMatchTheInterpreter) {
   }
 }
 
+// A series hands its row array on to the next series of its kernel in the
+// thread. What the first left there (a higher order, another state and
+// time) changes none of the next one's coefficients: they equal those of a
+// series with a new array, bit for bit.
+TEST(CompiledKernels, AHandedOnRowArrayGivesTheCoefficientsOfANewOne) {
+  const FlightSetup& setup = woolley();
+  const atmosphere::Region reg = setup.model.atmosphere->region(3);
+  TapeShape shape;
+  shape.engine_on = true;
+  shape.temperature_degree = reg.temperature_K.degree;
+  shape.density_degree = reg.ln_density.degree;
+  auto tape = record_flight_tape<double>(setup.model, shape);
+  std::vector<double> values;
+  append_param_values<double>(values, reg, drag_coeffs(setup.model.drag, 2),
+                              thrust_coeffs(setup.model.vehicle, command_for(shape)));
+  for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
+  const State x = state_for(reg, setup.model);
+  State y = x;
+  y[3] += 50.0;
+  y[5] -= 20.0;
+  const double* first_rows = nullptr;
+  {
+    CompiledSeries first;
+    ASSERT_TRUE(first.reset(setup.model, shape, *tape, taylor::compiled::kMaxOrder));
+    first.compute(30.0, y.data(), taylor::compiled::kMaxOrder);
+    first_rows = first.row(0);
+  }
+  CompiledSeries handed, fresh;
+  ASSERT_TRUE(handed.reset(setup.model, shape, *tape, 12));
+  ASSERT_TRUE(fresh.reset(setup.model, shape, *tape, 12));
+  EXPECT_EQ(handed.row(0), first_rows);  // the first series' array
+  EXPECT_NE(fresh.row(0), first_rows);
+  handed.compute(10.0, x.data(), 12);
+  fresh.compute(10.0, x.data(), 12);
+  long differ = 0;
+  for (int n = 0; n < handed.kernel_tape().size(); ++n)
+    for (int k = 0; k <= 12; ++k) differ += handed.row(n)[k] != fresh.row(n)[k];
+  EXPECT_EQ(differ, 0);
+}
+
 // The shipped ascents find a kernel for every tape they meet, and fly as
 // the interpreter does (to the tolerance, not bitwise: the kernels round
 // differently).
