@@ -306,6 +306,27 @@ TEST(CompiledKernels, ExactKernelsEqualTheInterpreter) {
   EXPECT_GT(compared, 100000);
 }
 
+// The shape of the burn (gimbal mode) in region reg.
+TapeShape burn_shape(const atmosphere::Region& reg) {
+  TapeShape shape;
+  shape.engine_on = true;
+  shape.temperature_degree = reg.temperature_K.degree;
+  shape.density_degree = reg.ln_density.degree;
+  return shape;
+}
+
+// The burn tape of `shape` in region reg, its parameters set (C_D segment
+// `segment`).
+std::unique_ptr<Tape<double>> burn_tape(const FlightModel& fm, const atmosphere::Region& reg,
+                                        const TapeShape& shape, int segment) {
+  auto tape = record_flight_tape<double>(fm, shape);
+  std::vector<double> values;
+  append_param_values<double>(values, reg, drag_coeffs(fm.drag, segment),
+                              thrust_coeffs(fm.vehicle, command_for(shape)));
+  for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
+  return tape;
+}
+
 // A section of lower degree runs the padded kernel: its outputs and state
 // coefficients are the interpreter's on the unpadded tape.
 TEST(CompiledKernels, PaddedDegreesMatchTheInterpreter) {
@@ -315,15 +336,8 @@ TEST(CompiledKernels, PaddedDegreesMatchTheInterpreter) {
     for (int d : {1, 2, 5}) {
       atmosphere::Region reg = atm.region(sec);
       reg.temperature_K.degree = std::min(reg.temperature_K.degree, d);
-      TapeShape shape;
-      shape.engine_on = true;
-      shape.temperature_degree = reg.temperature_K.degree;
-      shape.density_degree = reg.ln_density.degree;
-      auto tape = record_flight_tape<double>(setup.model, shape);
-      std::vector<double> values;
-      append_param_values<double>(values, reg, drag_coeffs(setup.model.drag, 1),
-                                  thrust_coeffs(setup.model.vehicle, command_for(shape)));
-      for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
+      const TapeShape shape = burn_shape(reg);
+      auto tape = burn_tape(setup.model, reg, shape, 1);
       const State x = state_for(reg, setup.model);
       CompiledSeries cs;
       ASSERT_TRUE(cs.reset(setup.model, shape, *tape, 20));
@@ -349,15 +363,8 @@ TEST(CompiledKernels, PaddedDegreesMatchTheInterpreter) {
 TEST(CompiledKernels, AHandedOnRowArrayGivesTheCoefficientsOfANewOne) {
   const FlightSetup& setup = woolley();
   const atmosphere::Region reg = setup.model.atmosphere->region(3);
-  TapeShape shape;
-  shape.engine_on = true;
-  shape.temperature_degree = reg.temperature_K.degree;
-  shape.density_degree = reg.ln_density.degree;
-  auto tape = record_flight_tape<double>(setup.model, shape);
-  std::vector<double> values;
-  append_param_values<double>(values, reg, drag_coeffs(setup.model.drag, 2),
-                              thrust_coeffs(setup.model.vehicle, command_for(shape)));
-  for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
+  const TapeShape shape = burn_shape(reg);
+  auto tape = burn_tape(setup.model, reg, shape, 2);
   const State x = state_for(reg, setup.model);
   State y = x;
   y[3] += 50.0;
