@@ -162,21 +162,28 @@ int check_log(const std::string& path) {
     problems.push_back(std::string("truncated: ") + (final_seen ? "no summary" : "no final frame") +
                        " after frame " + std::to_string(last) + " (the run did not finish, or the log is cut)");
 
-  // Dense output: chain the polynomials, in index order within each frame.
+  // Dense output: each step's polynomial at its end is where the next step
+  // starts: step index+1 of the frame, or for the frame's last step (as the
+  // next tick counts them) the next tick's state. A step whose successor is
+  // not in the log (a capture's lost packet) has nothing to chain to; the
+  // frame is already reported incomplete.
   double worst = 0;
   long checked = 0;
   for (const auto& [k, by_index] : steps) {
+    const auto tick_after = ticks.find(k + 1);
     for (auto it = by_index.begin(); it != by_index.end(); ++it) {
       const taylor_step_t& s = it->second;
       const int p1 = s.order + 1;
       std::vector<double> next_state;
       auto nx = std::next(it);
-      if (nx != by_index.end()) {
+      const bool last_of_frame =
+          tick_after != ticks.end() && s.index + 1 == tick_after->second.prev_telemetry_count;
+      if (nx != by_index.end() && nx->first == s.index + 1) {
         const taylor_step_t& n = nx->second;
         if (n.n_vars != s.n_vars) continue;
         for (int v = 0; v < s.n_vars; ++v) next_state.push_back(n.coefficients[v * (n.order + 1)]);
-      } else if (ticks.count(k + 1) && s.n_vars == 7) {
-        const auto& st = ticks[k + 1].state;
+      } else if (nx == by_index.end() && last_of_frame && s.n_vars == 7) {
+        const auto& st = tick_after->second.state;
         next_state = {st.r_I[0], st.r_I[1], st.r_I[2], st.v_I[0], st.v_I[1], st.v_I[2], st.mass_kg};
       } else {
         continue;

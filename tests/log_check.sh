@@ -30,6 +30,40 @@ while at < len(b):
 open(sys.argv[2], "wb").write(b[:last])
 PY
 expect_fail "$tmp/nosummary.lcmlog" "truncated: no summary" "a log without its summary"
+# One Taylor step taken out (as a capture loses a packet), or one bent.
+edit_step() {  # edit_step drop|bend OUT: frame with 3+ steps, its step 1
+  python3 - "$log" "$2" "$1" <<'PY'
+import struct, sys
+b = open(sys.argv[1], "rb").read()
+events, at = [], 0
+while at < len(b):
+    clen, dlen = struct.unpack(">ii", b[at + 20:at + 28])
+    events.append([b[at + 12:at + 20], b[at + 28:at + 28 + clen], bytearray(b[at + 28 + clen:at + 28 + clen + dlen])])
+    at += 28 + clen + dlen
+steps = {}
+for i, (_, ch, data) in enumerate(events):
+    if ch == b"MARSIM_TAYLOR":
+        frame, index = struct.unpack(">qi", data[16:28])
+        steps.setdefault(frame, {})[index] = i
+frame = min(f for f, s in steps.items() if len(s) >= 3)
+i = steps[frame][1]
+if sys.argv[3] == "drop":
+    del events[i]
+else:  # coefficients at byte 56 (after fingerprint and header), c[x][1] doubled
+    c1 = struct.unpack(">d", events[i][2][64:72])[0]
+    events[i][2][64:72] = struct.pack(">d", 2 * c1)
+out = b"".join(struct.pack(">Iq", 0xEDA1DA01, n) + ts + struct.pack(">ii", len(ch), len(d)) + ch + bytes(d)
+               for n, (ts, ch, d) in enumerate(events))
+open(sys.argv[2], "wb").write(out)
+PY
+}
+edit_step drop "$tmp/lost_step.lcmlog"
+expect_fail "$tmp/lost_step.lcmlog" "incomplete: 1 frames lack a message" "a log without one Taylor step"
+grep "problem:" "$tmp/check.txt" | grep -v "problem: incomplete: 1 frames lack" &&
+  fail "a log without one Taylor step: more than the frame it lacks"
+grep -q "largest relative mismatch 0.000e+00" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "the steps left do not chain"; }
+edit_step bend "$tmp/bent_step.lcmlog"
+expect_fail "$tmp/bent_step.lcmlog" "dense output: the Taylor steps do not chain" "a log with one Taylor step bent"
 cat "$log" "$log" > "$tmp/twice.lcmlog"
 expect_fail "$tmp/twice.lcmlog" "mixed: a second log starts" "two logs in one file"
 
