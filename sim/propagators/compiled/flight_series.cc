@@ -88,12 +88,18 @@ thread_local RowPool row_pool;
 RowPool::~RowPool() { row_pool_gone = true; }
 constexpr size_t kMaxPooledArrays = 64;
 
+// The 64-byte aligned rows inside an array of size * kStride + 8 doubles.
+Rows aligned_rows(double* array) {
+  const auto addr = reinterpret_cast<std::uintptr_t>(array);
+  return reinterpret_cast<Rows>((addr + 63) & ~std::uintptr_t(63));
+}
+
 }  // namespace
 
 CompiledSeries::CompiledSeries() = default;
 CompiledSeries::~CompiledSeries() {
   if (row_pool_gone) return;
-  for (auto& s : storage_)
+  for (auto& s : arrays_)
     if (row_pool.free.size() < kMaxPooledArrays) row_pool.free.push_back(std::move(s));
 }
 
@@ -163,8 +169,8 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
   // One zeroed array per kernel, kept: rows that are constant series stay
   // zero above order 0, so switching back and forth needs no clearing.
   Rows rows = nullptr;
-  for (const auto& b : buffers_)
-    if (b.first == prep) rows = b.second;
+  for (const auto& a : arrays_)
+    if (a.first == prep) rows = aligned_rows(a.second.get());
   if (rows == nullptr) {
     std::unique_ptr<double[]> array;
     if (!row_pool_gone) {
@@ -177,10 +183,8 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
         }
     }
     if (!array) array.reset(new double[static_cast<size_t>(prep->tape->size()) * kStride + 8]());
-    storage_.emplace_back(prep, std::move(array));
-    auto addr = reinterpret_cast<std::uintptr_t>(storage_.back().second.get());
-    rows = reinterpret_cast<Rows>((addr + 63) & ~std::uintptr_t(63));  // 64-byte aligned rows
-    buffers_.emplace_back(prep, rows);
+    rows = aligned_rows(array.get());
+    arrays_.emplace_back(prep, std::move(array));
   }
   rows_ = rows;
   prm_.assign(prep->param_of.size(), 0.0);

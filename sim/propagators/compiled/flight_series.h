@@ -58,10 +58,10 @@ class CompiledSeries {
   bool bind(const FlightModel& fm, const TapeShape& shape, const Tape<double>& tape, int max_order);
   const Prepared* prep_ = nullptr;
   const Tape<double>* tape_ = nullptr;
-  // Row arrays by kernel: this series' own, each handed on to the next
-  // series of the same kernel in this thread when this one ends.
-  std::vector<std::pair<const Prepared*, std::unique_ptr<double[]>>> storage_;
-  std::vector<std::pair<const Prepared*, Rows>> buffers_;
+  // Row arrays by kernel (their rows 64-byte aligned inside): this series'
+  // own, each handed on to the next series of the same kernel in this
+  // thread when this one ends.
+  std::vector<std::pair<const Prepared*, std::unique_ptr<double[]>>> arrays_;
   Rows rows_ = nullptr;
   std::vector<double> prm_, inv_;
   std::vector<int> row_of_;
