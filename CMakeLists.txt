@@ -59,6 +59,15 @@ set(QUADMATH_LIBRARY quadmath)
 if(MARSIM_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
+  # What tests share (testing/: whole text files and their lines), for
+  # test executables only; not installed.
+  set(marsim_testing_dir ${CMAKE_BINARY_DIR}/include/marsim_testing)
+  file(MAKE_DIRECTORY ${marsim_testing_dir})
+  if(NOT IS_SYMLINK ${marsim_testing_dir}/testing)
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/testing ${marsim_testing_dir}/testing SYMBOLIC)
+  endif()
+  add_library(marsim_testing INTERFACE)
+  target_include_directories(marsim_testing INTERFACE ${marsim_testing_dir})
 endif()
 
 # Where the shipped data lives, for tests and default scenario paths.

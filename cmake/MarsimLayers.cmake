@@ -39,7 +39,8 @@ function(marsim_library name dir)
 endfunction()
 
 # marsim_gtest(NAME SOURCE DEPENDS lib ...): a GoogleTest executable beside
-# the code it tests, with the source tree's path for data files.
+# the code it tests, with the source tree's path for data files and the
+# tests' shared helpers (testing/).
 # Nothing when MARSIM_BUILD_TESTS is off.
 function(marsim_gtest name source)
   if(NOT MARSIM_BUILD_TESTS)
@@ -47,7 +48,7 @@ function(marsim_gtest name source)
   endif()
   cmake_parse_arguments(MT "" "" "DEPENDS;DEFINES" ${ARGN})
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${MT_DEPENDS} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${MT_DEPENDS} marsim_testing GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}" ${MT_DEFINES})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

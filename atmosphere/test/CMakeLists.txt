@@ -4,14 +4,14 @@ marsim_gtest(atmosphere_test atmosphere_test.cc DEPENDS marsim_atmosphere)
 # The fuzz corpus of the table reader and the fit, and of marsim-atmosphere
 # fit as a process (bounded: a few seconds; the timeout catches a hang).
 add_executable(table_fuzz_test table_fuzz_test.cc)
-target_link_libraries(table_fuzz_test PRIVATE marsim_atmosphere GTest::gtest_main)
+target_link_libraries(table_fuzz_test PRIVATE marsim_atmosphere marsim_testing GTest::gtest_main)
 target_compile_definitions(table_fuzz_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
                            MARSIM_ATMOSPHERE_TOOL="$<TARGET_FILE:marsim-atmosphere>")
 add_dependencies(table_fuzz_test marsim-atmosphere)
 gtest_discover_tests(table_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 add_executable(atmosphere_cli_test cli_test.cc)
-target_link_libraries(atmosphere_cli_test PRIVATE GTest::gtest_main)
+target_link_libraries(atmosphere_cli_test PRIVATE marsim_testing GTest::gtest_main)
 # marsim-solo too: the table cases end to end (a flight on a bad table).
 target_compile_definitions(atmosphere_cli_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
                            MARSIM_ATMOSPHERE_TOOL="$<TARGET_FILE:marsim-atmosphere>"

@@ -14,9 +14,14 @@
 #include "atmosphere/parse_number.h"
 #include "atmosphere/standin.h"
 #include "atmosphere/table.h"
+#include "testing/text_files.h"
 
 namespace marsim::atmosphere {
 namespace {
+
+using marsim::test::join;
+using marsim::test::lines_of;
+using marsim::test::read_text;
 
 const std::string kTable = std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt";
 constexpr double kMu = 4.282837e13, kR = 3396.0e3, kRStar = 8.3144598 / 0.04334, kGamma = 1.35;
@@ -276,27 +281,8 @@ TEST(Grid, BilinearBlendOfKnownCorners) {
 
 // --- Issue 8, section 2: every bad table is a TableError naming file and line.
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The shipped table's lines (header first).
-std::vector<std::string> shipped_lines() {
-  std::vector<std::string> out;
-  std::stringstream ss(read_file(kTable));
-  std::string l;
-  while (std::getline(ss, l)) out.push_back(l + "\n");
-  return out;
-}
-
-std::string join(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += l;
-  return s;
-}
+std::vector<std::string> shipped_lines() { return lines_of(read_text(kTable)); }
 
 // Reads and fits (as marsim-atmosphere fit does); the error text, or "(accepted)".
 std::string fit_error_of(const std::string& path, const FitOptions& opt = FitOptions{}) {
@@ -439,7 +425,7 @@ struct GramFolder {
     dir = ::testing::TempDir() + "marsim_gram_" + std::to_string(::getpid()) + "_" + std::to_string(n++);
     std::filesystem::create_directories(dir);
     std::ofstream(dir + "/MarsGRAM_namelist.txt")
-        << read_file(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAM_namelist.txt");
+        << read_text(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAM_namelist.txt");
   }
   ~GramFolder() { std::filesystem::remove_all(dir); }
   std::string table(const std::string& text) const {

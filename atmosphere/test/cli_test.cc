@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "testing/text_files.h"
+
 namespace {
 
 struct Result {
@@ -26,10 +28,7 @@ Result run(const std::string& args) {
   const int st = std::system((std::string(MARSIM_ATMOSPHERE_TOOL) + " " + args + " > /dev/null 2> " + err).c_str());
   Result r;
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
+  r.err = marsim::test::read_text(err);
   std::remove(err.c_str());
   return r;
 }
@@ -77,10 +76,7 @@ TEST(AtmosphereCli, FitAndQueryParseEveryNumberStrictly) {
 // density never ended; a cut table flew with the apoapsis 0.3 km off. Both
 // are now refused before the flight (exit 2, the file and the line).
 TEST(MarsimSolo, RefusesAnOutlierOrACutTableNamingTheLine) {
-  std::ifstream in(kTable);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = marsim::test::read_text(kTable);
   const std::string dir = ::testing::TempDir() + "marsim_solo_table_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAM_namelist.txt",
@@ -92,10 +88,7 @@ TEST(MarsimSolo, RefusesAnOutlierOrACutTableNamingTheLine) {
     const int st = std::system((std::string(MARSIM_SOLO) + " " + MARSIM_SOURCE_DIR +
                                 "/scenarios/mars_woolley.ini --set atmosphere.table=" + table + " > /dev/null 2> " + err)
                                    .c_str());
-    std::ifstream e(err);
-    std::stringstream es;
-    es << e.rdbuf();
-    return std::make_pair(WIFEXITED(st) ? WEXITSTATUS(st) : -1, es.str());
+    return std::make_pair(WIFEXITED(st) ? WEXITSTATUS(st) : -1, marsim::test::read_text(err));
   };
   // Line 3 is the 0.5 km row, density 1.394E-02.
   std::string outlier = text;

@@ -28,41 +28,18 @@
 
 #include "atmosphere/grid.h"
 #include "atmosphere/table.h"
+#include "testing/text_files.h"
 
 namespace marsim::atmosphere {
 namespace {
 
+using marsim::test::join;
+using marsim::test::lines_of;
+using marsim::test::read_text;
+using marsim::test::write_text;
+
 const std::string kSource = MARSIM_SOURCE_DIR;
 const std::string kTable = kSource + "/data/mars-gram/MarsGRAMNominal.txt";
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  size_t at = 0;
-  while (at < text.size()) {
-    const size_t nl = text.find('\n', at);
-    const size_t end = nl == std::string::npos ? text.size() : nl + 1;
-    out.push_back(text.substr(at, end - at));
-    at = end;
-  }
-  return out;
-}
-
-std::string join(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += l;
-  return s;
-}
 
 // ---- The independent strict reading: what a correct reader must find.
 
@@ -357,7 +334,7 @@ struct Tally {
 };
 
 void check_case(const Base& b, const Case& c, Tally& tally) {
-  write_file(b.path, c.text);
+  write_text(b.path, c.text);
   const std::string label = b.label + ", " + name(c.kind) + " (" + c.what + ")";
   ++tally.cases;
   ++tally.by_kind[name(c.kind)];
@@ -448,7 +425,7 @@ class TableFuzz : public ::testing::Test {
     b.npos = npos;
     b.delhgt_km = delhgt;
     if (namelist) {
-      std::string nl = read_file(kSource + "/data/mars-gram/MarsGRAM_namelist.txt");
+      std::string nl = read_text(kSource + "/data/mars-gram/MarsGRAM_namelist.txt");
       auto set = [&](const std::string& key, const std::string& value) {
         const std::regex re("\n  " + key + " *=[^\n]*");
         ASSERT_TRUE(std::regex_search(nl, re)) << key;
@@ -459,7 +436,7 @@ class TableFuzz : public ::testing::Test {
       char d[32];
       std::snprintf(d, sizeof d, "%g", delhgt);
       set("DELHGT", d);
-      write_file(b.dir + "/namelist.txt", nl);
+      write_text(b.dir + "/namelist.txt", nl);
     }
     return b;
   }
@@ -468,7 +445,7 @@ class TableFuzz : public ::testing::Test {
 
 TEST_F(TableFuzz, EveryCaseIsACleanErrorOrARightResult) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string shipped = read_file(kTable);
+  const std::string shipped = read_text(kTable);
   const auto lines = lines_of(shipped);
   ASSERT_EQ(lines.size(), 402u);
   // The lowest 119 rows, 0 to 59 km (a fit of it is cheaper), written by a
@@ -514,7 +491,7 @@ int run_fit(const std::string& table, const std::string& err_path) {
 }
 
 TEST_F(TableFuzz, TheFitToolExitsTwoNamingTheLineNeverASignal) {
-  const std::string shipped = read_file(kTable);
+  const std::string shipped = read_text(kTable);
   const auto lines = lines_of(shipped);
   Base b = base("tool", shipped, false, true, 401, 0.5);
   auto replace_field = [&](size_t li, int field, const std::string& v) {
@@ -539,11 +516,11 @@ TEST_F(TableFuzz, TheFitToolExitsTwoNamingTheLineNeverASignal) {
       {"cut mid-line 200", shipped.substr(0, shipped.find(lines[199]) + 40), 200},
   };
   for (const auto& c : cases) {
-    write_file(b.path, c.text);
+    write_text(b.path, c.text);
     const std::string err = b.dir + "/err.txt";
     const int st = run_fit(b.path, err);
     ASSERT_TRUE(WIFEXITED(st)) << c.what << ": ended by signal " << (WIFSIGNALED(st) ? WTERMSIG(st) : -1);
-    const std::string msg = read_file(err);
+    const std::string msg = read_text(err);
     if (c.line == 0) {
       EXPECT_EQ(WEXITSTATUS(st), 0) << c.what << ": " << msg;
       continue;

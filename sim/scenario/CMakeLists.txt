@@ -13,7 +13,7 @@ if(MARSIM_BUILD_TESTS)
   # The scenario fuzz corpus, run through marsim-solo as a process (bounded:
   # a few seconds a scenario; timeout(1) catches a hang).
   add_executable(scenario_fuzz_test test/scenario_fuzz_test.cc)
-  target_link_libraries(scenario_fuzz_test PRIVATE GTest::gtest_main)
+  target_link_libraries(scenario_fuzz_test PRIVATE marsim_testing GTest::gtest_main)
   target_compile_definitions(scenario_fuzz_test PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
                              MARSIM_SOLO="$<TARGET_FILE:marsim-solo>")
   add_dependencies(scenario_fuzz_test marsim-solo)

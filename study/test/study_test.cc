@@ -14,23 +14,19 @@
 #include "sim/scenario/scenario.h"
 #include "study/engine.h"
 #include "study/ended_by.h"
+#include "testing/text_files.h"
 
 using namespace marsim;
 using namespace marsim::study;
 
 namespace {
 
+using marsim::test::read_text;
+
 const std::string kScenarios = std::string(MARSIM_SOURCE_DIR) + "/scenarios/";
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("marsim_study_" + std::to_string(::getpid()) + "_" + name)).string();
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 std::vector<std::string> split(const std::string& line) {  // no quoted fields in these tests
@@ -155,7 +151,7 @@ TEST(OrderedRows, WritesInCaseOrderWhateverTheOrderOfCompletion) {
     EXPECT_EQ(failed, 1);
     out.close();
   }
-  EXPECT_EQ(read(path), "case\n0\n1\n2\n");
+  EXPECT_EQ(read_text(path), "case\n0\n1\n2\n");
   std::filesystem::remove(path);
 }
 
@@ -168,7 +164,7 @@ TEST(CsvFile, ResumeKeepsCompleteRowsAndDropsATruncatedOne) {
     out.write_row("2,c");
     out.close();
   }
-  EXPECT_EQ(read(path), "case,x\n0,a\n1,b\n2,c\n");
+  EXPECT_EQ(read_text(path), "case,x\n0,a\n1,b\n2,c\n");
   EXPECT_THROW(CsvFile(path, "case,y", true), std::runtime_error);  // another sweep's file
   { std::ofstream(path) << "case,x\n0,a\n5,b\n"; }
   EXPECT_THROW(CsvFile(path, "case,x", true), std::runtime_error);  // not in case order
@@ -211,7 +207,7 @@ TEST(RunLocal, MassDoesNotChangeAVacuumCoast) {
     EXPECT_EQ(tot.run, 3);
     EXPECT_EQ(tot.failed, 0);
   }
-  const auto rows = table(read(path));
+  const auto rows = table(read_text(path));
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& r : rows) {
     EXPECT_EQ(r.at("ended_by"), "time");
@@ -231,7 +227,7 @@ TEST(RunLocal, SameFileForOneAndTwoWorkersAndAfterResume) {
   opt.workers = 1;
   { CsvFile out(a, csv_header(sp), false); run_local(sp, out, opt); }
   // Two workers, resumed from a file cut inside its sixth row.
-  const std::string full = read(a);
+  const std::string full = read_text(a);
   std::size_t cut = 0;
   for (int nl = 0; nl < 6; ++nl) cut = full.find('\n', cut) + 1;
   { std::ofstream(b, std::ios::binary) << full.substr(0, cut + 10); }
@@ -245,7 +241,7 @@ TEST(RunLocal, SameFileForOneAndTwoWorkersAndAfterResume) {
     EXPECT_EQ(tot.run, 24 - 5);
   }
   EXPECT_EQ(table(full).size(), 24u);
-  EXPECT_EQ(without_timing(read(b), sp), without_timing(full, sp));
+  EXPECT_EQ(without_timing(read_text(b), sp), without_timing(full, sp));
   std::filesystem::remove(a);
   std::filesystem::remove(b);
 }

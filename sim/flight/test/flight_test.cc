@@ -15,6 +15,7 @@
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
 #include "sim/propagators/tsi_propagator.h"
+#include "testing/text_files.h"
 
 namespace marsim {
 namespace {
@@ -216,10 +217,7 @@ TEST(Atmosphere, TablesInSeveralFilesFormOneGrid) {
   // The shipped column copied to latitudes 10 and 30 in two files: a grid of
   // two identical columns, so the blend at any latitude is the column itself.
   const std::string src = std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt";
-  std::ifstream in(src);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = marsim::test::read_text(src);
   std::vector<std::string> files;
   for (const char* lat : {"10.00", "30.00"}) {
     std::string t = text;

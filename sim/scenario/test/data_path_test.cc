@@ -9,21 +9,17 @@
 
 #include "sim/scenario/data_path.h"
 #include "sim/scenario/scenario.h"
+#include "testing/text_files.h"
 
 namespace fs = std::filesystem;
 
 namespace marsim {
 namespace {
 
+using marsim::test::read_text;
+
 const fs::path kSource(MARSIM_SOURCE_DIR);
 const std::string kTable = "../data/mars-gram/MarsGRAMNominal.txt";
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // A fresh folder outside the source tree, removed at the end of the test.
 class DataPath : public ::testing::Test {
@@ -73,7 +69,7 @@ TEST_F(DataPath, MarsimDataDirIsSearchedBeforeTheShippedData) {
 
 TEST_F(DataPath, AMissingFileNamesEveryPlaceTried) {
   const fs::path sc = dir_ / "scenarios/missing.ini";
-  std::string text = read(kSource / "scenarios/mars_woolley.ini");
+  std::string text = read_text(kSource / "scenarios/mars_woolley.ini");
   const std::string from = "table = " + kTable;
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "table = ../data/nowhere/none.txt");

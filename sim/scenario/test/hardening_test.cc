@@ -11,23 +11,19 @@
 #include <sstream>
 
 #include "sim/scenario/scenario.h"
+#include "testing/text_files.h"
 
 namespace marsim {
 namespace {
 
-const std::string kDir = std::string(MARSIM_SOURCE_DIR) + "/scenarios";
+using marsim::test::read_text;
 
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+const std::string kDir = std::string(MARSIM_SOURCE_DIR) + "/scenarios";
 
 // A shipped scenario with `from` replaced by `to`, written beside it (so
 // that its table resolves); *line: the line `to` starts on.
 std::string variant(const std::string& name, const std::string& from, const std::string& to, int* line) {
-  std::string text = read(kDir + "/" + name);
+  std::string text = read_text(kDir + "/" + name);
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at == std::string::npos) return "";
@@ -56,7 +52,7 @@ struct Bad {
 
 // The number of the first line of `path` that begins with `start`.
 int line_of(const std::string& path, const std::string& start) {
-  std::istringstream in(read(path));
+  std::istringstream in(read_text(path));
   std::string l;
   for (int n = 1; std::getline(in, l); ++n)
     if (l.rfind(start, 0) == 0) return n;
@@ -172,14 +168,14 @@ int solo(const std::string& args, const std::string& out) { return sh(std::strin
 TEST(ScenarioHardening, WorkshopSummaryIsValidJsonWhateverTheName) {
   const std::string tmp = ::testing::TempDir() + "marsim_wsname_" + std::to_string(::getpid());
   const std::string name = "Pu-238 \"nominal\" \\ test \xc3\xa9";
-  std::string text = read(kDir + "/decay.ini");
+  std::string text = read_text(kDir + "/decay.ini");
   text.replace(text.find("name = decay"), 12, "name = " + name);
   std::ofstream(tmp + ".ini") << text;
-  ASSERT_EQ(solo(tmp + ".ini --summary-json " + tmp + ".json", tmp + ".out"), 0) << read(tmp + ".out");
+  ASSERT_EQ(solo(tmp + ".ini --summary-json " + tmp + ".json", tmp + ".out"), 0) << read_text(tmp + ".out");
   // python3 parses it and gives the name back.
   std::ofstream(tmp + ".py") << "import json, sys\nprint(json.load(open(sys.argv[1], encoding='utf-8'))['scenario'], end='')\n";
-  ASSERT_EQ(sh("python3 " + tmp + ".py " + tmp + ".json", tmp + ".name"), 0) << read(tmp + ".name");
-  EXPECT_EQ(read(tmp + ".name"), name);
+  ASSERT_EQ(sh("python3 " + tmp + ".py " + tmp + ".json", tmp + ".name"), 0) << read_text(tmp + ".name");
+  EXPECT_EQ(read_text(tmp + ".name"), name);
   for (const char* ext : {".ini", ".json", ".out", ".py", ".name"}) std::remove((tmp + ext).c_str());
 }
 
@@ -195,8 +191,8 @@ TEST(ScenarioHardening, WorkshopProblemsThatCannotRunAreRefused) {
   };
   for (const auto& [set, want] : cases) {
     EXPECT_EQ(solo(decay + set, out), 2) << set;
-    EXPECT_NE(read(out).find(want), std::string::npos) << set << "\n -> " << read(out);
-    EXPECT_NE(read(out).find("--set "), std::string::npos) << read(out);
+    EXPECT_NE(read_text(out).find(want), std::string::npos) << set << "\n -> " << read_text(out);
+    EXPECT_NE(read_text(out).find("--set "), std::string::npos) << read_text(out);
   }
   EXPECT_EQ(solo(kDir + "/shm.ini --check --set shm.omega_rad_s=1e9", out), 2);
   EXPECT_EQ(solo(kDir + "/shm.ini --check --set integrator.method=euler --set integrator.fixed_step_s=1", out), 0);

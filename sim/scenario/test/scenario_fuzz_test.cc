@@ -25,37 +25,19 @@
 #include <regex>
 #include <sstream>
 
+#include "testing/text_files.h"
+
 namespace {
+
+using marsim::test::join;
+using marsim::test::lines_of;
+using marsim::test::read_text;
 
 const std::string kSource = MARSIM_SOURCE_DIR;
 const std::string kScenarios[] = {"mars_woolley.ini", "mars_benito.ini", "mars_guided.ini",
                                   "lunar_ascent.ini", "staging_one.ini", "staging_two.ini",
                                   "coast_only.ini", "decay.ini", "shm.ini"};
 constexpr int kCasesPerScenario = 110;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  for (size_t at = 0; at < text.size();) {
-    const size_t nl = text.find('\n', at);
-    const size_t end = nl == std::string::npos ? text.size() : nl + 1;
-    out.push_back(text.substr(at, end - at));
-    at = end;
-  }
-  return out;
-}
-
-std::string join(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += l;
-  return s;
-}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
@@ -102,7 +84,7 @@ Outcome run_solo(const std::vector<std::string>& args, int timeout_s, const std:
   Outcome o;
   if (WIFEXITED(status)) o.code = WEXITSTATUS(status);  // timeout -s KILL: 137 on a hang
   if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
-  o.err = read_file(err_path);
+  o.err = read_text(err_path);
   return o;
 }
 
@@ -311,7 +293,7 @@ std::string tmp_dir() {
 
 // The shipped scenario with its table path absolute (the cases live elsewhere).
 std::string base_text(const std::string& scenario) {
-  std::string t = read_file(kSource + "/scenarios/" + scenario);
+  std::string t = read_text(kSource + "/scenarios/" + scenario);
   for (size_t at; (at = t.find("../data/")) != std::string::npos;) t.replace(at, 8, kSource + "/data/");
   return t;
 }
@@ -335,7 +317,7 @@ bool finite_summary(const std::string& j) {
 std::string fly(const std::string& path, const std::string& label) {
   const std::string json = path + ".json";
   const Outcome o = run_solo({path, "--no-wall-time", "--summary-json", json}, 20, path + ".err");
-  const std::string summary = read_file(json);
+  const std::string summary = read_text(json);
   std::remove(json.c_str());
   std::remove((path + ".err").c_str());
   EXPECT_EQ(o.signal, 0) << label << ": the flight was killed by signal " << o.signal;

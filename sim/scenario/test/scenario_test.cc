@@ -10,24 +10,20 @@
 #include <sstream>
 
 #include "sim/scenario/scenario.h"
+#include "testing/text_files.h"
 
 namespace marsim {
 namespace {
 
-const std::string kDir = std::string(MARSIM_SOURCE_DIR) + "/scenarios";
+using marsim::test::read_text;
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+const std::string kDir = std::string(MARSIM_SOURCE_DIR) + "/scenarios";
 
 // Writes the Woolley scenario with one line replaced (or text appended)
 // into a temporary file next to the real one, so that the table path
 // resolves; *line is the line number of the replaced (or first appended) text.
 std::string variant(const std::string& from, const std::string& to, int* line) {
-  std::string text = read(kDir + "/mars_woolley.ini");
+  std::string text = read_text(kDir + "/mars_woolley.ini");
   size_t at = text.size();
   if (!from.empty()) {
     at = text.find(from);
@@ -145,7 +141,7 @@ TEST(MarsimSolo, CheckValidatesWithoutRunning) {
 TEST(MarsimSolo, CorruptAtmosphereTableIsAConfigurationError) {
   // A copy of the shipped table with one density made negative.
   const std::string table = ::testing::TempDir() + "marsim_bad_table_" + std::to_string(::getpid()) + ".txt";
-  std::string text = read(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt");
+  std::string text = read_text(std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt");
   const auto at = text.find("1.394E-02");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 9, "-1.39E-02");
@@ -154,7 +150,7 @@ TEST(MarsimSolo, CorruptAtmosphereTableIsAConfigurationError) {
   const int rc = std::system((std::string(MARSIM_SOLO) + " " + kDir + "/mars_woolley.ini --set atmosphere.table=" +
                               table + " > /dev/null 2> " + err).c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
-  EXPECT_NE(read(err).find(table + ":3: column Denkgm3: density must be > 0"), std::string::npos) << read(err);
+  EXPECT_NE(read_text(err).find(table + ":3: column Denkgm3: density must be > 0"), std::string::npos) << read_text(err);
   std::remove(table.c_str());
   std::remove(err.c_str());
 }
@@ -163,7 +159,7 @@ TEST(MarsimSolo, WorkshopExercisesAgainstTheirAnalyticSolutions) {
   const std::string tmp = ::testing::TempDir() + "marsim_ws_" + std::to_string(::getpid()) + ".json";
   auto max_error = [&](const std::string& scenario, const std::string& method) {
     EXPECT_EQ(run(kDir + "/" + scenario + " --integrator " + method + " --summary-json " + tmp), 0);
-    const std::string j = read(tmp);
+    const std::string j = read_text(tmp);
     const auto at = j.find("\"max_error\": ");
     EXPECT_NE(at, std::string::npos) << j;
     return std::stod(j.substr(at + 13));
@@ -189,8 +185,8 @@ TEST(MarsimSolo, SameScenarioTwiceGivesIdenticalSummaryAndCsv) {
                     a + ".json --trajectory-csv " + a + ".csv"),
                 0);
     }
-    const std::string j0 = read(tmp + "_0.json"), j1 = read(tmp + "_1.json");
-    const std::string c0 = read(tmp + "_0.csv"), c1 = read(tmp + "_1.csv");
+    const std::string j0 = read_text(tmp + "_0.json"), j1 = read_text(tmp + "_1.json");
+    const std::string c0 = read_text(tmp + "_0.csv"), c1 = read_text(tmp + "_1.csv");
     EXPECT_FALSE(j0.empty());
     EXPECT_NE(j0.find("\"schema\": \"marsim.summary.v2\""), std::string::npos);
     EXPECT_GT(c0.size(), 1000u);
