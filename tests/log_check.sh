@@ -80,9 +80,11 @@ capture() {  # capture FILE RUN-ARGS...: lcm-logger around the runs given
 one_run() { "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/b" --rate 200 > /dev/null 2> "$tmp/b.err" || { cat "$tmp/b.err"; fail "run b"; }; }
 capture "$tmp/capture.lcmlog" one_run
 # Clean, or (when lcm-logger lost packets on a busy machine) failing for
-# exactly that: frames missing, nothing mixed, the steps it has chaining.
+# exactly that: frames missing or lacking a message (or, if the lost packet
+# was the last tick or the summary, an end missing), nothing mixed, the
+# steps it has chaining.
 if ! check "$tmp/capture.lcmlog"; then
-  ! grep "problem:" "$tmp/check.txt" | grep -vq "problem: incomplete:" &&
+  ! grep "problem:" "$tmp/check.txt" | grep -Evq "problem: (incomplete:|truncated: no (summary|final frame) after)" &&
     grep -q "largest relative mismatch 0.000e+00" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "a capture of one run does not check"; }
   echo "capture of one run lost messages: $(grep -m1 problem: "$tmp/check.txt")"
 fi
