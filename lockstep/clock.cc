@@ -26,6 +26,26 @@ const std::vector<std::string> kParticipants{"guidance", "atmosphere", "logger"}
 // not counted as ignored.
 constexpr std::int64_t kLateFrames = 2;
 
+// A frame's Taylor steps and events go out in bursts of at most kBurst
+// messages, kBurstGap_s apart. LCM's udpm provider keeps at most 30 (31)
+// received messages a subscription has not handled yet and drops the rest,
+// so a passive subscriber (lcm-logger, lcm-spy, the live view) that wakes
+// up more slowly than a burst arrives loses its tail: lcm-logger captures
+// of a Woolley run lost the liftoff event behind lift-off's 31 Taylor steps
+// in frame 0 in 7 of 18 tries (none of 17 paced). Few frames have more than
+// kBurst (one in the Woolley run). docs/lockstep.md.
+constexpr int kBurst = 16;
+constexpr double kBurstGap_s = 1e-3;
+
+template <class M>
+void publish_paced(Node& node, const char* channel, const std::vector<M>& msgs, int& sent) {
+  for (const auto& m : msgs) {
+    if (sent > 0 && sent % kBurst == 0) node.wait_until(now_s() + kBurstGap_s, [] { return false; });
+    node.publish(channel, m);
+    ++sent;
+  }
+}
+
 // What the clock has heard. Only answers to the frame it is waiting on are
 // taken: a participant answers frame k only after tick k, so a command,
 // model or acknowledgement for any other frame is a late copy (behind) or
@@ -179,8 +199,9 @@ int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport*
     bool first = true;
     while (!in.answered(final)) {
       if (!first) {  // a resend: everything the logger may have missed
-        for (const auto& m : prev_telemetry) node.publish(kTaylor, m);
-        for (const auto& m : prev_events) node.publish(kEvent, m);
+        int sent = 0;
+        publish_paced(node, kTaylor, prev_telemetry, sent);
+        publish_paced(node, kEvent, prev_events, sent);
       }
       if (final) node.publish(kSummary, summary_msg);
       node.publish(kTick, tick);
@@ -206,14 +227,15 @@ int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport*
       telemetry[i].run_id = run_id;
       telemetry[i].frame = k;
       telemetry[i].index = static_cast<int32_t>(i);
-      node.publish(kTaylor, telemetry[i]);
     }
     for (size_t i = 0; i < events.size(); ++i) {
       events[i].run_id = run_id;
       events[i].frame = k;
       events[i].index = static_cast<int32_t>(i);
-      node.publish(kEvent, events[i]);
     }
+    int sent = 0;
+    publish_paced(node, kTaylor, telemetry, sent);
+    publish_paced(node, kEvent, events, sent);
     prev_telemetry = std::move(telemetry);
     prev_events = std::move(events);
   }

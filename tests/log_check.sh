@@ -67,28 +67,47 @@ expect_fail "$tmp/bent_step.lcmlog" "dense output: the Taylor steps do not chain
 cat "$log" "$log" > "$tmp/twice.lcmlog"
 expect_fail "$tmp/twice.lcmlog" "mixed: a second log starts" "two logs in one file"
 
-# A user's own capture (lcm-logger, on the run's bus, started before it).
+# A user's own capture (lcm-logger, on the run's bus, started before it):
+# the runs start once the logger has written a probe (a one-message log
+# lcm-logplayer sends, on a channel outside the record), so it is listening.
+probe="$tmp/probe.lcmlog"
+python3 - "$probe" <<'PY'
+import struct, sys
+ch, data = b"LOG_CHECK_PROBE", b"probe"
+open(sys.argv[1], "wb").write(struct.pack(">Iqqii", 0xEDA1DA01, 0, 0, len(ch), len(data)) + ch + data)
+PY
 capture() {  # capture FILE RUN-ARGS...: lcm-logger around the runs given
   local file="$1"; shift
+  rm -f "$file"
   lcm-logger --lcm-url="$LCM_DEFAULT_URL" -f "$file" > /dev/null 2>&1 &
-  local lg=$!
-  sleep 0.5
+  local lg=$! i
+  for i in $(seq 200); do
+    lcm-logplayer --lcm-url="$LCM_DEFAULT_URL" "$probe" > /dev/null 2>&1 || true
+    [ -s "$file" ] && break
+    sleep 0.05
+  done
+  [ -s "$file" ] || fail "lcm-logger wrote nothing of the probe in 10 s"
   "$@"
   sleep 0.5
   kill -INT "$lg"; wait "$lg" 2>/dev/null || true
 }
-one_run() { "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/b" --rate 200 > /dev/null 2> "$tmp/b.err" || { cat "$tmp/b.err"; fail "run b"; }; }
-capture "$tmp/capture.lcmlog" one_run
-# Clean, or (when lcm-logger lost packets on a busy machine) failing for
-# exactly that: frames missing or lacking a message (or, if the lost packet
-# was the last tick or the summary, an end missing), nothing mixed, the
-# steps it has chaining.
-if ! check "$tmp/capture.lcmlog"; then
+one_run() { "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/b$attempt" --rate 200 > /dev/null 2> "$tmp/b.err" || { cat "$tmp/b.err"; fail "run b"; }; }
+# Clean. A capture may lose packets on a busy machine (udpm has no
+# retransmission), and then must fail for exactly that: frames missing or
+# lacking a message (or, if the lost packet was the last tick or the
+# summary, an end missing), nothing mixed, the steps it has chaining; it is
+# then taken again, up to three times. Before the clock paced its bursts
+# every capture lost frame 0's liftoff event (behind 31 Taylor steps, over
+# LCM's 30-message subscription queue), so three in a row failed.
+for attempt in 1 2 3; do
+  capture "$tmp/capture.lcmlog" one_run
+  check "$tmp/capture.lcmlog" && break
   ! grep "problem:" "$tmp/check.txt" | grep -Evq "problem: (incomplete:|truncated: no (summary|final frame) after)" &&
     grep -q "largest relative mismatch 0.000e+00" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "a capture of one run does not check"; }
-  echo "capture of one run lost messages: $(grep -m1 problem: "$tmp/check.txt")"
-fi
-echo "capture of one run: $(grep -m1 'dense output' "$tmp/check.txt"); $(grep -m1 'resent copies' "$tmp/check.txt" || true)"
+  echo "capture $attempt of one run lost messages: $(grep -m1 problem: "$tmp/check.txt")"
+  [ "$attempt" -lt 3 ] || { cat "$tmp/check.txt"; fail "three captures of one run in a row lost messages"; }
+done
+echo "capture of one run: $(grep -m1 'log check' "$tmp/check.txt"); $(grep -m1 'dense output' "$tmp/check.txt"); $(grep -m1 'resent copies' "$tmp/check.txt" || true)"
 two_runs() {
   "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/c" --run-id 301 --rate 200 > /dev/null 2>&1 & local c=$!
   "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/d" --run-id 302 --rate 200 > /dev/null 2>&1 || fail "run d"
