@@ -32,7 +32,7 @@ constexpr std::int64_t kLateFrames = 2;
 // so a passive subscriber (lcm-logger, lcm-spy, the live view) that wakes
 // up more slowly than a burst arrives loses its tail: lcm-logger captures
 // of a Woolley run lost the liftoff event behind lift-off's 31 Taylor steps
-// in frame 0 in 7 of 18 tries (none of 17 paced). Few frames have more than
+// in frame 0 in 7 of 18 tries (0 of 17 with the pacing). Few frames have more than
 // kBurst (one in the Woolley run). docs/lockstep.md.
 constexpr int kBurst = 16;
 constexpr double kBurstGap_s = 1e-3;
