@@ -140,8 +140,12 @@ int check_log(const std::string& path) {
       continue;
     }
     if (k == last) break;
-    const bool whole = commands.count(k) && atmospheres.count(k) && ticks.count(k + 1) &&
-                       static_cast<int>(steps[k].size()) == ticks[k + 1].prev_telemetry_count &&
+    // Its steps are indices 0..count-1 (a map's keys are distinct and sorted).
+    const auto& by_index = steps[k];
+    const int n_steps = ticks.count(k + 1) ? ticks[k + 1].prev_telemetry_count : -1;
+    const bool steps_whole = static_cast<int>(by_index.size()) == n_steps &&
+                             (by_index.empty() || (by_index.begin()->first == 0 && by_index.rbegin()->first == n_steps - 1));
+    const bool whole = commands.count(k) && atmospheres.count(k) && ticks.count(k + 1) && steps_whole &&
                        events[k] == ticks[k + 1].prev_event_count;
     if (!whole) {
       ++incomplete;
@@ -165,8 +169,8 @@ int check_log(const std::string& path) {
   // Dense output: each step's polynomial at its end is where the next step
   // starts: step index+1 of the frame, or for the frame's last step (as the
   // next tick counts them) the next tick's state. A step whose successor is
-  // not in the log (a capture's lost packet) has nothing to chain to; the
-  // frame is already reported incomplete.
+  // not in the log (a capture's lost packet), or is beyond the frame's count,
+  // has nothing to chain to; the frame is already reported incomplete.
   double worst = 0;
   long checked = 0;
   for (const auto& [k, by_index] : steps) {
@@ -178,7 +182,8 @@ int check_log(const std::string& path) {
       auto nx = std::next(it);
       const bool last_of_frame =
           tick_after != ticks.end() && s.index + 1 == tick_after->second.prev_telemetry_count;
-      if (nx != by_index.end() && nx->first == s.index + 1) {
+      const bool in_frame = tick_after == ticks.end() || s.index + 1 < tick_after->second.prev_telemetry_count;
+      if (nx != by_index.end() && nx->first == s.index + 1 && in_frame) {
         const taylor_step_t& n = nx->second;
         if (n.n_vars != s.n_vars) continue;
         for (int v = 0; v < s.n_vars; ++v) next_state.push_back(n.coefficients[v * (n.order + 1)]);

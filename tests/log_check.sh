@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # marsim-log check judges whether a log is one whole run: a whole run's log
 # and a user's own lcm-logger capture of one run check clean (resent copies
-# and acknowledgements set aside; or, if the capture lost packets, it says
-# that frames are missing and nothing else); a log cut
-# mid-event, one cut at an event boundary (no summary), two logs in one file
-# and a capture of two runs at once each fail, saying why.
+# and acknowledgements set aside; a capture that lost packets says only
+# that, and is taken again, up to three times); a log cut mid-event, one cut
+# at an event boundary (no summary), one without a Taylor step (only that
+# frame incomplete, the rest chaining), one with a step bent, two logs in
+# one file and a capture of two runs at once each fail, saying why.
 source "$(dirname "$0")/lib.sh"
 check() { "$build/bin/marsim-log" check "$1" > "$tmp/check.txt" 2>&1; }
 expect_fail() {  # expect_fail LOG PATTERN WHAT
@@ -30,8 +31,9 @@ while at < len(b):
 open(sys.argv[2], "wb").write(b[:last])
 PY
 expect_fail "$tmp/nosummary.lcmlog" "truncated: no summary" "a log without its summary"
-# One Taylor step taken out (as a capture loses a packet), or one bent.
-edit_step() {  # edit_step drop|bend OUT: frame with 3+ steps, its step 1
+# One Taylor step taken out (as a capture loses a packet), one bent, or one
+# renumbered beyond its frame's count of steps.
+edit_step() {  # edit_step drop|bend|stray OUT: frame with 3+ steps, its step 1
   python3 - "$log" "$2" "$1" <<'PY'
 import struct, sys
 b = open(sys.argv[1], "rb").read()
@@ -49,6 +51,8 @@ frame = min(f for f, s in steps.items() if len(s) >= 3)
 i = steps[frame][1]
 if sys.argv[3] == "drop":
     del events[i]
+elif sys.argv[3] == "stray":  # index (byte 24) = the frame's count
+    events[i][2][24:28] = struct.pack(">i", len(steps[frame]))
 else:  # coefficients at byte 56 (after fingerprint and header), c[x][1] doubled
     c1 = struct.unpack(">d", events[i][2][64:72])[0]
     events[i][2][64:72] = struct.pack(">d", 2 * c1)
@@ -62,6 +66,11 @@ expect_fail "$tmp/lost_step.lcmlog" "incomplete: 1 frames lack a message" "a log
 grep "problem:" "$tmp/check.txt" | grep -v "problem: incomplete: 1 frames lack" &&
   fail "a log without one Taylor step: more than the frame it lacks"
 grep -q "largest relative mismatch 0.000e+00" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "the steps left do not chain"; }
+edit_step stray "$tmp/stray_step.lcmlog"
+expect_fail "$tmp/stray_step.lcmlog" "incomplete: 1 frames lack a message" "a log with a step beyond its frame"
+grep "problem:" "$tmp/check.txt" | grep -v "problem: incomplete: 1 frames lack" &&
+  fail "a log with a step beyond its frame: more than the frame it lacks"
+grep -q "largest relative mismatch 0.000e+00" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "a step beyond its frame chained"; }
 edit_step bend "$tmp/bent_step.lcmlog"
 expect_fail "$tmp/bent_step.lcmlog" "dense output: the Taylor steps do not chain" "a log with one Taylor step bent"
 cat "$log" "$log" > "$tmp/twice.lcmlog"
@@ -96,13 +105,13 @@ one_run() { "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/b$attem
 # retransmission), and then must fail for exactly that: frames missing or
 # lacking a message (or, if the lost packet was the last tick or the
 # summary, an end missing), nothing mixed, the steps it has chaining; it is
-# then taken again, up to three times. Before the clock paced its bursts
-# every capture lost frame 0's liftoff event (behind 31 Taylor steps, over
-# LCM's 30-message subscription queue), so three in a row failed.
+# then taken again, up to three times. Before the clock paced its bursts,
+# captures often lost frame 0's liftoff event (7 of 18 tries: behind 31
+# Taylor steps, over LCM's 30-message subscription queue).
 for attempt in 1 2 3; do
   capture "$tmp/capture.lcmlog" one_run
   check "$tmp/capture.lcmlog" && break
-  ! grep "problem:" "$tmp/check.txt" | grep -Evq "problem: (incomplete:|truncated: no (summary|final frame) after)" &&
+  ! grep "problem:" "$tmp/check.txt" | grep -Ev "problem: (incomplete:|truncated: no (summary|final frame) after)" > /dev/null &&
     grep -q "largest relative mismatch 0.000e+00" "$tmp/check.txt" || { cat "$tmp/check.txt"; fail "a capture of one run does not check"; }
   echo "capture $attempt of one run lost messages: $(grep -m1 problem: "$tmp/check.txt")"
   [ "$attempt" -lt 3 ] || { cat "$tmp/check.txt"; fail "three captures of one run in a row lost messages"; }
