@@ -27,7 +27,9 @@ const std::vector<std::string> kParticipants{"guidance", "atmosphere", "logger"}
 constexpr std::int64_t kLateFrames = 2;
 
 // A frame's Taylor steps and events go out in bursts of at most kBurst
-// messages, kBurstGap_s apart. LCM's udpm provider keeps at most 30 (31)
+// messages, at least kBurstGap_s apart (the node's wait polls in whole
+// milliseconds: 1-2 ms); the tick (and the summary) after the last burst
+// make at most kBurst + 2 back to back, well under the queue. LCM's udpm provider keeps at most 30 (31)
 // received messages a subscription has not handled yet and drops the rest,
 // so a passive subscriber (lcm-logger, lcm-spy, the live view) that wakes
 // up more slowly than a burst arrives loses its tail: lcm-logger captures

@@ -20,11 +20,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <random>
 #include <regex>
-#include <sstream>
 
 #include "atmosphere/grid.h"
 #include "atmosphere/table.h"

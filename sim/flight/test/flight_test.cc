@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <unistd.h>
 
 #include "sim/flight/setup.h"

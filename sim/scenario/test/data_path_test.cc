@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "sim/scenario/data_path.h"
 #include "sim/scenario/scenario.h"

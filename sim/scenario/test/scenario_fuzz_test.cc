@@ -23,7 +23,6 @@
 #include <map>
 #include <random>
 #include <regex>
-#include <sstream>
 
 #include "testing/text_files.h"
 

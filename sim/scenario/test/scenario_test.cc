@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 
 #include "sim/scenario/scenario.h"
 #include "testing/text_files.h"
