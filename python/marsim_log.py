@@ -142,7 +142,17 @@ class Run:
         return np.concatenate(ts), np.concatenate(xs)
 
 
-def load(path):
+# The record's channels (what load() returns), and how a message is keyed.
+_RECORD = ("MARSIM_TICK", "MARSIM_TAYLOR", "MARSIM_EVENT", "MARSIM_COMMAND", "MARSIM_SUMMARY")
+
+
+def _key(channel, m):
+    if channel == "MARSIM_SUMMARY":
+        return (channel,)
+    return (channel, m.frame, getattr(m, "index", -1))
+
+
+def load(path, run_id=None):
     """Reads a marsim log: returns a Run with
       states    per frame tick: frame, t_s, r_I (3), v_I (3), mass_kg, altitude_km, ...,
                 phase (0 burn, 1 coast, 2 ended), is_final
@@ -151,16 +161,33 @@ def load(path):
                 pitch_rad, azimuth_rad
       taylor    frame, index, t0_s, h_s, order, n_vars, coefficients (n_vars x (order+1),
                 variable-major, zero-padded to the largest order in the log)
-    each sorted by frame (then index), as the logger wrote them."""
+    each sorted by frame (then index), as the logger wrote them.
+
+    A capture of the bus (lcm-logger) reads the same: the start-up
+    handshake's ticks and the resent copies it holds are left out (the first
+    copy of each message is kept), and the record is put in frame order. A
+    log holding several runs raises LogError naming their run ids, unless
+    run_id says which one to read."""
     import numpy as np
     ticks, evs, cmds, steps = [], [], [], []
-    summary, run_id = None, None
+    summary = None
     channels = {}
+    seen, run_ids = set(), set()
     for _, channel, m in messages(path):
         channels[channel] = channels.get(channel, 0) + 1
+        if channel not in _RECORD:
+            continue
+        if channel == "MARSIM_TICK" and m.frame < 0:
+            continue  # the start-up handshake (in a capture)
+        run_ids.add(m.run_id)
+        if run_id is not None and m.run_id != run_id:
+            continue
+        key = (m.run_id,) + _key(channel, m)
+        if key in seen:
+            continue  # a resent copy (in a capture)
+        seen.add(key)
         if channel == "MARSIM_TICK":
             ticks.append(m)
-            run_id = m.run_id
         elif channel == "MARSIM_TAYLOR":
             steps.append(m)
         elif channel == "MARSIM_EVENT":
@@ -169,6 +196,18 @@ def load(path):
             cmds.append(m)
         elif channel == "MARSIM_SUMMARY":
             summary = m
+    if run_id is None and len(run_ids) > 1:
+        raise LogError("%s: messages of %d runs (run ids %s): pass run_id" %
+                       (path, len(run_ids), ", ".join(str(i) for i in sorted(run_ids))))
+    if run_id is None and run_ids:
+        run_id = next(iter(run_ids))
+    elif run_id is not None and run_id not in run_ids:
+        raise LogError("%s: no message of run %d (run ids %s)" %
+                       (path, run_id, ", ".join(str(i) for i in sorted(run_ids)) or "none"))
+    for lst in (ticks, cmds):
+        lst.sort(key=lambda m: m.frame)
+    for lst in (steps, evs):
+        lst.sort(key=lambda m: (m.frame, m.index))
 
     state_dtype = [("frame", "i8"), ("t_s", "f8"), ("r_I", "f8", 3), ("v_I", "f8", 3)] + \
         [(f, "f8") for f in _STATE_FIELDS if f != "t_s"] + [("phase", "i1"), ("is_final", "?")]
