@@ -187,7 +187,7 @@ int check_log(const std::string& path) {
         const taylor_step_t& n = nx->second;
         if (n.n_vars != s.n_vars) continue;
         for (int v = 0; v < s.n_vars; ++v) next_state.push_back(n.coefficients[v * (n.order + 1)]);
-      } else if (nx == by_index.end() && last_of_frame && s.n_vars == 7) {
+      } else if (last_of_frame && s.n_vars == 7) {
         const auto& st = tick_after->second.state;
         next_state = {st.r_I[0], st.r_I[1], st.r_I[2], st.v_I[0], st.v_I[1], st.v_I[2], st.mass_kg};
       } else {

@@ -142,16 +142,6 @@ class Run:
         return np.concatenate(ts), np.concatenate(xs)
 
 
-# The record's channels (what load() returns), and how a message is keyed.
-_RECORD = ("MARSIM_TICK", "MARSIM_TAYLOR", "MARSIM_EVENT", "MARSIM_COMMAND", "MARSIM_SUMMARY")
-
-
-def _key(channel, m):
-    if channel == "MARSIM_SUMMARY":
-        return (channel,)
-    return (channel, m.frame, getattr(m, "index", -1))
-
-
 def load(path, run_id=None):
     """Reads a marsim log: returns a Run with
       states    per frame tick: frame, t_s, r_I (3), v_I (3), mass_kg, altitude_km, ...,
@@ -169,33 +159,20 @@ def load(path, run_id=None):
     log holding several runs raises LogError naming their run ids, unless
     run_id says which one to read."""
     import numpy as np
-    ticks, evs, cmds, steps = [], [], [], []
-    summary = None
+    # The record's messages by channel, each keyed by (run, frame, index).
+    record = {"MARSIM_TICK": {}, "MARSIM_TAYLOR": {}, "MARSIM_EVENT": {}, "MARSIM_COMMAND": {},
+              "MARSIM_SUMMARY": {}}
     channels = {}
-    seen, run_ids = set(), set()
+    run_ids = set()
     for _, channel, m in messages(path):
         channels[channel] = channels.get(channel, 0) + 1
-        if channel not in _RECORD:
-            continue
-        if channel == "MARSIM_TICK" and m.frame < 0:
-            continue  # the start-up handshake (in a capture)
+        kept = record.get(channel)
+        if kept is None or (channel == "MARSIM_TICK" and m.frame < 0):
+            continue  # not the record, or the start-up handshake (in a capture)
         run_ids.add(m.run_id)
-        if run_id is not None and m.run_id != run_id:
-            continue
-        key = (m.run_id,) + _key(channel, m)
-        if key in seen:
-            continue  # a resent copy (in a capture)
-        seen.add(key)
-        if channel == "MARSIM_TICK":
-            ticks.append(m)
-        elif channel == "MARSIM_TAYLOR":
-            steps.append(m)
-        elif channel == "MARSIM_EVENT":
-            evs.append(m)
-        elif channel == "MARSIM_COMMAND":
-            cmds.append(m)
-        elif channel == "MARSIM_SUMMARY":
-            summary = m
+        if run_id is None or m.run_id == run_id:
+            # The first copy; a capture holds resent ones too.
+            kept.setdefault((m.run_id, getattr(m, "frame", -1), getattr(m, "index", -1)), m)
     if run_id is None and len(run_ids) > 1:
         raise LogError("%s: messages of %d runs (run ids %s): pass run_id" %
                        (path, len(run_ids), ", ".join(str(i) for i in sorted(run_ids))))
@@ -204,10 +181,9 @@ def load(path, run_id=None):
     elif run_id is not None and run_id not in run_ids:
         raise LogError("%s: no message of run %d (run ids %s)" %
                        (path, run_id, ", ".join(str(i) for i in sorted(run_ids)) or "none"))
-    for lst in (ticks, cmds):
-        lst.sort(key=lambda m: m.frame)
-    for lst in (steps, evs):
-        lst.sort(key=lambda m: (m.frame, m.index))
+    # In frame (then index) order; one run's keys differ only there.
+    ticks, steps, evs, cmds, summaries = ([kept[k] for k in sorted(kept)] for kept in record.values())
+    summary = summaries[-1] if summaries else None
 
     state_dtype = [("frame", "i8"), ("t_s", "f8"), ("r_I", "f8", 3), ("v_I", "f8", 3)] + \
         [(f, "f8") for f in _STATE_FIELDS if f != "t_s"] + [("phase", "i1"), ("is_final", "?")]

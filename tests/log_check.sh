@@ -7,6 +7,8 @@
 # frame incomplete, the rest chaining), one with a step bent, two logs in
 # one file and a capture of two runs at once each fail, saying why.
 source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/bin.sh"  # PYTHONPATH: marsim_log, for tests/log_events.py
+export PYTHONPATH="$here/tests:$PYTHONPATH"
 check() { "$build/bin/marsim-log" check "$1" > "$tmp/check.txt" 2>&1; }
 expect_fail() {  # expect_fail LOG PATTERN WHAT
   if check "$1"; then cat "$tmp/check.txt"; fail "$3 checks whole"; fi
@@ -22,29 +24,19 @@ head -c -100 "$log" > "$tmp/cut.lcmlog"
 expect_fail "$tmp/cut.lcmlog" "truncated: the event at byte" "a log cut mid-event"
 # Cut at an event boundary: the last event (the summary) dropped.
 python3 - "$log" "$tmp/nosummary.lcmlog" <<'PY'
-import struct, sys
-b = open(sys.argv[1], "rb").read()
-at, last = 0, 0
-while at < len(b):
-    clen, dlen = struct.unpack(">ii", b[at + 20:at + 28])
-    last, at = at, at + 28 + clen + dlen
-open(sys.argv[2], "wb").write(b[:last])
+import sys, log_events
+log_events.write(sys.argv[2], log_events.read(sys.argv[1])[:-1])
 PY
 expect_fail "$tmp/nosummary.lcmlog" "truncated: no summary" "a log without its summary"
 # One Taylor step taken out (as a capture loses a packet), one bent, or one
 # renumbered beyond its frame's count of steps.
 edit_step() {  # edit_step drop|bend|stray OUT: frame with 3+ steps, its step 1
   python3 - "$log" "$2" "$1" <<'PY'
-import struct, sys
-b = open(sys.argv[1], "rb").read()
-events, at = [], 0
-while at < len(b):
-    clen, dlen = struct.unpack(">ii", b[at + 20:at + 28])
-    events.append([b[at + 12:at + 20], b[at + 28:at + 28 + clen], bytearray(b[at + 28 + clen:at + 28 + clen + dlen])])
-    at += 28 + clen + dlen
+import struct, sys, log_events
+events = log_events.read(sys.argv[1])
 steps = {}
 for i, (_, ch, data) in enumerate(events):
-    if ch == b"MARSIM_TAYLOR":
+    if ch == "MARSIM_TAYLOR":
         frame, index = struct.unpack(">qi", data[16:28])
         steps.setdefault(frame, {})[index] = i
 frame = min(f for f, s in steps.items() if len(s) >= 3)
@@ -56,9 +48,7 @@ elif sys.argv[3] == "stray":  # index (byte 24) = the frame's count
 else:  # coefficients at byte 56 (after fingerprint and header), c[x][1] doubled
     c1 = struct.unpack(">d", events[i][2][64:72])[0]
     events[i][2][64:72] = struct.pack(">d", 2 * c1)
-out = b"".join(struct.pack(">Iq", 0xEDA1DA01, n) + ts + struct.pack(">ii", len(ch), len(d)) + ch + bytes(d)
-               for n, (ts, ch, d) in enumerate(events))
-open(sys.argv[2], "wb").write(out)
+log_events.write(sys.argv[2], events)
 PY
 }
 edit_step drop "$tmp/lost_step.lcmlog"
@@ -80,11 +70,7 @@ expect_fail "$tmp/twice.lcmlog" "mixed: a second log starts" "two logs in one fi
 # the runs start once the logger has written a probe (a one-message log
 # lcm-logplayer sends, on a channel outside the record), so it is listening.
 probe="$tmp/probe.lcmlog"
-python3 - "$probe" <<'PY'
-import struct, sys
-ch, data = b"LOG_CHECK_PROBE", b"probe"
-open(sys.argv[1], "wb").write(struct.pack(">Iqqii", 0xEDA1DA01, 0, 0, len(ch), len(data)) + ch + data)
-PY
+python3 -c 'import sys, log_events; log_events.write(sys.argv[1], [(0, "LOG_CHECK_PROBE", b"probe")])' "$probe"
 capture() {  # capture FILE RUN-ARGS...: lcm-logger around the runs given
   local file="$1"; shift
   rm -f "$file"

@@ -12,6 +12,7 @@ import tempfile
 import numpy as np
 
 import marsim_log
+from log_events import write
 
 log_a, log_b = sys.argv[1:3]
 failures = []
@@ -21,13 +22,6 @@ def expect(ok, what):
     print(("ok    " if ok else "FAIL  ") + what)
     if not ok:
         failures.append(what)
-
-
-def write(path, events):  # events: (timestamp, channel, data); numbered 0, 1, ...
-    with open(path, "wb") as f:
-        for n, (ts, ch, data) in enumerate(events):
-            c = ch.encode()
-            f.write(struct.pack(">Iqqii", marsim_log.SYNC, n, ts, len(c), len(data)) + c + data)
 
 
 def same(a, b):
