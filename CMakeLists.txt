@@ -72,6 +72,8 @@ endif()
 
 # Where the shipped data lives, for tests and default scenario paths.
 set(MARSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# Where the install.prefix test fixture installs the build (cmake/MarsimInstall.cmake).
+set(MARSIM_TEST_PREFIX ${CMAKE_BINARY_DIR}/test-prefix)
 # Every executable in one place: build/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

@@ -40,10 +40,16 @@ install(FILES ${CMAKE_BINARY_DIR}/marsimConfig.cmake ${CMAKE_BINARY_DIR}/marsimC
               ${CMAKE_SOURCE_DIR}/cmake/FindLCM.cmake ${CMAKE_SOURCE_DIR}/cmake/FindSodium.cmake
               DESTINATION ${config_dir})
 
-# The consumer test: a project outside the tree builds against an install.
+# One install for the tests that read it (install.consumer, tools.help_version):
+# the fixture install.prefix puts the build into build/test-prefix first.
 if(MARSIM_BUILD_TESTS)
+  add_test(NAME install.prefix COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_prefix.sh)
+  set_tests_properties(install.prefix PROPERTIES
+                       ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_TEST_PREFIX=${MARSIM_TEST_PREFIX}"
+                       FIXTURES_SETUP marsim_install TIMEOUT 120)
+  # The consumer test: a project outside the tree builds against the install.
   add_test(NAME install.consumer COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_consumer.sh)
-  # cmake --install writes the build's install_manifest.txt: one install at a time.
-  set_tests_properties(install.consumer PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
-                       TIMEOUT 300 LABELS system RESOURCE_LOCK marsim_install)
+  set_tests_properties(install.consumer PROPERTIES
+                       ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_TEST_PREFIX=${MARSIM_TEST_PREFIX}"
+                       TIMEOUT 300 FIXTURES_REQUIRED marsim_install)
 endif()

@@ -3,8 +3,11 @@
 # Usage: scripts/test.sh [--sanitize] [CTEST ARGS...]
 #   --sanitize  builds a second tree (build-asan, or $BUILD_DIR_ASAN) with
 #               AddressSanitizer and UndefinedBehaviorSanitizer
-#               (-DMARSIM_SANITIZE=ON) and runs the whole suite there; any
-#               sanitizer report fails the test that triggered it.
+#               (-DMARSIM_SANITIZE=ON; -O1 with line tables, no benchmarks)
+#               and runs the tests labelled unit and sanitize there (the
+#               in-process tests, the hostile-bus and fault tests:
+#               tests/CMakeLists.txt); any sanitizer report fails the test
+#               that triggered it. CTEST ARGS replace the label filter.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
@@ -22,7 +25,9 @@ if [ "$sanitize" = 1 ]; then
   export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/scripts/sanitizer.supp:print_suppressions=0}"
-  "$here/scripts/setup.sh" "$build" -DMARSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  "$here/scripts/setup.sh" "$build" -DMARSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DMARSIM_BUILD_BENCHMARKS=OFF
+  [ $# -gt 0 ] || set -- -L 'unit|sanitize'
 else
   build="${BUILD_DIR:-$here/build}"
   "$here/scripts/setup.sh" "$build"

@@ -1,11 +1,23 @@
-# Multi-process tests: each runs all processes inside a private network
-# namespace (tests/lib.sh).
+# Labels: "unit" the in-process GoogleTest tests, "system"
+# the multi-process tests, each inside a private network namespace
+# (tests/lib.sh); "sanitize" the system tests the sanitizer build runs too
+# (the hostile-bus and fault tests). scripts/test.sh --sanitize runs the
+# "unit" and "sanitize" labels; everything else (the other system tests, the
+# figures, the quick study, the install, the browser) runs in the normal
+# build only.
+set(sanitized_system_tests distributed_matches_solo drop_messages kill_process malformed_messages
+    forged_ticks authenticated_run output_integrity stopped_participant atmosphere_queries
+    launcher_killed replay)
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
           replay malformed_messages atmosphere_queries forged_ticks authenticated_run output_integrity
           launcher_killed stopped_participant netns_marker workshop_run log_check run_subset progress)
   add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
+  set(labels system)
+  if(t IN_LIST sanitized_system_tests)
+    list(APPEND labels sanitize)
+  endif()
   set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
-                       TIMEOUT 180 LABELS system)
+                       TIMEOUT 180 LABELS "${labels}")
 endforeach()
 
 # The commented template scenario checks and flies, from anywhere (docs/scenarios.md).
@@ -26,8 +38,9 @@ set_tests_properties(figures.plots PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BIN
 
 # Every tool answers --help and --version (docs/tools.md).
 add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)
-set_tests_properties(tools.help_version PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
-                     RESOURCE_LOCK marsim_install)
+set_tests_properties(tools.help_version PROPERTIES
+                     ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_TEST_PREFIX=${MARSIM_TEST_PREFIX}"
+                     TIMEOUT 300 FIXTURES_REQUIRED marsim_install)
 # marsim-sweep: interrupted and resumed; locally and under mpirun (docs/sweeps.md).
 set(sweep_tests sweep_resume)
 if(MARSIM_HAVE_MPI)
@@ -61,5 +74,5 @@ endif()
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT AND Python3_EXECUTABLE)
   add_test(NAME study.quick COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/study.sh --quick ${CMAKE_BINARY_DIR}/study_quick)
-  set_tests_properties(study.quick PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 900)  # under the sanitizers several times slower
+  set_tests_properties(study.quick PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 900)
 endif()

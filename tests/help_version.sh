@@ -7,8 +7,8 @@
 source "$(dirname "${BASH_SOURCE[0]}")/preamble.sh"
 version="$(sed -n 's/^project(marsim VERSION \([0-9.]*\).*/\1/p' "$here/CMakeLists.txt")"
 [ -n "$version" ] || fail "no project version in CMakeLists.txt"
-cmake --install "$build" --prefix "$tmp/prefix" > "$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install failed"; }
-tools=("$tmp"/prefix/bin/*)
+prefix="$(installed_prefix)"
+tools=("$prefix"/bin/*)
 [ ${#tools[@]} -ge 6 ] || fail "only ${#tools[@]} installed executables"
 tools+=("$build/bin/marsim-inject" "$here/view/marsim-view")
 for s in setup test plots validation compare-commits spy; do tools+=("$here/scripts/$s.sh"); done
@@ -23,7 +23,7 @@ for t in "${tools[@]}"; do
   [ "$got" = "$name (marsim $version)" ] || { echo "FAIL $name --version says '$got'" >&2; failed=$((failed + 1)); continue; }
   checked=$((checked + 1))
 done
-"$tmp/prefix/bin/marsim-log" --help > "$tmp/log_help.txt"
+"$prefix/bin/marsim-log" --help > "$tmp/log_help.txt"
 for sub in check taylor compare-replay; do
   grep -q "marsim-log $sub" "$tmp/log_help.txt" || { echo "FAIL marsim-log --help omits $sub" >&2; failed=$((failed + 1)); }
 done

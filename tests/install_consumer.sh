@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
-# cmake --install into a temporary prefix, then a tiny project outside the
+# The build installed (the install.prefix fixture, or a temporary prefix), then a tiny project outside the
 # tree (tests/consumer) finds it with find_package(marsim), links
 # marsim::sim, and flies the installed mars_woolley.ini: its apoapsis is the
 # installed marsim-solo's to the bit and the scenario's target, 390 km, to
 # 1 km. The install holds what docs/install.md lists.
 source "$(dirname "${BASH_SOURCE[0]}")/preamble.sh"
-prefix="$tmp/prefix"
-cmake --install "$build" --prefix "$prefix" > "$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install failed"; }
+prefix="$(installed_prefix)"
 for f in bin/marsim-solo bin/marsim-integrator bin/marsim-log include/sim/flight/run.h \
          include/sim/propagators/compiled/flight_series.h include/marsim/frame_tick_t.hpp \
          share/marsim/lcmtypes/frame_tick_t.lcm share/marsim/scenarios/mars_woolley.ini \
