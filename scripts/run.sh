@@ -56,18 +56,22 @@ unset MARSIM_OUTER_NS
 
 # Setup when the build is not current: a file of the source tree (not the
 # builds, outputs, git's own files) newer than the stamp of the last setup.
-asks_help=""
-for a in "$@"; do case "$a" in -h|--help) asks_help=1 ;; esac; done
+asks_help="" asks_view=""
+for a in "$@"; do case "$a" in -h|--help|--version) asks_help=1 ;; --view) asks_view=1 ;; esac; done
 setup_if_stale() {
   local stamp="$build/.marsim-setup-stamp" newer=""
-  if [ -f "$stamp" ] && [ -x "$build/bin/marsim-solo" ]; then
+  local view_ready=1
+  [ -z "$asks_view" ] || [ -f "$here/view/node_modules/three/package.json" ] || view_ready=""
+  if [ -f "$stamp" ] && [ -x "$build/bin/marsim-solo" ] && [ -n "$view_ready" ]; then
     newer="$(find "$here" \( -path "$build" -o -path "$here/build*" -o -path "$here/out" -o -path "$here/.git" \
       -o -path "$here/view/node_modules" -o -name __pycache__ \) -prune -o -type f -newer "$stamp" -print -quit)"
     [ -n "$newer" ] || return 0
   fi
   mkdir -p "$build"
   touch "$stamp.new"  # before the build: a file changed during it is seen next time
-  "$here/scripts/setup.sh" "$build" >/dev/null
+  # Only what flying needs (and the view's three.js with --view), saying
+  # what it does on stderr: the result lines stay alone on stdout.
+  "$here/scripts/setup.sh" --run ${asks_view:+--view} "$build" >&2
   mv -f "$stamp.new" "$stamp"
 }
 if [ -z "$inner" ] && [ -z "$asks_help" ] && [ "${MARSIM_SKIP_SETUP:-}" != 1 ]; then
