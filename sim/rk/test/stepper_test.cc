@@ -24,17 +24,28 @@ struct Oscillator {
   }
 };
 
-// Global error at t_end of n fixed steps from (1, 0).
-double global_error(const Tableau& tb, int n, double t_end) {
+// A nonlinear system with a closed form (a linear one would not do: many
+// tableaux match exp(z) beyond their order, DOPRI 8(7)'s to order 9):
+// y1' = y1^2, y2' = -y1 y2 from (1, 1): y1 = 1/(1 - t), y2 = 1 - t.
+struct Blowup {
+  void operator()(const V2& y, V2& dydt, double) {
+    dydt[0] = y[0] * y[0];
+    dydt[1] = -y[0] * y[1];
+  }
+};
+
+// Global error at t_end of n fixed steps from the initial value.
+template <class Sys>
+double global_error(const Tableau& tb, int n, double t_end, V2 x, const V2& exact) {
   Stepper<2> st(tb);
-  Oscillator f;
-  V2 x{1.0, 0.0}, out;
+  Sys f;
+  V2 out;
   const double h = t_end / n;
   for (int i = 0; i < n; ++i) {
     st.step(f, i * h, x, h, out, nullptr);
     x = out;
   }
-  return std::hypot(x[0] - std::cos(t_end), x[1] + std::sin(t_end));
+  return std::hypot(x[0] - exact[0], x[1] - exact[1]);
 }
 
 const Tableau* const kAll[] = {&euler(), &rk4(), &rkf45(), &rkf56(), &dopri87()};
@@ -61,11 +72,29 @@ TEST(Stepper, ConvergesAtTheTableausOrder) {
   for (const Tableau* tb : kAll) {
     SCOPED_TRACE(tb->name);
     // Steps where the error is far above rounding and in the asymptotic range.
-    const int n = tb->order <= 1 ? 4000 : tb->order <= 4 ? 64 : tb->order <= 6 ? 16 : 6;
-    const double e1 = global_error(*tb, n, 2.0), e2 = global_error(*tb, 2 * n, 2.0);
-    ASSERT_GT(e2, 1e-14) << "too close to rounding to measure the order";
+    // (Scanned once: these n give errors of 1e-9 to 1e-12 at the doubled count.)
+    const int n = tb->order <= 1 ? 20000 : tb->order <= 5 ? 48 : tb->order <= 6 ? 24 : 4;
+    const V2 y0{1.0, 1.0}, exact{2.0, 0.5};  // t = 0.5
+    const double e1 = global_error<Blowup>(*tb, n, 0.5, y0, exact);
+    const double e2 = global_error<Blowup>(*tb, 2 * n, 0.5, y0, exact);
+    ASSERT_GT(e2, 1e-13) << "too close to rounding to measure the order";
     const double observed = std::log2(e1 / e2);
     EXPECT_NEAR(observed, tb->order, 0.5) << "errors " << e1 << ", " << e2;
+  }
+}
+
+// On the harmonic oscillator (x = cos t, v = -sin t) every tableau
+// converges at least at its order.
+TEST(Stepper, ConvergesOnTheOscillator) {
+  for (const Tableau* tb : kAll) {
+    SCOPED_TRACE(tb->name);
+    const int n = tb->order <= 1 ? 4000 : tb->order <= 4 ? 64 : tb->order <= 6 ? 16 : 24;
+    const double t_end = tb->order <= 6 ? 2.0 : 12.0;
+    const V2 exact{std::cos(t_end), -std::sin(t_end)};
+    const double e1 = global_error<Oscillator>(*tb, n, t_end, V2{1.0, 0.0}, exact);
+    const double e2 = global_error<Oscillator>(*tb, 2 * n, t_end, V2{1.0, 0.0}, exact);
+    ASSERT_GT(e2, 1e-13);
+    EXPECT_GT(std::log2(e1 / e2), tb->order - 0.5) << "errors " << e1 << ", " << e2;
   }
 }
 
