@@ -32,11 +32,16 @@
 # The output folder (--out, default out/NAME) is locked for the run; it holds
 # run.lcmlog, trajectory.csv and summary.json of a whole run, or a FAILED
 # file saying why not (and the .part files of what was written).
+# The numbers: --rate R >= 0 (a multiple of real time; 0: as fast as
+# possible), --period S > 0, --timeout S > 0, --drop-rate P in [0, 1) (tests
+# only), --sample-s S >= 0, --view-port P in 0..65535 (0: any free port),
+# --run-id N in 0..2^63-1; a bad one is refused (exit 2) before anything runs.
 # Exit codes: docs/exit-codes.md (0 only for a complete, correct run; 3 for a
 # complete run whose flight ended otherwise than planned: summary.json says how).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$here/build}"
+source "$here/scripts/tool_info.sh"  # --help, --version, the checks of numbers
 
 # The inner run: started by this script (below) in fresh network and PID
 # namespaces, told the outer ones, as the child of the namespace's PID 1
@@ -56,8 +61,6 @@ unset MARSIM_OUTER_NS
 
 # Setup when the build is not current: a file of the source tree (not the
 # builds, outputs, git's own files) newer than the stamp of the last setup.
-asks_help=""
-for a in "$@"; do case "$a" in -h|--help) asks_help=1 ;; esac; done
 setup_if_stale() {
   local stamp="$build/.marsim-setup-stamp" newer=""
   if [ -f "$stamp" ] && [ -x "$build/bin/marsim-solo" ]; then
@@ -70,18 +73,13 @@ setup_if_stale() {
   "$here/scripts/setup.sh" "$build" >/dev/null
   mv -f "$stamp.new" "$stamp"
 }
-if [ -z "$inner" ] && [ -z "$asks_help" ] && [ "${MARSIM_SKIP_SETUP:-}" != 1 ]; then
-  setup_if_stale
-fi
-
 scenario="$here/scenarios/mars_woolley.ini"
 out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2 key=""
 sample_s=1 only="" view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
 while [ $# -gt 0 ]; do
-  [ "$1" = --view ] || [ "$1" = -h ] || [ "$1" = --help ] || [ $# -ge 2 ] ||
-    { echo "run.sh: $1 needs a value" >&2; exit 2; }
+  case "$1" in --view|-h|--help|--version) ;; *) [ $# -ge 2 ] || { echo "run.sh: $1 needs a value" >&2; exit 2; } ;; esac
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --integrator) sets+=(--set "integrator.method=$2"); shift 2 ;;
@@ -97,10 +95,23 @@ while [ $# -gt 0 ]; do
     --key) key="$2"; shift 2 ;;
     --sample-s) sample_s="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
-    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
+    -h|--help) script_help "$0"; exit 0 ;;
+    --version) script_version "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
+# Every number, before anything runs (the processes would take some of
+# these and fail later, or not at all).
+check_number run.sh --rate "$rate" "[0, inf)"
+check_number run.sh --period "$period" "(0, inf)"
+check_number run.sh --timeout "$timeout" "(0, inf)"
+check_number run.sh --drop-rate "$drop" "[0, 1)"
+check_number run.sh --sample-s "$sample_s" "[0, inf)"
+check_integer run.sh --view-port "$view_port" 0 65535  # 0: a free one
+[ -z "$run_id" ] || check_integer run.sh --run-id "$run_id" 0 9223372036854775807
+if [ -z "$inner" ] && [ "${MARSIM_SKIP_SETUP:-}" != 1 ]; then
+  setup_if_stale
+fi
 [ -f "$scenario" ] || { echo "run.sh: no such scenario: $scenario" >&2; exit 2; }
 # --only: a subset of the processes, the rest elsewhere on the same URL.
 if [ -n "$only" ]; then

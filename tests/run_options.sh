@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# scripts/run.sh's options (issues 19 and 20): a bad number is refused up
+# front, exit 2 within a second, by a message naming the option and its
+# range (it was ignored, taken, or failed seconds later: --rate nan ran,
+# --drop-rate 2 exited 4 after 6.9 s, --view-port 99999 exited 1 "before
+# saying why").
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+
+# Each bad number: exit 2, fast, the option named with its range; no bash noise.
+bad=(--rate nan --rate -1 --rate abc --rate inf --drop-rate nan --drop-rate 2 --drop-rate 1
+     --sample-s nan --sample-s -1 --view-port 99999 --view-port 80.5 --period 0 --period nan
+     --timeout 0 --timeout -5 --run-id -3 --run-id 1e3)
+for ((i = 0; i < ${#bad[@]}; i += 2)); do
+  opt="${bad[i]}" val="${bad[i + 1]}"
+  t0=${EPOCHREALTIME/[.,]/}
+  rc=0
+  timeout 30 "$runsh" "$woolley" --out "$tmp/bad" "$opt" "$val" > "$tmp/bad.out" 2> "$tmp/bad.err" || rc=$?
+  ms=$(( (${EPOCHREALTIME/[.,]/} - t0) / 1000 ))
+  [ "$rc" -eq 2 ] || { cat "$tmp/bad.err" >&2; fail "run.sh $opt $val exits $rc, not 2"; }
+  [ "$ms" -lt 1500 ] || fail "run.sh $opt $val took $ms ms to refuse"
+  grep -q -- "^run.sh: $opt '$val': must be a .* in [[(]" "$tmp/bad.err" ||
+    { cat "$tmp/bad.err" >&2; fail "run.sh $opt $val: no message naming $opt and its range"; }
+  [ "$(wc -l < "$tmp/bad.err")" -eq 1 ] || { cat "$tmp/bad.err" >&2; fail "run.sh $opt $val: more than its one line"; }
+  [ ! -e "$tmp/bad" ] || fail "run.sh $opt $val made its output folder"
+done
+echo "run.sh refuses $(( ${#bad[@]} / 2 )) bad numbers (exit 2, the option and its range named)"
+
+pass
