@@ -201,6 +201,7 @@ if [ -z "$inner" ]; then
 fi
 if [ -n "$workshop" ]; then
   echo "run.sh: $name is a workshop problem ($workshop: no flight, no processes); running it with marsim-solo" >&2
+  [ "$sample_s" = 1 ] || echo "run.sh: --sample-s $sample_s does not apply: a workshop problem's trajectory.csv has a row every step" >&2
   rc=0
   "$build/bin/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --no-wall-time \
     --summary-json "$out/summary.json" --trajectory-csv "$out/trajectory.csv" || rc=$?
@@ -216,7 +217,7 @@ if [ -z "$url" ] && [ -z "$inner" ]; then
   # the inner run.sh) dies; unshare kills that one when it dies, and dies
   # with this script (its parent-death signal).
   args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
-        --drop-rate "$drop" ${key:+--key "$key"} "${sets[@]+"${sets[@]}"}")
+        --drop-rate "$drop" --sample-s "$sample_s" ${key:+--key "$key"} "${sets[@]+"${sets[@]}"}")
   # (--mount-proc: a /proc of the namespace's own PIDs, which run.sh reads.)
   ns=(unshare -n -p -f --kill-child --mount-proc)
   [ "$(id -u)" -eq 0 ] || ns=(unshare -r -n -p -f --kill-child --mount-proc)

@@ -3,7 +3,8 @@
 # front, exit 2 within a second, by a message naming the option and its
 # range (it was ignored, taken, or failed seconds later: --rate nan ran,
 # --drop-rate 2 exited 4 after 6.9 s, --view-port 99999 exited 1 "before
-# saying why").
+# saying why"); and --sample-s is honoured in the default mode, the private
+# namespace (it was dropped there: every value gave the 1 s file).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # Each bad number: exit 2, fast, the option named with its range; no bash noise.
@@ -24,5 +25,18 @@ for ((i = 0; i < ${#bad[@]}; i += 2)); do
   [ ! -e "$tmp/bad" ] || fail "run.sh $opt $val made its output folder"
 done
 echo "run.sh refuses $(( ${#bad[@]} / 2 )) bad numbers (exit 2, the option and its range named)"
+
+# --sample-s 10, the default (namespace) mode: samples every 10 s.
+"$runsh" "$woolley" --out "$tmp/s10" --sample-s 10 > "$tmp/s10.log" 2>&1 || { cat "$tmp/s10.log"; fail "run.sh --sample-s 10 failed"; }
+python3 - "$tmp/s10/trajectory.csv" <<'PY' || fail "--sample-s 10 is not honoured"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+samples = [float(r["t_s"]) for r in rows if r["event"] == ""]
+end = float(rows[-1]["t_s"])
+want = [10.0 * k for k in range(1, int(end // 10) + 1) if 10.0 * k < end]
+if samples != want:
+    sys.exit("samples at %s... (%d of them), not every 10 s to %g s (%d)" % (samples[:4], len(samples), end, len(want)))
+print("trajectory.csv: %d rows, samples every 10 s to %.0f s" % (len(rows), end))
+PY
 
 pass
