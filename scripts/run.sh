@@ -36,6 +36,8 @@
 # possible), --period S > 0, --timeout S > 0, --drop-rate P in [0, 1) (tests
 # only), --sample-s S >= 0, --view-port P in 0..65535 (0: any free port),
 # --run-id N in 0..2^63-1; a bad one is refused (exit 2) before anything runs.
+# A fixed-step method (rk4, euler) is checked as marsim-solo checks it: the
+# flight once more at half the step; a warning says when that moves the end.
 # Exit codes: docs/exit-codes.md (0 only for a complete, correct run; 3 for a
 # complete run whose flight ended otherwise than planned: summary.json says how).
 set -euo pipefail
@@ -187,7 +189,16 @@ if c:
 if not s["planned"]:
     print(f"  ended by {s['ended_by']}: {s.get('end_detail', '')} (not the scenario's plan)")
 PY
+  step_check
   echo "outputs: $out/run.lcmlog $out/trajectory.csv $out/summary.json"
+}
+# step_check: a fixed step's warning (or, for a guided flight, notice), in
+# marsim-solo's words (sim/flight/console.cc): marsim-solo flies the same
+# flight in the run's frames, then at half the step.
+step_check() {
+  grep -q '"fixed_step_s"' "$out/summary.json" || return 0
+  "$build/bin/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --frames "$period" --no-wall-time 2> /dev/null |
+    grep -E '^  (warning|notice): .*fixed' || true
 }
 
 # A workshop problem is no flight: marsim-solo runs it (no processes).

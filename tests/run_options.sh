@@ -3,8 +3,10 @@
 # front, exit 2 within a second, by a message naming the option and its
 # range (it was ignored, taken, or failed seconds later: --rate nan ran,
 # --drop-rate 2 exited 4 after 6.9 s, --view-port 99999 exited 1 "before
-# saying why"); and --sample-s is honoured in the default mode, the private
-# namespace (it was dropped there: every value gave the 1 s file).
+# saying why"); --sample-s is honoured in the default mode, the private
+# namespace (it was dropped there: every value gave the 1 s file); and a
+# coarse fixed step gets marsim-solo's warning (RK4 at 0.1 s: apoapsis
+# 1921.917 km and no word).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # Each bad number: exit 2, fast, the option named with its range; no bash noise.
@@ -39,4 +41,13 @@ if samples != want:
 print("trajectory.csv: %d rows, samples every 10 s to %.0f s" % (len(rows), end))
 PY
 
+# A coarse RK4 step: marsim-solo's warning, about the flight run.sh flew.
+"$runsh" "$woolley" --out "$tmp/rk4" --integrator rk4 > "$tmp/rk4.log" 2>&1 || { cat "$tmp/rk4.log"; fail "run.sh --integrator rk4 failed"; }
+grep -q "warning: rk4's fixed step 0.1 s is coarse for this flight" "$tmp/rk4.log" ||
+  { cat "$tmp/rk4.log"; fail "run.sh --integrator rk4: no warning of the coarse step"; }
+apo="$(sed -n 's/^  apoapsis  t = .* h = \([0-9.]*\) km$/\1/p' "$tmp/rk4.log")"
+[ -n "$apo" ] && grep -q "warning: .*, not $apo km" "$tmp/rk4.log" ||
+  { cat "$tmp/rk4.log"; fail "the warning is not about the run's flight (apoapsis '$apo' km)"; }
+grep -q "warning:" "$tmp/s10.log" && { cat "$tmp/s10.log"; fail "a TSI run warns"; }
+echo "run.sh warns of RK4's 0.1 s step (apoapsis $apo km)"
 pass
