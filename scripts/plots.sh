@@ -9,7 +9,8 @@ source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
 build="${BUILD_DIR:-$here/build}"
 bench=1
 if [ "${1:-}" = "--no-bench" ]; then bench=0; shift; fi
-out="${1:?usage: scripts/plots.sh [--no-bench] OUTDIR}"
+[ $# -eq 1 ] && [ "${1#-}" = "$1" ] || { echo "usage: scripts/plots.sh [--no-bench] OUTDIR (--help: what it makes)" >&2; exit 2; }
+out="$1"
 # MARSIM_SKIP_SETUP=1 (the test suite): the build is current, do not rebuild.
 [ "${MARSIM_SKIP_SETUP:-}" = 1 ] || "$here/scripts/setup.sh" "$build" > /dev/null
 if ! command -v gnuplot > /dev/null; then

@@ -9,17 +9,22 @@
 #   scripts/study.sh [--quick] [--resume] OUTDIR
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"
 build="${BUILD_DIR:-$here/build}"
-quick=0 resume=()
-while [ $# -gt 1 ]; do
+quick=0 resume=() out=""
+usage="usage: scripts/study.sh [--quick] [--resume] OUTDIR (--help: what it does)"
+while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
     --resume) resume=(--resume) ;;
-    *) echo "study.sh: unknown option $1" >&2; exit 2 ;;
+    -h|--help) script_help "$0"; exit 0 ;;
+    --version) script_version "$0"; exit 0 ;;
+    -*) echo "study.sh: unknown option $1; $usage" >&2; exit 2 ;;
+    *) [ -z "$out" ] || { echo "study.sh: one OUTDIR only, not '$out' and '$1'; $usage" >&2; exit 2; }; out="$1" ;;
   esac
   shift
 done
-out="${1:?usage: scripts/study.sh [--quick] [--resume] OUTDIR}"
+[ -n "$out" ] || { echo "study.sh: no OUTDIR; $usage" >&2; exit 2; }
 sweep="$build/bin/marsim-sweep"
 [ -x "$sweep" ] || { echo "study.sh: no $sweep (build first)" >&2; exit 2; }
 command -v gnuplot > /dev/null || { echo "study.sh: gnuplot missing (apt-get install gnuplot-nox)" >&2; exit 2; }

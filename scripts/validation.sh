@@ -2,6 +2,7 @@
 # Regenerates docs/validation.md: the thesis's validation tables 7.2 and 7.3
 # reproduced by solving for the thrust elevation that reaches the target
 # apoapsis in this model, then comparing the rest.
+#   scripts/validation.sh    (BUILD_DIR: the build to use; default build)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
