@@ -16,6 +16,8 @@ import re
 import subprocess
 import sys
 
+import tool_info  # scripts/tool_info.py: --help, --version
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -46,6 +48,7 @@ def owner(path, libs):
 
 
 def main():
+    tool_info.answer_help_version(__doc__)
     libs = libraries()
     reach = {}
     for name in libs:

@@ -16,6 +16,8 @@ import os
 import subprocess
 import sys
 
+import tool_info  # scripts/tool_info.py: --help, --version
+
 TITLES = {
     "f1_order": "F.1 Maximum TSI order",
     "f1_order_benito": "F.1 Maximum TSI order, the Benito MAV",
@@ -400,6 +402,10 @@ def monte_carlo(name, rows, outdir, mddir):
 
 
 def main():
+    tool_info.answer_help_version(__doc__)
+    if len(sys.argv) != 4:
+        print("usage: scripts/results.py CSVDIR SWEEPDIR MD_PATH (--help: what it writes)", file=sys.stderr)
+        sys.exit(2)
     csvdir, sweepdir, md = sys.argv[1:4]
     mddir = os.path.dirname(os.path.abspath(md))
     figdir = os.path.join(csvdir, "figures")
