@@ -385,10 +385,18 @@ reap() {  # reap: waits for the next process to end; its code in code_of
   # Only the running ones: bash loses track of a stopped child.
   for p in "${left[@]}"; do st="$(state_of "$p")"; [ "$st" = T ] || [ "$st" = t ] || live+=("$p"); done
   if [ ${#live[@]} -eq 0 ]; then sleep 0.05; return 0; fi
-  wait -n -p who "${live[@]}" || rc=$?
+  # (A child killed by a signal, e.g. stop_all's TERM, bash forgets as a job
+  # at once: wait -n says "no such job" for it. wait PID still has its code.)
+  wait -n -p who "${live[@]}" 2> /dev/null || rc=$?
   if [ -n "${who:-}" ]; then drop "$who" "$rc"; return 0; fi
-  # No child of ours among them any more: drop those gone (their code is lost).
-  for p in "${live[@]}"; do st="$(state_of "$p")"; [ -n "$st" ] && [ "$st" != Z ] || drop "$p" 1; done
+  for p in "${live[@]}"; do
+    st="$(state_of "$p")"
+    if [ -z "$st" ] || [ "$st" = Z ]; then
+      rc=0; wait "$p" 2> /dev/null || rc=$?
+      [ "$rc" -ne 127 ] || rc=1  # not even that: its code is lost
+      drop "$p" "$rc"
+    fi
+  done
   sleep 0.05
 }
 running() {  # running: processes of the run still running (not ended, not stopped), by pid

@@ -6,7 +6,7 @@
 # saying why"); --sample-s is honoured in the default mode, the private
 # namespace (it was dropped there: every value gave the 1 s file); and a
 # coarse fixed step gets marsim-solo's warning (RK4 at 0.1 s: apoapsis
-# 1921.917 km and no word).
+# 1921.917 km and no word); a failed run's messages carry no bash noise.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # Each bad number: exit 2, fast, the option named with its range; no bash noise.
@@ -27,6 +27,11 @@ for ((i = 0; i < ${#bad[@]}; i += 2)); do
   [ ! -e "$tmp/bad" ] || fail "run.sh $opt $val made its output folder"
 done
 echo "run.sh refuses $(( ${#bad[@]} / 2 )) bad numbers (exit 2, the option and its range named)"
+# A run that fails (most messages dropped) says why without bash's noise
+# ("wait: N: no such job" for each process stop_all had ended).
+rc=0; "$runsh" "$woolley" --out "$tmp/lossy" --drop-rate 0.9 --timeout 1 > "$tmp/lossy.log" 2>&1 || rc=$?
+[ "$rc" -eq 4 ] || { cat "$tmp/lossy.log"; fail "run.sh --drop-rate 0.9 exits $rc, not 4"; }
+! grep -q "no such job" "$tmp/lossy.log" || { cat "$tmp/lossy.log"; fail "bash's wait noise in a failed run's messages"; }
 
 # --sample-s 10, the default (namespace) mode: samples every 10 s.
 "$runsh" "$woolley" --out "$tmp/s10" --sample-s 10 > "$tmp/s10.log" 2>&1 || { cat "$tmp/s10.log"; fail "run.sh --sample-s 10 failed"; }
