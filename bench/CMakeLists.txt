@@ -14,6 +14,6 @@ endif()
 if(benchmark_FOUND)
   # marsim-sweep's throughput against a plain loop (docs/sweeps.md).
   add_executable(sweep_bench sweep_bench.cc)
-  target_link_libraries(sweep_bench PRIVATE marsim_study benchmark::benchmark)
+  target_link_libraries(sweep_bench PRIVATE marsim_study benchmark::benchmark marsim_version)
   target_compile_definitions(sweep_bench PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")
 endif()
