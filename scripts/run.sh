@@ -10,8 +10,9 @@
 #
 # Setup (scripts/setup.sh: packages, configure, build) runs only when a file
 # of the source tree is newer than the last setup that succeeded for this
-# build (its stamp, BUILD_DIR/.marsim-setup-stamp); --help never runs it;
-# MARSIM_SKIP_SETUP=1 skips it. BUILD_DIR: the build folder (default build).
+# build (its stamp, BUILD_DIR/.marsim-setup-stamp); --help, --version and a
+# refused option never run it; MARSIM_SKIP_SETUP=1 skips it. BUILD_DIR: the
+# build folder (default build).
 # --only logger,atmosphere,guidance,integrator starts those processes only,
 # on --lcm-url (required): the others run elsewhere, e.g. on another machine
 # with the same scenario, --set, --run-id and URL (docs/tools.md).
