@@ -10,8 +10,9 @@
 #
 # Setup (scripts/setup.sh: packages, configure, build) runs only when a file
 # of the source tree is newer than the last setup that succeeded for this
-# build (its stamp, BUILD_DIR/.marsim-setup-stamp); --help never runs it;
-# MARSIM_SKIP_SETUP=1 skips it. BUILD_DIR: the build folder (default build).
+# build (its stamp, BUILD_DIR/.marsim-setup-stamp); --help, --version and a
+# refused option never run it; MARSIM_SKIP_SETUP=1 skips it. BUILD_DIR: the
+# build folder (default build).
 # --only logger,atmosphere,guidance,integrator starts those processes only,
 # on --lcm-url (required): the others run elsewhere, e.g. on another machine
 # with the same scenario, --set, --run-id and URL (docs/tools.md).
@@ -32,11 +33,18 @@
 # The output folder (--out, default out/NAME) is locked for the run; it holds
 # run.lcmlog, trajectory.csv and summary.json of a whole run, or a FAILED
 # file saying why not (and the .part files of what was written).
+# The numbers: --rate R >= 0 (a multiple of real time; 0: as fast as
+# possible), --period S > 0, --timeout S > 0, --drop-rate P in [0, 1) (tests
+# only), --sample-s S >= 0, --view-port P in 0..65535 (0: any free port),
+# --run-id N in 0..2^63-1; a bad one is refused (exit 2) before anything runs.
+# A fixed-step method (rk4, euler) is checked as marsim-solo checks it: the
+# flight once more at half the step; a warning says when that moves the end.
 # Exit codes: docs/exit-codes.md (0 only for a complete, correct run; 3 for a
 # complete run whose flight ended otherwise than planned: summary.json says how).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$here/build}"
+source "$here/scripts/tool_info.sh"  # --help, --version, the checks of numbers
 
 # The inner run: started by this script (below) in fresh network and PID
 # namespaces, told the outer ones, as the child of the namespace's PID 1
@@ -56,12 +64,10 @@ unset MARSIM_OUTER_NS
 
 # Setup when the build is not current: a file of the source tree (not the
 # builds, outputs, git's own files) newer than the stamp of the last setup.
-asks_help="" asks_view=""
-for a in "$@"; do case "$a" in -h|--help|--version) asks_help=1 ;; --view) asks_view=1 ;; esac; done
 setup_if_stale() {
   local stamp="$build/.marsim-setup-stamp" newer=""
   local view_ready=1
-  [ -z "$asks_view" ] || [ -f "$here/view/node_modules/three/package.json" ] || view_ready=""
+  [ -z "$view" ] || [ -f "$here/view/node_modules/three/package.json" ] || view_ready=""
   if [ -f "$stamp" ] && [ -x "$build/bin/marsim-solo" ] && [ -n "$view_ready" ]; then
     newer="$(find "$here" \( -path "$build" -o -path "$here/build*" -o -path "$here/out" -o -path "$here/.git" \
       -o -path "$here/view/node_modules" -o -name __pycache__ \) -prune -o -type f -newer "$stamp" -print -quit)"
@@ -71,21 +77,16 @@ setup_if_stale() {
   touch "$stamp.new"  # before the build: a file changed during it is seen next time
   # Only what flying needs (and the view's three.js with --view), saying
   # what it does on stderr: the result lines stay alone on stdout.
-  "$here/scripts/setup.sh" --run ${asks_view:+--view} "$build" >&2
+  "$here/scripts/setup.sh" --run ${view:+--view} "$build" >&2
   mv -f "$stamp.new" "$stamp"
 }
-if [ -z "$inner" ] && [ -z "$asks_help" ] && [ "${MARSIM_SKIP_SETUP:-}" != 1 ]; then
-  setup_if_stale
-fi
-
 scenario="$here/scenarios/mars_woolley.ini"
 out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2 key=""
 sample_s=1 only="" view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
 while [ $# -gt 0 ]; do
-  [ "$1" = --view ] || [ "$1" = -h ] || [ "$1" = --help ] || [ $# -ge 2 ] ||
-    { echo "run.sh: $1 needs a value" >&2; exit 2; }
+  case "$1" in --view|-h|--help|--version) ;; *) [ $# -ge 2 ] || { echo "run.sh: $1 needs a value" >&2; exit 2; } ;; esac
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --integrator) sets+=(--set "integrator.method=$2"); shift 2 ;;
@@ -101,10 +102,23 @@ while [ $# -gt 0 ]; do
     --key) key="$2"; shift 2 ;;
     --sample-s) sample_s="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
-    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
+    -h|--help) script_help "$0"; exit 0 ;;
+    --version) script_version "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
+# Every number, before anything runs (the processes would take some of
+# these and fail later, or not at all).
+check_number run.sh --rate "$rate" "[0, inf)"
+check_number run.sh --period "$period" "(0, inf)"
+check_number run.sh --timeout "$timeout" "(0, inf)"
+check_number run.sh --drop-rate "$drop" "[0, 1)"
+check_number run.sh --sample-s "$sample_s" "[0, inf)"
+check_integer run.sh --view-port "$view_port" 0 65535  # 0: a free one
+[ -z "$run_id" ] || check_integer run.sh --run-id "$run_id" 0 9223372036854775807
+if [ -z "$inner" ] && [ "${MARSIM_SKIP_SETUP:-}" != 1 ]; then
+  setup_if_stale
+fi
 [ -f "$scenario" ] || { echo "run.sh: no such scenario: $scenario" >&2; exit 2; }
 # --only: a subset of the processes, the rest elsewhere on the same URL.
 if [ -n "$only" ]; then
@@ -180,7 +194,16 @@ if c:
 if not s["planned"]:
     print(f"  ended by {s['ended_by']}: {s.get('end_detail', '')} (not the scenario's plan)")
 PY
+  step_check
   echo "outputs: $out/run.lcmlog $out/trajectory.csv $out/summary.json"
+}
+# step_check: a fixed step's warning (or, for a guided flight, notice), in
+# marsim-solo's words (sim/flight/console.cc): marsim-solo flies the same
+# flight in the run's frames, then at half the step.
+step_check() {
+  grep -q '"fixed_step_s"' "$out/summary.json" || return 0
+  "$build/bin/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --frames "$period" --no-wall-time 2> /dev/null |
+    grep -E '^  (warning|notice): .*fixed' || true
 }
 
 # A workshop problem is no flight: marsim-solo runs it (no processes).
@@ -194,6 +217,7 @@ if [ -z "$inner" ]; then
 fi
 if [ -n "$workshop" ]; then
   echo "run.sh: $name is a workshop problem ($workshop: no flight, no processes); running it with marsim-solo" >&2
+  [ "$sample_s" = 1 ] || echo "run.sh: --sample-s $sample_s does not apply: a workshop problem's trajectory.csv has a row every step" >&2
   rc=0
   "$build/bin/marsim-solo" "$scenario" "${sets[@]+"${sets[@]}"}" --no-wall-time \
     --summary-json "$out/summary.json" --trajectory-csv "$out/trajectory.csv" || rc=$?
@@ -209,7 +233,7 @@ if [ -z "$url" ] && [ -z "$inner" ]; then
   # the inner run.sh) dies; unshare kills that one when it dies, and dies
   # with this script (its parent-death signal).
   args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
-        --drop-rate "$drop" ${key:+--key "$key"} "${sets[@]+"${sets[@]}"}")
+        --drop-rate "$drop" --sample-s "$sample_s" ${key:+--key "$key"} "${sets[@]+"${sets[@]}"}")
   # (--mount-proc: a /proc of the namespace's own PIDs, which run.sh reads.)
   ns=(unshare -n -p -f --kill-child --mount-proc)
   [ "$(id -u)" -eq 0 ] || ns=(unshare -r -n -p -f --kill-child --mount-proc)
@@ -366,10 +390,18 @@ reap() {  # reap: waits for the next process to end; its code in code_of
   # Only the running ones: bash loses track of a stopped child.
   for p in "${left[@]}"; do st="$(state_of "$p")"; [ "$st" = T ] || [ "$st" = t ] || live+=("$p"); done
   if [ ${#live[@]} -eq 0 ]; then sleep 0.05; return 0; fi
-  wait -n -p who "${live[@]}" || rc=$?
+  # (A child killed by a signal, e.g. stop_all's TERM, bash forgets as a job
+  # at once: wait -n says "no such job" for it. wait PID still has its code.)
+  wait -n -p who "${live[@]}" 2> /dev/null || rc=$?
   if [ -n "${who:-}" ]; then drop "$who" "$rc"; return 0; fi
-  # No child of ours among them any more: drop those gone (their code is lost).
-  for p in "${live[@]}"; do st="$(state_of "$p")"; [ -n "$st" ] && [ "$st" != Z ] || drop "$p" 1; done
+  for p in "${live[@]}"; do
+    st="$(state_of "$p")"
+    if [ -z "$st" ] || [ "$st" = Z ]; then
+      rc=0; wait "$p" 2> /dev/null || rc=$?
+      [ "$rc" -ne 127 ] || rc=1  # not even that: its code is lost
+      drop "$p" "$rc"
+    fi
+  done
   sleep 0.05
 }
 running() {  # running: processes of the run still running (not ended, not stopped), by pid
