@@ -5,7 +5,7 @@
 #include <random>
 
 #include "atmosphere/fit.h"
-#include "marsim/version.h"
+#include "benchmark_main.h"
 #include "atmosphere/grid.h"
 #include "atmosphere/table.h"
 
@@ -50,12 +50,9 @@ BENCHMARK(BM_ReadTable)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-// Google Benchmark's main, with --version first (--help is the library's).
 int main(int argc, char** argv) {
-  if (marsim::answer_version(argc, argv, "atmosphere_bench")) return 0;
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return marsim::bench::benchmark_main(
+      argc, argv, "atmosphere_bench",
+      "atmosphere_bench [Google Benchmark flags]: one density-and-temperature evaluation of the fitted\n"
+      "Mars-GRAM profile, and fitting the shipped table (docs/model.md, Atmosphere).\nThe flags:\n\n");
 }

@@ -12,7 +12,7 @@
 #include <ctime>
 #include <filesystem>
 
-#include "marsim/version.h"
+#include "benchmark_main.h"
 #include "guidance/fly.h"
 #include "sim/flight/atmosphere_cache.h"
 #include "sim/scenario/scenario.h"
@@ -96,18 +96,10 @@ void BM_RunCaseLoop(benchmark::State& state) {
 }  // namespace
 BENCHMARK(BM_RunCaseLoop)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
-// Google Benchmark's main, with --version, and --help saying first what this
-// is (the library then lists its flags and exits 0).
 int main(int argc, char** argv) {
-  if (marsim::answer_version(argc, argv, "sweep_bench")) return 0;
-  if (marsim::answer_help(argc, argv,
-                          "sweep_bench [Google Benchmark flags]: marsim-sweep's throughput on the Woolley ascent at 61\n"
-                          "launch headings, the sweep engine at 1 and 2 workers against a plain loop (docs/sweeps.md).\n"
-                          "The flags:\n\n"))
-    std::fflush(stdout);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return marsim::bench::benchmark_main(
+      argc, argv, "sweep_bench",
+      "sweep_bench [Google Benchmark flags]: marsim-sweep's throughput on the Woolley ascent at 61\n"
+      "launch headings, the sweep engine at 1 and 2 workers against a plain loop (docs/sweeps.md).\n"
+      "The flags:\n\n");
 }

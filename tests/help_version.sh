@@ -19,9 +19,7 @@ not_tool() { case "$1" in *_test|gen_kernels) return 0 ;; esac; return 1; }
 # Known gaps: the check named is skipped, the rest done.
 declare -A known_gap=(
   [marsim-sweep]=--version  # fixed on branch sweeps
-  # --help is Google Benchmark's alone ("benchmark [--benchmark_list_tests..."):
-  # bench/atmosphere_bench.cc wants sweep_bench's help line; not this branch's file.
-  [atmosphere_bench]=--help
+
 )
 tools=()
 for t in "$build"/bin/* "${installed[@]}" "$here/view/marsim-view" "$here"/scripts/*.sh "$here"/scripts/*.py; do
