@@ -422,7 +422,8 @@ def main():
         path = os.path.join(csvdir, name + ".csv")
         if not os.path.exists(path):
             sys.exit("results.py: %s: missing (run scripts/study.sh)" % path)
-        rows = list(csv.DictReader(open(path, newline="")))
+        # The '#' lines before the header record the sweep's inputs (docs/sweeps.md).
+        rows = list(csv.DictReader(line for line in open(path, newline="") if not line.startswith("#")))
         total += len(rows)
         case_wall += sum(num(r["case_wall_s"]) or 0.0 for r in rows)
         unplanned += sum(1 for r in rows if r["ended_by"] not in PLANNED)

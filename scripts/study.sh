@@ -37,11 +37,11 @@ for f in "$here"/study/sweeps/*.sweep; do
     { cat "$out/$name.log" >&2; echo "study.sh: $name failed" >&2; exit 1; }
   # Every case has its row, and every row says how its case ended.
   cases=$("$sweep" "$f" --list "${args[@]}" | awk '{print $3}')
-  rows=$(($(wc -l < "$out/$name.csv") - 1))
+  rows=$(($(grep -v '^#' "$out/$name.csv" | wc -l) - 1))  # '#' lines: the record of its inputs
   [ "$rows" -eq "$cases" ] || { echo "study.sh: $name: $rows rows for $cases cases" >&2; exit 1; }
   python3 - "$out/$name.csv" <<'PY' || exit 1
 import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+rows = list(csv.DictReader(l for l in open(sys.argv[1], newline="") if not l.startswith("#")))
 bad = [r["case"] for r in rows if not r["ended_by"]]
 if bad:
     sys.exit("study.sh: %s: cases %s have no ended_by" % (sys.argv[1], bad))
