@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "exit_codes.h"
+#include "marsim/version.h"
 #include "study/engine.h"
 #include "study/sweep_file.h"
 #ifdef MARSIM_HAVE_MPI
@@ -39,6 +40,7 @@ bool under_mpirun() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-sweep")) return exit_code::kOk;
   std::string sweep_path, out_path, timing;
   SweepOptions opt;
   int repeats = 3, thin_to = 0;
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   po::options_description opts("marsim-sweep SWEEP_FILE [options]");
   opts.add_options()
       ("help,h", "this help")
+      ("version", "print the version")
       ("sweep", po::value(&sweep_path), "sweep file (INI, docs/sweeps.md)")
       ("out,o", po::value(&out_path), "result CSV (default: the sweep file's name with .csv, here)")
       ("workers", po::value(&opt.workers), "threads (default: every core)")
@@ -81,6 +84,7 @@ int main(int argc, char** argv) {
   if (out_path.empty()) out_path = std::filesystem::path(sweep_path).stem().string() + ".csv";
 
   SweepSpec sp;
+  FileHead head;
   try {
     sp = parse_sweep_file(sweep_path);
     if (thin_to > 0) thin(&sp, thin_to);
@@ -90,7 +94,8 @@ int main(int argc, char** argv) {
       return exit_code::kOk;
     }
     check_sweep(sp);
-  } catch (const ConfigError& e) {
+    head = result_file_head(sp, record_inputs(sp, kVersion));
+  } catch (const std::exception& e) {  // a ConfigError, or a file system's error about a path
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
     return exit_code::kBadInput;
   }
@@ -102,14 +107,14 @@ int main(int argc, char** argv) {
     SweepTotals tot;
 #ifdef MARSIM_HAVE_MPI
     if (under_mpirun()) {
-      const int rc = run_mpi(sp, out_path, opt, &tot);
+      const int rc = run_mpi(sp, out_path, head, opt, &tot);
       if (rc >= 0) return rc;  // a worker rank
     } else
 #endif
     {
       if (under_mpirun())
         std::fprintf(stderr, "marsim-sweep: built without MPI: every rank would run the whole sweep; run it once\n");
-      CsvFile out(out_path, csv_header(sp), opt.resume);
+      CsvFile out(out_path, head, opt.resume);
       tot = run_local(sp, out, opt);
       out.close();
     }

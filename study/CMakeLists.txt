@@ -3,12 +3,16 @@
 # stays optional: without it marsim-sweep runs on one machine).
 find_package(MPI QUIET COMPONENTS CXX)
 find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
-set(study_sources sweep_file.cc cases.cc ended_by.cc run_case.cc csv_file.cc engine.cc dispersion.cc)
+set(study_sources sweep_file.cc cases.cc ended_by.cc run_case.cc csv_file.cc engine.cc dispersion.cc inputs.cc)
 if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
   message(STATUS "marsim-sweep: MPI found (Boost.MPI): mpirun -np N marsim-sweep")
   list(APPEND study_sources mpi_sweep.cc)
 endif()
 marsim_library(marsim_study study SOURCES ${study_sources} DEPENDS marsim_guidance marsim_flight)
+# The result file records the instruction set the Taylor kernels are built
+# for (study/inputs.h): rows flown by another build are refused by --resume.
+target_compile_definitions(marsim_study PRIVATE MARSIM_SWEEP_TSI_ISA="${MARSIM_TSI_ISA}"
+  MARSIM_SWEEP_TSI_EXACT=$<BOOL:${MARSIM_TSI_EXACT}>)
 if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
   target_link_libraries(marsim_study PUBLIC Boost::mpi Boost::serialization MPI::MPI_CXX)
   target_compile_definitions(marsim_study PUBLIC MARSIM_HAVE_MPI=1)

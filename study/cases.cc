@@ -74,10 +74,11 @@ std::vector<std::string> held(const SweepSpec& sp, std::vector<std::string> sets
 std::vector<std::string> headed(const SweepSpec& sp, std::vector<std::string> sets) {
   if (!sp.heading_from_inclination) return sets;
   const Scenario sc = load_scenario(sp.scenario_path, sets);
-  if (!sc.target.inclination_deg) throw ConfigError(sp.path + ": [sweep] heading = inclination: the case has no target.inclination_deg");
+  const std::string where = origin_of(sp, "heading") + ": [sweep] heading = inclination: ";
+  if (!sc.target.inclination_deg) throw ConfigError(where + "the case has no target.inclination_deg");
   const double d = M_PI / 180.0, b = std::cos(*sc.target.inclination_deg * d) / std::cos(sc.launch.latitude_deg * d);
   if (!(std::abs(b) <= 1.0))
-    throw ConfigError(sp.path + ": [sweep] heading = inclination: inclination " + std::to_string(*sc.target.inclination_deg) +
+    throw ConfigError(where + "inclination " + std::to_string(*sc.target.inclination_deg) +
                       " deg cannot be reached from latitude " + std::to_string(sc.launch.latitude_deg) + " deg");
   double az_deg = std::asin(b) / d;
   if (az_deg < 0) az_deg += 360.0;
@@ -98,40 +99,70 @@ std::vector<std::string> case_sets(const SweepSpec& sp, const Case& c) {
   return headed(sp, held(sp, sets));
 }
 
-void check_sweep(const SweepSpec& sp) {
+namespace {
+
+// Every override a sweep file's line gives, with that line: what an error
+// of the scenario reader names instead of "--set".
+std::vector<std::pair<std::string, std::string>> override_lines(const SweepSpec& sp, const Case* c) {
+  std::vector<std::pair<std::string, std::string>> at;
+  for (std::size_t k = 0; k < sp.sets.size(); ++k) at.emplace_back(sp.sets[k], sp.set_origins.at(k) + ": [set] " + excerpt(sp.sets[k]));
+  for (const Axis& a : sp.axes)
+    for (const std::string& v : a.values)
+      if (!c || c->values.at(&a - sp.axes.data()) == v) at.emplace_back(a.key + "=" + v, a.origin + ": [axes] " + excerpt(a.key + "=" + v));
+  if (c)
+    for (std::size_t k = 0; k < c->draws.size(); ++k)
+      at.emplace_back(sp.dispersions[k].key + "=" + c->draws[k],
+                      sp.dispersions[k].origin + ": [dispersions] (sample 0) " + sp.dispersions[k].key + "=" + c->draws[k]);
+  for (const std::string& m : sp.methods) at.emplace_back("integrator.method=" + m, origin_of(sp, "methods") + ": [sweep] methods " + m);
+  for (const std::string& t : sp.tolerances)
+    at.emplace_back("integrator.tolerance=" + t, origin_of(sp, "tolerances") + ": [sweep] tolerances " + t);
+  return at;
+}
+
+// Reads the scenario with `sets`; an error names the sweep file's line of
+// the override it is about, else `where: what`.
+void load_checked(const SweepSpec& sp, const std::vector<std::string>& sets, const std::string& where,
+                  const std::string& what, const Case* c = nullptr) {
   try {
-    load_scenario(sp.scenario_path, sp.sets);
+    load_scenario(sp.scenario_path, sets);
   } catch (const ConfigError& e) {
-    throw ConfigError(sp.path + ": [set] or [sweep] scenario: " + e.what());
+    const std::string why = named_by_lines(e.what(), override_lines(sp, c));
+    throw ConfigError(why != e.what() ? why : where + ": " + what + ": " + why);
   }
+}
+
+}  // namespace
+
+void check_sweep(const SweepSpec& sp) {
+  load_checked(sp, sp.sets, origin_of(sp, "scenario"), "[sweep] scenario with [set]");
   for (const Axis& a : sp.axes)
     for (const std::string& v : a.values) {
       auto sets = sp.sets;
       sets.push_back(a.key + "=" + v);
+      std::vector<std::string> derived;
       try {
-        load_scenario(sp.scenario_path, headed(sp, held(sp, sets)));
+        derived = headed(sp, held(sp, sets));
       } catch (const ConfigError& e) {
-        throw ConfigError(a.origin + ": [axes] " + a.key + " = " + v + ": " + e.what());
+        throw ConfigError(a.origin + ": [axes] " + a.key + " = " + excerpt(v) + ": " +
+                          named_by_lines(e.what(), override_lines(sp, nullptr)));
       }
+      load_checked(sp, derived, a.origin, "[axes] " + a.key + " = " + excerpt(v));
     }
   if (sp.samples > 0) {
     // The first draw of every dispersed key, all at once.
-    try {
-      load_scenario(sp.scenario_path, case_sets(sp, case_at(sp, 0)));
-    } catch (const ConfigError& e) {
-      throw ConfigError(sp.path + ": [dispersions] (sample 0): " + e.what());
-    }
+    const Case c0 = case_at(sp, 0);
+    load_checked(sp, case_sets(sp, c0), origin_of(sp, "[dispersions]"), "[dispersions] (sample 0)", &c0);
   }
-  for (const auto* list : {&sp.methods, &sp.tolerances})
-    for (const std::string& v : *list) {
-      auto sets = sp.sets;
-      sets.push_back((list == &sp.methods ? "integrator.method=" : "integrator.tolerance=") + v);
-      try {
-        load_scenario(sp.scenario_path, sets);
-      } catch (const ConfigError& e) {
-        throw ConfigError(sp.path + ": [sweep] " + (list == &sp.methods ? "methods" : "tolerances") + ": " + e.what());
-      }
-    }
+  for (const std::string& m : sp.methods) {
+    auto sets = sp.sets;
+    sets.push_back("integrator.method=" + m);
+    load_checked(sp, sets, origin_of(sp, "methods"), "[sweep] methods");
+  }
+  for (const std::string& t : sp.tolerances) {
+    auto sets = sp.sets;
+    sets.push_back("integrator.tolerance=" + t);
+    load_checked(sp, sets, origin_of(sp, "tolerances"), "[sweep] tolerances");
+  }
 }
 
 }  // namespace marsim::study

@@ -67,6 +67,46 @@ std::string csv_header(const SweepSpec& sp) {
   return h;
 }
 
+namespace {
+
+std::string column_differs(const std::string& column, const std::string& found, const std::string& expected) {
+  if (found == expected) return "";
+  return column + " is '" + excerpt(found) + "', the sweep's is '" + expected + "'";
+}
+
+}  // namespace
+
+std::string row_differs(const SweepSpec& sp, long index, const std::string& row) {
+  std::vector<std::string> f;
+  if (!csv_split(row, &f)) return "not a CSV row marsim-sweep writes (quoting)";
+  const std::vector<std::string> columns = csv_columns(sp);
+  if (f.size() != columns.size())
+    return std::to_string(f.size()) + " fields, the sweep's rows have " + std::to_string(columns.size());
+  if (index >= num_cases(sp)) return "a row beyond the sweep's " + std::to_string(num_cases(sp)) + " cases";
+  const Case c = case_at(sp, index);
+  std::vector<std::string> expected{std::to_string(index), std::to_string(c.point)};
+  expected.insert(expected.end(), c.values.begin(), c.values.end());
+  if (sp.samples > 0) expected.push_back(std::to_string(c.sample));
+  expected.insert(expected.end(), c.draws.begin(), c.draws.end());
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    if (std::string why = column_differs(columns[k], f[k], expected[k]); !why.empty()) return "case " + std::to_string(index) + ": " + why;
+  const std::size_t at = expected.size();  // method, tolerance, ended_by
+  for (const auto& [k, value] : {std::pair<std::size_t, std::string>{at, c.method}, {at + 1, c.tolerance}})
+    if (!value.empty())
+      if (std::string why = column_differs(columns[k], f[k], value); !why.empty()) return "case " + std::to_string(index) + ": " + why;
+  if (f[at + 2].empty()) return "case " + std::to_string(index) + ": no ended_by";
+  return "";
+}
+
+FileHead result_file_head(const SweepSpec& sp, const std::vector<Input>& inputs) {
+  FileHead head;
+  head.comments = input_lines(inputs);
+  head.header = csv_header(sp);
+  head.comments_differ = [inputs](const std::vector<std::string>& lines) { return changed_input(lines, inputs); };
+  head.row_differs = [&sp](long index, const std::string& row) { return row_differs(sp, index, row); };
+  return head;
+}
+
 CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm,
                        int repeats) {
   CaseRow best = run_case(sp, c, refs, atm);

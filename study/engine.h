@@ -12,6 +12,7 @@
 #include <string>
 
 #include "study/csv_file.h"
+#include "study/inputs.h"
 #include "study/run_case.h"
 
 namespace marsim::study {
@@ -68,5 +69,14 @@ SweepTotals run_local(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt
 CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm, int repeats);
 
 std::string csv_header(const SweepSpec& sp);
+
+// Why `row` is not one sp writes as case `index` ("" when it may be):
+// its column count, case and point indices, axis values, sample and draws,
+// method and tolerance (where the sweep sets them), and an ended_by.
+std::string row_differs(const SweepSpec& sp, long index, const std::string& row);
+
+// The result file of sp flown from `inputs` (record_inputs): the record,
+// the header, and what --resume checks (the record, then every row).
+FileHead result_file_head(const SweepSpec& sp, const std::vector<Input>& inputs);
 
 }  // namespace marsim::study

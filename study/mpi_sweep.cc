@@ -75,11 +75,12 @@ void work(const mpi::communicator& world, const SweepSpec& sp, const SweepOption
 
 }  // namespace
 
-int run_mpi(const SweepSpec& sp, const std::string& out_path, const SweepOptions& opt, SweepTotals* tot) {
+int run_mpi(const SweepSpec& sp, const std::string& out_path, const FileHead& head, const SweepOptions& opt,
+            SweepTotals* tot) {
   mpi::environment env;
   mpi::communicator world;
   if (world.size() == 1) {
-    CsvFile out(out_path, csv_header(sp), opt.resume);
+    CsvFile out(out_path, head, opt.resume);
     *tot = run_local(sp, out, opt);
     out.close();
     return -1;
@@ -87,7 +88,7 @@ int run_mpi(const SweepSpec& sp, const std::string& out_path, const SweepOptions
   if (world.rank() == 0) {
     // A file error on rank 0 must still release the workers.
     try {
-      CsvFile out(out_path, csv_header(sp), opt.resume);
+      CsvFile out(out_path, head, opt.resume);
       coordinate(world, sp, out, opt, tot);
       out.close();
     } catch (const IoError& e) {

@@ -11,7 +11,9 @@
 namespace marsim::study {
 
 // Returns -1 on rank 0 (totals in *tot: the caller reports), the exit code
-// of the rank otherwise. With one rank, runs locally.
-int run_mpi(const SweepSpec& sp, const std::string& out_path, const SweepOptions& opt, SweepTotals* tot);
+// of the rank otherwise. With one rank, runs locally. Rank 0 writes (or
+// resumes) out_path with `head` (result_file_head).
+int run_mpi(const SweepSpec& sp, const std::string& out_path, const FileHead& head, const SweepOptions& opt,
+            SweepTotals* tot);
 
 }  // namespace marsim::study

@@ -61,7 +61,7 @@ double norm3(double a, double b, double c) { return std::sqrt(a * a + b * b + c 
 double target_km(const SweepSpec& sp, const FlightSetup& s) {
   if (sp.target_apoapsis_km > 0) return sp.target_apoapsis_km;
   if (s.scenario.target.apoapsis_km) return *s.scenario.target.apoapsis_km;
-  throw ConfigError(sp.path + ": mode = solve needs [sweep] target_apoapsis_km or the scenario's [target] apoapsis_km");
+  throw ConfigError(origin_of(sp, "mode") + ": mode = solve needs [sweep] target_apoapsis_km or the scenario's [target] apoapsis_km");
 }
 
 // Re-solves the case's solve_key for the target apoapsis, every trial
@@ -121,6 +121,29 @@ std::string csv_field(const std::string& s) {
     else q += ch;
   }
   return q + "\"";
+}
+
+bool csv_split(const std::string& row, std::vector<std::string>* fields) {
+  fields->assign(1, "");
+  bool quoted = false;
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    const char ch = row[i];
+    if (quoted) {
+      if (ch != '"') fields->back() += ch;
+      else if (i + 1 < row.size() && row[i + 1] == '"') fields->back() += row[++i];
+      else if (i + 1 < row.size() && row[i + 1] != ',') return false;  // text after the closing quote
+      else quoted = false;
+    } else if (ch == ',') {
+      fields->emplace_back();
+    } else if (ch == '"' && fields->back().empty()) {
+      quoted = true;
+    } else if (ch == '"' || ch == '\r' || ch == '\n') {
+      return false;  // a quote inside an unquoted field; a line break
+    } else {
+      fields->back() += ch;
+    }
+  }
+  return !quoted;
 }
 
 CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm) {

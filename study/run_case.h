@@ -54,6 +54,9 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, Atmos
 
 // CSV field quoting (RFC 4180): quoted when it holds a comma, quote or newline.
 std::string csv_field(const std::string& s);
+// A row's fields, as csv_field wrote them; false for a row it cannot have
+// written (a quote left open or inside a field, a line break).
+bool csv_split(const std::string& row, std::vector<std::string>* fields);
 
 template <class F>
 ReferenceCache::End ReferenceCache::get(const std::string& key, F compute) {

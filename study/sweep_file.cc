@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sim/scenario/scenario.h"
+#include "study/inputs.h"
 
 namespace marsim::study {
 namespace {
@@ -27,7 +28,7 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
   std::string item;
   while (std::getline(ss, item, ',')) {
     item = trim(item);
-    if (item.empty()) throw ConfigError(where + ": empty item in list '" + text + "'");
+    if (item.empty()) throw ConfigError(where + ": empty item in list '" + excerpt(text) + "'");
     out.push_back(item);
   }
   if (out.empty()) throw ConfigError(where + ": empty list");
@@ -38,7 +39,7 @@ double number(const std::string& text, const std::string& where, const std::stri
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw ConfigError(where + ": " + what + ": '" + text + "' is not a number");
+    throw ConfigError(where + ": " + what + ": '" + excerpt(text) + "' is not a number");
   return v;
 }
 
@@ -80,53 +81,110 @@ void read_dispersions(const std::vector<Line>& lines, SweepSpec* sp) {
           parse_dispersion(l.key, l.value, scenario_value(*sp, l.key, l.where, "dispersions"), l.where));
     }
   }
-  if (sp->dispersions.size() > 1000) throw ConfigError(sp->path + ": [dispersions]: at most 1000 keys");
+  if (sp->dispersions.size() > 1000) throw ConfigError(origin_of(*sp, "[dispersions]") + ": [dispersions]: at most 1000 keys");
   if (!sp->dispersions.empty() && sp->samples == 0)
-    throw ConfigError(sp->path + ": [dispersions] samples: missing required key");
+    throw ConfigError(origin_of(*sp, "[dispersions]") + ": [dispersions] samples: missing required key");
 }
 
 }  // namespace
 
-std::vector<std::string> axis_values(const std::string& text, const std::string& where) {
-  if (text.find(':') == std::string::npos) return split_list(text, where);
+namespace {
+
+// A range's parts: "first:last:step" or "first:last:N/decade".
+struct Range {
+  double first = 0, last = 0, step = 0, per_decade = 0;  // per_decade > 0: logarithmic
+  long count = 0;
+};
+
+std::string too_many(const std::string& where, double count) {
+  char b[160];
+  std::snprintf(b, sizeof b, ": the axis has %.4g values, more than the %ld an axis may have", count, kMaxAxisValues);
+  return where + b;
+}
+
+Range parse_range(const std::string& text, const std::string& where) {
   std::vector<std::string> parts;
   std::stringstream ss(text);
   for (std::string p; std::getline(ss, p, ':');) parts.push_back(trim(p));
-  if (parts.size() != 3) throw ConfigError(where + ": a range is 'first:last:step' or 'first:last:N/decade', found '" + text + "'");
-  const double a = number(parts[0], where, "range start"), b = number(parts[1], where, "range end");
-  std::vector<std::string> out;
+  if (parts.size() != 3) throw ConfigError(where + ": a range is 'first:last:step' or 'first:last:N/decade', found '" + excerpt(text) + "'");
+  Range r;
+  r.first = number(parts[0], where, "range start");
+  r.last = number(parts[1], where, "range end");
+  double count = 0;
   const auto slash = parts[2].find('/');
   if (slash != std::string::npos) {
     if (trim(parts[2].substr(slash + 1)) != "decade")
-      throw ConfigError(where + ": logarithmic step is 'N/decade', found '" + parts[2] + "'");
-    const double n = number(trim(parts[2].substr(0, slash)), where, "values per decade");
-    if (!(a > 0 && b >= a && n >= 1 && n == std::floor(n)))
+      throw ConfigError(where + ": logarithmic step is 'N/decade', found '" + excerpt(parts[2]) + "'");
+    r.per_decade = number(trim(parts[2].substr(0, slash)), where, "values per decade");
+    if (!(r.first > 0 && r.last >= r.first && r.per_decade >= 1 && r.per_decade == std::floor(r.per_decade)))
       throw ConfigError(where + ": logarithmic range needs 0 < first <= last and a whole N >= 1");
-    const long count = std::lround(std::floor(std::log10(b / a) * n + 1e-9)) + 1;
-    for (long i = 0; i < count; ++i) out.push_back(shortest(a * std::pow(10.0, static_cast<double>(i) / n)));
+    count = std::floor(std::log10(r.last / r.first) * r.per_decade + 1e-9) + 1;
+  } else {
+    r.step = number(parts[2], where, "range step");
+    if (!(r.step > 0) || r.last < r.first) throw ConfigError(where + ": range needs first <= last and a step > 0");
+    if (!(r.step * 1e-9 > 0)) throw ConfigError(where + ": range step " + parts[2] + " is too small to snap values to");
+    count = std::floor((r.last - r.first) / r.step + 1e-9) + 1;
+  }
+  if (!(count <= static_cast<double>(kMaxAxisValues))) throw ConfigError(too_many(where, count));
+  r.count = static_cast<long>(count);
+  return r;
+}
+
+}  // namespace
+
+long axis_count(const std::string& text, const std::string& where) {
+  if (text.find(':') != std::string::npos) return parse_range(text, where).count;
+  const long items = static_cast<long>(std::count(text.begin(), text.end(), ',')) + 1;
+  if (items > kMaxAxisValues) throw ConfigError(too_many(where, static_cast<double>(items)));
+  return items;
+}
+
+std::vector<std::string> axis_values(const std::string& text, const std::string& where) {
+  if (text.find(':') == std::string::npos) {
+    axis_count(text, where);
+    return split_list(text, where);
+  }
+  const Range r = parse_range(text, where);
+  std::vector<std::string> out;
+  out.reserve(static_cast<std::size_t>(r.count));
+  if (r.per_decade > 0) {
+    for (long i = 0; i < r.count; ++i) out.push_back(shortest(r.first * std::pow(10.0, static_cast<double>(i) / r.per_decade)));
     return out;
   }
-  const double step = number(parts[2], where, "range step");
-  if (!(step > 0) || b < a) throw ConfigError(where + ": range needs first <= last and a step > 0");
-  const double span = (b - a) / step;
-  if (span > 1e6) throw ConfigError(where + ": range has more than a million values");
-  const long count = static_cast<long>(std::floor(span + 1e-9)) + 1;
   // Snapped to a billionth of the step: -0.6 + 6 * 0.1 is 0, not 1.1e-16.
-  const double q = step * 1e-9;
-  for (long i = 0; i < count; ++i) out.push_back(shortest(std::round((a + static_cast<double>(i) * step) / q) * q));
+  const double q = r.step * 1e-9;
+  for (long i = 0; i < r.count; ++i) out.push_back(shortest(std::round((r.first + static_cast<double>(i) * r.step) / q) * q));
   return out;
 }
 
+std::string origin_of(const SweepSpec& sp, const std::string& key) {
+  const auto it = sp.origins.find(key);
+  return it == sp.origins.end() ? sp.path : it->second;
+}
+
+std::string named_by_lines(std::string why, const std::vector<std::pair<std::string, std::string>>& assignments_at) {
+  for (const auto& [assignment, where] : assignments_at) {
+    const std::string origin = "--set " + excerpt(assignment) + ":";
+    for (auto at = why.find(origin); at != std::string::npos; at = why.find(origin, at + where.size()))
+      why.replace(at, origin.size() - 1, where);
+  }
+  return why;
+}
+
 SweepSpec parse_sweep_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open sweep file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(excerpt(path) + ": cannot open sweep file");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_sweep_string(ss.str(), path);
 }
 
-SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
-  std::map<std::string, std::vector<Line>> sections;
+namespace {
+
+using Sections = std::map<std::string, std::vector<Line>>;
+
+Sections read_sections(const std::string& text, const std::string& name, SweepSpec* sp) {
+  Sections sections;
   std::stringstream ss(text);
   std::string raw, section;
   int lineno = 0;
@@ -137,102 +195,168 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
     const std::string s = trim(hash == std::string::npos ? raw : raw.substr(0, hash));
     if (s.empty()) continue;
     if (s.front() == '[') {
-      if (s.back() != ']') throw ConfigError(where + ": malformed section header '" + s + "'");
+      if (s.back() != ']') throw ConfigError(where + ": malformed section header '" + excerpt(s) + "'");
       section = trim(s.substr(1, s.size() - 2));
       if (section != "sweep" && section != "axes" && section != "set" && section != "dispersions")
-        throw ConfigError(where + ": unknown section [" + section + "] (sweep, set, axes, dispersions)");
+        throw ConfigError(where + ": unknown section [" + excerpt(section) + "] (sweep, set, axes, dispersions)");
       if (sections.count(section)) throw ConfigError(where + ": duplicate section [" + section + "]");
       sections[section];
+      sp->origins["[" + section + "]"] = where;
       continue;
     }
     const auto eq = s.find('=');
-    if (eq == std::string::npos) throw ConfigError(where + ": expected 'key = value', found '" + s + "'");
+    if (eq == std::string::npos) throw ConfigError(where + ": expected 'key = value', found '" + excerpt(s) + "'");
     if (section.empty()) throw ConfigError(where + ": key outside any [section]");
     Line l{trim(s.substr(0, eq)), trim(s.substr(eq + 1)), where};
     if (l.key.empty() || l.value.empty()) throw ConfigError(where + ": empty key or value");
     for (const Line& o : sections[section])
-      if (o.key == l.key) throw ConfigError(where + ": [" + section + "] " + l.key + ": duplicate key (first at " + o.where + ")");
+      if (o.key == l.key) throw ConfigError(where + ": [" + section + "] " + excerpt(l.key) + ": duplicate key (first at " + o.where + ")");
     sections[section].push_back(l);
   }
   if (!sections.count("sweep")) throw ConfigError(name + ": no [sweep] section");
+  return sections;
+}
 
-  SweepSpec sp;
-  sp.path = name;
-  bool have_scenario = false;
-  std::string solve_key_where;
-  for (const Line& l : sections["sweep"]) {
-    const std::string ctx = l.where + ": [sweep] " + l.key;
-    if (l.key == "scenario") {
-      std::filesystem::path p(l.value);
-      if (p.is_relative()) p = std::filesystem::path(name).parent_path() / p;
-      sp.scenario_path = p.lexically_normal().string();
-      if (!std::filesystem::exists(p)) throw ConfigError(ctx + ": no such scenario file " + sp.scenario_path);
-      have_scenario = true;
-    } else if (l.key == "mode") {
-      if (l.value == "fixed") sp.mode = SweepMode::kFixed;
-      else if (l.value == "solve") sp.mode = SweepMode::kSolve;
-      else throw ConfigError(ctx + ": '" + l.value + "' is not one of fixed, solve");
-    } else if (l.key == "solve_key") {
-      if (l.value.find('.') == std::string::npos) throw ConfigError(ctx + ": expected section.key");
-      sp.solve_key = l.value;
-      solve_key_where = l.where;
-    } else if (l.key == "target_apoapsis_km") {
-      sp.target_apoapsis_km = number(l.value, l.where, "[sweep] target_apoapsis_km");
-      if (!(sp.target_apoapsis_km > 0)) throw ConfigError(ctx + ": must be above the surface (> 0 km MOLA)");
-    } else if (l.key == "methods") {
-      static const std::set<std::string> known{"tsi", "rkf45", "rkf56", "rkf78", "dopri87", "rk4", "euler"};
-      sp.methods = split_list(l.value, l.where);
-      for (const auto& m : sp.methods)
-        if (!known.count(m)) throw ConfigError(ctx + ": unknown method '" + m + "' (tsi, rkf45, rkf56, rkf78, dopri87, rk4, euler)");
-    } else if (l.key == "tolerances") {
-      sp.tolerances = axis_values(l.value, l.where);
-      for (const auto& t : sp.tolerances)
-        if (!(number(t, l.where, "[sweep] tolerances") > 0)) throw ConfigError(ctx + ": tolerances must be > 0");
-    } else if (l.key == "hold") {
-      if (l.value != "propellant") throw ConfigError(ctx + ": '" + l.value + "' is not propellant (the one quantity a sweep holds)");
-      sp.hold_propellant = true;
-    } else if (l.key == "heading") {
-      if (l.value != "inclination") throw ConfigError(ctx + ": '" + l.value + "' is not inclination (the one rule the heading follows)");
-      sp.heading_from_inclination = true;
-    } else if (l.key == "reference") {
-      if (l.value != "on" && l.value != "off") throw ConfigError(ctx + ": '" + l.value + "' is not one of on, off");
-      sp.reference = l.value == "on";
-    } else if (l.key == "reference_tolerance") {
-      sp.reference_tolerance = number(l.value, l.where, "[sweep] reference_tolerance");
-      if (!(sp.reference_tolerance > 0)) throw ConfigError(ctx + ": must be > 0");
-    } else if (l.key == "case_wall_limit_s") {
-      sp.case_wall_limit_s = number(l.value, l.where, "[sweep] case_wall_limit_s");
-      if (!(sp.case_wall_limit_s >= 0)) throw ConfigError(ctx + ": must be >= 0 (0: none)");
-    } else {
-      throw ConfigError(ctx + ": unknown key (scenario, mode, solve_key, target_apoapsis_km, methods, tolerances, "
-                        "reference, reference_tolerance, case_wall_limit_s, hold, heading)");
+// The number of cases, from the lines alone (no axis expanded): refused
+// above kMaxCases, naming the line that takes it there.
+void check_case_count(Sections& sections) {
+  double cases = 1;
+  auto times = [&](double n, const Line& l, const std::string& what) {
+    cases *= n;
+    if (cases > static_cast<double>(kMaxCases)) {
+      char b[200];
+      std::snprintf(b, sizeof b, ": %s: the sweep would have %.4g cases, more than the %ld a sweep may have",
+                    what.c_str(), cases, kMaxCases);
+      throw ConfigError(l.where + b);
     }
+  };
+  for (const Line& l : sections["sweep"]) {
+    if (l.key == "methods") times(static_cast<double>(std::count(l.value.begin(), l.value.end(), ',')) + 1, l, "[sweep] methods");
+    if (l.key == "tolerances") times(static_cast<double>(axis_count(l.value, l.where)), l, "[sweep] tolerances");
   }
-  if (!have_scenario) throw ConfigError(name + ": [sweep] scenario: missing required key");
-  for (const Line& l : sections["set"]) sp.sets.push_back(l.key + "=" + l.value);
-  for (const Line& l : sections["axes"]) {
+  for (const Line& l : sections["axes"])
+    times(static_cast<double>(axis_count(trim(l.value.front() == '*' ? l.value.substr(1) : l.value), l.where)), l,
+          "[axes] " + excerpt(l.key));
+  for (const Line& l : sections["dispersions"]) {
+    char* end = nullptr;
+    const double n = std::strtod(l.value.c_str(), &end);
+    if (l.key == "samples" && *end == '\0' && n >= 1) times(n, l, "[dispersions] samples");  // else refused when read
+  }
+}
+
+void read_scenario_key(const Line& l, const std::string& name, SweepSpec* sp) {
+  std::filesystem::path p(l.value);
+  if (p.is_relative()) p = std::filesystem::path(name).parent_path() / p;
+  sp->scenario_path = p.lexically_normal().string();
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(p, ec);
+  const std::string ctx = l.where + ": [sweep] scenario: ";
+  if (ec) throw ConfigError(ctx + "cannot use " + excerpt(sp->scenario_path) + ": " + ec.message());
+  if (!exists) throw ConfigError(ctx + "no such scenario file " + excerpt(sp->scenario_path));
+  if (std::filesystem::is_directory(p, ec)) throw ConfigError(ctx + excerpt(sp->scenario_path) + " is a folder, not a scenario file");
+}
+
+void read_sweep_key(const Line& l, const std::string& name, SweepSpec* sp) {
+  const std::string ctx = l.where + ": [sweep] " + l.key;
+  const std::string value = "'" + excerpt(l.value) + "'";
+  if (l.key == "scenario") {
+    read_scenario_key(l, name, sp);
+  } else if (l.key == "mode") {
+    if (l.value == "fixed") sp->mode = SweepMode::kFixed;
+    else if (l.value == "solve") sp->mode = SweepMode::kSolve;
+    else throw ConfigError(ctx + ": " + value + " is not one of fixed, solve");
+  } else if (l.key == "solve_key") {
+    if (l.value.find('.') == std::string::npos) throw ConfigError(ctx + ": expected section.key");
+    sp->solve_key = l.value;
+  } else if (l.key == "target_apoapsis_km") {
+    sp->target_apoapsis_km = number(l.value, l.where, "[sweep] target_apoapsis_km");
+    if (!(sp->target_apoapsis_km > 0)) throw ConfigError(ctx + ": must be above the surface (> 0 km MOLA)");
+  } else if (l.key == "methods") {
+    static const std::set<std::string> known{"tsi", "rkf45", "rkf56", "rkf78", "dopri87", "rk4", "euler"};
+    sp->methods = split_list(l.value, l.where);
+    for (const auto& m : sp->methods)
+      if (!known.count(m)) throw ConfigError(ctx + ": unknown method '" + excerpt(m) + "' (tsi, rkf45, rkf56, rkf78, dopri87, rk4, euler)");
+  } else if (l.key == "tolerances") {
+    sp->tolerances = axis_values(l.value, l.where);
+    for (const auto& t : sp->tolerances)
+      if (!(number(t, l.where, "[sweep] tolerances") > 0)) throw ConfigError(ctx + ": tolerances must be > 0");
+  } else if (l.key == "hold") {
+    if (l.value != "propellant") throw ConfigError(ctx + ": " + value + " is not propellant (the one quantity a sweep holds)");
+    sp->hold_propellant = true;
+  } else if (l.key == "heading") {
+    if (l.value != "inclination") throw ConfigError(ctx + ": " + value + " is not inclination (the one rule the heading follows)");
+    sp->heading_from_inclination = true;
+  } else if (l.key == "reference") {
+    if (l.value != "on" && l.value != "off") throw ConfigError(ctx + ": " + value + " is not one of on, off");
+    sp->reference = l.value == "on";
+  } else if (l.key == "reference_tolerance") {
+    sp->reference_tolerance = number(l.value, l.where, "[sweep] reference_tolerance");
+    if (!(sp->reference_tolerance > 0)) throw ConfigError(ctx + ": must be > 0");
+  } else if (l.key == "case_wall_limit_s") {
+    sp->case_wall_limit_s = number(l.value, l.where, "[sweep] case_wall_limit_s");
+    if (!(sp->case_wall_limit_s >= 0)) throw ConfigError(ctx + ": must be >= 0 (0: none)");
+  } else {
+    throw ConfigError(l.where + ": [sweep] " + excerpt(l.key) + ": unknown key (scenario, mode, solve_key, target_apoapsis_km, "
+                      "methods, tolerances, reference, reference_tolerance, case_wall_limit_s, hold, heading)");
+  }
+  sp->origins[l.key] = l.where;
+}
+
+void read_axes(const std::vector<Line>& lines, SweepSpec* sp) {
+  for (const Line& l : lines) {
     if (l.key.find('.') == std::string::npos || l.key.front() == '.' || l.key.back() == '.')
-      throw ConfigError(l.where + ": [axes] " + l.key + ": expected a scenario key section.key");
+      throw ConfigError(l.where + ": [axes] " + excerpt(l.key) + ": expected a scenario key section.key");
     if (l.value.front() != '*') {
-      sp.axes.push_back(Axis{l.key, axis_values(l.value, l.where), l.where});
+      sp->axes.push_back(Axis{l.key, axis_values(l.value, l.where), l.where});
       continue;
     }
     // "*f1, f2" or "*a:b:step": factors of the scenario's own value.
-    const double x0 = scenario_value(sp, l.key, l.where, "[axes] factors (*)");
+    const double x0 = scenario_value(*sp, l.key, l.where, "[axes] factors (*)");
     Axis a{l.key, {}, l.where};
     for (const auto& f : axis_values(trim(l.value.substr(1)), l.where))
       a.values.push_back(shortest(x0 * number(f, l.where, "factor")));
-    sp.axes.push_back(a);
+    sp->axes.push_back(a);
   }
-  read_dispersions(sections["dispersions"], &sp);
+}
+
+// What needs the scenario read with [set]: a solve's start, the held propellant.
+void read_from_scenario(SweepSpec* sp) {
   // A solve starts from the scenario's value of its key (burn.eps_deg has
   // a default); an axis may give it instead.
-  if (sp.mode == SweepMode::kSolve && sp.solve_key != "burn.eps_deg" &&
-      std::none_of(sp.axes.begin(), sp.axes.end(), [&](const Axis& a) { return a.key == sp.solve_key; }))
-    scenario_value(sp, sp.solve_key, solve_key_where, "[sweep] solve_key: a solve starts from its value and would");
-  if (sp.hold_propellant) {
-    const Scenario base = load_scenario(sp.scenario_path, sp.sets);
-    sp.held_propellant_kg = base.burn.duration_s * base.vehicle.mass_flow_kg_s();
+  if (sp->mode == SweepMode::kSolve && sp->solve_key != "burn.eps_deg" &&
+      std::none_of(sp->axes.begin(), sp->axes.end(), [&](const Axis& a) { return a.key == sp->solve_key; }))
+    scenario_value(*sp, sp->solve_key, origin_of(*sp, "solve_key"), "[sweep] solve_key: a solve starts from its value and would");
+  if (sp->hold_propellant) {
+    const Scenario base = load_scenario(sp->scenario_path, sp->sets);
+    sp->held_propellant_kg = base.burn.duration_s * base.vehicle.mass_flow_kg_s();
+  }
+}
+
+}  // namespace
+
+SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
+  SweepSpec sp;
+  sp.path = name;
+  sp.text_fnv1a = fnv1a64(text);
+  Sections sections = read_sections(text, name, &sp);
+  check_case_count(sections);
+  for (const Line& l : sections["sweep"]) read_sweep_key(l, name, &sp);
+  if (!sp.origins.count("scenario")) throw ConfigError(origin_of(sp, "[sweep]") + ": [sweep] scenario: missing required key");
+  for (const Line& l : sections["set"]) {
+    sp.sets.push_back(l.key + "=" + l.value);
+    sp.set_origins.push_back(l.where);
+  }
+  // The scenario read with [set] names a [set] line by its line, not "--set".
+  std::vector<std::pair<std::string, std::string>> set_lines;
+  for (std::size_t k = 0; k < sp.sets.size(); ++k) set_lines.emplace_back(sp.sets[k], sp.set_origins[k] + ": [set] " + excerpt(sp.sets[k]));
+  try {
+    read_axes(sections["axes"], &sp);
+    read_dispersions(sections["dispersions"], &sp);
+    read_from_scenario(&sp);
+  } catch (const ConfigError& e) {
+    const std::string why = named_by_lines(e.what(), set_lines);
+    if (why == e.what()) throw;
+    throw ConfigError(why);
   }
   return sp;
 }
@@ -251,6 +375,7 @@ std::vector<std::string> thinned(const std::vector<std::string>& v, int n) {
 }  // namespace
 
 void thin(SweepSpec* sp, int n) {
+  sp->thinned_to = n;
   for (Axis& a : sp->axes) a.values = thinned(a.values, n);
   sp->tolerances = thinned(sp->tolerances, n);
   if (n > 0 && sp->samples > n) sp->samples = n;

@@ -4,6 +4,8 @@
 // the sweep file and line.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,8 +24,18 @@ struct Axis {
 
 enum class SweepMode { kFixed, kSolve };
 
+// The largest sweep read: the case count is computed from the file's
+// lines before any axis is expanded, and refused above these.
+inline constexpr long kMaxAxisValues = 1000000;   // values of one axis, or tolerances
+inline constexpr long kMaxCases = 10000000;       // cases of a sweep
+
 struct SweepSpec {
   std::string path;           // the sweep file
+  std::uint64_t text_fnv1a = 0;  // FNV-1a 64 of the sweep file's bytes (study/inputs.h)
+  int thinned_to = 0;         // --thin N (0: not thinned)
+  // file:line of each [sweep] key ("scenario", "methods", ...) and of each
+  // section's header ("[sweep]", "[dispersions]"): what errors name.
+  std::map<std::string, std::string> origins;
   std::string scenario_path;  // resolved against the sweep file's folder
   SweepMode mode = SweepMode::kFixed;
   std::string solve_key = "burn.eps_deg";  // solve: the input re-solved
@@ -42,6 +54,7 @@ struct SweepSpec {
   // sin(az) = cos(i) / cos(phi), az = asin(...) in [-90, 90] (as 0-360).
   bool heading_from_inclination = false;
   std::vector<std::string> sets;        // [set]: overrides of every case
+  std::vector<std::string> set_origins; // file:line of each of sets
   std::vector<Axis> axes;               // [axes], in file order; first axis varies slowest
   // [dispersions]: `samples` Monte Carlo draws of every point (0: none).
   long samples = 0;
@@ -56,7 +69,19 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name);
 // The values of an axis: "a:b:step" (a range, b included when reached),
 // "a:b:N/decade" (N values a decade, logarithmic), or "v1, v2, ...". In a
 // sweep file, a leading '*' makes them factors of the scenario's value.
+// More than kMaxAxisValues is a ConfigError naming `where`.
 std::vector<std::string> axis_values(const std::string& text, const std::string& where);
+// How many values axis_values gives, computed without making them.
+long axis_count(const std::string& text, const std::string& where);
+
+// The line of a [sweep] key or section header ("[dispersions]"), or the
+// file's name when it has none.
+std::string origin_of(const SweepSpec& sp, const std::string& key);
+
+// The scenario reader names an override "--set key=value"; the sweep's
+// come from its lines (assignment -> file:line): each is named by its line
+// instead. Returns the message unchanged when it names none.
+std::string named_by_lines(std::string why, const std::vector<std::pair<std::string, std::string>>& assignments_at);
 
 // Keeps n values of every axis and of the tolerances (the first, the last
 // and evenly between, by index) and at most n samples: a quick look at a

@@ -14,6 +14,7 @@
 #include "sim/scenario/scenario.h"
 #include "study/engine.h"
 #include "study/ended_by.h"
+#include "study/inputs.h"
 #include "testing/text_files.h"
 
 using namespace marsim;
@@ -417,4 +418,209 @@ TEST(Cases, HeadingFromInclinationIsTheNorthboundAzimuth) {
   EXPECT_THROW(check_sweep(parse_sweep_string(head + "[set]\nlaunch.latitude_deg = 60\n[axes]\ntarget.inclination_deg = 30\n", "lo")),
                ConfigError);
   EXPECT_THROW(parse_sweep_string(head.substr(0, head.size() - 12) + "north\n", "bad"), ConfigError);
+}
+
+// Issue 19: sweep file bounds and error lines (these use only the
+// interfaces the previous code had: each fails on it).
+TEST(SweepFile, AHugeAxisOrSweepIsRefusedBeforeItIsExpanded) {
+  const auto start = std::chrono::steady_clock::now();
+  for (const char* axis : {"launch.altitude_km = 1:1e300:1000000/decade\n", "launch.altitude_km = 1:1e7:1000000/decade\n",
+                           "launch.altitude_km = 0:2e6:1\n"}) {
+    try {
+      coast_sweep(axis);
+      FAIL() << "no error for " << axis;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("t.sweep:4: the axis has"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("more than the 1000000 an axis may have"), std::string::npos) << e.what();
+    }
+  }
+  std::string list = "launch.heading_deg = 0";
+  for (int i = 0; i < 1000000; ++i) list += ",1";
+  EXPECT_THROW(coast_sweep(list + "\n"), ConfigError);
+  try {  // 10^4 x 10^4 points: each axis allowed, the sweep not
+    coast_sweep("launch.heading_deg = 0:9999:1\nlaunch.altitude_km = 0:9999:1\n");
+    FAIL() << "no error for 1e8 cases";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.sweep:5: [axes] launch.altitude_km: the sweep would have 1e+08 cases, more "
+                                         "than the 10000000"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+  EXPECT_EQ(coast_sweep("launch.heading_deg = 0:999999:1\n").axes[0].values.size(), 1000000u);  // the cap itself
+}
+
+TEST(SweepFile, AnImpossibleScenarioPathIsAnErrorOfItsLine) {
+  for (const std::string& path : {std::string(300, '9'), std::string(5000, 'a') + "/b.ini", std::string("/")}) {
+    try {
+      parse_sweep_string("[sweep]\nscenario = " + path + "\n", "p.sweep");
+      FAIL() << "no error";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("p.sweep:2: [sweep] scenario"), std::string::npos) << e.what();
+      EXPECT_LT(std::string(e.what()).size(), 400u) << "the path is echoed whole";
+    }
+  }
+}
+
+TEST(Cases, ScenarioErrorsNameTheSweepFilesLineNotSet) {
+  const std::string head = "[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\n";
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"[set]\nvehicle.isp_s = -1\n", "e.sweep:4: [set]"},
+      {"[set]\nvehicle.isp_dgr = 1\n", "e.sweep:4: [set]"},
+      {"[set]\nvehicle = 1\n", "e.sweep:4: [set]"},
+      {"[axes]\nvehicle.isp_s = 300, -1\n", "e.sweep:4: [axes]"},
+      {"[axes]\nvehicle.nokey = 1, 2\n", "e.sweep:4: [axes]"},
+      {"tolerances = 2\n", "e.sweep:3: [sweep] tolerances"},
+      {"methods = tsi\n[set]\nintegrator.order = 0\n", "e.sweep:5: [set]"},
+      {"[set]\nintegrator.order = 12\n[dispersions]\nsamples = 2\nintegrator.order = normal(1)\n", "e.sweep:7: [dispersions]"},
+      {"hold = propellant\n[set]\nvehicle.isp_s = -1\n", "e.sweep:5: [set]"},
+      {"[set]\nvehicle = 1\n[axes]\nvehicle.thrust_N = *1, 2\n", "e.sweep:4: [set]"},
+      {"mode = solve\nsolve_key = guidance.period_s\n[set]\nvehicle = 1\n", "e.sweep:6: [set]"},
+      {"heading = inclination\n[set]\nlaunch.latitude_deg = 60\n[axes]\ntarget.inclination_deg = 30\n",
+       "e.sweep:3: [sweep] heading"},
+  };
+  for (const auto& [text, where] : files) {
+    try {
+      check_sweep(parse_sweep_string(head + text, "e.sweep"));
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << text << e.what();
+      EXPECT_EQ(std::string(e.what()).find("--set"), std::string::npos) << text << e.what();
+    }
+  }
+}
+
+TEST(Inputs, Fnv1a64OfKnownStrings) {
+  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);  // the offset basis
+  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ull);
+  EXPECT_EQ(hex64(0xaf63dc4c8601ec8cull), "af63dc4c8601ec8c");
+}
+
+namespace {
+
+// A sweep of its own scenario (a copy of coast_only.ini) in a temporary folder.
+struct SweepInTemp {
+  std::string dir = temp_path("inputs");
+  std::string scenario = dir + "/s.ini";
+  std::string sweep = dir + "/s.sweep";
+  explicit SweepInTemp(const std::string& axes = "launch.heading_deg = 0:90:30\n") {
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(kScenarios + "coast_only.ini", scenario, std::filesystem::copy_options::overwrite_existing);
+    std::ofstream(sweep) << "[sweep]\nscenario = s.ini\nmethods = tsi, rkf78\n[axes]\n" << axes;
+  }
+  ~SweepInTemp() { std::filesystem::remove_all(dir); }
+  SweepSpec spec() const { return parse_sweep_file(sweep); }
+};
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("no '" + from + "' in the text");
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(Inputs, TheRecordNamesTheInputThatChanged) {
+  SweepInTemp t;
+  const std::vector<std::string> lines = input_lines(record_inputs(t.spec(), "1.0"));
+  ASSERT_GE(lines.size(), 6u);
+  EXPECT_EQ(lines[0].rfind("# marsim-sweep result file", 0), 0u);
+  EXPECT_EQ(changed_input(lines, record_inputs(t.spec(), "1.0")), "");
+  EXPECT_NE(changed_input(lines, record_inputs(t.spec(), "1.1")).find("the marsim"), std::string::npos);
+  SweepSpec thinned = t.spec();
+  thin(&thinned, 2);
+  EXPECT_NE(changed_input(lines, record_inputs(thinned, "1.0")).find("the options"), std::string::npos);
+  std::ofstream(t.scenario, std::ios::app) << "\n# an edit\n";
+  const std::string scenario_changed = changed_input(lines, record_inputs(t.spec(), "1.0"));
+  EXPECT_NE(scenario_changed.find("the scenario " + t.scenario), std::string::npos) << scenario_changed;
+  std::ofstream(t.sweep, std::ios::app) << "launch.altitude_km = 1, 2\n";
+  EXPECT_NE(changed_input(lines, record_inputs(t.spec(), "1.0")).find("the sweep " + t.sweep), std::string::npos);
+  EXPECT_NE(changed_input({}, record_inputs(t.spec(), "1.0")).find("records no inputs"), std::string::npos);
+  EXPECT_NE(changed_input({"# input marsim 1.0"}, record_inputs(t.spec(), "1.0")).find("the inputs differ"),
+            std::string::npos);
+}
+
+TEST(Inputs, TheRecordHoldsEveryAtmosphereTableAndItsNamelist) {
+  SweepInTemp t;
+  const std::string table = std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt";
+  std::ofstream(t.sweep, std::ios::app) << "[set]\natmosphere.enabled = on\natmosphere.table = " << table << "\n";
+  std::vector<std::string> roles;
+  for (const Input& in : record_inputs(t.spec(), "1.0")) roles.push_back(in.role + " " + in.path);
+  EXPECT_NE(std::find(roles.begin(), roles.end(), "atmosphere_table " + table), roles.end());
+  const std::string namelist = std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAM_namelist.txt";
+  EXPECT_NE(std::find(roles.begin(), roles.end(), "atmosphere_namelist " + namelist), roles.end());
+}
+
+// --resume: every kept row is checked against the sweep's own cases.
+TEST(Resume, RefusesARowTheSweepWouldNotHaveWrittenNamingItsLine) {
+  SweepInTemp t;
+  const SweepSpec sp = t.spec();
+  const std::string path = t.dir + "/r.csv";
+  const std::vector<Input> inputs = record_inputs(sp, "1.0");
+  SweepOptions opt;
+  opt.progress = false;
+  {
+    CsvFile out(path, result_file_head(sp, inputs), false);
+    EXPECT_EQ(run_local(sp, out, opt).run, 8);
+  }
+  const std::string full = read_text(path);
+  const long comments = static_cast<long>(input_lines(inputs).size());
+  // A row's line: the record, the header, then case i at comments + 2 + i.
+  auto row_of = [&](long i) {
+    std::string line = marsim::test::lines_of(full).at(comments + 1 + i);
+    line.pop_back();  // its '\n'
+    return line;
+  };
+  const std::string row5 = row_of(5);  // point 2 (heading 60), rkf78
+  ASSERT_EQ(row5.rfind("5,2,60,rkf78,", 0), 0u) << row5;
+  const std::vector<std::pair<std::string, std::string>> edits{
+      {row5 + ",x", "fields, the sweep's rows have " + std::to_string(csv_columns(sp).size())},  // an extra column
+      {replaced(row5, "5,2,60,", "5,2,61,"), "case 5: launch.heading_deg is '61', the sweep's is '60'"},
+      {replaced(row5, "5,2,60,", "5,2,06,"), "case 5: launch.heading_deg is '06', the sweep's is '60'"},
+      {replaced(row5, "5,2,", "5,3,"), "case 5: point is '3', the sweep's is '2'"},
+      {replaced(row5, "5,2,", "6,2,"), "case 5: case is '6', the sweep's is '5'"},
+      {replaced(row5, ",rkf78,", ",tsi,"), "case 5: method is 'tsi', the sweep's is 'rkf78'"},
+      {replaced(row5, "5,2,60,rkf78,", "5,2,\"60,rkf78,"), "quoting"},
+  };
+  for (const auto& [row, why] : edits) {
+    std::ofstream(path, std::ios::binary) << replaced(full, row5 + "\n", row + "\n");
+    try {
+      CsvFile out(path, result_file_head(sp, inputs), true);
+      ADD_FAILURE() << "kept " << row;
+    } catch (const ResumeRefused& e) {
+      const std::string at = path + ":" + std::to_string(comments + 2 + 5) + ": --resume: ";
+      EXPECT_NE(std::string(e.what()).find(at), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  }
+  // Unchanged but cut inside the last row: kept, the cut row flown again.
+  std::ofstream(path, std::ios::binary) << full.substr(0, full.size() - 5);
+  CsvFile out(path, result_file_head(sp, inputs), true);
+  EXPECT_EQ(out.rows_present(), 7);
+}
+
+TEST(Resume, RefusesAFileOfOtherInputsOrRecordingNone) {
+  SweepInTemp t;
+  const SweepSpec sp = t.spec();
+  const std::string path = t.dir + "/r.csv";
+  { CsvFile out(path, result_file_head(sp, record_inputs(sp, "1.0")), false); }
+  EXPECT_THROW(CsvFile(path, result_file_head(sp, record_inputs(sp, "2.0")), true), ResumeRefused);
+  std::ofstream(path) << csv_header(sp) << "\n";  // no record: written by the previous marsim-sweep
+  try {
+    CsvFile out(path, result_file_head(sp, record_inputs(sp, "1.0")), true);
+    FAIL() << "kept";
+  } catch (const ResumeRefused& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":1: --resume: the file records no inputs"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CsvSplit, ReadsWhatCsvFieldWrites) {
+  std::vector<std::string> f;
+  const std::string row = csv_field("a") + "," + csv_field("b, \"c\"") + ",," + csv_field("two\nlines");
+  ASSERT_TRUE(csv_split(row, &f));
+  EXPECT_EQ(f, (std::vector<std::string>{"a", "b, \"c\"", "", "two lines"}));
+  EXPECT_FALSE(csv_split("a,\"b", &f));
+  EXPECT_FALSE(csv_split("a,b\"c", &f));
+  EXPECT_FALSE(csv_split("\"a\"b,c", &f));
 }
