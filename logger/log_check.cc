@@ -29,11 +29,6 @@ namespace {
 
 constexpr double kDenseTolerance = 1e-12;  // relative; the chained polynomials of one run
 
-template <class M>
-bool decode(const ScannedEvent& e, M& m) {
-  return m.decode(e.data.data(), 0, static_cast<int>(e.data.size())) >= 0;
-}
-
 double poly(const double* c, int order, double tau) {
   double s = c[order];
   for (int k = order - 1; k >= 0; --k) s = s * tau + c[k];
@@ -62,6 +57,138 @@ struct Record {
   }
 };
 
+// The log's record, decoded: each key's first message, and the problems.
+struct Messages {
+  std::map<std::string, long> per_channel;
+  std::map<std::int64_t, frame_tick_t> ticks;
+  std::map<std::int64_t, std::map<int, taylor_step_t>> steps;
+  std::map<std::int64_t, int> commands, atmospheres, events;
+  long summaries = 0, other = 0;
+  Record rec;
+  std::vector<std::string> aborts;
+};
+
+// One event into m; false when its message does not decode.
+bool add_event(const ScannedEvent& e, Messages& m) {
+  Record& rec = m.rec;
+  if (e.channel == lockstep::kTick) {
+    frame_tick_t t;
+    if (!decode_logged(e, t)) return false;
+    if (t.frame >= 0 && rec.add(e, t.run_id, t.frame, -1)) m.ticks[t.frame] = t;  // < 0: a capture's handshake
+  } else if (e.channel == lockstep::kTaylor) {
+    taylor_step_t s;
+    if (!decode_logged(e, s) || !step_consistent(s)) return false;
+    if (rec.add(e, s.run_id, s.frame, s.index)) m.steps[s.frame][s.index] = s;
+  } else if (e.channel == lockstep::kCommand) {
+    guidance_command_t c;
+    if (!decode_logged(e, c)) return false;
+    if (rec.add(e, c.run_id, c.frame, -1)) ++m.commands[c.frame];
+  } else if (e.channel == lockstep::kAtmosphere) {
+    atmosphere_model_t a;
+    if (!decode_logged(e, a)) return false;
+    if (rec.add(e, a.run_id, a.frame, -1)) ++m.atmospheres[a.frame];
+  } else if (e.channel == lockstep::kEvent) {
+    event_t v;
+    if (!decode_logged(e, v)) return false;
+    if (rec.add(e, v.run_id, v.frame, v.index)) ++m.events[v.frame];
+  } else if (e.channel == lockstep::kSummary) {
+    run_summary_t s;
+    if (!decode_logged(e, s)) return false;
+    if (rec.add(e, s.run_id, -1, -1)) ++m.summaries;
+  } else if (e.channel == lockstep::kAbort) {
+    abort_t a;
+    if (!decode_logged(e, a)) return false;
+    rec.run_ids.insert(a.run_id);
+    if (m.aborts.size() < 8) m.aborts.push_back("aborted: " + a.participant + ": " + a.reason);
+  } else {
+    ++m.other;  // not part of the record (acknowledgements, another tool's channel)
+  }
+  return true;
+}
+
+template <class Map>
+auto value_or(const Map& map, std::int64_t key, typename Map::mapped_type none) {
+  const auto it = map.find(key);
+  return it == map.end() ? none : it->second;
+}
+
+// Every frame there, each whole: its command and atmosphere, and as many
+// Taylor steps and events as the next tick says. Only the frames logged
+// are visited: a tick's frame number is a claim, and counting up to a
+// claimed 2^62 took the check's memory and time without bound.
+void check_frames(const Messages& m, std::vector<std::string>& problems) {
+  const std::int64_t last = m.ticks.empty() ? -1 : m.ticks.rbegin()->first;
+  const std::int64_t missing = last + 1 - static_cast<std::int64_t>(m.ticks.size());
+  long incomplete = 0;
+  std::int64_t first_bad = -1;
+  for (const auto& [k, tick] : m.ticks) {
+    if (k == last) break;
+    const auto next = m.ticks.find(k + 1);
+    const std::int64_t n_steps = next == m.ticks.end() ? -1 : next->second.prev_telemetry_count;
+    const auto by_index = m.steps.find(k);
+    const std::int64_t n_have = by_index == m.steps.end() ? 0 : static_cast<std::int64_t>(by_index->second.size());
+    // Its steps are indices 0..count-1 (a map's keys are distinct and sorted).
+    const bool steps_whole =
+        n_have == n_steps && (n_have == 0 || (by_index->second.begin()->first == 0 &&
+                                              by_index->second.rbegin()->first == n_steps - 1));
+    const bool whole = m.commands.count(k) && m.atmospheres.count(k) && next != m.ticks.end() && steps_whole &&
+                       value_or(m.events, k, 0) == next->second.prev_event_count;
+    if (!whole) {
+      ++incomplete;
+      if (first_bad < 0) first_bad = k;
+    }
+  }
+  if (m.ticks.empty()) problems.push_back("empty: no frame of a run");
+  // (A capture by lcm-logger holds only what reached it: udpm loses packets
+  // a busy receiver does not read in time, which the run itself resends.)
+  if (missing > 0)
+    problems.push_back("incomplete: " + std::to_string(missing) + " frames missing of 0.." + std::to_string(last) +
+                       " (never written, or lost on the way to a capture)");
+  if (incomplete > 0)
+    problems.push_back("incomplete: " + std::to_string(incomplete) + " frames lack a message (first: frame " +
+                       std::to_string(first_bad) + ")");
+  const bool final_seen = !m.ticks.empty() && m.ticks.rbegin()->second.is_final;
+  if (!m.ticks.empty() && (!final_seen || m.summaries == 0))
+    problems.push_back(std::string("truncated: ") + (final_seen ? "no summary" : "no final frame") +
+                       " after frame " + std::to_string(last) + " (the run did not finish, or the log is cut)");
+}
+
+// Dense output: each step's polynomial at its end is where the next step
+// starts: step index+1 of the frame, or for the frame's last step (as the
+// next tick counts them) the next tick's state. A step whose successor is
+// not in the log (a capture's lost packet), or is beyond the frame's count,
+// has nothing to chain to; the frame is already reported incomplete.
+// Returns the largest relative mismatch; `checked` counts the steps chained.
+double dense_mismatch(const Messages& m, long& checked) {
+  double worst = 0;
+  for (const auto& [k, by_index] : m.steps) {
+    const auto tick_after = m.ticks.find(k + 1);
+    const std::int64_t count = tick_after == m.ticks.end() ? -1 : tick_after->second.prev_telemetry_count;
+    for (auto it = by_index.begin(); it != by_index.end(); ++it) {
+      const taylor_step_t& s = it->second;
+      const std::int64_t p1 = s.order + std::int64_t{1}, following = s.index + std::int64_t{1};
+      std::vector<double> next_state;
+      const auto nx = std::next(it);
+      if (nx != by_index.end() && nx->first == following && (count < 0 || following < count)) {
+        const taylor_step_t& n = nx->second;
+        if (n.n_vars != s.n_vars) continue;
+        for (std::int64_t v = 0; v < s.n_vars; ++v) next_state.push_back(n.coefficients[v * (n.order + std::int64_t{1})]);
+      } else if (following == count && s.n_vars == 7) {
+        const auto& st = tick_after->second.state;
+        next_state = {st.r_I[0], st.r_I[1], st.r_I[2], st.v_I[0], st.v_I[1], st.v_I[2], st.mass_kg};
+      } else {
+        continue;
+      }
+      for (std::int64_t v = 0; v < s.n_vars; ++v) {
+        const double end = poly(&s.coefficients[v * p1], s.order, s.h_s);
+        worst = std::max(worst, std::abs(end - next_state[v]) / std::max(1.0, std::abs(next_state[v])));
+      }
+      ++checked;
+    }
+  }
+  return worst;
+}
+
 }  // namespace
 
 int check_log(const std::string& path) {
@@ -74,53 +201,14 @@ int check_log(const std::string& path) {
   }
   std::vector<std::string> problems;
   if (!scan.problem.empty()) problems.push_back(scan.problem);
-  std::map<std::string, long> per_channel;
-  std::map<std::int64_t, frame_tick_t> ticks;
-  std::map<std::int64_t, std::map<int, taylor_step_t>> steps;
-  std::map<std::int64_t, int> commands, atmospheres, events;
-  std::map<std::int64_t, int> step_counts;
-  long summaries = 0, other = 0;
-  Record rec;
+  Messages m;
   for (const ScannedEvent& e : scan.events) {
-    ++per_channel[e.channel];
-    bool ok = true;
-    if (e.channel == lockstep::kTick) {
-      frame_tick_t t;
-      ok = decode(e, t);
-      if (ok && t.frame < 0) continue;  // the start-up handshake (in a capture)
-      if (ok && rec.add(e, t.run_id, t.frame, -1)) ticks[t.frame] = t;
-    } else if (e.channel == lockstep::kTaylor) {
-      taylor_step_t s;
-      ok = decode(e, s) && s.order >= 0 && s.n_vars >= 0 &&
-           static_cast<long>(s.coefficients.size()) >= static_cast<long>(s.n_vars) * (s.order + 1);
-      if (ok && rec.add(e, s.run_id, s.frame, s.index)) steps[s.frame][s.index] = s;
-    } else if (e.channel == lockstep::kCommand) {
-      guidance_command_t c;
-      ok = decode(e, c);
-      if (ok && rec.add(e, c.run_id, c.frame, -1)) ++commands[c.frame];
-    } else if (e.channel == lockstep::kAtmosphere) {
-      atmosphere_model_t a;
-      ok = decode(e, a);
-      if (ok && rec.add(e, a.run_id, a.frame, -1)) ++atmospheres[a.frame];
-    } else if (e.channel == lockstep::kEvent) {
-      event_t v;
-      ok = decode(e, v);
-      if (ok && rec.add(e, v.run_id, v.frame, v.index)) ++events[v.frame];
-    } else if (e.channel == lockstep::kSummary) {
-      run_summary_t m;
-      ok = decode(e, m);
-      if (ok && rec.add(e, m.run_id, -1, -1)) ++summaries;
-    } else if (e.channel == lockstep::kAbort) {
-      abort_t a;
-      ok = decode(e, a);
-      if (ok) rec.run_ids.insert(a.run_id);
-      if (ok && problems.size() < 8) problems.push_back("aborted: " + a.participant + ": " + a.reason);
-    } else {
-      ++other;  // not part of the record (acknowledgements, another tool's channel)
-    }
-    if (!ok) ++rec.malformed;
+    ++m.per_channel[e.channel];
+    if (!add_event(e, m)) ++m.rec.malformed;
   }
-  for (const auto& [ch, n] : per_channel) std::printf("%-20s %8ld messages\n", ch.c_str(), n);
+  problems.insert(problems.end(), m.aborts.begin(), m.aborts.end());
+  for (const auto& [ch, n] : m.per_channel) std::printf("%-20s %8ld messages\n", ch.c_str(), n);
+  const Record& rec = m.rec;
   if (rec.run_ids.size() > 1) {
     std::string ids;
     for (auto id : rec.run_ids) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
@@ -128,89 +216,22 @@ int check_log(const std::string& path) {
   }
   problems.insert(problems.end(), rec.problems.begin(), rec.problems.end());
   if (rec.malformed > 0) problems.push_back("malformed: " + std::to_string(rec.malformed) + " messages do not decode");
-
-  // Every frame there, each whole: its command and atmosphere, and as many
-  // Taylor steps and events as the next tick says.
-  const std::int64_t last = ticks.empty() ? -1 : ticks.rbegin()->first;
-  long missing = 0, incomplete = 0;
-  std::int64_t first_bad = -1;
-  for (std::int64_t k = 0; k <= last; ++k) {
-    if (!ticks.count(k)) {
-      ++missing;
-      continue;
-    }
-    if (k == last) break;
-    // Its steps are indices 0..count-1 (a map's keys are distinct and sorted).
-    const auto& by_index = steps[k];
-    const int n_steps = ticks.count(k + 1) ? ticks[k + 1].prev_telemetry_count : -1;
-    const bool steps_whole = static_cast<int>(by_index.size()) == n_steps &&
-                             (by_index.empty() || (by_index.begin()->first == 0 && by_index.rbegin()->first == n_steps - 1));
-    const bool whole = commands.count(k) && atmospheres.count(k) && ticks.count(k + 1) && steps_whole &&
-                       events[k] == ticks[k + 1].prev_event_count;
-    if (!whole) {
-      ++incomplete;
-      if (first_bad < 0) first_bad = k;
-    }
-  }
-  if (ticks.empty()) problems.push_back("empty: no frame of a run");
-  // (A capture by lcm-logger holds only what reached it: udpm loses packets
-  // a busy receiver does not read in time, which the run itself resends.)
-  if (missing > 0)
-    problems.push_back("incomplete: " + std::to_string(missing) + " frames missing of 0.." + std::to_string(last) +
-                       " (never written, or lost on the way to a capture)");
-  if (incomplete > 0)
-    problems.push_back("incomplete: " + std::to_string(incomplete) + " frames lack a message (first: frame " +
-                       std::to_string(first_bad) + ")");
-  const bool final_seen = !ticks.empty() && ticks.rbegin()->second.is_final;
-  if (!ticks.empty() && (!final_seen || summaries == 0))
-    problems.push_back(std::string("truncated: ") + (final_seen ? "no summary" : "no final frame") +
-                       " after frame " + std::to_string(last) + " (the run did not finish, or the log is cut)");
-
-  // Dense output: each step's polynomial at its end is where the next step
-  // starts: step index+1 of the frame, or for the frame's last step (as the
-  // next tick counts them) the next tick's state. A step whose successor is
-  // not in the log (a capture's lost packet), or is beyond the frame's count,
-  // has nothing to chain to; the frame is already reported incomplete.
-  double worst = 0;
+  check_frames(m, problems);
   long checked = 0;
-  for (const auto& [k, by_index] : steps) {
-    const auto tick_after = ticks.find(k + 1);
-    for (auto it = by_index.begin(); it != by_index.end(); ++it) {
-      const taylor_step_t& s = it->second;
-      const int p1 = s.order + 1;
-      std::vector<double> next_state;
-      auto nx = std::next(it);
-      const bool last_of_frame =
-          tick_after != ticks.end() && s.index + 1 == tick_after->second.prev_telemetry_count;
-      const bool in_frame = tick_after == ticks.end() || s.index + 1 < tick_after->second.prev_telemetry_count;
-      if (nx != by_index.end() && nx->first == s.index + 1 && in_frame) {
-        const taylor_step_t& n = nx->second;
-        if (n.n_vars != s.n_vars) continue;
-        for (int v = 0; v < s.n_vars; ++v) next_state.push_back(n.coefficients[v * (n.order + 1)]);
-      } else if (last_of_frame && s.n_vars == 7) {
-        const auto& st = tick_after->second.state;
-        next_state = {st.r_I[0], st.r_I[1], st.r_I[2], st.v_I[0], st.v_I[1], st.v_I[2], st.mass_kg};
-      } else {
-        continue;
-      }
-      for (int v = 0; v < s.n_vars; ++v) {
-        const double end = poly(&s.coefficients[v * p1], s.order, s.h_s);
-        worst = std::max(worst, std::abs(end - next_state[v]) / std::max(1.0, std::abs(next_state[v])));
-      }
-      ++checked;
-    }
-  }
+  const double worst = dense_mismatch(m, checked);
   if (!(worst <= kDenseTolerance)) {
     char buf[120];
     std::snprintf(buf, sizeof buf, "dense output: the Taylor steps do not chain (mismatch %.3e > %.0e)", worst,
                   kDenseTolerance);
     problems.push_back(buf);
   }
-  std::printf("frames 0..%lld, missing %ld, malformed %ld, summary %s\n", static_cast<long long>(last), missing,
-              rec.malformed, summaries > 0 ? "present" : "absent");
+  const long long last = m.ticks.empty() ? -1 : static_cast<long long>(m.ticks.rbegin()->first);
+  const long long missing = last + 1 - static_cast<long long>(m.ticks.size());
+  std::printf("frames 0..%lld, missing %lld, malformed %ld, summary %s\n", last, missing, rec.malformed,
+              m.summaries > 0 ? "present" : "absent");
   std::printf("dense output: %ld Taylor steps chained, largest relative mismatch %.3e\n", checked, worst);
-  if (rec.resends > 0 || other > 0)
-    std::printf("resent copies %ld, messages outside the record %ld (ignored)\n", rec.resends, other);
+  if (rec.resends > 0 || m.other > 0)
+    std::printf("resent copies %ld, messages outside the record %ld (ignored)\n", rec.resends, m.other);
   for (const auto& p : problems) std::printf("problem: %s\n", p.c_str());
   if (problems.empty()) {
     std::printf("log check: ok, one whole run\n");

@@ -3,7 +3,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 namespace marsim::logger {
@@ -12,6 +11,9 @@ namespace {
 constexpr std::uint32_t kSync = 0xEDA1DA01u;
 constexpr std::int64_t kHeaderBytes = 4 + 8 + 8 + 4 + 4;
 constexpr std::int64_t kMaxChannelBytes = 256;  // LCM's limit on a channel name
+// Data are read in pieces of this size, so that a length field claiming
+// more than the file holds costs only the bytes that are there.
+constexpr std::int64_t kReadPiece = 1 << 20;
 
 std::uint64_t big_endian(const unsigned char* p, int n) {
   std::uint64_t v = 0;
@@ -19,56 +21,72 @@ std::uint64_t big_endian(const unsigned char* p, int n) {
   return v;
 }
 
+// Appends up to n bytes of `in` to `to`; returns how many there were.
+std::int64_t read_into(std::istream& in, std::vector<unsigned char>& to, std::int64_t n) {
+  std::int64_t got = 0;
+  while (got < n && in) {
+    const std::int64_t piece = std::min(kReadPiece, n - got);
+    const std::size_t at = to.size();
+    to.resize(at + static_cast<std::size_t>(piece));
+    in.read(reinterpret_cast<char*>(to.data() + at), piece);
+    const std::int64_t read = in.gcount();
+    to.resize(at + static_cast<std::size_t>(read));
+    got += read;
+  }
+  return got;
+}
+
+// The next event at byte `at` into `e`; empty when it is whole, else why
+// the scan stops there. s.size counts the bytes read.
+std::string read_event(std::istream& in, LogScan& s, ScannedEvent& e) {
+  const std::int64_t at = s.size;
+  const std::string where = " at byte " + std::to_string(at);
+  std::vector<unsigned char> head;
+  s.size += read_into(in, head, kHeaderBytes);
+  if (static_cast<std::int64_t>(head.size()) < kHeaderBytes)
+    return "truncated: an event header cut" + where + " (" + std::to_string(head.size()) + " bytes left)";
+  const unsigned char* p = head.data();
+  if (big_endian(p, 4) != kSync) return "corrupt: no event" + where + " (no sync word; written by two writers at once?)";
+  e.offset = at;
+  e.eventnum = static_cast<std::int64_t>(big_endian(p + 4, 8));
+  e.timestamp_us = static_cast<std::int64_t>(big_endian(p + 12, 8));
+  const auto channel_len = static_cast<std::int32_t>(big_endian(p + 20, 4));
+  const auto data_len = static_cast<std::int32_t>(big_endian(p + 24, 4));
+  if (channel_len <= 0 || channel_len > kMaxChannelBytes || data_len < 0)
+    return "corrupt: impossible lengths (channel " + std::to_string(channel_len) + ", data " +
+           std::to_string(data_len) + ")" + where;
+  std::vector<unsigned char> channel;
+  const std::int64_t body = read_into(in, channel, channel_len) + read_into(in, e.data, data_len);
+  s.size += body;
+  const std::int64_t need = kHeaderBytes + channel_len + data_len;
+  if (body < channel_len + data_len)
+    return "truncated: the event" + where + " needs " + std::to_string(need) + " bytes, the file has " +
+           std::to_string(kHeaderBytes + body) + " more";
+  e.channel.assign(channel.begin(), channel.end());
+  return {};
+}
+
 }  // namespace
 
 LogScan scan_log(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
-  const std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
   LogScan s;
-  s.size = static_cast<std::int64_t>(b.size());
-  std::int64_t at = 0;
-  while (at < s.size) {
-    const std::string where = " at byte " + std::to_string(at);
-    if (s.size - at < kHeaderBytes) {
-      s.problem = "truncated: an event header cut" + where + " (" + std::to_string(s.size - at) + " bytes left)";
-      break;
-    }
-    const unsigned char* p = b.data() + at;
-    if (big_endian(p, 4) != kSync) {
-      s.problem = "corrupt: no event" + where + " (no sync word; written by two writers at once?)";
-      break;
-    }
+  while (in.peek() != std::ifstream::traits_type::eof()) {
     ScannedEvent e;
-    e.offset = at;
-    e.eventnum = static_cast<std::int64_t>(big_endian(p + 4, 8));
-    e.timestamp_us = static_cast<std::int64_t>(big_endian(p + 12, 8));
-    const auto channel_len = static_cast<std::int32_t>(big_endian(p + 20, 4));
-    const auto data_len = static_cast<std::int32_t>(big_endian(p + 24, 4));
-    if (channel_len <= 0 || channel_len > kMaxChannelBytes || data_len < 0) {
-      s.problem = "corrupt: impossible lengths (channel " + std::to_string(channel_len) + ", data " +
-                  std::to_string(data_len) + ")" + where;
-      break;
-    }
-    const std::int64_t need = kHeaderBytes + channel_len + data_len;
-    if (s.size - at < need) {
-      s.problem = "truncated: the event" + where + " needs " + std::to_string(need) + " bytes, the file has " +
-                  std::to_string(s.size - at) + " more";
-      break;
-    }
+    s.problem = read_event(in, s, e);
+    if (!s.problem.empty()) break;
     const std::int64_t expected = s.events.empty() ? 0 : s.events.back().eventnum + 1;
     if (e.eventnum != expected) {
+      const std::string where = " at byte " + std::to_string(e.offset);
       s.problem = e.eventnum == 0 ? "mixed: a second log starts" + where + " (event numbers restart at 0)"
                                   : "mixed or cut: event number " + std::to_string(e.eventnum) + where +
                                         ", expected " + std::to_string(expected);
       break;
     }
-    e.channel.assign(reinterpret_cast<const char*>(p + kHeaderBytes), channel_len);
-    e.data.assign(p + kHeaderBytes + channel_len, p + need);
     s.events.push_back(std::move(e));
-    at += need;
   }
+  if (in.bad()) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
   return s;
 }
 

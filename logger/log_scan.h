@@ -1,14 +1,25 @@
-// Reads an LCM event log (lcm-logger's format, as liblcm writes it) byte by
-// byte and says where its structure breaks, which liblcm's reader does not:
-// it skips bytes to the next sync word and stops quietly at a cut event.
+// Reads an LCM event log (lcm-logger's format, as liblcm writes it) and says
+// where its structure breaks, which liblcm's reader does not: it skips bytes
+// to the next sync word and stops quietly at a cut event.
 // Each event: sync word 0xEDA1DA01, event number (int64), timestamp [us]
 // (int64), channel length (int32), data length (int32), channel, data; all
 // big-endian. The numbers count up from 0, one per event.
+//
+// Every log tool reads through this, not lcm::LogFile: liblcm 1.3.1's
+// reader searches byte by byte for the next sync word (on /dev/zero it
+// reads forever) and allocates an event's data by its length field before
+// reading it (a flipped bit asks for 2 GB). Here the scan stops at the first
+// event header that is not one, and no length is believed before the bytes
+// it claims are read: memory grows with the file's bytes only.
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <string>
 #include <vector>
+
+#include "lockstep/auth.h"
+#include "lockstep/counts.h"
 
 namespace marsim::logger {
 
@@ -20,11 +31,35 @@ struct ScannedEvent {
 
 struct LogScan {
   std::vector<ScannedEvent> events;  // every whole event before the first break
-  std::int64_t size = 0;             // the file's size [bytes]
+  std::int64_t size = 0;             // bytes read (the file's size when it is whole events)
   std::string problem;               // empty: the file is whole events, numbered 0, 1, 2, ...
 };
 
 // Throws std::runtime_error when the file cannot be read.
 LogScan scan_log(const std::string& path);
+
+// Decodes a logged message, false when it does not: its array counts are
+// checked against its bytes before lcm-gen's decoder sizes vectors by them
+// (lockstep/counts.h), the decoder's throws for a negative string length
+// are caught, and the message must fill the event's data (or be followed by
+// exactly a MAC: a keyed run's log). Nothing is allocated beyond the data.
+template <class M>
+bool decode_logged(const ScannedEvent& e, M& m) {
+  const auto n = e.data.size();
+  if (!lockstep::counts_fit(static_cast<const M*>(nullptr), e.data.data(), n)) return false;
+  try {
+    const int used = m.decode(e.data.data(), 0, static_cast<int>(n));
+    return used >= 0 && (static_cast<std::size_t>(used) == n || static_cast<std::size_t>(used) + lockstep::kMacBytes == n);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// A Taylor step whose sizes agree with its coefficients, so that its
+// polynomials can be evaluated (in 64 bits: order + 1 does not overflow).
+inline bool step_consistent(const taylor_step_t& s) {
+  return s.order >= 0 && s.n_vars >= 0 &&
+         static_cast<std::int64_t>(s.coefficients.size()) >= s.n_vars * (s.order + std::int64_t{1});
+}
 
 }  // namespace marsim::logger

@@ -1,7 +1,5 @@
 #include "logger/log_tools.h"
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +8,7 @@
 #include <vector>
 
 #include "lockstep/node.h"
+#include "logger/log_scan.h"
 #include "marsim/atmosphere_model_t.hpp"
 #include "marsim/event_t.hpp"
 #include "marsim/frame_tick_t.hpp"
@@ -20,12 +19,19 @@
 namespace marsim::logger {
 namespace {
 
-
-template <class M>
-bool decode(const lcm::LogEvent* e, M& m) {
-  return m.decode(e->data, 0, e->datalen) >= 0;
+// The log's events, or nothing (and a message) when the file cannot be read.
+// A log that breaks off (cut, spliced, corrupt) gives its events up to the
+// break, and the break is reported on stderr.
+bool read_log(const std::string& path, LogScan& scan) {
+  try {
+    scan = scan_log(path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "marsim-log: %s\n", e.what());
+    return false;
+  }
+  if (!scan.problem.empty()) std::fprintf(stderr, "marsim-log: %s: %s\n", path.c_str(), scan.problem.c_str());
+  return true;
 }
-
 
 }  // namespace
 
@@ -33,16 +39,13 @@ bool decode(const lcm::LogEvent* e, M& m) {
 // |c_ik| h^k over the state (relative to the variable's size): how fast the
 // series falls off.
 int taylor_sizes(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) {
-    std::fprintf(stderr, "marsim-log: cannot read %s\n", path.c_str());
-    return 2;
-  }
+  LogScan scan;
+  if (!read_log(path, scan)) return 2;
   std::printf("t0_s,h_s,order,k,term\n");
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel != lockstep::kTaylor) continue;
+  for (const ScannedEvent& e : scan.events) {
+    if (e.channel != lockstep::kTaylor) continue;
     taylor_step_t s;
-    if (!decode(e, s)) continue;
+    if (!decode_logged(e, s) || !step_consistent(s)) continue;
     const int p1 = s.order + 1;
     for (int k = 0; k <= s.order; ++k) {
       double m = 0;
@@ -53,24 +56,20 @@ int taylor_sizes(const std::string& path) {
       std::printf("%.9g,%.9g,%d,%d,%.6e\n", s.t0_s, s.h_s, s.order, k, m);
     }
   }
-  return 0;
+  return scan.problem.empty() ? 0 : 1;
 }
 
 int compare_replay(const std::string& path, const std::string& url, double timeout) {
   std::map<std::int64_t, std::vector<unsigned char>> logged;
   {
-    lcm::LogFile log(path, "r");
-    if (!log.good()) {
-      std::fprintf(stderr, "marsim-log: cannot read %s\n", path.c_str());
-      return 2;
-    }
-    while (const lcm::LogEvent* e = log.readNextEvent()) {
-      if (e->channel != lockstep::kCommand) continue;
+    LogScan scan;
+    if (!read_log(path, scan)) return 2;
+    for (const ScannedEvent& e : scan.events) {
+      if (e.channel != lockstep::kCommand) continue;
       guidance_command_t c;
-      if (!decode(e, c)) continue;
+      if (!decode_logged(e, c)) continue;
       // The message's own bytes: a keyed run's log has its MAC after them.
-      const auto* d = static_cast<const unsigned char*>(e->data);
-      logged[c.frame] = std::vector<unsigned char>(d, d + c.getEncodedSize());
+      logged[c.frame] = std::vector<unsigned char>(e.data.begin(), e.data.begin() + c.getEncodedSize());
     }
   }
   lockstep::Node node({"compare", 0, url, 0.0, 1, std::nullopt});
