@@ -42,10 +42,14 @@ int taylor_sizes(const std::string& path) {
   LogScan scan;
   if (!read_log(path, scan)) return 2;
   std::printf("t0_s,h_s,order,k,term\n");
+  long malformed = 0;
   for (const ScannedEvent& e : scan.events) {
     if (e.channel != lockstep::kTaylor) continue;
     taylor_step_t s;
-    if (!decode_logged(e, s) || !step_consistent(s)) continue;
+    if (!decode_logged(e, s) || !step_consistent(s)) {
+      ++malformed;
+      continue;
+    }
     const int p1 = s.order + 1;
     for (int k = 0; k <= s.order; ++k) {
       double m = 0;
@@ -56,7 +60,10 @@ int taylor_sizes(const std::string& path) {
       std::printf("%.9g,%.9g,%d,%d,%.6e\n", s.t0_s, s.h_s, s.order, k, m);
     }
   }
-  return scan.problem.empty() ? 0 : 1;
+  if (malformed > 0)
+    std::fprintf(stderr, "marsim-log: %s: malformed: %ld Taylor steps do not decode\n", path.c_str(), malformed);
+  if (scan.events.empty() && scan.problem.empty()) std::fprintf(stderr, "marsim-log: %s: empty: no event\n", path.c_str());
+  return scan.problem.empty() && malformed == 0 && !scan.events.empty() ? 0 : 1;
 }
 
 int compare_replay(const std::string& path, const std::string& url, double timeout) {

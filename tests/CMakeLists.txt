@@ -2,7 +2,7 @@
 # namespace (tests/lib.sh).
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
           replay malformed_messages atmosphere_queries forged_ticks authenticated_run output_integrity
-          launcher_killed stopped_participant netns_marker workshop_run log_check run_subset progress)
+          launcher_killed stopped_participant netns_marker workshop_run log_check log_fuzz run_subset progress)
   add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
                        TIMEOUT 180 LABELS system)
