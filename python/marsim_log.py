@@ -205,6 +205,82 @@ _STATE_FIELDS = ("t_s", "mass_kg", "altitude_km", "latitude_deg", "longitude_deg
                  "mach", "dynamic_pressure_Pa")
 
 
+class _Row:
+    """One row of a record array: its fields by name, a vector field (r_I,
+    coefficients) as a numpy array of its columns."""
+    __slots__ = ("record", "vectors")
+
+    def __init__(self, record, vectors):
+        self.record, self.vectors = record, vectors
+
+    def __getitem__(self, key):
+        columns = self.vectors.get(key)
+        if columns is None:
+            return self.record[key]
+        return _numpy().array([self.record[c] for c in columns])
+
+    def __repr__(self):
+        return repr(self.record)
+
+
+_RECORDS = []  # the Records class, made on first use (it needs numpy)
+
+
+def _records_type():
+    """Record arrays whose fields are all 1-D, so that pandas takes them
+    (pd.DataFrame(run.states): a vector field such as r_I is the columns
+    r_I_x, r_I_y, r_I_z), while run.states["r_I"] is still the (n, 3) array
+    and a row's row["r_I"] its 3 values."""
+    if _RECORDS:
+        return _RECORDS[0]
+    np = _numpy()
+
+    class Records(np.ndarray):
+        def __array_finalize__(self, obj):
+            self.vectors = getattr(obj, "vectors", {})
+
+        def __getitem__(self, key):
+            if isinstance(key, str):
+                columns = self.vectors.get(key)
+                if columns is None:
+                    return np.asarray(super().__getitem__(key))
+                return np.stack([np.asarray(super(Records, self).__getitem__(c)) for c in columns], axis=-1)
+            got = super().__getitem__(key)
+            return _Row(got, self.vectors) if isinstance(got, np.void) else got
+
+        def __iter__(self):
+            for i in range(len(self)):
+                yield self[i]
+
+    _RECORDS.append(Records)
+    return Records
+
+
+def _flat(nested):
+    """A structured array with vector fields as Records of 1-D fields."""
+    np = _numpy()
+    names, formats, vectors = [], [], {}
+    for name in nested.dtype.names:
+        field = nested.dtype[name]
+        if field.shape:
+            n = field.shape[0]
+            vectors[name] = [name + (("_x", "_y", "_z")[j] if n == 3 else "_%d" % j) for j in range(n)]
+            names += vectors[name]
+            formats += [field.base] * n
+        else:
+            names.append(name)
+            formats.append(field)
+    flat = np.zeros(len(nested), dtype=list(zip(names, formats)))
+    for name in nested.dtype.names:
+        for j, column in enumerate(vectors.get(name, [])):
+            flat[column] = nested[name][:, j]
+        if name not in vectors:
+            flat[name] = nested[name]
+    records = flat.view(_records_type())
+    records.vectors = vectors
+    return records
+
+
 class Run:
     """A marsim log as numpy arrays (structured arrays, one row per message)."""
 
@@ -230,15 +306,16 @@ class Run:
         rows = self.taylor
         ts, xs = [], []
         tau = np.linspace(0.0, 1.0, n + 1)
-        for r in rows:
-            p = int(r["order"])
-            c = r["coefficients"][:7 * (p + 1)].reshape(7, p + 1)
-            s = tau * r["h_s"]
+        coefficients = rows["coefficients"]
+        for r, order, h, t0 in zip(coefficients, rows["order"], rows["h_s"], rows["t0_s"]):
+            p = int(order)
+            c = r[:7 * (p + 1)].reshape(7, p + 1)
+            s = tau * h
             # Horner per variable, vectorised over the points.
             x = np.repeat(c[:, p:p + 1], len(s), axis=1)
             for k in range(p - 1, -1, -1):
                 x = x * s + c[:, k:k + 1]
-            ts.append(r["t0_s"] + s)
+            ts.append(t0 + s)
             xs.append(x.T)
         if not ts:
             return np.zeros(0), np.zeros((0, 7))
@@ -349,4 +426,4 @@ def load(path, run_id=None):
         commands[i] = (c.frame, c.t_s, c.engine_on, c.cutoff_t_s, c.throttle, c.mode, c.eps_rad,
                        c.psi_rad, c.pitch_rad, c.azimuth_rad)
 
-    return Run(states, events_, commands, taylor, summary, run_id, channels, cut)
+    return Run(_flat(states), _flat(events_), _flat(commands), _flat(taylor), summary, run_id, channels, cut)

@@ -38,6 +38,21 @@ for line in open(check_txt):
 expect(counted and run.channels == counted,
        "messages per channel as marsim-log check: %s" % sorted(run.channels.items()))
 
+# pandas takes each record array (pd.DataFrame(run.states)): every field is
+# 1-D (r_I is r_I_x, r_I_y, r_I_z), while run.states["r_I"] is still (n, 3).
+flat = all(a.dtype[f].shape == () for a in (run.states, run.events, run.commands, run.taylor)
+           for f in a.dtype.names)
+expect(flat and run.states["r_I"].shape == (len(run.states), 3) and len(run.states[0]["v_I"]) == 3 and
+       run.taylor["coefficients"].shape[0] == len(run.taylor), "every record field is 1-D; r_I is (n, 3)")
+try:
+    import pandas
+except ImportError:
+    pandas = None
+if pandas is not None:
+    frame = pandas.DataFrame(run.states)
+    expect(len(frame) == len(run.states) and (frame["r_I_x"].to_numpy() == run.states["r_I"][:, 0]).all(),
+           "pandas.DataFrame(run.states)")
+
 # trajectory.csv prints t, r, v and mass with 17 digits (exact): its first
 # row is the first tick's state, its event rows are the log's events, in order.
 rows = list(csv.DictReader(open(os.path.join(run_dir, "trajectory.csv"))))
