@@ -58,8 +58,9 @@ std::string read_event(std::istream& in, LogScan& s, ScannedEvent& e) {
   std::vector<unsigned char> channel;
   const std::int64_t body = read_into(in, channel, channel_len) + read_into(in, e.data, data_len);
   s.size += body;
-  const std::int64_t need = kHeaderBytes + channel_len + data_len;
-  if (body < channel_len + data_len)
+  const std::int64_t claimed = std::int64_t{channel_len} + data_len;  // in 64 bits: 1 + (2^31 - 1) does not wrap
+  const std::int64_t need = kHeaderBytes + claimed;
+  if (body < claimed)
     return "truncated: the event" + where + " needs " + std::to_string(need) + " bytes, the file has " +
            std::to_string(kHeaderBytes + body) + " more";
   e.channel.assign(channel.begin(), channel.end());

@@ -88,5 +88,53 @@ TEST(LogScan, ForeignBytesBetweenEventsAreCorrupt) {
   EXPECT_EQ(s.problem.rfind("corrupt: no event at byte " + std::to_string(kHeader + 1 + 10), 0), 0u) << s.problem;
 }
 
+// /dev/zero is endless: the scan gives up at its first header (no sync
+// word) instead of reading it all (the previous scan read the whole file
+// before looking at it, and never ended).
+TEST(LogScan, DevZeroStopsAtTheFirstHeader) {
+  const LogScan s = scan_log("/dev/zero");
+  EXPECT_TRUE(s.events.empty());
+  EXPECT_EQ(s.size, kHeader);
+  EXPECT_EQ(s.problem.rfind("corrupt: no event at byte 0", 0), 0u) << s.problem;
+}
+
+// A data length of 2^31 - 1 in a file of a few bytes costs those bytes
+// only: it is not believed before the bytes it claims are read.
+TEST(LogScan, ALengthBeyondTheFileIsTruncatedWithoutAllocatingIt) {
+  std::vector<char> b = bytes(write_log("huge"));
+  const long second = kHeader + 1 + 10;  // the second event's data length field
+  for (int i = 0; i < 4; ++i) b[second + 24 + i] = static_cast<char>(i == 0 ? 0x7F : 0xFF);
+  put(temp_path("huge2"), b);
+  const LogScan s = scan_log(temp_path("huge2"));
+  EXPECT_EQ(s.events.size(), 1u);
+  EXPECT_EQ(s.size, static_cast<std::int64_t>(b.size()));
+  EXPECT_EQ(s.problem.rfind("truncated: the event at byte " + std::to_string(second), 0), 0u) << s.problem;
+}
+
+// A Taylor step claiming 2^31 - 1 coefficients behind a valid fingerprint
+// does not decode (lcm-gen's decoder would resize its vector first: 16 GB),
+// nor does a message with bytes after it other than a MAC's.
+TEST(LogScan, DecodeLoggedChecksCountsAndSize) {
+  taylor_step_t step{};
+  step.order = 1;
+  step.n_vars = 1;
+  step.n_coefficients = 2;
+  step.coefficients = {1.0, 2.0};
+  ScannedEvent e;
+  e.data.resize(static_cast<std::size_t>(step.getEncodedSize()));
+  ASSERT_EQ(step.encode(e.data.data(), 0, static_cast<int>(e.data.size())), static_cast<int>(e.data.size()));
+  taylor_step_t got;
+  EXPECT_TRUE(decode_logged(e, got));
+  EXPECT_TRUE(step_consistent(got));
+  ScannedEvent with_mac = e, with_junk = e, huge = e;
+  with_mac.data.resize(e.data.size() + lockstep::kMacBytes);
+  EXPECT_TRUE(decode_logged(with_mac, got));
+  with_junk.data.push_back(0);
+  EXPECT_FALSE(decode_logged(with_junk, got));
+  const std::size_t count_at = e.data.size() - 2 * sizeof(double) - 4;  // n_coefficients, before the array
+  huge.data[count_at] = 0x7F;
+  EXPECT_FALSE(decode_logged(huge, got));
+}
+
 }  // namespace
 }  // namespace marsim::logger
