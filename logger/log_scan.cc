@@ -1,5 +1,6 @@
 #include "logger/log_scan.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -60,9 +61,18 @@ std::string read_event(std::istream& in, LogScan& s, ScannedEvent& e) {
   s.size += body;
   const std::int64_t claimed = std::int64_t{channel_len} + data_len;  // in 64 bits: 1 + (2^31 - 1) does not wrap
   const std::int64_t need = kHeaderBytes + claimed;
-  if (body < claimed)
+  if (body < claimed) {
+    // A crash cuts the last event; an event with another's sync word inside
+    // it has a wrong length (edited, or two logs spliced), not a cut.
+    channel.insert(channel.end(), e.data.begin(), e.data.end());
+    const unsigned char sync[] = {0xED, 0xA1, 0xDA, 0x01};
+    const auto next = std::search(channel.begin(), channel.end(), std::begin(sync), std::end(sync));
+    if (next != channel.end())
+      return "corrupt: the event" + where + " claims " + std::to_string(need) + " bytes, but another event starts at byte " +
+             std::to_string(at + kHeaderBytes + (next - channel.begin())) + " (a changed length, or two logs spliced)";
     return "truncated: the event" + where + " needs " + std::to_string(need) + " bytes, the file has " +
            std::to_string(kHeaderBytes + body) + " more";
+  }
   e.channel.assign(channel.begin(), channel.end());
   return {};
 }

@@ -102,13 +102,26 @@ TEST(LogScan, DevZeroStopsAtTheFirstHeader) {
 // only: it is not believed before the bytes it claims are read.
 TEST(LogScan, ALengthBeyondTheFileIsTruncatedWithoutAllocatingIt) {
   std::vector<char> b = bytes(write_log("huge"));
-  const long second = kHeader + 1 + 10;  // the second event's data length field
-  for (int i = 0; i < 4; ++i) b[second + 24 + i] = static_cast<char>(i == 0 ? 0x7F : 0xFF);
+  const long last = 2 * (kHeader + 1) + 10;  // the last event, its data length at +24
+  for (int i = 0; i < 4; ++i) b[last + 24 + i] = static_cast<char>(i == 0 ? 0x7F : 0xFF);
   put(temp_path("huge2"), b);
   const LogScan s = scan_log(temp_path("huge2"));
-  EXPECT_EQ(s.events.size(), 1u);
+  EXPECT_EQ(s.events.size(), 2u);
   EXPECT_EQ(s.size, static_cast<std::int64_t>(b.size()));
-  EXPECT_EQ(s.problem.rfind("truncated: the event at byte " + std::to_string(second), 0), 0u) << s.problem;
+  EXPECT_EQ(s.problem.rfind("truncated: the event at byte " + std::to_string(last), 0), 0u) << s.problem;
+}
+
+// A length field made larger runs over the next event: that is no cut.
+TEST(LogScan, ALengthRunningOverTheNextEventIsCorrupt) {
+  std::vector<char> b = bytes(write_log("longer"));
+  b[kHeader - 2] = 1;  // the first event's data length (its last two bytes): 10 -> 268, beyond the file
+  b[kHeader - 1] = 12;
+  put(temp_path("longer2"), b);
+  const LogScan s = scan_log(temp_path("longer2"));
+  EXPECT_TRUE(s.events.empty());
+  EXPECT_EQ(s.problem, "corrupt: the event at byte 0 claims " + std::to_string(kHeader + 1 + 256 + 12) +
+                           " bytes, but another event starts at byte " + std::to_string(kHeader + 1 + 10) +
+                           " (a changed length, or two logs spliced)");
 }
 
 // A Taylor step claiming 2^31 - 1 coefficients behind a valid fingerprint
