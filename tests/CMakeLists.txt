@@ -7,6 +7,8 @@ foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_on
   set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
                        TIMEOUT 180 LABELS system)
 endforeach()
+# 300 marsim-log runs and 150 Python reads of damaged logs (slower under the sanitizers).
+set_tests_properties(system.log_fuzz PROPERTIES TIMEOUT 600)
 
 # The commented template scenario checks and flies, from anywhere (docs/scenarios.md).
 add_test(NAME scenarios.template COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/template_scenario.sh)
