@@ -14,6 +14,7 @@ message types lcm-gen generates into build/python/marsim (they need only
 the standard library). numpy is needed only by load().
 """
 import os
+import stat
 import struct
 
 import marsim
@@ -73,7 +74,7 @@ class _Scan:
     def __iter__(self):
         with open(self.path, "rb") as f:
             st = os.fstat(f.fileno())
-            size = st.st_size if os.path.stat.S_ISREG(st.st_mode) else None
+            size = st.st_size if stat.S_ISREG(st.st_mode) else None
             offset = number = 0
             while True:
                 head = f.read(_HEADER.size)
