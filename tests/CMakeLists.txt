@@ -10,7 +10,7 @@ set(sanitized_system_tests distributed_matches_solo drop_messages kill_process m
     launcher_killed replay)
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
           replay malformed_messages atmosphere_queries forged_ticks authenticated_run output_integrity
-          launcher_killed stopped_participant netns_marker workshop_run log_check run_subset progress
+          launcher_killed stopped_participant netns_marker workshop_run log_check log_fuzz run_subset progress
           run_options)
   add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set(labels system)
@@ -20,6 +20,8 @@ foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_on
   set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
                        TIMEOUT 180 LABELS "${labels}")
 endforeach()
+# 300 marsim-log runs and 150 Python reads of damaged logs (slower under the sanitizers).
+set_tests_properties(system.log_fuzz PROPERTIES TIMEOUT 600)
 
 # The commented template scenario checks and flies, from anywhere (docs/scenarios.md).
 add_test(NAME scenarios.template COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/template_scenario.sh)

@@ -88,5 +88,66 @@ TEST(LogScan, ForeignBytesBetweenEventsAreCorrupt) {
   EXPECT_EQ(s.problem.rfind("corrupt: no event at byte " + std::to_string(kHeader + 1 + 10), 0), 0u) << s.problem;
 }
 
+// /dev/zero is endless: the scan gives up at its first header (no sync
+// word) instead of reading it all (the previous scan read the whole file
+// before looking at it, and never ended).
+TEST(LogScan, DevZeroStopsAtTheFirstHeader) {
+  const LogScan s = scan_log("/dev/zero");
+  EXPECT_TRUE(s.events.empty());
+  EXPECT_EQ(s.size, kHeader);
+  EXPECT_EQ(s.problem.rfind("corrupt: no event at byte 0", 0), 0u) << s.problem;
+}
+
+// A data length of 2^31 - 1 in a file of a few bytes costs those bytes
+// only: it is not believed before the bytes it claims are read.
+TEST(LogScan, ALengthBeyondTheFileIsTruncatedWithoutAllocatingIt) {
+  std::vector<char> b = bytes(write_log("huge"));
+  const long last = 2 * (kHeader + 1) + 10;  // the last event, its data length at +24
+  for (int i = 0; i < 4; ++i) b[last + 24 + i] = static_cast<char>(i == 0 ? 0x7F : 0xFF);
+  put(temp_path("huge2"), b);
+  const LogScan s = scan_log(temp_path("huge2"));
+  EXPECT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.size, static_cast<std::int64_t>(b.size()));
+  EXPECT_EQ(s.problem.rfind("truncated: the event at byte " + std::to_string(last), 0), 0u) << s.problem;
+}
+
+// A length field made larger runs over the next event: that is no cut.
+TEST(LogScan, ALengthRunningOverTheNextEventIsCorrupt) {
+  std::vector<char> b = bytes(write_log("longer"));
+  b[kHeader - 2] = 1;  // the first event's data length (its last two bytes): 10 -> 268, beyond the file
+  b[kHeader - 1] = 12;
+  put(temp_path("longer2"), b);
+  const LogScan s = scan_log(temp_path("longer2"));
+  EXPECT_TRUE(s.events.empty());
+  EXPECT_EQ(s.problem, "corrupt: the event at byte 0 claims " + std::to_string(kHeader + 1 + 256 + 12) +
+                           " bytes, but another event starts at byte " + std::to_string(kHeader + 1 + 10) +
+                           " (a changed length, or two logs spliced)");
+}
+
+// A Taylor step claiming 2^31 - 1 coefficients behind a valid fingerprint
+// does not decode (lcm-gen's decoder would resize its vector first: 16 GB),
+// nor does a message with bytes after it other than a MAC's.
+TEST(LogScan, DecodeLoggedChecksCountsAndSize) {
+  taylor_step_t step{};
+  step.order = 1;
+  step.n_vars = 1;
+  step.n_coefficients = 2;
+  step.coefficients = {1.0, 2.0};
+  ScannedEvent e;
+  e.data.resize(static_cast<std::size_t>(step.getEncodedSize()));
+  ASSERT_EQ(step.encode(e.data.data(), 0, static_cast<int>(e.data.size())), static_cast<int>(e.data.size()));
+  taylor_step_t got;
+  EXPECT_TRUE(decode_logged(e, got));
+  EXPECT_TRUE(step_consistent(got));
+  ScannedEvent with_mac = e, with_junk = e, huge = e;
+  with_mac.data.resize(e.data.size() + lockstep::kMacBytes);
+  EXPECT_TRUE(decode_logged(with_mac, got));
+  with_junk.data.push_back(0);
+  EXPECT_FALSE(decode_logged(with_junk, got));
+  const std::size_t count_at = e.data.size() - 2 * sizeof(double) - 4;  // n_coefficients, before the array
+  huge.data[count_at] = 0x7F;
+  EXPECT_FALSE(decode_logged(huge, got));
+}
+
 }  // namespace
 }  // namespace marsim::logger
