@@ -16,11 +16,6 @@ installed=("$prefix"/bin/*)
 # --help is Google Test's) and gen_kernels, the build step that writes the
 # compiled Taylor kernels (sim/propagators/gen; --version is its usage, exit 2).
 not_tool() { case "$1" in *_test|gen_kernels) return 0 ;; esac; return 1; }
-# Known gaps: the check named is skipped, the rest done.
-declare -A known_gap=(
-  [marsim-sweep]=--version  # fixed on branch sweeps
-
-)
 tools=()
 for t in "$build"/bin/* "${installed[@]}" "$here/view/marsim-view" "$here"/scripts/*.sh "$here"/scripts/*.py; do
   [ -f "$t" ] && [ -x "$t" ] || continue  # (scripts/tool_info.sh and .py are sourced, not run)
@@ -35,22 +30,18 @@ for t in "${tools[@]}"; do
   name="$(basename "$t")"
   ok=1
   rc=0; timeout 20 "$t" --help > "$tmp/help.txt" 2> "$tmp/help.err" < /dev/null || rc=$?
-  if [ "${known_gap[$name]:-}" = --help ]; then
-    :
-  elif [ "$rc" -ne 0 ]; then
+  if [ "$rc" -ne 0 ]; then
     bad "$name --help exits $rc ($(head -c 200 "$tmp/help.err"))"; ok=0
   elif [ ! -s "$tmp/help.txt" ]; then
     bad "$name --help prints nothing on stdout"; ok=0
   elif ! grep -qF -e "$name" -e "marsim $version" "$tmp/help.txt"; then
     bad "$name --help names neither $name nor marsim $version: $(head -c 120 "$tmp/help.txt")"; ok=0
   fi
-  if [ "${known_gap[$name]:-}" != --version ]; then
-    rc=0; got="$(timeout 20 "$t" --version 2> "$tmp/version.err" < /dev/null)" || rc=$?
-    if [ "$rc" -ne 0 ]; then
-      bad "$name --version exits $rc ($(head -c 200 "$tmp/version.err"))"; ok=0
-    elif [ "$got" != "$name (marsim $version)" ]; then
-      bad "$name --version says '$(printf '%s' "$got" | head -c 200)'"; ok=0
-    fi
+  rc=0; got="$(timeout 20 "$t" --version 2> "$tmp/version.err" < /dev/null)" || rc=$?
+  if [ "$rc" -ne 0 ]; then
+    bad "$name --version exits $rc ($(head -c 200 "$tmp/version.err"))"; ok=0
+  elif [ "$got" != "$name (marsim $version)" ]; then
+    bad "$name --version says '$(printf '%s' "$got" | head -c 200)'"; ok=0
   fi
   [ "$ok" = 0 ] || checked=$((checked + 1))
 done
@@ -58,6 +49,6 @@ done
 for sub in check taylor compare-replay; do
   grep -q "marsim-log $sub" "$tmp/log_help.txt" || bad "marsim-log --help omits $sub"
 done
-echo "$checked of ${#tools[@]} tools answer --help and --version (not checked, known gaps: $(for n in "${!known_gap[@]}"; do printf '%s %s; ' "$n" "${known_gap[$n]}"; done))"
+echo "$checked of ${#tools[@]} tools answer --help and --version"
 echo "$checked passed, $failed failed"
 [ "$failed" = 0 ]
