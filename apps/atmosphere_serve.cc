@@ -10,7 +10,7 @@
 
 #include "atmosphere/lcm/atmosphere_codec.h"
 #include "atmosphere/parse_number.h"
-#include "lockstep/node.h"
+#include "lockstep/udpm_node.h"
 #include "lockstep/participant.h"
 #include "lockstep/process_options.h"
 #include "marsim/atmosphere_query_t.hpp"
@@ -70,7 +70,7 @@ int ask(int argc, char** argv) {
                          "[--key FILE]\n");
     return 2;
   }
-  lockstep::Node node({"ask", 0, url, 0.0, 1, key});
+  lockstep::UdpmNode node({"ask", 0, url, 0.0, 1, key});
   atmosphere_query_t q{};
   q.request_id = static_cast<std::int64_t>(lockstep::now_s() * 1e6);
   q.height_km = h;
@@ -112,7 +112,7 @@ int serve(int argc, char** argv) {
   }
   const std::int64_t run_id = o.run_id;
   try {
-    lockstep::Node node(o.node("atmosphere"));
+    lockstep::UdpmNode node(o.node("atmosphere"));
     const std::int64_t checksum =
         sc.atmosphere.table.empty() ? 0 : lockstep::file_checksum(sc.atmosphere.table);
     std::map<std::pair<double, double>, atmosphere_model_t> cache;

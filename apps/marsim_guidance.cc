@@ -10,7 +10,7 @@
 
 #include "marsim/version.h"
 #include "sim/lcm/command_codec.h"
-#include "lockstep/node.h"
+#include "lockstep/udpm_node.h"
 #include "lockstep/process_options.h"
 #include "lockstep/participant.h"
 #include "marsim/guidance_command_t.hpp"
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   std::string failure;
   const auto& vm = o.vm;
   try {
-    lockstep::Node node(o.node("guidance"));
+    lockstep::UdpmNode node(o.node("guidance"));
     const bool replay = vm.count("replay") > 0;
     lockstep::AnswerCache<guidance_command_t> sent;
     const std::string channel = replay ? "MARSIM_COMMAND_REPLAY" : lockstep::kCommand;

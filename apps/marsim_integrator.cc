@@ -14,6 +14,7 @@
 #include "atmosphere/lcm/atmosphere_codec.h"
 #include "lockstep/clock.h"
 #include "lockstep/process_options.h"
+#include "lockstep/udpm_node.h"
 #include "sim/flight/sequencer.h"
 #include "sim/flight/summary.h"
 #include "sim/lcm/command_codec.h"
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
     return kExitConfig;
   }
   try {
-    lockstep::Node node(o.node("integrator"));
+    lockstep::UdpmNode node(o.node("integrator"));
     Progress progress(progress_mode, setup);
     Flight flight(setup, !o.vm.count("no-wall-time"), &progress);
     lockstep::ClockReport report;

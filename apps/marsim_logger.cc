@@ -30,7 +30,7 @@
 #include "atmosphere/lcm/atmosphere_codec.h"
 #include "exit_codes.h"
 #include "marsim/version.h"
-#include "lockstep/node.h"
+#include "lockstep/udpm_node.h"
 #include "output_file.h"
 #include "logger/frame_log.h"
 #include "lockstep/participant.h"
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   const std::string log_path = out_dir + "/run.lcmlog", csv_path = out_dir + "/trajectory.csv",
                     summary_path = out_dir + "/summary.json";
   try {
-    lockstep::Node node(o.node("logger"));
+    lockstep::UdpmNode node(o.node("logger"));
     // An earlier run's results go first: this folder will hold this run's.
     for (const auto& p : {summary_path, log_path, csv_path}) output::remove_result(p);
     output::OutputFile csv(csv_path);

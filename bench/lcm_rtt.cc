@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "lockstep/node.h"
+#include "lockstep/udpm_node.h"
 #include "marsim/version.h"
 #include "marsim/frame_ack_t.hpp"
 
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string mode = argv[1];
-  lockstep::Node node({mode, 0, "", 0.0, 1, std::nullopt});
+  lockstep::UdpmNode node({mode, 0, "", 0.0, 1, std::nullopt});
   if (mode == "pong") {
     bool quit = false;
     node.subscribe<frame_ack_t>("MARSIM_PING", [&](const frame_ack_t& m, const lcm::ReceiveBuffer&) {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "lockstep/node.h"
+#include "lockstep/udpm_node.h"
 #include "marsim/atmosphere_model_t.hpp"
 #include "marsim/event_t.hpp"
 #include "marsim/frame_tick_t.hpp"
@@ -73,7 +73,7 @@ int compare_replay(const std::string& path, const std::string& url, double timeo
       logged[c.frame] = std::vector<unsigned char>(d, d + c.getEncodedSize());
     }
   }
-  lockstep::Node node({"compare", 0, url, 0.0, 1, std::nullopt});
+  lockstep::UdpmNode node({"compare", 0, url, 0.0, 1, std::nullopt});
   long same = 0, differ = 0;
   bool final_seen = false;
   double last = lockstep::now_s();
