@@ -4,6 +4,8 @@
 // command and the atmosphere model the participants answered go into the
 // sequencer, and its Taylor steps and events come out as messages.
 #include <boost/program_options.hpp>
+#include <algorithm>
+#include <stdexcept>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -29,6 +31,41 @@ namespace {
 
 constexpr int kExitConfig = exit_code::kBadInput;
 
+// The participants every flight waits on (docs/lockstep.md).
+const char* const kGuidance = "guidance";
+const char* const kAtmosphereServer = "atmosphere";
+const char* const kLogger = "logger";
+
+// An answer the clock took: it decoded when the clock read its frame.
+template <class Msg>
+Msg decoded(const lockstep::Bytes& b) {
+  Msg m;
+  if (!lockstep::decode_message(b.data(), b.size(), &m)) throw std::logic_error("an answer taken does not decode");
+  return m;
+}
+
+// A frame's message, numbered and encoded.
+template <class Msg>
+lockstep::Bytes framed(Msg m, std::int64_t run_id, std::int64_t frame, std::size_t index) {
+  m.run_id = run_id;
+  m.frame = frame;
+  m.index = static_cast<std::int32_t>(index);
+  return lockstep::encode_message(m);
+}
+
+// Guidance answers a command, the atmosphere server a model (one that can
+// be flown), the logger acknowledges (it holds frame k-1); then any
+// --participant, acknowledging.
+std::vector<lockstep::Participant> participants(const std::vector<std::string>& extra) {
+  std::vector<lockstep::Participant> all{
+      lockstep::answering<guidance_command_t>(kGuidance, lockstep::kCommand),
+      lockstep::answering<atmosphere_model_t>(kAtmosphereServer, lockstep::kAtmosphere,
+                                              [](const atmosphere_model_t& m) { return net::usable(m); }),
+      lockstep::acknowledging(kLogger)};
+  for (const auto& name : extra) all.push_back(lockstep::acknowledging(name));
+  return all;
+}
+
 class Flight : public lockstep::ClockWork {
  public:
   Flight(const FlightSetup& setup, bool wall_time, Progress* progress)
@@ -36,11 +73,13 @@ class Flight : public lockstep::ClockWork {
 
   bool ended() const override { return sequencer_.ended(); }
   double t_s() const override { return sequencer_.t(); }
-  vehicle_state_t state() const override {
+  lockstep::TickState state() const override {
     return net::to_message(sequencer_.t(), sequencer_.x(), sequencer_.setup(), sequencer_.phase());
   }
-  void integrate(double t_next_s, const guidance_command_t& command, const atmosphere_model_t& am,
-                 std::vector<taylor_step_t>* telemetry, std::vector<event_t>* events) override {
+  void integrate(std::int64_t run_id, std::int64_t frame, double t_next_s, const lockstep::Answers& answers,
+                 lockstep::FrameOutput* out) override {
+    const guidance_command_t command = decoded<guidance_command_t>(answers.at(kGuidance));
+    const atmosphere_model_t am = decoded<atmosphere_model_t>(answers.at(kAtmosphereServer));
     // No sections: no atmosphere (vacuum, or drag off). A profile like the
     // last frame's is not rebuilt.
     if (!have_atm_msg_ || !net::same_profile(am, last_atm_msg_)) {
@@ -52,19 +91,21 @@ class Flight : public lockstep::ClockWork {
     std::vector<TaylorStepRecord> steps;
     std::vector<FlightEvent> evs;
     sequencer_.advance(t_next_s, net::from_message(command), atm_.get(), &steps, &evs);
-    for (const auto& s : steps) telemetry->push_back(net::to_message(s));
-    for (const auto& e : evs) events->push_back(net::to_message(e));
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      out->telemetry.push_back(framed(net::to_message(steps[i]), run_id, frame, i));
+    for (std::size_t i = 0; i < evs.size(); ++i) out->events.push_back(framed(net::to_message(evs[i]), run_id, frame, i));
     progress_->frame(sequencer_.t(), sequencer_.x(), sequencer_.phase());
   }
-  run_summary_t summary() const override {
+  lockstep::Bytes summary(std::int64_t run_id) const override {
     std::ostringstream js;
     SummaryOptions so;
     so.wall_time = wall_time_;
     const RunResult run = sequencer_.result();
     write_summary_json(js, sequencer_.setup(), run, so);
-    return net::to_message(sequencer_.setup(), run, js.str());
+    run_summary_t m = net::to_message(sequencer_.setup(), run, js.str());
+    m.run_id = run_id;
+    return lockstep::encode_message(m);
   }
-  bool accepts(const atmosphere_model_t& am) const override { return net::usable(am); }
   long steps() const { return sequencer_.result().flight.stats.steps; }
   RunResult result() const { return sequencer_.result(); }
 
@@ -85,17 +126,30 @@ int main(int argc, char** argv) {
   lockstep::ClockOptions clock;
   double resend_ms = 20.0;
   std::string progress_mode = "none";
+  std::vector<std::string> extra_participants;
   po::options_description extra("integrator");
   extra.add_options()("version", "print the version")(
       "period", po::value(&clock.period_s), "frame period [s] (the guidance period)")(
       "rate", po::value(&clock.rate), "pace frames at this multiple of real time (0: as fast as possible)")(
       "resend-ms", po::value(&resend_ms), "resend an unanswered tick after this long [ms]")(
       "progress", po::value(&progress_mode), "status line on stdout: tty (rewritten in place), lines (every 5 s) or none")(
-      "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)");
+      "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)")(
+      "participant", po::value(&extra_participants)->composing(),
+      "wait also on this process (its node name), which acknowledges every tick; repeatable");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-integrator", extra, true, o); rc >= 0) return rc;
   if (progress_mode != "tty" && progress_mode != "lines" && progress_mode != "none") {
     std::fprintf(stderr, "marsim-integrator: --progress %s: tty, lines or none\n", progress_mode.c_str());
     return kExitConfig;
+  }
+  for (std::size_t i = 0; i < extra_participants.size(); ++i) {
+    const std::string& name = extra_participants[i];
+    const bool taken = name == kGuidance || name == kAtmosphereServer || name == kLogger || name == "integrator" ||
+                       std::find(extra_participants.begin(), extra_participants.begin() + i, name) !=
+                           extra_participants.begin() + i;
+    if (name.empty() || taken) {
+      std::fprintf(stderr, "marsim-integrator: --participant '%s': a name of its own is needed\n", name.c_str());
+      return kExitConfig;
+    }
   }
   clock.resend_s = resend_ms * 1e-3;
   clock.timeout_s = o.timeout_s;
@@ -112,7 +166,7 @@ int main(int argc, char** argv) {
     Progress progress(progress_mode, setup);
     Flight flight(setup, !o.vm.count("no-wall-time"), &progress);
     lockstep::ClockReport report;
-    const int clock_rc = lockstep::run_clock(node, clock, flight, &report);
+    const int clock_rc = lockstep::run_clock(node, clock, participants(extra_participants), flight, &report);
     progress.done();
     if (int rc = clock_rc; rc != 0) {
       if (node.ignored_any())

@@ -7,3 +7,4 @@ marsim_gtest(answer_cache_test test/answer_cache_test.cc DEPENDS marsim_lockstep
 marsim_gtest(auth_test test/auth_test.cc DEPENDS marsim_lockstep)
 marsim_gtest(counts_test test/counts_test.cc DEPENDS marsim_lockstep)
 marsim_gtest(memory_bus_test test/memory_bus_test.cc DEPENDS marsim_lockstep)
+marsim_gtest(clock_test test/clock_test.cc DEPENDS marsim_lockstep)

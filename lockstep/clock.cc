@@ -3,23 +3,16 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
-#include <optional>
 #include <set>
 
 #include "lockstep/abort.h"
+#include "lockstep/exit_codes.h"
 #include "marsim/abort_t.hpp"
 #include "marsim/frame_ack_t.hpp"
 #include "marsim/frame_tick_t.hpp"
-#include "marsim/run_summary_t.hpp"
 
 namespace marsim::lockstep {
 namespace {
-
-constexpr int kExitAbort = 4;  // docs/exit-codes.md: a lost participant
-
-// Who answers a frame, and with what: guidance a command, the atmosphere
-// server a model, the logger an acknowledgement (it holds frame k-1).
-const std::vector<std::string> kParticipants{"guidance", "atmosphere", "logger"};
 
 // Answers this many frames behind the current one are late copies (a
 // participant resends its previous answer with each resent tick): heard,
@@ -39,32 +32,32 @@ constexpr std::int64_t kLateFrames = 2;
 constexpr int kBurst = 16;
 constexpr double kBurstGap_s = 1e-3;
 
-template <class M>
-void publish_paced(Node& node, const char* channel, const std::vector<M>& msgs, int& sent) {
+void publish_paced(Node& node, const std::string& channel, const std::vector<Bytes>& msgs, int& sent) {
   for (const auto& m : msgs) {
     if (sent > 0 && sent % kBurst == 0) node.wait_until(now_s() + kBurstGap_s, [] { return false; });
-    node.publish(channel, m);
+    node.publish_raw(channel, m.data(), m.size());
     ++sent;
   }
 }
 
 // What the clock has heard. Only answers to the frame it is waiting on are
-// taken: a participant answers frame k only after tick k, so a command,
-// model or acknowledgement for any other frame is a late copy (behind) or
-// not from the run at all (ahead); either way it is counted and ignored,
-// never stored, and can not stand in for an answer still to come.
+// taken: a participant answers frame k only after tick k, so an answer or
+// acknowledgement for any other frame is a late copy (behind) or not from
+// the run at all (ahead); either way it is counted and ignored, never
+// stored, and can not stand in for an answer still to come.
 struct Inbox {
   Node* node = nullptr;
+  const std::vector<Participant>* participants = nullptr;
   std::int64_t current = -1;                   // the frame waited on (-1: the handshake)
   std::map<std::string, double> last_heard;    // now_s() of each participant's last message
   std::set<std::string> ready;                 // acknowledged the handshake
   std::set<std::string> acked;                 // acknowledged the current frame
-  std::optional<guidance_command_t> command;   // the current frame's
-  std::optional<atmosphere_model_t> atmosphere;
+  Answers answers;                             // the current frame's, by participant
   std::string abort_reason;
 
-  static bool participant(const std::string& p) {
-    return std::find(kParticipants.begin(), kParticipants.end(), p) != kParticipants.end();
+  bool participant(const std::string& name) const {
+    return std::any_of(participants->begin(), participants->end(),
+                       [&](const Participant& p) { return p.name == name; });
   }
   // A message for frame `frame` from a participant: heard (if not far off),
   // and whether it answers the current frame.
@@ -79,26 +72,47 @@ struct Inbox {
   void next_frame(std::int64_t k) {
     current = k;
     acked.clear();
-    command.reset();
-    atmosphere.reset();
+    answers.clear();
   }
   // Whether participant p still owes an answer to the current frame.
-  bool waiting_for(const std::string& p, bool final) const {
-    if (final || p == "logger") return !acked.count(p);
-    if (p == "guidance") return !command;
-    return !atmosphere;
+  bool waiting_for(const Participant& p, bool final) const {
+    if (final || !p.answers()) return !acked.count(p.name);
+    return !answers.count(p.name);
   }
   bool answered(bool final) const {
-    for (const auto& p : kParticipants)
+    for (const auto& p : *participants)
       if (waiting_for(p, final)) return false;
     return true;
   }
+  // An answer's bytes from participant p, as its channel brought them.
+  void answer(const Participant& p, const lcm::ReceiveBuffer& rb) {
+    const auto* data = static_cast<const unsigned char*>(rb.data);
+    Bytes bytes(data, data + rb.data_size);
+    AnswerHeader h;
+    if (!p.read(bytes, &h)) {
+      node->count_malformed();
+      return;
+    }
+    if (h.run_id != node->options().run_id) {
+      node->count_foreign();
+      return;
+    }
+    if (!take(p.name, h.frame) || answers.count(p.name)) return;
+    // Decoded but unusable (an atmosphere whose sections are not
+    // contiguous): counted as malformed and ignored, never flown.
+    if (p.usable && !p.usable(bytes)) {
+      node->count_malformed();
+      return;
+    }
+    answers.emplace(p.name, std::move(bytes));
+  }
 };
 
-void subscribe(Node& node, Inbox& in, const ClockWork& work) {
+void subscribe(Node& node, Inbox& in, const std::vector<Participant>& participants) {
   in.node = &node;
+  in.participants = &participants;
   node.subscribe<frame_ack_t>(kAck, [&in](const frame_ack_t& a, const lcm::ReceiveBuffer&) {
-    if (!Inbox::participant(a.participant)) {
+    if (!in.participant(a.participant)) {
       in.node->count_out_of_window();
       return;
     }
@@ -109,19 +123,8 @@ void subscribe(Node& node, Inbox& in, const ClockWork& work) {
     }
     if (in.take(a.participant, a.frame)) in.acked.insert(a.participant);
   });
-  node.subscribe<guidance_command_t>(kCommand, [&in](const guidance_command_t& c, const lcm::ReceiveBuffer&) {
-    if (in.take("guidance", c.frame) && !in.command) in.command = c;
-  });
-  node.subscribe<atmosphere_model_t>(kAtmosphere, [&in, &work](const atmosphere_model_t& m, const lcm::ReceiveBuffer&) {
-    if (!in.take("atmosphere", m.frame) || in.atmosphere) return;
-    // Decoded but unusable (sections not contiguous, degrees out of range):
-    // counted as malformed and ignored, never flown.
-    if (!work.accepts(m)) {
-      in.node->count_malformed();
-      return;
-    }
-    in.atmosphere = m;
-  });
+  for (const Participant& p : participants)
+    if (p.answers()) node.subscribe_raw(p.channel, [&in, &p](const lcm::ReceiveBuffer& rb) { in.answer(p, rb); });
   const std::string me = node.options().name;
   node.subscribe<abort_t>(kAbort, [&in, me](const abort_t& a, const lcm::ReceiveBuffer&) {
     if (a.participant != me) in.abort_reason = a.participant + " aborted: " + a.reason;
@@ -130,7 +133,7 @@ void subscribe(Node& node, Inbox& in, const ClockWork& work) {
 
 int abort_run(Node& node, const std::string& reason) {
   publish_abort(node, reason, "run " + std::to_string(node.options().run_id) + " aborted");
-  return kExitAbort;
+  return exit_code::kExitAbort;
 }
 
 // Start-up: tick frame -1 until every participant is subscribed.
@@ -143,16 +146,68 @@ int handshake(Node& node, const ClockOptions& opt, ClockWork& work, Inbox& in) {
   roll.state.run_id = roll.run_id;
   roll.state.frame = -1;
   const double start = now_s();
-  const double limit = std::max(opt.timeout_s, 10.0);
-  while (in.ready.size() < kParticipants.size()) {
+  const double limit = std::max(opt.timeout_s, opt.handshake_min_s);
+  const std::size_t all = in.participants->size();
+  while (in.ready.size() < all) {
     node.publish(kTick, roll);
-    node.wait_until(now_s() + 0.05, [&] { return in.ready.size() == kParticipants.size(); });
+    node.wait_until(now_s() + 0.05, [&] { return in.ready.size() == all; });
     if (!in.abort_reason.empty()) return abort_run(node, in.abort_reason);
     if (now_s() - start > limit) {
       std::string missing;
-      for (const auto& p : kParticipants)
-        if (!in.ready.count(p)) missing += (missing.empty() ? "" : ", ") + p;
+      for (const auto& p : *in.participants)
+        if (!in.ready.count(p.name)) missing += (missing.empty() ? "" : ", ") + p.name;
       return abort_run(node, "start-up: no answer from " + missing + " within " + std::to_string(limit) + " s");
+    }
+  }
+  return 0;
+}
+
+frame_tick_t make_tick(std::int64_t run_id, std::int64_t k, double t_k, const ClockOptions& opt,
+                       const FrameOutput& prev, bool final, const ClockWork& work) {
+  frame_tick_t tick{};
+  tick.run_id = run_id;
+  tick.frame = k;
+  tick.t_s = t_k;
+  tick.period_s = opt.period_s;
+  tick.prev_telemetry_count = static_cast<int32_t>(prev.telemetry.size());
+  tick.prev_event_count = static_cast<int32_t>(prev.events.size());
+  tick.is_final = final;
+  tick.state = work.state();
+  tick.state.run_id = run_id;
+  tick.state.frame = k;
+  return tick;
+}
+
+// Publishes `tick` (with the summary before a final one) until every
+// participant has answered; each resend goes with the previous frame's
+// output (the logger may have missed some). Returns 0, or the exit code of
+// the abort.
+int tick_until_answered(Node& node, const ClockOptions& opt, Inbox& in, const frame_tick_t& tick,
+                        const FrameOutput& prev, const Bytes& summary) {
+  const bool final = tick.is_final;
+  const double frame_start = now_s();
+  for (const auto& p : *in.participants) in.last_heard.emplace(p.name, frame_start);
+  in.next_frame(tick.frame);
+  bool first = true;
+  while (!in.answered(final)) {
+    if (!first) {  // a resend: everything the logger may have missed
+      int sent = 0;
+      publish_paced(node, opt.telemetry_channel, prev.telemetry, sent);
+      publish_paced(node, opt.event_channel, prev.events, sent);
+    }
+    if (final) node.publish_raw(opt.summary_channel, summary.data(), summary.size());
+    node.publish(kTick, tick);
+    first = false;
+    node.wait_until(now_s() + opt.resend_s, [&] { return in.answered(final); });
+    if (!in.abort_reason.empty()) return abort_run(node, in.abort_reason);
+    const double now = now_s();
+    for (const auto& p : *in.participants) {
+      if (in.waiting_for(p, final) && now - std::max(in.last_heard[p.name], frame_start) > opt.timeout_s) {
+        char why[160];
+        std::snprintf(why, sizeof why, "no answer from %s for %.1f s (frame %lld, t = %.3f s)", p.name.c_str(),
+                      opt.timeout_s, static_cast<long long>(tick.frame), tick.t_s);
+        return abort_run(node, why);
+      }
     }
   }
   return 0;
@@ -160,16 +215,15 @@ int handshake(Node& node, const ClockOptions& opt, ClockWork& work, Inbox& in) {
 
 }  // namespace
 
-int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport* report) {
+int run_clock(Node& node, const ClockOptions& opt, const std::vector<Participant>& participants, ClockWork& work,
+              ClockReport* report) {
   const std::int64_t run_id = node.options().run_id;
   Inbox in;
-  subscribe(node, in, work);
+  subscribe(node, in, participants);
   if (int rc = handshake(node, opt, work, in); rc != 0) return rc;
 
-  std::vector<taylor_step_t> prev_telemetry;
-  std::vector<event_t> prev_events;
-  run_summary_t summary_msg{};
-  summary_msg.run_id = run_id;
+  FrameOutput prev;
+  Bytes summary;
   const double wall_start = now_s();
   std::int64_t k = 0;
   for (;; ++k) {
@@ -179,67 +233,17 @@ int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport*
       const double due = wall_start + t_k / opt.rate;
       while (now_s() < due) node.wait_until(due, [] { return false; });
     }
-    frame_tick_t tick{};
-    tick.run_id = run_id;
-    tick.frame = k;
-    tick.t_s = t_k;
-    tick.period_s = opt.period_s;
-    tick.prev_telemetry_count = static_cast<int32_t>(prev_telemetry.size());
-    tick.prev_event_count = static_cast<int32_t>(prev_events.size());
-    tick.is_final = final;
-    tick.state = work.state();
-    tick.state.run_id = run_id;
-    tick.state.frame = k;
-    if (final) {
-      summary_msg = work.summary();
-      summary_msg.run_id = run_id;
-    }
-
-    const double frame_start = now_s();
-    for (const auto& p : kParticipants) in.last_heard.emplace(p, frame_start);
-    in.next_frame(k);
-    bool first = true;
-    while (!in.answered(final)) {
-      if (!first) {  // a resend: everything the logger may have missed
-        int sent = 0;
-        publish_paced(node, kTaylor, prev_telemetry, sent);
-        publish_paced(node, kEvent, prev_events, sent);
-      }
-      if (final) node.publish(kSummary, summary_msg);
-      node.publish(kTick, tick);
-      first = false;
-      node.wait_until(now_s() + opt.resend_s, [&] { return in.answered(final); });
-      if (!in.abort_reason.empty()) return abort_run(node, in.abort_reason);
-      const double now = now_s();
-      for (const auto& p : kParticipants) {
-        if (in.waiting_for(p, final) && now - std::max(in.last_heard[p], frame_start) > opt.timeout_s) {
-          char why[160];
-          std::snprintf(why, sizeof why, "no answer from %s for %.1f s (frame %lld, t = %.3f s)", p.c_str(),
-                        opt.timeout_s, static_cast<long long>(k), t_k);
-          return abort_run(node, why);
-        }
-      }
-    }
+    const frame_tick_t tick = make_tick(run_id, k, t_k, opt, prev, final, work);
+    if (final) summary = work.summary(run_id);
+    if (int rc = tick_until_answered(node, opt, in, tick, prev, summary); rc != 0) return rc;
     if (final) break;
 
-    std::vector<taylor_step_t> telemetry;
-    std::vector<event_t> events;
-    work.integrate(frame_time(k + 1, opt.period_s), *in.command, *in.atmosphere, &telemetry, &events);
-    for (size_t i = 0; i < telemetry.size(); ++i) {
-      telemetry[i].run_id = run_id;
-      telemetry[i].frame = k;
-      telemetry[i].index = static_cast<int32_t>(i);
-    }
-    for (size_t i = 0; i < events.size(); ++i) {
-      events[i].run_id = run_id;
-      events[i].frame = k;
-      events[i].index = static_cast<int32_t>(i);
-    }
+    FrameOutput out;
+    work.integrate(run_id, k, frame_time(k + 1, opt.period_s), in.answers, &out);
     int sent = 0;
-    publish_paced(node, kTaylor, telemetry, sent);
-    publish_paced(node, kEvent, events, sent);
-    prev_telemetry = std::move(telemetry);
-    prev_events = std::move(events);
+    publish_paced(node, opt.telemetry_channel, out.telemetry, sent);
+    publish_paced(node, opt.event_channel, out.events, sent);
+    prev = std::move(out);
   }
   if (report) {
     report->frames = k;

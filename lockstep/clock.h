@@ -1,24 +1,83 @@
 // The clock's side of the lockstep protocol (docs/lockstep.md): the
-// start-up handshake, then per frame a tick resent until guidance,
-// atmosphere server and logger have answered, the frame's integration, and
-// its telemetry and events published; last, the final tick with the run
-// summary. Knows messages and frames, no physics: what happens inside a
-// frame is the ClockWork's.
+// start-up handshake, then per frame a tick resent until every participant
+// has answered, the frame's work, and its telemetry and events published;
+// last, the final tick with the run summary. Knows messages and frames, no
+// physics and no flight message: the participants are the run's data
+// (Participant), their answers and the frame's output opaque bytes, and
+// what happens inside a frame is the ClockWork's.
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "lockstep/channels.h"
 #include "lockstep/node.h"
-#include "marsim/atmosphere_model_t.hpp"
-#include "marsim/event_t.hpp"
-#include "marsim/guidance_command_t.hpp"
-#include "marsim/run_summary_t.hpp"
-#include "marsim/taylor_step_t.hpp"
-#include "marsim/vehicle_state_t.hpp"
+#include "marsim/frame_tick_t.hpp"
 
 namespace marsim::lockstep {
+
+// The state a tick carries (frame_tick_t's own field type).
+using TickState = decltype(frame_tick_t::state);
+
+// Who an answer says it is for.
+struct AnswerHeader {
+  std::int64_t run_id = 0;
+  std::int64_t frame = 0;
+};
+
+// A process the clock waits on. One that answers every frame with a message
+// of its own on `channel` (the clock hands those bytes to the ClockWork);
+// one without a channel only acknowledges (frame_ack_t on MARSIM_ACK, named
+// `name`). Every participant acknowledges the handshake and the final tick.
+struct Participant {
+  std::string name;
+  std::string channel;  // empty: acknowledgements only
+  // An answer's run id and frame from its bytes; false: it does not decode
+  // (counted as malformed).
+  std::function<bool(const Bytes&, AnswerHeader*)> read;
+  // Whether a decoded answer can be used (a well-formed message may still
+  // describe nothing usable); one that cannot is counted as malformed and
+  // ignored. Empty: every answer can.
+  std::function<bool(const Bytes&)> usable;
+
+  bool answers() const { return !channel.empty(); }
+};
+
+// A participant that only acknowledges.
+inline Participant acknowledging(const std::string& name) { return {name, "", nullptr, nullptr}; }
+
+// A participant answering with lcm-gen messages Msg (with run_id and frame
+// fields) on `channel`; `usable` judges a decoded one.
+template <class Msg>
+Participant answering(const std::string& name, const std::string& channel,
+                      std::function<bool(const Msg&)> usable = nullptr) {
+  Participant p{name, channel, nullptr, nullptr};
+  p.read = [](const Bytes& b, AnswerHeader* h) {
+    Msg m;
+    if (!decode_message(b.data(), b.size(), &m)) return false;
+    *h = {m.run_id, m.frame};
+    return true;
+  };
+  if (usable)
+    p.usable = [usable](const Bytes& b) {
+      Msg m;
+      return decode_message(b.data(), b.size(), &m) && usable(m);
+    };
+  return p;
+}
+
+// The answers of one frame, by participant name (those with a channel).
+using Answers = std::map<std::string, Bytes>;
+
+// What one frame publishes, encoded (run id, frame and index set): its
+// telemetry and its events, counted in the next tick.
+struct FrameOutput {
+  std::vector<Bytes> telemetry;
+  std::vector<Bytes> events;
+};
 
 // What the clock drives: the integrator's flight.
 class ClockWork {
@@ -28,21 +87,13 @@ class ClockWork {
   // Simulation time of the current state [s].
   virtual double t_s() const = 0;
   // The current state (run id and frame are the clock's to set).
-  virtual vehicle_state_t state() const = 0;
-  // Integrates the frame [t_s(), t_next_s) under the frame's answers;
-  // appends what it publishes (run id, frame and index are the clock's).
-  virtual void integrate(double t_next_s, const guidance_command_t& command,
-                         const atmosphere_model_t& atmosphere, std::vector<taylor_step_t>* telemetry,
-                         std::vector<event_t>* events) = 0;
-  // The run summary (typed fields and the JSON text), once ended; run id is
-  // the clock's to set.
-  virtual run_summary_t summary() const = 0;
-  // Whether an atmosphere answer can be flown (a well-formed message may
-  // still describe no atmosphere); one that cannot is ignored.
-  virtual bool accepts(const atmosphere_model_t& atmosphere) const {
-    (void)atmosphere;
-    return true;
-  }
+  virtual TickState state() const = 0;
+  // Integrates frame `frame` of run `run_id`, [t_s(), t_next_s), under the
+  // frame's answers; appends what it publishes.
+  virtual void integrate(std::int64_t run_id, std::int64_t frame, double t_next_s, const Answers& answers,
+                         FrameOutput* out) = 0;
+  // The run summary, encoded with run id `run_id`, once ended.
+  virtual Bytes summary(std::int64_t run_id) const = 0;
 };
 
 struct ClockOptions {
@@ -50,6 +101,11 @@ struct ClockOptions {
   double rate = 0.0;        // pace frames at this multiple of real time (0: as fast as possible)
   double resend_s = 0.02;   // resend an unanswered tick after this long [s]
   double timeout_s = 5.0;   // abort when a participant is silent this long [s]
+  double handshake_min_s = 10.0;  // the start-up waits max(timeout_s, this) [s]
+  // Where a frame's output and the summary go.
+  std::string telemetry_channel = kTaylor;
+  std::string event_channel = kEvent;
+  std::string summary_channel = kSummary;
 };
 
 struct ClockReport {
@@ -60,9 +116,11 @@ struct ClockReport {
 // Start of frame k: k times the period (no accumulated rounding).
 inline double frame_time(std::int64_t k, double period_s) { return static_cast<double>(k) * period_s; }
 
-// Runs the whole protocol. Returns 0 when the run ended and every
-// participant acknowledged the final tick, 3 after an abort (published,
-// with the reason on stderr).
-int run_clock(Node& node, const ClockOptions& opt, ClockWork& work, ClockReport* report = nullptr);
+// Runs the whole protocol with `participants` (names unique, channels
+// their own). Returns 0 when the run ended and every participant
+// acknowledged the final tick, exit_code::kExitAbort (4,
+// lockstep/exit_codes.h) after an abort (published, with the reason on stderr).
+int run_clock(Node& node, const ClockOptions& opt, const std::vector<Participant>& participants, ClockWork& work,
+              ClockReport* report = nullptr);
 
 }  // namespace marsim::lockstep

@@ -3,13 +3,11 @@
 #include <cstdio>
 
 #include "lockstep/abort.h"
+#include "lockstep/exit_codes.h"
 #include "marsim/abort_t.hpp"
 #include "marsim/frame_ack_t.hpp"
 
 namespace marsim::lockstep {
-
-// The run was lost (aborted, or the clock silent): docs/exit-codes.md.
-constexpr int kExitLost = 4;
 
 void send_ack(Node& node, std::int64_t frame, int status) {
   frame_ack_t a;
@@ -63,11 +61,11 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
     node.wait_until(now_s() + 0.05, [&] { return !abort_reason.empty(); });
     if (!abort_reason.empty()) {
       std::fprintf(stderr, "marsim-%s: run aborted by %s\n", me.c_str(), abort_reason.c_str());
-      return kExitLost;
+      return exit_code::kExitLost;
     }
     if (const std::string why = failure(); !why.empty()) {
       publish_abort(node, why, "ending the run");
-      return kExitLost;
+      return exit_code::kExitLost;
     }
     if (final_seen >= 0 && now_s() - final_seen > opt.linger_s) return 0;
     if (final_frame >= 0 && final_seen < 0 && ready_to_ack_final()) {
@@ -78,7 +76,7 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
       char why[120];
       std::snprintf(why, sizeof why, "no tick from the integrator for %.1f s", opt.timeout_s);
       publish_abort(node, why, "giving up");
-      return kExitLost;
+      return exit_code::kExitLost;
     }
   }
 }

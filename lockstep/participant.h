@@ -35,8 +35,8 @@ struct ParticipantOptions {
 // Runs the participant's loop: on_tick(tick, fresh) for every tick of the
 // run inside the window (fresh: first time this frame is seen), acks the
 // handshake and the final tick itself; at the end reports on stderr what
-// the node ignored. Returns the exit code: 0 at the end of the run, 3 on
-// an abort or a silent integrator.
+// the node ignored. Returns the exit code: 0 at the end of the run,
+// exit_code::kExitLost (4, lockstep/exit_codes.h) on an abort or a silent integrator.
 // failure(): a reason to abort the run (empty: all is well), polled.
 int run_participant(Node& node, const ParticipantOptions& opt,
                     const std::function<void(const frame_tick_t&, bool fresh)>& on_tick,
