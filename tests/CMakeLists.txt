@@ -2,7 +2,8 @@
 # namespace (tests/lib.sh).
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
           replay malformed_messages atmosphere_queries forged_ticks authenticated_run output_integrity
-          launcher_killed stopped_participant netns_marker workshop_run log_check run_subset progress)
+          launcher_killed stopped_participant netns_marker workshop_run log_check run_subset progress
+          fifth_participant)
   add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
                        TIMEOUT 180 LABELS system)
@@ -41,6 +42,9 @@ endforeach()
 
 add_executable(marsim-inject inject.cc)
 target_link_libraries(marsim-inject PRIVATE marsim_lockstep marsim_version)
+# A fifth process of a run, from the lockstep library alone (fifth_participant.sh).
+add_executable(marsim-echo echo.cc)
+target_link_libraries(marsim-echo PRIVATE marsim_lockstep)
 
 # The libraries' include graph has no back edges (docs/architecture.md).
 find_package(Python3 COMPONENTS Interpreter)
