@@ -44,7 +44,7 @@ add_executable(marsim-inject inject.cc)
 target_link_libraries(marsim-inject PRIVATE marsim_lockstep marsim_version)
 # A fifth process of a run, from the lockstep library alone (fifth_participant.sh).
 add_executable(marsim-echo echo.cc)
-target_link_libraries(marsim-echo PRIVATE marsim_lockstep)
+target_link_libraries(marsim-echo PRIVATE marsim_lockstep marsim_version)
 
 # The libraries' include graph has no back edges (docs/architecture.md).
 find_package(Python3 COMPONENTS Interpreter)

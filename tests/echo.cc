@@ -6,7 +6,7 @@
 //   marsim-echo [--name echo] [--run-id N] [--lcm-url URL] [--key FILE] [--timeout S]
 //               [--silent-from FRAME]
 //
-// --silent-from: stop acknowledging at that frame (the clock must then
+// --version, --help as every tool. --silent-from: stop acknowledging at that frame (the clock must then
 // abort the run naming it). Exit codes as every participant's
 // (docs/exit-codes.md).
 #include <boost/program_options.hpp>
@@ -17,16 +17,18 @@
 #include "lockstep/participant.h"
 #include "lockstep/process_options.h"
 #include "lockstep/udpm_node.h"
+#include "marsim/version.h"
 
 namespace po = boost::program_options;
 using namespace marsim;
 
 int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-echo")) return 0;
   lockstep::ProcessOptions o;
   std::string name = "echo";
   std::int64_t silent_from = std::numeric_limits<std::int64_t>::max();
   po::options_description extra("echo");
-  extra.add_options()("name", po::value(&name), "the participant's name (as given to --participant)")(
+  extra.add_options()("version", "print the version")("name", po::value(&name), "the participant's name (as given to --participant)")(
       "silent-from", po::value(&silent_from), "stop acknowledging at this frame (test of a silent participant)");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-echo", extra, false, o); rc >= 0) return rc;
   try {
