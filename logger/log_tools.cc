@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "lockstep/node.h"
+#include "lockstep/udpm_node.h"
 #include "logger/log_scan.h"
 #include "marsim/atmosphere_model_t.hpp"
 #include "marsim/event_t.hpp"
@@ -79,7 +79,7 @@ int compare_replay(const std::string& path, const std::string& url, double timeo
       logged[c.frame] = std::vector<unsigned char>(e.data.begin(), e.data.begin() + c.getEncodedSize());
     }
   }
-  lockstep::Node node({"compare", 0, url, 0.0, 1, std::nullopt});
+  lockstep::UdpmNode node({"compare", 0, url, 0.0, 1, std::nullopt});
   long same = 0, differ = 0;
   bool final_seen = false;
   double last = lockstep::now_s();

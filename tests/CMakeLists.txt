@@ -11,7 +11,7 @@ set(sanitized_system_tests distributed_matches_solo drop_messages kill_process m
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
           replay malformed_messages atmosphere_queries forged_ticks authenticated_run output_integrity
           launcher_killed stopped_participant netns_marker workshop_run log_check log_fuzz run_subset progress
-          run_options)
+          run_options fifth_participant)
   add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set(labels system)
   if(t IN_LIST sanitized_system_tests)
@@ -57,6 +57,9 @@ endforeach()
 
 add_executable(marsim-inject inject.cc)
 target_link_libraries(marsim-inject PRIVATE marsim_lockstep marsim_version)
+# A fifth process of a run, from the lockstep library alone (fifth_participant.sh).
+add_executable(marsim-echo echo.cc)
+target_link_libraries(marsim-echo PRIVATE marsim_lockstep marsim_version)
 
 # The libraries' include graph has no back edges (docs/architecture.md).
 find_package(Python3 COMPONENTS Interpreter)
