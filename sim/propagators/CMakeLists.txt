@@ -12,8 +12,12 @@ set(MARSIM_TSI_ISA "" CACHE STRING
 # Under the sanitizers -O1: instrumented, each kernel file took GCC about
 # 3 minutes at -O2 (most of CI's sanitizer build); the tests there check
 # memory and behaviour, not speed.
+# Under UBSan's checks as well a kernel file took 63 s of CPU (ASan alone
+# 29 s, neither 13 s; kernels_2.cc, orders 1-20): the generated code is
+# double arithmetic on arrays with no integer arithmetic for UBSan to check,
+# so the sanitizer build compiles it under AddressSanitizer only.
 if(MARSIM_SANITIZE)
-  set(marsim_default_kernel_flags "-O1 -g0")
+  set(marsim_default_kernel_flags "-O1 -g0 -fno-sanitize=undefined")
 else()
   set(marsim_default_kernel_flags "-O2 -g0")
 endif()
@@ -67,6 +71,10 @@ marsim_library(marsim_propagators sim/propagators
 # optimisation (quick; IEEE double arithmetic is the same at any level).
 if(MARSIM_BUILD_TESTS)
   marsim_kernels(marsim_kernels_exact ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels_exact 2 --exact)
-  set_source_files_properties(${marsim_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "-O0")
+  set(exact_flags -O0)
+  if(MARSIM_SANITIZE)
+    list(APPEND exact_flags -fno-sanitize=undefined)
+  endif()
+  set_source_files_properties(${marsim_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "${exact_flags}")
   marsim_gtest(compiled_kernels_test test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact)
 endif()
