@@ -229,6 +229,34 @@ void FlightSequencer<S>::advance(double t_next, const FrameCommand& cmd, const a
   guard_->wall_before_s = wall_s_;
   model_.atmosphere = (model_.vehicle.drag && atm) ? atm : setup_.model.atmosphere;
   Recorder rec;
+  record_into(rec, telemetry, events);
+  const ThrustCommand thrust = turn(cmd.thrust, t_next);
+  const ThrustCommand off;
+  const ThrustCommand* active = &thrust;  // the command being flown, for a failure's diagnosis
+  if (t_ == S(0) && phase_ == FlightPhase::kBurn && !lifted_off_ && !lift_off(cmd.thrust, events)) return;
+  try {
+    while (!ended() && t_ < S(t_next)) {
+      if (phase_ == FlightPhase::kBurn) {
+        active = &thrust;
+        fly_burn(t_next, cmd, thrust, rec, events);
+      } else {
+        active = &off;
+        fly_coast(t_next, off, rec, events);
+      }
+    }
+  } catch (const OffPlan& e) {
+    end_off_plan(e.why, e.why == EndedBy::kStalled ? stall_detail(*active) : e.detail, events);
+  } catch (const StepFailure& e) {
+    end_in_step_failure(e, *active, events);
+  }
+  wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+}
+
+// The frame's recorder: telemetry and events into the caller's lists, every
+// step through the guard to the observer, the atmosphere region tracked.
+template <class S>
+void FlightSequencer<S>::record_into(Recorder& rec, std::vector<TaylorStepRecord>* telemetry,
+                                     std::vector<FlightEvent>* events) {
   rec.telemetry = telemetry;
   rec.events = events;
   rec.forward = observer_;
@@ -238,129 +266,167 @@ void FlightSequencer<S>::advance(double t_next, const FrameCommand& cmd, const a
     if (section_ == kUnknownSection) section_ = model_.atmosphere->index(altitude_m(x_, model_));
     rec.section = &section_;
   }
+}
+
+// The first frame's start: the lift-off event; false (and the flight ended)
+// when the launch state is not finite.
+template <class S>
+bool FlightSequencer<S>::lift_off(const ThrustCommand& thrust, std::vector<FlightEvent>* events) {
+  lifted_off_ = true;
+  event(events, "liftoff", thrust.engine_on ? "engine on" : "engine off");
+  for (int i = 0; i < kStateSize; ++i) {
+    using std::isfinite;
+    if (!isfinite(x_[i])) {
+      end_off_plan(EndedBy::kNonFinite, std::string("the launch state's ") + kStateNames[i] + " is not finite", events);
+      return false;
+    }
+  }
+  return true;
+}
+
+// Cut-off time in s: the command's, now with the engine off, or the current
+// stage's propellant exhaustion (down to m_end_kg); HUGE_VAL for none.
+template <class S>
+double FlightSequencer<S>::burn_cutoff_s(const FrameCommand& cmd, double m_end_kg) const {
+  const double t = static_cast<double>(t_), m = static_cast<double>(x_[6]);
+  const double mdot = cmd.thrust.throttle * setup_.scenario.vehicle.mass_flow_kg_s();
+  double cutoff = HUGE_VAL;
+  if (!cmd.thrust.engine_on) cutoff = t;
+  if (cmd.cutoff_t_s >= 0) cutoff = std::min(cutoff, cmd.cutoff_t_s);
+  if (mdot > 0) cutoff = std::min(cutoff, t + (m - m_end_kg) / mdot);
+  return cutoff;
+}
+
+// Burns to the cut-off or the frame's end, whichever comes first; at the
+// cut-off stages (when a stage is spent and another follows) or ends the burn.
+template <class S>
+void FlightSequencer<S>::fly_burn(double t_next, const FrameCommand& cmd, const ThrustCommand& thrust, Recorder& rec,
+                                  std::vector<FlightEvent>* events) {
   const auto& sc = setup_.scenario;
-  const ThrustCommand thrust = turn(cmd.thrust, t_next);
-  const ThrustCommand off;
-  const ThrustCommand* active = &thrust;  // the command being flown, for a failure's diagnosis
-  if (t_ == S(0) && phase_ == FlightPhase::kBurn && !lifted_off_) {
-    lifted_off_ = true;
-    event(events, "liftoff", cmd.thrust.engine_on ? "engine on" : "engine off");
-    for (int i = 0; i < kStateSize; ++i) {
-      using std::isfinite;
-      if (!isfinite(x_[i])) {
-        end_off_plan(EndedBy::kNonFinite, std::string("the launch state's ") + kStateNames[i] + " is not finite", events);
-        return;
-      }
+  const double m_end = stage_end_mass();
+  const double cutoff = burn_cutoff_s(cmd, m_end);
+  if (cutoff > static_cast<double>(t_)) {
+    StopRequest burn;
+    const auto s = propagate(thrust, std::min(t_next, cutoff), burn, &rec);
+    t_ = s.t;
+    x_ = s.x;
+    if (s.reason == StopReason::kImpact) {
+      end_in_burn_impact(burn, events);
+      return;
+    }
+    if (t_ < S(cutoff)) return;  // frame end
+  }
+  const double m_now = static_cast<double>(x_[6]);
+  const bool exhausted = m_now <= m_end + 1e-9 * std::max(1.0, m_end);
+  if (!sc.stages.empty()) {
+    record_stage(m_now);
+    if (exhausted && stage_ + 1 < static_cast<int>(sc.stages.size())) {
+      separate_stage(events);
+      return;
     }
   }
-  try {
-    while (!ended() && t_ < S(t_next)) {
-      if (phase_ == FlightPhase::kBurn) {
-        active = &thrust;
-        // Cut-off: the command's, the engine off, or propellant exhaustion.
-        const double t = static_cast<double>(t_), m = static_cast<double>(x_[6]);
-        const double mdot = cmd.thrust.throttle * sc.vehicle.mass_flow_kg_s();
-        double cutoff = HUGE_VAL;
-        if (!cmd.thrust.engine_on) cutoff = t;
-        if (cmd.cutoff_t_s >= 0) cutoff = std::min(cutoff, cmd.cutoff_t_s);
-        const double m_end = stage_end_mass();
-        if (mdot > 0) cutoff = std::min(cutoff, t + (m - m_end) / mdot);
-        if (cutoff > t) {
-          StopRequest burn;
-          const auto s = propagate(thrust, std::min(t_next, cutoff), burn, &rec);
-          t_ = s.t;
-          x_ = s.x;
-          if (s.reason == StopReason::kImpact) {
-            result_.burnout = {t_, x_, s.reason};
-            result_.coast_end = result_.burnout;
-            result_.ended_by = EndedBy::kImpact;
-            result_.ended_in_burn = true;
-            char d[96];
-            std::snprintf(d, sizeof d, "the vehicle came down during the burn (altitude below %.3f km)",
-                          burn.impact_altitude_m * 1e-3);
-            result_.end_detail = d;
-            phase_ = FlightPhase::kEnded;
-            event(events, "impact", "the vehicle came down during the burn");
-            break;
-          }
-          if (t_ < S(cutoff)) continue;  // frame end
-        }
-        const double m_now = static_cast<double>(x_[6]);
-        const bool exhausted = m_now <= m_end + 1e-9 * std::max(1.0, m_end);
-        if (!sc.stages.empty()) {
-          const double v_e = kG0_m_s2 * sc.vehicle.isp_s;
-          StageResult st{v_e * std::log(static_cast<double>(stage_start_mass_) / m_now),
-                         static_cast<double>(t_ - stage_start_t_), static_cast<double>(t_)};
-          result_.stages.push_back(st);
-          if (exhausted && stage_ + 1 < static_cast<int>(sc.stages.size())) {
-            // Separation: the spent stage's dry mass goes.
-            x_[6] -= S(sc.stages[stage_].dry_kg);
-            ++stage_;
-            result_.stages_separated = stage_;
-            stage_start_t_ = t_;
-            stage_start_mass_ = x_[6];
-            char d[96];
-            std::snprintf(d, sizeof d, "stage %d separated, stage %d ignites, mass %.6f kg", stage_, stage_ + 1,
-                          static_cast<double>(x_[6]));
-            event(events, "staging", d);
-            continue;
-          }
-        }
-        result_.burnout = {t_, x_, StopReason::kTime};
-        phase_ = FlightPhase::kCoast;
-        char d[96];
-        std::snprintf(d, sizeof d, "%s, mass %.6f kg", exhausted ? "propellant exhausted" : "engine cut-off", m_now);
-        event(events, "cutoff", d);
-        event(events, "burnout", d);
-      } else {
-        active = &off;
-        const StopRequest stop = coast_stop_after(setup_, static_cast<double>(result_.burnout.t));
-        // Burn-out below the surface: the downward crossing the impact
-        // stop watches for is already behind.
-        if (stop.at_impact && altitude_m(x_, model_) <= stop.impact_altitude_m) {
-          coast_end(StopReason::kImpact, stop.t_end_s, events);
-          break;
-        }
-        const double t_end = std::min(t_next, stop.t_end_s);
-        const auto s = propagate(off, t_end, stop, &rec);
-        t_ = s.t;
-        x_ = s.x;
-        if (s.reason == StopReason::kTime && t_ < S(stop.t_end_s)) continue;
-        coast_end(s.reason, stop.t_end_s, events);
-      }
-    }
-  } catch (const OffPlan& e) {
-    std::string detail = e.detail;
-    if (e.why == EndedBy::kStalled) {
-      const Derived d = derive(static_cast<double>(guard_->last_t), to_double(guard_->last_x), sc.planet, nullptr);
-      char b[320];
-      std::snprintf(b, sizeof b, "%ld steps in a row shorter than %g s%s", Guard::kStallSteps, Guard::kTinyStep_s,
-                    at_time(static_cast<double>(guard_->last_t)).c_str());
-      detail = b;
-      if (active->engine_on && active->mode == ThrustMode::kGimbal && std::abs(d.flight_path_deg) > 89.9) {
-        std::snprintf(b, sizeof b,
-                      ": the velocity is vertical (flight-path angle %.4f deg), where the gimbal-mode thrust "
-                      "angles (measured from the velocity's vertical plane) are undefined", d.flight_path_deg);
-        detail += b;
-      }
-    }
-    end_off_plan(e.why, detail, events);
-  } catch (const StepFailure& e) {
-    // The integrator gave up (an observer's own exceptions pass); a non-finite derivative at the last good
-    // state is the likeliest cause, and the one a user can act on.
-    State dx{};
-    const State x = to_double(guard_->last_x);
-    flight_rhs(model_, *active, static_cast<double>(guard_->last_t), x.data(), dx.data());
-    std::string why;
-    for (int i = 0; i < kStateSize && why.empty(); ++i)
-      if (!std::isfinite(dx[i])) why = std::string("d(") + kStateNames[i] + ")/dt is not finite";
-    if (why.empty())
-      end_off_plan(EndedBy::kIntegratorFailure, e.what(), events);
-    else
-      end_off_plan(EndedBy::kNonFinite, why + at_time(static_cast<double>(guard_->last_t)) + " (" + e.what() + ")",
-                   events);
+  result_.burnout = {t_, x_, StopReason::kTime};
+  phase_ = FlightPhase::kCoast;
+  char d[96];
+  std::snprintf(d, sizeof d, "%s, mass %.6f kg", exhausted ? "propellant exhausted" : "engine cut-off", m_now);
+  event(events, "cutoff", d);
+  event(events, "burnout", d);
+}
+
+// The vehicle came down during the burn (below burn.impact_altitude_m).
+template <class S>
+void FlightSequencer<S>::end_in_burn_impact(const StopRequest& burn, std::vector<FlightEvent>* events) {
+  result_.burnout = {t_, x_, StopReason::kImpact};
+  result_.coast_end = result_.burnout;
+  result_.ended_by = EndedBy::kImpact;
+  result_.ended_in_burn = true;
+  char d[96];
+  std::snprintf(d, sizeof d, "the vehicle came down during the burn (altitude below %.3f km)",
+                burn.impact_altitude_m * 1e-3);
+  result_.end_detail = d;
+  phase_ = FlightPhase::kEnded;
+  event(events, "impact", "the vehicle came down during the burn");
+}
+
+// The current stage's delta-v (by the rocket equation, down to m_now_kg)
+// and burn time.
+template <class S>
+void FlightSequencer<S>::record_stage(double m_now_kg) {
+  const double v_e = kG0_m_s2 * setup_.scenario.vehicle.isp_s;
+  StageResult st{v_e * std::log(static_cast<double>(stage_start_mass_) / m_now_kg),
+                 static_cast<double>(t_ - stage_start_t_), static_cast<double>(t_)};
+  result_.stages.push_back(st);
+}
+
+// Separation: the spent stage's dry mass goes, the next stage ignites.
+template <class S>
+void FlightSequencer<S>::separate_stage(std::vector<FlightEvent>* events) {
+  x_[6] -= S(setup_.scenario.stages[stage_].dry_kg);
+  ++stage_;
+  result_.stages_separated = stage_;
+  stage_start_t_ = t_;
+  stage_start_mass_ = x_[6];
+  char d[96];
+  std::snprintf(d, sizeof d, "stage %d separated, stage %d ignites, mass %.6f kg", stage_, stage_ + 1,
+                static_cast<double>(x_[6]));
+  event(events, "staging", d);
+}
+
+// Coasts engine off to the coast's stop or the frame's end.
+template <class S>
+void FlightSequencer<S>::fly_coast(double t_next, const ThrustCommand& off, Recorder& rec,
+                                   std::vector<FlightEvent>* events) {
+  const StopRequest stop = coast_stop_after(setup_, static_cast<double>(result_.burnout.t));
+  // Burn-out below the surface: the downward crossing the impact
+  // stop watches for is already behind.
+  if (stop.at_impact && altitude_m(x_, model_) <= stop.impact_altitude_m) {
+    coast_end(StopReason::kImpact, stop.t_end_s, events);
+    return;
   }
-  wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double t_end = std::min(t_next, stop.t_end_s);
+  const auto s = propagate(off, t_end, stop, &rec);
+  t_ = s.t;
+  x_ = s.x;
+  if (s.reason == StopReason::kTime && t_ < S(stop.t_end_s)) return;
+  coast_end(s.reason, stop.t_end_s, events);
+}
+
+// Why the flight stalled, at the guard's last good state: gimbal-mode
+// thrust along a vertical velocity is the likeliest cause.
+template <class S>
+std::string FlightSequencer<S>::stall_detail(const ThrustCommand& active) const {
+  const auto& sc = setup_.scenario;
+  const Derived d = derive(static_cast<double>(guard_->last_t), to_double(guard_->last_x), sc.planet, nullptr);
+  char b[320];
+  std::snprintf(b, sizeof b, "%ld steps in a row shorter than %g s%s", Guard::kStallSteps, Guard::kTinyStep_s,
+                at_time(static_cast<double>(guard_->last_t)).c_str());
+  std::string detail = b;
+  if (active.engine_on && active.mode == ThrustMode::kGimbal && std::abs(d.flight_path_deg) > 89.9) {
+    std::snprintf(b, sizeof b,
+                  ": the velocity is vertical (flight-path angle %.4f deg), where the gimbal-mode thrust "
+                  "angles (measured from the velocity's vertical plane) are undefined", d.flight_path_deg);
+    detail += b;
+  }
+  return detail;
+}
+
+// The integrator gave up (an observer's own exceptions pass); a non-finite
+// derivative at the last good state is the likeliest cause, and the one a
+// user can act on.
+template <class S>
+void FlightSequencer<S>::end_in_step_failure(const StepFailure& e, const ThrustCommand& active,
+                                             std::vector<FlightEvent>* events) {
+  State dx{};
+  const State x = to_double(guard_->last_x);
+  flight_rhs(model_, active, static_cast<double>(guard_->last_t), x.data(), dx.data());
+  std::string why;
+  for (int i = 0; i < kStateSize && why.empty(); ++i)
+    if (!std::isfinite(dx[i])) why = std::string("d(") + kStateNames[i] + ")/dt is not finite";
+  if (why.empty())
+    end_off_plan(EndedBy::kIntegratorFailure, e.what(), events);
+  else
+    end_off_plan(EndedBy::kNonFinite, why + at_time(static_cast<double>(guard_->last_t)) + " (" + e.what() + ")",
+                 events);
 }
 
 // The coast ended at t_ (for `reason`); circularises when that was the plan.

@@ -82,6 +82,19 @@ class FlightSequencer {
   void event(std::vector<FlightEvent>* events, const char* kind, const std::string& detail) const;
   void end_off_plan(EndedBy why, const std::string& detail, std::vector<FlightEvent>* events);
   void coast_end(StopReason reason, double t_stop_s, std::vector<FlightEvent>* events);
+  // advance()'s pieces: the frame's recorder, lift-off, the burn and the
+  // coast up to the frame's end, and the diagnosis of an off-plan end.
+  void record_into(Recorder& rec, std::vector<TaylorStepRecord>* telemetry, std::vector<FlightEvent>* events);
+  bool lift_off(const ThrustCommand& thrust, std::vector<FlightEvent>* events);
+  double burn_cutoff_s(const FrameCommand& cmd, double m_end_kg) const;
+  void fly_burn(double t_next, const FrameCommand& cmd, const ThrustCommand& thrust, Recorder& rec,
+                std::vector<FlightEvent>* events);
+  void end_in_burn_impact(const StopRequest& burn, std::vector<FlightEvent>* events);
+  void record_stage(double m_now_kg);
+  void separate_stage(std::vector<FlightEvent>* events);
+  void fly_coast(double t_next, const ThrustCommand& off, Recorder& rec, std::vector<FlightEvent>* events);
+  std::string stall_detail(const ThrustCommand& active) const;
+  void end_in_step_failure(const StepFailure& e, const ThrustCommand& active, std::vector<FlightEvent>* events);
 
   FlightSetup setup_;
   IntegratorSpec spec_;
