@@ -202,120 +202,155 @@ std::string Column::where_row(size_t i) const {
   return where();
 }
 
-std::vector<Column> read_table(const std::string& path) {
-  {
-    std::error_code ec;
-    const auto st = std::filesystem::status(path, ec);
-    if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
-      throw TableError(path + ": not a regular file");
-  }
-  std::ifstream in(path);
-  if (!in) throw TableError(path + ": cannot open");
+namespace {
+
+// Column names: Mars-GRAM's, or the CSV's; in the order height, latitude,
+// longitude, density, temperature.
+const char* const kGramColumns[] = {"HgtMOLA", "LatPC", "LonE", "Denkgm3", "Temp"};
+const char* const kCsvColumns[] = {"height_km", "lat_deg", "lon_deg", "density_kg_m3", "temperature_K"};
+enum ColumnId { kHeight = 0, kLat = 1, kLon = 2, kDensity = 3, kTemperature = 4, kColumns = 5 };
+
+// Where a table's header puts each column.
+struct Layout {
+  bool csv = false;
+  std::vector<std::string> names;  // every column of the header
+  int header_line = 0;
+  const char* const* want = nullptr;  // the five needed columns' names (kGramColumns or kCsvColumns)
+  int idx[kColumns] = {};             // their positions
+  const char* sigma_name = nullptr;   // the density's standard deviation, optional (Monte Carlo dispersions)
+  int sigma_idx = -1;                 // its position, -1 when absent
+};
+
+// One data row, in the table's units.
+struct Row {
+  double v[kColumns];  // height km, latitude deg, longitude deg, density kg/m^3, temperature K
+  double sigma_pct = 0;
+};
+
+void require_regular_file(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw TableError(path + ": not a regular file");
+}
+
+// The first line that is not blank.
+std::string read_header_line(std::istream& in, const std::string& path, int& lineno) {
   std::string line;
-  int lineno = 0;
-  std::string header;
   while (std::getline(in, line)) {
     ++lineno;
     if (line.size() > kMaxLine) fail(path, lineno, "line longer than 1 MB: not a table");
-    if (!blank(line)) { header = line; break; }
+    if (!blank(line)) return line;
   }
-  if (header.empty()) throw TableError(path + ": empty file (no header line)");
-  const bool csv = header.find(',') != std::string::npos;
-  const auto names = split(header, csv);
-  const int header_line = lineno;
+  throw TableError(path + ": empty file (no header line)");
+}
 
-  // Column names: Mars-GRAM's, or the CSV's.
-  const char* const gram[] = {"HgtMOLA", "LatPC", "LonE", "Denkgm3", "Temp"};
-  const char* const plain[] = {"height_km", "lat_deg", "lon_deg", "density_kg_m3", "temperature_K"};
-  const char* const* want = csv ? plain : gram;
-  int idx[5];
-  for (int k = 0; k < 5; ++k) {
-    idx[k] = -1;
-    for (size_t j = 0; j < names.size(); ++j)
-      if (names[j] == want[k]) {
-        if (idx[k] >= 0) fail(path, header_line, std::string("column ") + want[k] + " appears twice");
-        idx[k] = static_cast<int>(j);
-      }
-    if (idx[k] < 0) fail(path, header_line, std::string("missing column ") + want[k]);
+// The position of column `name` in the header, -1 when absent; twice is an error.
+int column_index(const Layout& l, const char* name, const std::string& path) {
+  int idx = -1;
+  for (size_t j = 0; j < l.names.size(); ++j)
+    if (l.names[j] == name) {
+      if (idx >= 0) fail(path, l.header_line, std::string("column ") + name + " appears twice");
+      idx = static_cast<int>(j);
+    }
+  return idx;
+}
+
+Layout read_layout(const std::string& header, int header_line, const std::string& path) {
+  Layout l;
+  l.csv = header.find(',') != std::string::npos;
+  l.names = split(header, l.csv);
+  l.header_line = header_line;
+  l.want = l.csv ? kCsvColumns : kGramColumns;
+  for (int k = 0; k < kColumns; ++k) {
+    l.idx[k] = column_index(l, l.want[k], path);
+    if (l.idx[k] < 0) fail(path, header_line, std::string("missing column ") + l.want[k]);
   }
-  // The density's standard deviation, optional (Monte Carlo dispersions).
-  const char* const sigma_name = csv ? "density_sigma_pct" : "sigD";
-  int sigma_idx = -1;
-  for (size_t j = 0; j < names.size(); ++j)
-    if (names[j] == sigma_name) {
-      if (sigma_idx >= 0) fail(path, header_line, std::string("column ") + sigma_name + " appears twice");
-      sigma_idx = static_cast<int>(j);
-    }
+  l.sigma_name = l.csv ? "density_sigma_pct" : "sigD";
+  l.sigma_idx = column_index(l, l.sigma_name, path);
+  return l;
+}
 
-  const std::vector<Expectation> expect = expectations(path);
+std::string column_prefix(const Layout& l, ColumnId k) { return std::string("column ") + l.want[k] + ": "; }
 
-  std::vector<Column> columns;
-  std::map<std::pair<double, double>, size_t> by_site;
-  long rows = 0;
-  int last_line = header_line;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.size() > kMaxLine) fail(path, lineno, "line longer than 1 MB: not a table row");
-    if (blank(line)) continue;
-    const auto f = split(line, csv);
-    if (f.size() != names.size())
-      fail(path, lineno, "expected " + std::to_string(names.size()) + " fields, found " +
-                             std::to_string(f.size()));
-    double v[5];
-    for (int k = 0; k < 5; ++k) v[k] = number(path, lineno, want[k], f[idx[k]]);
-    const std::string col_h = std::string("column ") + want[0] + ": ";
-    if (v[0] < kMinHeight_km || v[0] > kMaxHeight_km)
-      fail(path, lineno, col_h + "height " + printable(f[idx[0]]) + " km is outside [-10, 10000] km");
-    if (v[3] <= 0.0) fail(path, lineno, std::string("column ") + want[3] + ": density must be > 0");
-    if (v[3] > kMaxDensity_kg_m3)
-      fail(path, lineno, std::string("column ") + want[3] + ": density " + printable(f[idx[3]]) +
-                             " kg/m^3 is above 100 kg/m^3: not an atmosphere a rocket flies through");
-    if (v[4] <= 0.0) fail(path, lineno, std::string("column ") + want[4] + ": temperature must be > 0");
-    if (v[4] > kMaxTemperature_K)
-      fail(path, lineno, std::string("column ") + want[4] + ": temperature " + printable(f[idx[4]]) +
-                             " K is above 10000 K");
-    if (v[1] < -90.0 || v[1] > 90.0) fail(path, lineno, std::string("column ") + want[1] + ": latitude out of [-90, 90]");
-    if (v[2] < -360.0 || v[2] > 360.0) fail(path, lineno, std::string("column ") + want[2] + ": longitude out of [-360, 360]");
-    for (const auto& x : expect) {
-      if (rows >= x.rows)
-        fail(path, lineno, "row " + std::to_string(rows + 1) + " is beyond the NPOS = " + std::to_string(x.rows) +
-                               " rows of the namelist that wrote this table (" + x.namelist + ")");
-      if (x.heights) {
-        const double h_want = x.fhgt_km + static_cast<double>(rows) * x.delhgt_km;
-        if (!(std::abs(v[0] - h_want) <= 0.005 + 1e-9 * std::abs(h_want)))
-          fail(path, lineno, col_h + "height " + printable(f[idx[0]]) + " km, but the namelist that wrote this table (" +
-                                 x.namelist + ": FHGT, DELHGT) puts row " + std::to_string(rows + 1) + " at " +
-                                 km(h_want) + ": a row deleted, repeated or out of place");
-      }
+// The five values of a row's fields f, within the plausibility bounds.
+Row read_row_values(const std::vector<std::string>& f, const Layout& l, const std::string& path, int lineno) {
+  Row r;
+  double* v = r.v;
+  for (int k = 0; k < kColumns; ++k) v[k] = number(path, lineno, l.want[k], f[l.idx[k]]);
+  if (v[kHeight] < kMinHeight_km || v[kHeight] > kMaxHeight_km)
+    fail(path, lineno, column_prefix(l, kHeight) + "height " + printable(f[l.idx[kHeight]]) +
+                           " km is outside [-10, 10000] km");
+  if (v[kDensity] <= 0.0) fail(path, lineno, column_prefix(l, kDensity) + "density must be > 0");
+  if (v[kDensity] > kMaxDensity_kg_m3)
+    fail(path, lineno, column_prefix(l, kDensity) + "density " + printable(f[l.idx[kDensity]]) +
+                           " kg/m^3 is above 100 kg/m^3: not an atmosphere a rocket flies through");
+  if (v[kTemperature] <= 0.0) fail(path, lineno, column_prefix(l, kTemperature) + "temperature must be > 0");
+  if (v[kTemperature] > kMaxTemperature_K)
+    fail(path, lineno, column_prefix(l, kTemperature) + "temperature " + printable(f[l.idx[kTemperature]]) +
+                           " K is above 10000 K");
+  if (v[kLat] < -90.0 || v[kLat] > 90.0) fail(path, lineno, column_prefix(l, kLat) + "latitude out of [-90, 90]");
+  if (v[kLon] < -360.0 || v[kLon] > 360.0)
+    fail(path, lineno, column_prefix(l, kLon) + "longitude out of [-360, 360]");
+  return r;
+}
+
+// Row number `rows` (from 0) as the namelists that wrote the table expect
+// it: within their NPOS rows, at their height.
+void check_row_against_namelists(const std::vector<Expectation>& expect, long rows, double height_km,
+                                 const std::string& height_text, const Layout& l, const std::string& path,
+                                 int lineno) {
+  for (const auto& x : expect) {
+    if (rows >= x.rows)
+      fail(path, lineno, "row " + std::to_string(rows + 1) + " is beyond the NPOS = " + std::to_string(x.rows) +
+                             " rows of the namelist that wrote this table (" + x.namelist + ")");
+    if (x.heights) {
+      const double h_want = x.fhgt_km + static_cast<double>(rows) * x.delhgt_km;
+      if (!(std::abs(height_km - h_want) <= 0.005 + 1e-9 * std::abs(h_want)))
+        fail(path, lineno, column_prefix(l, kHeight) + "height " + printable(height_text) +
+                               " km, but the namelist that wrote this table (" + x.namelist +
+                               ": FHGT, DELHGT) puts row " + std::to_string(rows + 1) + " at " + km(h_want) +
+                               ": a row deleted, repeated or out of place");
     }
-    double sigma_pct = 0;
-    if (sigma_idx >= 0) {
-      sigma_pct = number(path, lineno, sigma_name, f[sigma_idx]);
-      if (sigma_pct < 0.0 || sigma_pct > 100.0)
-        fail(path, lineno, std::string("column ") + sigma_name + ": " + printable(f[sigma_idx]) +
-                               " % is outside [0, 100] %");
-    }
-    const auto key = std::make_pair(v[1], v[2]);
-    auto it = by_site.find(key);
-    if (it == by_site.end()) {
-      it = by_site.emplace(key, columns.size()).first;
-      columns.push_back(Column{v[1], v[2], {}, {}, {}, path, {}});
-    }
-    Column& c = columns[it->second];
-    if (!c.height_km.empty() && v[0] <= c.height_km.back())
-      fail(path, lineno, col_h + "altitude " + printable(f[idx[0]]) +
-                             " does not increase within the column at lat " + printable(f[idx[1]]) +
-                             ", lon " + printable(f[idx[2]]));
-    c.height_km.push_back(v[0]);
-    c.density_kg_m3.push_back(v[3]);
-    c.temperature_K.push_back(v[4]);
-    c.line.push_back(lineno);
-    if (sigma_idx >= 0) c.density_sigma_pct.push_back(sigma_pct);
-    ++rows;
-    last_line = lineno;
   }
-  if (in.bad()) throw TableError(path + ": read error after line " + std::to_string(lineno));
-  if (rows == 0) fail(path, header_line, "no data rows after the header");
+}
+
+// The density's standard deviation in %, when the table has the column.
+double read_sigma_pct(const std::vector<std::string>& f, const Layout& l, const std::string& path, int lineno) {
+  const double sigma_pct = number(path, lineno, l.sigma_name, f[l.sigma_idx]);
+  if (sigma_pct < 0.0 || sigma_pct > 100.0)
+    fail(path, lineno, std::string("column ") + l.sigma_name + ": " + printable(f[l.sigma_idx]) +
+                           " % is outside [0, 100] %");
+  return sigma_pct;
+}
+
+// Appends the row to its site's column (a new one for a new site); heights
+// increase within a column.
+void append_row(const Row& r, const std::vector<std::string>& f, const Layout& l, const std::string& path,
+                int lineno, std::vector<Column>& columns, std::map<std::pair<double, double>, size_t>& by_site) {
+  const auto key = std::make_pair(r.v[kLat], r.v[kLon]);
+  auto it = by_site.find(key);
+  if (it == by_site.end()) {
+    it = by_site.emplace(key, columns.size()).first;
+    columns.push_back(Column{r.v[kLat], r.v[kLon], {}, {}, {}, path, {}});
+  }
+  Column& c = columns[it->second];
+  if (!c.height_km.empty() && r.v[kHeight] <= c.height_km.back())
+    fail(path, lineno, column_prefix(l, kHeight) + "altitude " + printable(f[l.idx[kHeight]]) +
+                           " does not increase within the column at lat " + printable(f[l.idx[kLat]]) +
+                           ", lon " + printable(f[l.idx[kLon]]));
+  c.height_km.push_back(r.v[kHeight]);
+  c.density_kg_m3.push_back(r.v[kDensity]);
+  c.temperature_K.push_back(r.v[kTemperature]);
+  c.line.push_back(lineno);
+  if (l.sigma_idx >= 0) c.density_sigma_pct.push_back(r.sigma_pct);
+}
+
+// The whole table read: rows there, as many as the namelists say, and
+// every column long enough to fit.
+void check_complete(const std::vector<Column>& columns, long rows, const std::vector<Expectation>& expect,
+                    const Layout& l, const std::string& path, int last_line) {
+  if (rows == 0) fail(path, l.header_line, "no data rows after the header");
   for (const auto& x : expect)
     if (rows < x.rows)
       fail(path, last_line, "the table ends after " + std::to_string(rows) + " rows (at " +
@@ -326,6 +361,41 @@ std::vector<Column> read_table(const std::string& path) {
     if (c.height_km.size() < 4)
       throw TableError(c.where() + ": " + std::to_string(c.height_km.size()) +
                        " rows; a column needs at least 4 altitudes");
+}
+
+}  // namespace
+
+std::vector<Column> read_table(const std::string& path) {
+  require_regular_file(path);
+  std::ifstream in(path);
+  if (!in) throw TableError(path + ": cannot open");
+  int lineno = 0;
+  const std::string header = read_header_line(in, path, lineno);
+  const Layout layout = read_layout(header, lineno, path);
+  const std::vector<Expectation> expect = expectations(path);
+
+  std::vector<Column> columns;
+  std::map<std::pair<double, double>, size_t> by_site;
+  long rows = 0;
+  int last_line = layout.header_line;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.size() > kMaxLine) fail(path, lineno, "line longer than 1 MB: not a table row");
+    if (blank(line)) continue;
+    const auto f = split(line, layout.csv);
+    if (f.size() != layout.names.size())
+      fail(path, lineno, "expected " + std::to_string(layout.names.size()) + " fields, found " +
+                             std::to_string(f.size()));
+    Row r = read_row_values(f, layout, path, lineno);
+    check_row_against_namelists(expect, rows, r.v[kHeight], f[layout.idx[kHeight]], layout, path, lineno);
+    if (layout.sigma_idx >= 0) r.sigma_pct = read_sigma_pct(f, layout, path, lineno);
+    append_row(r, f, layout, path, lineno, columns, by_site);
+    ++rows;
+    last_line = lineno;
+  }
+  if (in.bad()) throw TableError(path + ": read error after line " + std::to_string(lineno));
+  check_complete(columns, rows, expect, layout, path, last_line);
   return columns;
 }
 
