@@ -169,8 +169,10 @@ std::string fmt(const char* f, double x) {
                    (lines ? " (" + ctx.column->where() + ")" : std::string()));
 }
 
-std::vector<FitSection> fit_curve_in(const std::vector<double>& h_km, const std::vector<double>& y,
-                                     const FitCriteria& cr, const Context& ctx) {
+// The criteria are usable, the heights and values finite and the heights
+// strictly increasing, with rows enough for one section.
+void check_fit_input(const std::vector<double>& h_km, const std::vector<double>& y, const FitCriteria& cr,
+                     const Context& ctx) {
   if (cr.max_degree < 1 || cr.max_degree > kMaxDegree || cr.min_points < cr.max_degree + 2 ||
       !(cr.max_deviation > 0) || !(cr.max_std_dev > 0) || !std::isfinite(cr.max_deviation) ||
       !std::isfinite(cr.max_std_dev))
@@ -185,6 +187,105 @@ std::vector<FitSection> fit_curve_in(const std::vector<double>& h_km, const std:
     if (!std::isfinite(h_km[i]) || !std::isfinite(y[i]) || (i > 0 && !(h_km[i] > h_km[i - 1])))
       throw TableError((ctx.column ? ctx.column->where_row(i) : where(ctx)) + ": the " + ctx.curve +
                        " fit needs finite values at strictly increasing heights (row " + std::to_string(i + 1) + ")");
+}
+
+// Where a section begins: its first row, and (pinned) the value and slope
+// per km imposed there, where the section below ended.
+struct SectionStart {
+  int i0 = 0;
+  bool pinned = false;
+  double y_a = 0, dy_dkm_a = 0;
+};
+
+// A section tried from its start: its fit, last row and degree; whether
+// the highest degree met the criteria on some extent, whether a short tail
+// was merged into it; why it failed (empty: it did not).
+struct SectionTry {
+  int shortest = 0;  // the last row of the shortest section allowed
+  int end = -1;
+  int degree = 0;
+  Candidate fit;
+  bool extent_met = false;
+  bool merged = false;
+  std::string error;
+};
+
+// From s.i0, the longest extent up to row `cap` whose fit at the highest
+// degree meets the criteria (a short tail above it merged in), then the
+// lowest degree that still does. Section number index + 1 in messages.
+SectionTry try_section(const std::vector<double>& h_km, const std::vector<double>& y, const FitCriteria& cr,
+                       const Context& ctx, const SectionStart& s, int cap, int index) {
+  const int n = static_cast<int>(h_km.size());
+  SectionTry t;
+  t.shortest = std::min(n - 1, s.i0 + cr.min_points - 1);
+  // Extend the section row by row while the highest degree meets the criteria.
+  for (int i1 = t.shortest; i1 <= cap; ++i1) {
+    Candidate c = fit_section(h_km, y, s.i0, i1, cr.max_degree, s.pinned, s.y_a, s.dy_dkm_a);
+    if (!meets(c, cr)) break;
+    t.end = i1;
+    t.fit = c;
+  }
+  t.extent_met = t.end >= 0;
+  t.degree = cr.max_degree;
+  if (!t.extent_met) {
+    // Not even the shortest section meets the criteria (reported below
+    // at the highest degree, if nothing else is found).
+    t.end = t.shortest;
+    t.fit = fit_section(h_km, y, s.i0, t.end, cr.max_degree, s.pinned, s.y_a, s.dy_dkm_a);
+    if (t.fit.poly.c.empty()) {
+      t.error = where(ctx) + ": the " + ctx.curve + " fit: section " + std::to_string(index + 1) + " (" +
+                fmt("%.2f", h_km[s.i0]) + " km up) has too few rows for degree " + std::to_string(cr.max_degree);
+      return t;
+    }
+  }
+  // A short tail is merged into this section rather than left too short.
+  if (t.end < n - 1 && n - 1 - t.end < cr.min_points) {
+    Candidate c = fit_section(h_km, y, s.i0, n - 1, cr.max_degree, s.pinned, s.y_a, s.dy_dkm_a);
+    if (!c.poly.c.empty()) { t.fit = c; t.end = n - 1; t.merged = true; }
+  }
+  // The lowest degree that still meets the criteria on this extent.
+  for (int d = (s.pinned ? 2 : 1); d < cr.max_degree; ++d) {
+    Candidate c = fit_section(h_km, y, s.i0, t.end, d, s.pinned, s.y_a, s.dy_dkm_a);
+    if (!c.poly.c.empty() && meets(c, cr)) { t.fit = c; t.degree = d; break; }
+  }
+  if (!meets(t.fit, cr)) {
+    try {
+      fail_section(ctx, h_km, y, cr, index, s.i0, t.end, t.degree, t.fit);
+    } catch (const TableError& e) {
+      t.error = e.what();
+    }
+  }
+  return t;
+}
+
+// How a section of the fit began and where it ended.
+struct FittedStep {
+  SectionStart start;
+  int end;
+};
+
+// Backtracking: drops the fitted sections from the top down to the first
+// that can be cut one row shorter, and sets the search to refit it so
+// (start, cap); false when none can.
+bool resume_below(std::vector<FittedStep>& steps, std::vector<FitSection>& out, const FitCriteria& cr, int n,
+                  SectionStart& start, int& cap) {
+  while (!steps.empty()) {
+    const FittedStep p = steps.back();
+    steps.pop_back();
+    out.pop_back();
+    if (p.end - 1 >= std::min(n - 1, p.start.i0 + cr.min_points - 1)) {
+      start = p.start;
+      cap = p.end - 1;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<FitSection> fit_curve_in(const std::vector<double>& h_km, const std::vector<double>& y,
+                                     const FitCriteria& cr, const Context& ctx) {
+  check_fit_input(h_km, y, cr, ctx);
+  const int n = static_cast<int>(h_km.size());
   // From each section's start, the longest extent whose fit at the highest
   // degree meets the criteria (then the lowest degree that still does).
   // Pinned to the value and slope where the section below ended, a section
@@ -195,97 +296,35 @@ std::vector<FitSection> fit_curve_in(const std::vector<double>& h_km, const std:
   // the greedy search fits is fitted exactly as without backtracking; the
   // error, when no fit is found, is the greedy search's first failure.
   constexpr int kMaxBacktracks = 40;
-  struct Step {
-    int i0;
-    bool pinned;
-    double y_a, dy_dkm_a;
-    int end;
-  };
   std::vector<FitSection> out;
-  std::vector<Step> steps;  // how each section of `out` began
-  int i0 = 0;
-  bool pinned = false;
-  double y_a = 0, dy_dkm_a = 0;  // value and slope per km imposed at h_km[i0]
-  int cap = n - 1;               // the farthest end this section may take
+  std::vector<FittedStep> steps;  // how each section of `out` began
+  SectionStart start;
+  int cap = n - 1;  // the farthest end this section may take
   int backtracks = 0;
   std::string first_error;
-  while (i0 < n - 1) {
-    const int shortest = std::min(n - 1, i0 + cr.min_points - 1);
-    // Extend the section row by row while the highest degree meets the criteria.
-    int best_end = -1;
-    Candidate best;
-    for (int i1 = shortest; i1 <= cap; ++i1) {
-      Candidate c = fit_section(h_km, y, i0, i1, cr.max_degree, pinned, y_a, dy_dkm_a);
-      if (!meets(c, cr)) break;
-      best_end = i1;
-      best = c;
-    }
-    const bool extent_met = best_end >= 0;
-    bool merged = false;
-    std::string error;
-    if (!extent_met) {
-      // Not even the shortest section meets the criteria (reported below
-      // at the highest degree, if nothing else is found).
-      best_end = shortest;
-      best = fit_section(h_km, y, i0, best_end, cr.max_degree, pinned, y_a, dy_dkm_a);
-      if (best.poly.c.empty())
-        error = where(ctx) + ": the " + ctx.curve + " fit: section " + std::to_string(out.size() + 1) + " (" +
-                fmt("%.2f", h_km[i0]) + " km up) has too few rows for degree " + std::to_string(cr.max_degree);
-    }
-    int degree = cr.max_degree;
-    if (error.empty()) {
-      // A short tail is merged into this section rather than left too short.
-      if (best_end < n - 1 && n - 1 - best_end < cr.min_points) {
-        Candidate c = fit_section(h_km, y, i0, n - 1, cr.max_degree, pinned, y_a, dy_dkm_a);
-        if (!c.poly.c.empty()) { best = c; best_end = n - 1; merged = true; }
-      }
-      // The lowest degree that still meets the criteria on this extent.
-      for (int d = (pinned ? 2 : 1); d < cr.max_degree; ++d) {
-        Candidate c = fit_section(h_km, y, i0, best_end, d, pinned, y_a, dy_dkm_a);
-        if (!c.poly.c.empty() && meets(c, cr)) { best = c; degree = d; break; }
-      }
-      if (!meets(best, cr)) {
-        try {
-          fail_section(ctx, h_km, y, cr, static_cast<int>(out.size()), i0, best_end, degree, best);
-        } catch (const TableError& e) {
-          error = e.what();
-        }
-      }
-    }
-    if (error.empty()) {
-      out.push_back(FitSection{h_km[i0], h_km[best_end], degree, best_end - i0 + 1, best.std_dev, best.max_dev, best.poly});
-      steps.push_back(Step{i0, pinned, y_a, dy_dkm_a, best_end});
-      pinned = true;
-      y_a = best.poly.eval(m_of_km(h_km[best_end]));
-      dy_dkm_a = per_km_of_per_m(best.poly.derivative(m_of_km(h_km[best_end])));
-      i0 = best_end;
+  while (start.i0 < n - 1) {
+    const SectionTry t = try_section(h_km, y, cr, ctx, start, cap, static_cast<int>(out.size()));
+    if (t.error.empty()) {
+      const int i0 = start.i0;
+      out.push_back(FitSection{h_km[i0], h_km[t.end], t.degree, t.end - i0 + 1, t.fit.std_dev, t.fit.max_dev,
+                               t.fit.poly});
+      steps.push_back(FittedStep{start, t.end});
+      start.pinned = true;
+      start.y_a = t.fit.poly.eval(m_of_km(h_km[t.end]));
+      start.dy_dkm_a = per_km_of_per_m(t.fit.poly.derivative(m_of_km(h_km[t.end])));
+      start.i0 = t.end;
       cap = n - 1;
       continue;
     }
     // No section from here: backtrack.
-    if (first_error.empty()) first_error = error;
+    if (first_error.empty()) first_error = t.error;
     if (++backtracks > kMaxBacktracks) throw TableError(first_error);
     const int leave_tail = n - 1 - cr.min_points;  // an end that leaves the tail a section
-    if (extent_met && merged && leave_tail >= shortest && leave_tail < cap) {
+    if (t.extent_met && t.merged && leave_tail >= t.shortest && leave_tail < cap) {
       cap = leave_tail;
       continue;
     }
-    bool resumed = false;
-    while (!steps.empty()) {
-      const Step p = steps.back();
-      steps.pop_back();
-      out.pop_back();
-      if (p.end - 1 >= std::min(n - 1, p.i0 + cr.min_points - 1)) {
-        i0 = p.i0;
-        pinned = p.pinned;
-        y_a = p.y_a;
-        dy_dkm_a = p.dy_dkm_a;
-        cap = p.end - 1;
-        resumed = true;
-        break;
-      }
-    }
-    if (!resumed) throw TableError(first_error);
+    if (!resume_below(steps, out, cr, n, start, cap)) throw TableError(first_error);
   }
   return out;
 }
