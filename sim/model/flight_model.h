@@ -149,6 +149,96 @@ struct Observables {
   S drag_accel;  // |drag acceleration| [m/s^2]
 };
 
+// The terms of flight_rhs, each recorded (for the Taylor tape) in the order
+// flight_rhs calls them.
+namespace flight_terms {
+
+// Gravity -mu r_I / |r|^3 [m/s^2, in I], from r2 = |r|^2 and r_norm = |r| [m].
+template <class S>
+Vec3<S> gravity_accel_I(const Planet& p, const Vec3<S>& r_I, const S& r2, const S& r_norm) {
+  const S mu_over_r3 = S(p.mu_m3_s2) / (r2 * r_norm);
+  return r_I * (-mu_over_r3);
+}
+
+// Ground-relative velocity V_G = v_I - Omega x r_I, Omega = (0, 0, w) [m/s, in I].
+template <class S>
+Vec3<S> ground_velocity_I(const Planet& p, const Vec3<S>& r_I, const Vec3<S>& v_I) {
+  const S w(p.omega_rad_s);
+  return {v_I.x + w * r_I.y, v_I.y - w * r_I.x, v_I.z};
+}
+
+// Drag: adds D/m x_B = -0.5 rho S C_D |V_G| V_G / m to a_I [m/s^2]; sets the
+// Mach number and |D/m| in obs (its altitude given).
+template <class S, class Inputs>
+void add_drag_accel(const FlightModel& fm, Inputs& in, const S& r_norm, const Vec3<S>& vg_I, const S& vg_norm,
+                    const S& m, Vec3<S>& a_I, Observables<S>& obs) {
+  using std::sqrt;
+  const auto& region = in.atmosphere(obs.altitude_m);
+  S temp_K, rho;
+  region.eval(obs.altitude_m, r_norm, temp_K, rho);
+  const S sound = sqrt(S(fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK) * temp_K);
+  obs.mach = vg_norm / sound;
+  const auto cd_coeffs = in.drag(obs.mach);
+  const S cd = S(cd_coeffs.c0) + S(cd_coeffs.c1) * obs.mach;
+  // D/m x_B = 0.5 rho S C_D |V_G| V_G / m
+  const S k = S(-0.5 * fm.vehicle.reference_area_m2) * rho * cd * vg_norm / m;
+  a_I = a_I + vg_I * k;
+  obs.drag_accel = -k * vg_norm;
+}
+
+// Gimbal-mode thrust direction u_I = u1 x_B + u2 y_B - u3 z_B in the
+// trajectory frame B of V_G: x_B = V_G/|V_G|, y_B = (V_G x r_I)/|V_G x r_I|,
+// z_B = x_B x y_B.
+template <class S, class Coeffs>
+Vec3<S> gimbal_direction_I(const Coeffs& th, const Vec3<S>& r_I, const Vec3<S>& vg_I, const S& vg_norm) {
+  using std::sqrt;
+  const Vec3<S> n_I = cross(vg_I, r_I);
+  const S n_norm = sqrt(dot(n_I, n_I));
+  const Vec3<S> x_B = vg_I / vg_norm;
+  const Vec3<S> y_B = n_I / n_norm;
+  const Vec3<S> z_B = cross(x_B, y_B);
+  return x_B * S(th.u1) + y_B * S(th.u2) - z_B * S(th.u3);
+}
+
+// Attitude-mode thrust direction u_I in north, east, up at the vehicle
+// (from r_I): fixed weights, or a turning pitch and azimuth at time t.
+template <class S, class Coeffs>
+Vec3<S> attitude_direction_I(const ThrustCommand& cmd, const Coeffs& th, const S& t, const Vec3<S>& r_I,
+                             const S& r_norm) {
+  const LocalBasis<S> nev = local_basis(r_I, r_norm);
+  const Vec3<S>& north = nev.north;
+  const Vec3<S>& east = nev.east;
+  const Vec3<S>& up = nev.up;
+  if (cmd.turning) {
+    using std::cos;
+    using std::sin;
+    const S d = t - S(th.t_ref);
+    const S pitch = S(th.p0) + d * (S(th.p1) + S(th.p2) * d);
+    const S az = S(th.a0) + d * (S(th.a1) + S(th.a2) * d);
+    const S cp = cos(pitch);
+    return north * (cp * cos(az)) + east * (cp * sin(az)) + up * sin(pitch);
+  }
+  return north * S(th.u1) + east * S(th.u2) + up * S(th.u3);
+}
+
+// Thrust: adds T/m along the commanded direction to a_I [m/s^2]; returns
+// dm/dt [kg/s].
+template <class S, class Inputs>
+S add_thrust_accel(const ThrustCommand& cmd, Inputs& in, const S& t, const Vec3<S>& r_I, const S& r_norm,
+                   const Vec3<S>& vg_I, const S& vg_norm, const S& m, Vec3<S>& a_I) {
+  const auto& th = in.thrust();
+  const S accel = S(th.thrust_N) / m;
+  Vec3<S> u_I;
+  if (cmd.mode == ThrustMode::kGimbal)
+    u_I = gimbal_direction_I(th, r_I, vg_I, vg_norm);
+  else
+    u_I = attitude_direction_I(cmd, th, t, r_I, r_norm);
+  a_I = a_I + u_I * accel;
+  return -S(th.mdot_kg_s);
+}
+
+}  // namespace flight_terms
+
 // dx/dt for state x at time t. `in` supplies the atmosphere region, the
 // C_D segment and the thrust (see ValueInputs); cmd gives the shape only
 // (engine on or off, direction mode).
@@ -156,19 +246,14 @@ template <class S, class Inputs>
 Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Inputs& in,
                           const S& t, const S* x, S* dxdt) {
   using std::sqrt;
-  (void)t;  // used by turning attitudes only
   const Vec3<S> r_I{x[0], x[1], x[2]};
   const Vec3<S> v_I{x[3], x[4], x[5]};
   const S m = x[6];
 
   const S r2 = dot(r_I, r_I);
   const S r_norm = sqrt(r2);
-  const S mu_over_r3 = S(fm.planet.mu_m3_s2) / (r2 * r_norm);
-  Vec3<S> a_I = r_I * (-mu_over_r3);
-
-  // Ground-relative velocity V_G = v_I - Omega x r_I, Omega = (0, 0, w).
-  const S w(fm.planet.omega_rad_s);
-  const Vec3<S> vg_I{v_I.x + w * r_I.y, v_I.y - w * r_I.x, v_I.z};
+  Vec3<S> a_I = flight_terms::gravity_accel_I(fm.planet, r_I, r2, r_norm);
+  const Vec3<S> vg_I = flight_terms::ground_velocity_I(fm.planet, r_I, v_I);
   const S vg2 = dot(vg_I, vg_I);
 
   Observables<S> obs{r_norm - S(fm.planet.radius_m), S(0), dot(r_I, v_I), S(0)};
@@ -177,55 +262,9 @@ Observables<S> flight_rhs(const FlightModel& fm, const ThrustCommand& cmd, Input
   const bool need_vg_norm = with_drag || (cmd.engine_on && cmd.mode == ThrustMode::kGimbal);
   S vg_norm(0);
   if (need_vg_norm) vg_norm = sqrt(vg2);
-
-  if (with_drag) {
-    const auto& region = in.atmosphere(obs.altitude_m);
-    S temp_K, rho;
-    region.eval(obs.altitude_m, r_norm, temp_K, rho);
-    const S sound = sqrt(S(fm.atmosphere->gamma * fm.atmosphere->gas_constant_J_kgK) * temp_K);
-    obs.mach = vg_norm / sound;
-    const auto cd_coeffs = in.drag(obs.mach);
-    const S cd = S(cd_coeffs.c0) + S(cd_coeffs.c1) * obs.mach;
-    // D/m x_B = 0.5 rho S C_D |V_G| V_G / m
-    const S k = S(-0.5 * fm.vehicle.reference_area_m2) * rho * cd * vg_norm / m;
-    a_I = a_I + vg_I * k;
-    obs.drag_accel = -k * vg_norm;
-  }
-
+  if (with_drag) flight_terms::add_drag_accel(fm, in, r_norm, vg_I, vg_norm, m, a_I, obs);
   S mdot(0);
-  if (cmd.engine_on) {
-    const auto& th = in.thrust();
-    const S accel = S(th.thrust_N) / m;
-    Vec3<S> u_I;
-    if (cmd.mode == ThrustMode::kGimbal) {
-      // x_B = V_G/|V_G|, y_B = (V_G x r_I)/|V_G x r_I|, z_B = x_B x y_B.
-      const Vec3<S> n_I = cross(vg_I, r_I);
-      const S n_norm = sqrt(dot(n_I, n_I));
-      const Vec3<S> x_B = vg_I / vg_norm;
-      const Vec3<S> y_B = n_I / n_norm;
-      const Vec3<S> z_B = cross(x_B, y_B);
-      u_I = x_B * S(th.u1) + y_B * S(th.u2) - z_B * S(th.u3);
-    } else {
-      // North, east, up at the vehicle, from r_I.
-      const LocalBasis<S> nev = local_basis(r_I, r_norm);
-      const Vec3<S>& north = nev.north;
-      const Vec3<S>& east = nev.east;
-      const Vec3<S>& up = nev.up;
-      if (cmd.turning) {
-        using std::cos;
-        using std::sin;
-        const S d = t - S(th.t_ref);
-        const S pitch = S(th.p0) + d * (S(th.p1) + S(th.p2) * d);
-        const S az = S(th.a0) + d * (S(th.a1) + S(th.a2) * d);
-        const S cp = cos(pitch);
-        u_I = north * (cp * cos(az)) + east * (cp * sin(az)) + up * sin(pitch);
-      } else {
-        u_I = north * S(th.u1) + east * S(th.u2) + up * S(th.u3);
-      }
-    }
-    a_I = a_I + u_I * accel;
-    mdot = -S(th.mdot_kg_s);
-  }
+  if (cmd.engine_on) mdot = flight_terms::add_thrust_accel(cmd, in, t, r_I, r_norm, vg_I, vg_norm, m, a_I);
 
   dxdt[0] = v_I.x;
   dxdt[1] = v_I.y;
