@@ -180,132 +180,156 @@ bool field_span(const std::vector<std::string>& lines, size_t li, bool csv, int 
   return false;
 }
 
-std::vector<Case> make_cases(const Base& b, Rng& rng, int count) {
-  const auto lines = lines_of(b.text);
+// The field number (from 0) of used column k (height, latitude, longitude,
+// density, temperature): Mars-GRAM HgtMOLA 1, LatPC 2, LonE 3, Denkgm3 4,
+// Temp 5; CSV 0..4.
+int used_field(const Base& b, int k) { return b.csv ? k : k + 1; }
+
+// Byte-level mutations of c.text (the base's text): a flip, a cut, a NUL,
+// random bytes appended.
+void mutate_bytes(const Base& b, const std::vector<std::string>& lines, Rng& rng, Case& c) {
+  std::string& t = c.text;
+  static const std::string pool = std::string("0123456789.-+eE \t\n,xZ") + '\0';
+  switch (c.kind) {
+    case Kind::kFlip: {
+      const size_t at = rng.below(t.size());
+      const char to = rng.below(3) == 0 ? static_cast<char>(rng.below(256)) : pool[rng.below(pool.size())];
+      c.what = "byte " + std::to_string(at) + " -> " + std::to_string(static_cast<unsigned char>(to));
+      t[at] = to;
+      break;
+    }
+    case Kind::kCutAnywhere: {
+      const size_t at = rng.below(t.size());
+      c.what = "cut at byte " + std::to_string(at);
+      t.resize(at);
+      // Beside its namelist, a table missing its last row (cut at or
+      // before the start of the last line) is nonsense; a cut inside the
+      // last line's ignored fields may leave every row whole.
+      c.nonsense = b.namelist && at <= b.text.size() - lines.back().size();
+      break;
+    }
+    case Kind::kNul: {
+      const size_t at = rng.below(t.size());
+      c.what = "NUL at byte " + std::to_string(at);
+      t.insert(at, 1, '\0');
+      break;
+    }
+    case Kind::kAppendBytes: {
+      const size_t k = 1 + rng.below(64);
+      for (size_t i = 0; i < k; ++i) t += static_cast<char>(rng.below(256));
+      c.what = std::to_string(k) + " random bytes appended";
+      break;
+    }
+    default: break;
+  }
+}
+
+// Line-level mutations around data line `row`: the table cut at a line,
+// a line repeated, deleted or swapped, a 2 MB line.
+void mutate_lines(const Base& b, const std::vector<std::string>& lines, size_t row, Rng& rng, Case& c) {
   const size_t n = lines.size();  // header + rows
-  // Used fields: Mars-GRAM HgtMOLA 1, LatPC 2, LonE 3, Denkgm3 4, Temp 5; CSV 0..4.
-  const int used[5] = {b.csv ? 0 : 1, b.csv ? 1 : 2, b.csv ? 2 : 3, b.csv ? 3 : 4, b.csv ? 4 : 5};
-  const int f_rho = used[3], f_t = used[4];
+  auto l = lines;
+  switch (c.kind) {
+    case Kind::kCutAtLine: {
+      const size_t keep = 1 + rng.below(n - 1);  // 1 .. n-1 lines kept
+      c.what = "kept " + std::to_string(keep) + " lines";
+      l.resize(keep);
+      c.nonsense = b.namelist || keep < 13;  // fewer than 12 rows never fit
+      break;
+    }
+    case Kind::kDupLine:
+      l.insert(l.begin() + row, lines[row]);
+      c.what = "line " + std::to_string(row + 1) + " twice";
+      c.nonsense = true;  // a repeated height does not increase
+      break;
+    case Kind::kDelLine: {
+      const size_t del = rng.below(n);  // the header too
+      l.erase(l.begin() + del);
+      c.what = "line " + std::to_string(del + 1) + " deleted";
+      c.nonsense = b.namelist || del == 0;
+      break;
+    }
+    case Kind::kSwapLines: {
+      size_t other = 1 + rng.below(n - 1);
+      if (other == row) other = row + 1 < n ? row + 1 : row - 1;
+      std::swap(l[row], l[other]);
+      c.what = "lines " + std::to_string(row + 1) + " and " + std::to_string(other + 1) + " swapped";
+      c.nonsense = true;  // heights out of order
+      break;
+    }
+    case Kind::kHugeLine:
+      l[row] = std::string(2 << 20, '7') + "\n";
+      c.what = "line " + std::to_string(row + 1) + " of 2 MB";
+      c.nonsense = true;
+      break;
+    default: return;
+  }
+  c.text = join(l);
+}
+
+// A hostile number in a used field of data line `row`; false when the line
+// has no such field.
+bool put_hostile_number(const Base& b, const std::vector<std::string>& lines, size_t row, Rng& rng, Case& c) {
   static const char* const hostile[] = {"1e308", "-1e308", "1e-300", "1e-320", "inf", "-inf", "nan", "NaN", "1e400",
                                         "-1e400", "0", "-0", "0x1p3", "1.0e", "..", "+-1", "99999999999999999999999",
                                         "1,5", "abc", "1e-3junk", "-", "+", "e3", "1e+", "\x7f"};
-  const std::string pool = std::string("0123456789.-+eE \t\n,xZ") + '\0';
-  std::vector<Case> out;
+  auto l = lines;
+  const int field = used_field(b, static_cast<int>(rng.below(5)));
+  const char* v = hostile[rng.below(sizeof hostile / sizeof hostile[0])];
+  size_t fb, fe;
+  if (!field_span(l, row, b.csv, field, fb, fe)) return false;
+  c.what = "line " + std::to_string(row + 1) + " field " + std::to_string(field) + " = " + v;
+  const double was = std::strtod(l[row].substr(fb, fe - fb).c_str(), nullptr);
+  l[row].replace(fb, fe - fb, v);
+  c.text = join(l);
+  // Nonsense unless it is the same number ("0" for a height of 0.00).
+  static const std::regex decimal(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+  c.nonsense = !(std::regex_match(std::string(v), decimal) && std::strtod(v, nullptr) == was);
+  return true;
+}
+
+// The density or temperature of data line `row` far off its neighbours;
+// false when the line has no such field.
+bool put_outlier(const Base& b, const std::vector<std::string>& lines, size_t row, Rng& rng, Case& c) {
+  auto l = lines;
+  const bool rho = rng.below(2) == 0;
+  size_t fb, fe;
+  if (!field_span(l, row, b.csv, used_field(b, rho ? 3 : 4), fb, fe)) return false;
+  const double v = std::strtod(l[row].substr(fb, fe - fb).c_str(), nullptr);
+  static const double factors[] = {1e-300, 1e-30, 1e-5, 1e3, 1e30};
+  static const double kelvin[] = {-150, -60, 60, 200, 900};
+  char s[64];
+  const double nv = rho ? v * factors[rng.below(5)] : v + kelvin[rng.below(5)];
+  std::snprintf(s, sizeof s, rho ? "%.3E" : "%.1f", nv);
+  c.what = "line " + std::to_string(row + 1) + (rho ? " density " : " temperature ") + s;
+  l[row].replace(fb, fe - fb, s);
+  c.text = join(l);
+  c.nonsense = true;  // one row far off its neighbours
+  return true;
+}
+
+// `count` cases from the base, the first a 2 MB line, the others of kinds
+// drawn at random (byte flips the likeliest).
+std::vector<Case> make_cases(const Base& b, Rng& rng, int count) {
+  const auto lines = lines_of(b.text);
   const Kind kinds[] = {Kind::kFlip, Kind::kFlip, Kind::kFlip, Kind::kFlip, Kind::kCutAnywhere, Kind::kCutAtLine,
                         Kind::kDupLine, Kind::kDelLine, Kind::kSwapLines, Kind::kHostile, Kind::kHostile,
                         Kind::kNul, Kind::kOutlier, Kind::kAppendBytes};
-  for (int c = 0; c < count; ++c) {
-    const Kind kind = c == 0 ? Kind::kHugeLine : kinds[rng.below(sizeof kinds / sizeof kinds[0])];
-    std::string t = b.text;
-    std::string what;
-    bool nonsense = false;
-    const size_t row = 1 + rng.below(n - 1);  // a data line
-    switch (kind) {
-      case Kind::kFlip: {
-        const size_t at = rng.below(t.size());
-        const char to = rng.below(3) == 0 ? static_cast<char>(rng.below(256)) : pool[rng.below(pool.size())];
-        what = "byte " + std::to_string(at) + " -> " + std::to_string(static_cast<unsigned char>(to));
-        t[at] = to;
-        break;
-      }
-      case Kind::kCutAnywhere: {
-        const size_t at = rng.below(t.size());
-        what = "cut at byte " + std::to_string(at);
-        t.resize(at);
-        // Beside its namelist, a table missing its last row (cut at or
-        // before the start of the last line) is nonsense; a cut inside the
-        // last line's ignored fields may leave every row whole.
-        nonsense = b.namelist && at <= b.text.size() - lines.back().size();
-        break;
-      }
-      case Kind::kCutAtLine: {
-        const size_t keep = 1 + rng.below(n - 1);  // 1 .. n-1 lines kept
-        what = "kept " + std::to_string(keep) + " lines";
-        t = join(std::vector<std::string>(lines.begin(), lines.begin() + keep));
-        nonsense = b.namelist || keep < 13;  // fewer than 12 rows never fit
-        break;
-      }
-      case Kind::kDupLine: {
-        auto l = lines;
-        l.insert(l.begin() + row, lines[row]);
-        what = "line " + std::to_string(row + 1) + " twice";
-        t = join(l);
-        nonsense = true;  // a repeated height does not increase
-        break;
-      }
-      case Kind::kDelLine: {
-        auto l = lines;
-        const size_t del = rng.below(n);  // the header too
-        l.erase(l.begin() + del);
-        what = "line " + std::to_string(del + 1) + " deleted";
-        t = join(l);
-        nonsense = b.namelist || del == 0;
-        break;
-      }
-      case Kind::kSwapLines: {
-        auto l = lines;
-        size_t other = 1 + rng.below(n - 1);
-        if (other == row) other = row + 1 < n ? row + 1 : row - 1;
-        std::swap(l[row], l[other]);
-        what = "lines " + std::to_string(row + 1) + " and " + std::to_string(other + 1) + " swapped";
-        t = join(l);
-        nonsense = true;  // heights out of order
-        break;
-      }
-      case Kind::kHostile: {
-        auto l = lines;
-        const int field = used[rng.below(5)];
-        const char* v = hostile[rng.below(sizeof hostile / sizeof hostile[0])];
-        size_t fb, fe;
-        if (!field_span(l, row, b.csv, field, fb, fe)) continue;
-        what = "line " + std::to_string(row + 1) + " field " + std::to_string(field) + " = " + v;
-        const double was = std::strtod(l[row].substr(fb, fe - fb).c_str(), nullptr);
-        l[row].replace(fb, fe - fb, v);
-        t = join(l);
-        // Nonsense unless it is the same number ("0" for a height of 0.00).
-        static const std::regex decimal(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
-        nonsense = !(std::regex_match(std::string(v), decimal) && std::strtod(v, nullptr) == was);
-        break;
-      }
-      case Kind::kNul: {
-        const size_t at = rng.below(t.size());
-        what = "NUL at byte " + std::to_string(at);
-        t.insert(at, 1, '\0');
-        break;
-      }
-      case Kind::kOutlier: {
-        auto l = lines;
-        const bool rho = rng.below(2) == 0;
-        size_t fb, fe;
-        if (!field_span(l, row, b.csv, rho ? f_rho : f_t, fb, fe)) continue;
-        const double v = std::strtod(l[row].substr(fb, fe - fb).c_str(), nullptr);
-        static const double factors[] = {1e-300, 1e-30, 1e-5, 1e3, 1e30};
-        static const double kelvin[] = {-150, -60, 60, 200, 900};
-        char s[64];
-        const double nv = rho ? v * factors[rng.below(5)] : v + kelvin[rng.below(5)];
-        std::snprintf(s, sizeof s, rho ? "%.3E" : "%.1f", nv);
-        what = "line " + std::to_string(row + 1) + (rho ? " density " : " temperature ") + s;
-        l[row].replace(fb, fe - fb, s);
-        t = join(l);
-        nonsense = true;  // one row far off its neighbours
-        break;
-      }
-      case Kind::kHugeLine: {
-        auto l = lines;
-        l[row] = std::string(2 << 20, '7') + "\n";
-        what = "line " + std::to_string(row + 1) + " of 2 MB";
-        t = join(l);
-        nonsense = true;
-        break;
-      }
-      case Kind::kAppendBytes: {
-        const size_t k = 1 + rng.below(64);
-        for (size_t i = 0; i < k; ++i) t += static_cast<char>(rng.below(256));
-        what = std::to_string(k) + " random bytes appended";
-        break;
-      }
+  std::vector<Case> out;
+  for (int i = 0; i < count; ++i) {
+    Case c{i == 0 ? Kind::kHugeLine : kinds[rng.below(sizeof kinds / sizeof kinds[0])], b.text, false, ""};
+    const size_t row = 1 + rng.below(lines.size() - 1);  // a data line
+    bool made = true;
+    switch (c.kind) {
+      case Kind::kFlip:
+      case Kind::kCutAnywhere:
+      case Kind::kNul:
+      case Kind::kAppendBytes: mutate_bytes(b, lines, rng, c); break;
+      case Kind::kHostile: made = put_hostile_number(b, lines, row, rng, c); break;
+      case Kind::kOutlier: made = put_outlier(b, lines, row, rng, c); break;
+      default: mutate_lines(b, lines, row, rng, c); break;
     }
-    out.push_back(Case{kind, t, nonsense, what});
+    if (made) out.push_back(c);
   }
   return out;
 }
