@@ -131,9 +131,104 @@ std::vector<std::pair<size_t, size_t>> sections_of(const std::vector<std::string
   return out;
 }
 
-std::vector<Case> make_cases(const std::string& base, Rng& rng, int count) {
-  const auto lines = lines_of(base);
+// What the cases are made of: a shipped scenario's text, its lines, and the
+// lines of its keys whose value is a decimal number.
+struct Source {
+  std::string base;
+  std::vector<std::string> lines;
+  std::vector<size_t> numeric_lines;
+};
+
+Source source_of(const std::string& base) {
+  Source src{base, lines_of(base), {}};
+  for (size_t i = 0; i < src.lines.size(); ++i) {
+    if (!is_key_line(src.lines[i])) continue;
+    const std::string c = content(src.lines[i]);
+    if (is_decimal(trim(c.substr(c.find('=') + 1)))) src.numeric_lines.push_back(i);
+  }
+  return src;
+}
+
+// Byte-level mutations of k.text (the base): a flip (nonsense when it
+// makes a control byte), a cut anywhere.
+void mutate_bytes(const Source& src, Rng& rng, Case& k) {
+  const std::string& base = src.base;
+  static const std::string pool = std::string("0123456789.-+eE =[]#;\n\t,xZ") + '\0' + '\r' + '\x7f';
+  if (k.kind == Kind::kFlip) {
+    const size_t at = rng.below(base.size());
+    const unsigned char to = rng.below(3) == 0 ? static_cast<unsigned char>(rng.below(256))
+                                               : static_cast<unsigned char>(pool[rng.below(pool.size())]);
+    k.what = "byte " + std::to_string(at) + " -> " + std::to_string(to);
+    k.text[at] = static_cast<char>(to);
+    // A control byte, or a byte >= 0x80 alone in ASCII text (never UTF-8).
+    const bool final_cr = to == '\r' && at + 1 < base.size() && base[at + 1] == '\n';
+    k.nonsense = (to < 0x20 && to != '\t' && to != '\n' && !final_cr) || to >= 0x7f;
+  } else {
+    const size_t at = rng.below(base.size());
+    k.what = "cut at byte " + std::to_string(at);
+    k.text.resize(at);
+  }
+}
+
+// Line-level mutations: the file cut at a line, a line repeated (nonsense
+// for a key), deleted, two lines swapped.
+void mutate_lines(const Source& src, Rng& rng, Case& k) {
+  const auto& lines = src.lines;
   const size_t n = lines.size();
+  auto l = lines;
+  switch (k.kind) {
+    case Kind::kCutAtLine: {
+      const size_t keep = rng.below(n);
+      k.what = "kept " + std::to_string(keep) + " lines";
+      l.resize(keep);
+      break;
+    }
+    case Kind::kDupLine: {
+      const size_t row = rng.below(n);
+      l.insert(l.begin() + row, lines[row]);
+      k.what = "line " + std::to_string(row + 1) + " twice";
+      k.nonsense = is_key_line(lines[row]);  // a duplicate key
+      break;
+    }
+    case Kind::kDelLine: {
+      const size_t row = rng.below(n);
+      l.erase(l.begin() + row);
+      k.what = "line " + std::to_string(row + 1) + " deleted";
+      break;
+    }
+    case Kind::kSwapLines: {
+      const size_t a = rng.below(n), b = rng.below(n);
+      std::swap(l[a], l[b]);
+      k.what = "lines " + std::to_string(a + 1) + " and " + std::to_string(b + 1) + " swapped";
+      break;
+    }
+    default: return;
+  }
+  k.text = join(l);
+}
+
+// Two sections swapped: the same scenario, which must be accepted; false
+// when there are not two.
+bool swap_sections(const Source& src, Rng& rng, Case& k) {
+  const auto& lines = src.lines;
+  const auto secs = sections_of(lines);
+  if (secs.size() < 2) return false;
+  const size_t a = rng.below(secs.size()), b = (a + 1 + rng.below(secs.size() - 1)) % secs.size();
+  std::vector<std::vector<std::string>> blocks;
+  std::vector<std::string> head(lines.begin(), lines.begin() + secs.front().first);
+  for (const auto& s : secs) blocks.emplace_back(lines.begin() + s.first, lines.begin() + s.second);
+  for (auto& bl : blocks)  // each block ends with a newline, so that any order joins well
+    if (!bl.empty() && bl.back().back() != '\n') bl.back() += '\n';
+  std::swap(blocks[a], blocks[b]);
+  k.text = join(head);
+  for (const auto& bl : blocks) k.text += join(bl);
+  k.what = "sections " + std::to_string(a + 1) + " and " + std::to_string(b + 1) + " swapped";
+  k.must_accept = true;
+  return true;
+}
+
+// A hostile value for a numeric key; false when the scenario has none.
+bool put_hostile_number(const Source& src, Rng& rng, Case& k) {
   static const char* const hostile[] = {"inf", "-inf", "nan", "NaN", "1e400", "-1e400", "1e300", "-1e300",
                                         "1e308", "99999999999999999999999", "1e-300", "1e-320", "0", "-0",
                                         "0x1p3", "1e", "--1", "1.2.3", "", "1e5junk", "+", ".", "1,5"};
@@ -141,13 +236,58 @@ std::vector<Case> make_cases(const std::string& base, Rng& rng, int count) {
   auto beyond_range = [](const std::string& v) {
     return v == "1e300" || v == "-1e300" || v == "1e308" || v == "99999999999999999999999";
   };
-  const std::string pool = std::string("0123456789.-+eE =[]#;\n\t,xZ") + '\0' + '\r' + '\x7f';
-  std::vector<size_t> numeric_lines;
-  for (size_t i = 0; i < n; ++i) {
-    if (!is_key_line(lines[i])) continue;
-    const std::string c = content(lines[i]);
-    if (is_decimal(trim(c.substr(c.find('=') + 1)))) numeric_lines.push_back(i);
-  }
+  const auto& lines = src.lines;
+  if (src.numeric_lines.empty()) return false;
+  auto l = lines;
+  const size_t row = src.numeric_lines[rng.below(src.numeric_lines.size())];
+  const std::string v = hostile[rng.below(sizeof hostile / sizeof hostile[0])];
+  const std::string c = content(lines[row]);
+  const std::string key = trim(c.substr(0, c.find('=')));
+  l[row] = key + " = " + v + "\n";
+  k.what = "line " + std::to_string(row + 1) + " " + key + " = " + v;
+  k.text = join(l);
+  // [reported] figures are any finite numbers.
+  bool reported = false;
+  for (const auto& s : sections_of(lines))
+    if (row > s.first && row < s.second) reported = content(lines[s.first]) == "[reported]";
+  const bool finite_decimal = is_decimal(v) && v != "1e400" && v != "-1e400" && v != "1e-320";
+  k.nonsense = !finite_decimal || (beyond_range(v) && !reported);
+  return true;
+}
+
+// An unknown key (or section) at the top of a section; false when the
+// scenario has no section.
+bool add_unknown_key(const Source& src, Rng& rng, Case& k) {
+  const auto& lines = src.lines;
+  const auto secs = sections_of(lines);
+  if (secs.empty()) return false;
+  auto l = lines;
+  const auto& s = secs[rng.below(secs.size())];
+  static const char* const extra[] = {"colour = red", "thrust_n = 3560", "mass = 1", "[vehical]\nx = 1",
+                                      "until_km = 5", "tolerance_s = 1"};
+  const std::string e = extra[rng.below(sizeof extra / sizeof extra[0])];
+  l.insert(l.begin() + s.first + 1, e + "\n");
+  k.what = "'" + e + "' in " + content(lines[s.first]);
+  k.text = join(l);
+  k.nonsense = true;
+  return true;
+}
+
+// A number of 2 MB digits (a name or a source may be long).
+void put_huge_line(const Source& src, Rng& rng, Case& k) {
+  auto l = src.lines;
+  const size_t row = src.numeric_lines[rng.below(src.numeric_lines.size())];
+  const std::string c = content(src.lines[row]);
+  l[row] = trim(c.substr(0, c.find('='))) + " = " + std::string(2 << 20, '7') + "\n";
+  k.what = "line " + std::to_string(row + 1) + " of 2 MB";
+  k.text = join(l);
+  k.nonsense = true;
+}
+
+// `count` cases from the base, the first a 2 MB line, the others of kinds
+// drawn at random.
+std::vector<Case> make_cases(const std::string& base, Rng& rng, int count) {
+  const Source src = source_of(base);
   const Kind kinds[] = {Kind::kFlip, Kind::kFlip, Kind::kFlip, Kind::kCutAnywhere, Kind::kCutAtLine,
                         Kind::kDupLine, Kind::kDelLine, Kind::kDelLine, Kind::kSwapLines, Kind::kSwapSections,
                         Kind::kHostile, Kind::kHostile, Kind::kHostile, Kind::kUnknownKey};
@@ -156,111 +296,20 @@ std::vector<Case> make_cases(const std::string& base, Rng& rng, int count) {
     Case k;
     k.kind = c == 0 ? Kind::kHugeLine : kinds[rng.below(sizeof kinds / sizeof kinds[0])];
     k.text = base;
-    auto l = lines;
+    bool made = true;
     switch (k.kind) {
-      case Kind::kFlip: {
-        const size_t at = rng.below(base.size());
-        const unsigned char to = rng.below(3) == 0 ? static_cast<unsigned char>(rng.below(256))
-                                                   : static_cast<unsigned char>(pool[rng.below(pool.size())]);
-        k.what = "byte " + std::to_string(at) + " -> " + std::to_string(to);
-        k.text[at] = static_cast<char>(to);
-        // A control byte, or a byte >= 0x80 alone in ASCII text (never UTF-8).
-        const bool final_cr = to == '\r' && at + 1 < base.size() && base[at + 1] == '\n';
-        k.nonsense = (to < 0x20 && to != '\t' && to != '\n' && !final_cr) || to >= 0x7f;
-        break;
-      }
-      case Kind::kCutAnywhere: {
-        const size_t at = rng.below(base.size());
-        k.what = "cut at byte " + std::to_string(at);
-        k.text.resize(at);
-        break;
-      }
-      case Kind::kCutAtLine: {
-        const size_t keep = rng.below(n);
-        k.what = "kept " + std::to_string(keep) + " lines";
-        k.text = join(std::vector<std::string>(lines.begin(), lines.begin() + keep));
-        break;
-      }
-      case Kind::kDupLine: {
-        const size_t row = rng.below(n);
-        l.insert(l.begin() + row, lines[row]);
-        k.what = "line " + std::to_string(row + 1) + " twice";
-        k.text = join(l);
-        k.nonsense = is_key_line(lines[row]);  // a duplicate key
-        break;
-      }
-      case Kind::kDelLine: {
-        const size_t row = rng.below(n);
-        l.erase(l.begin() + row);
-        k.what = "line " + std::to_string(row + 1) + " deleted";
-        k.text = join(l);
-        break;
-      }
-      case Kind::kSwapLines: {
-        const size_t a = rng.below(n), b = rng.below(n);
-        std::swap(l[a], l[b]);
-        k.what = "lines " + std::to_string(a + 1) + " and " + std::to_string(b + 1) + " swapped";
-        k.text = join(l);
-        break;
-      }
-      case Kind::kSwapSections: {
-        const auto secs = sections_of(lines);
-        if (secs.size() < 2) continue;
-        const size_t a = rng.below(secs.size()), b = (a + 1 + rng.below(secs.size() - 1)) % secs.size();
-        std::vector<std::vector<std::string>> blocks;
-        std::vector<std::string> head(lines.begin(), lines.begin() + secs.front().first);
-        for (const auto& s : secs) blocks.emplace_back(lines.begin() + s.first, lines.begin() + s.second);
-        for (auto& bl : blocks)  // each block ends with a newline, so that any order joins well
-          if (!bl.empty() && bl.back().back() != '\n') bl.back() += '\n';
-        std::swap(blocks[a], blocks[b]);
-        k.text = join(head);
-        for (const auto& bl : blocks) k.text += join(bl);
-        k.what = "sections " + std::to_string(a + 1) + " and " + std::to_string(b + 1) + " swapped";
-        k.must_accept = true;
-        break;
-      }
-      case Kind::kHostile: {
-        if (numeric_lines.empty()) continue;
-        const size_t row = numeric_lines[rng.below(numeric_lines.size())];
-        const std::string v = hostile[rng.below(sizeof hostile / sizeof hostile[0])];
-        const std::string c = content(lines[row]);
-        const std::string key = trim(c.substr(0, c.find('=')));
-        l[row] = key + " = " + v + "\n";
-        k.what = "line " + std::to_string(row + 1) + " " + key + " = " + v;
-        k.text = join(l);
-        // [reported] figures are any finite numbers.
-        bool reported = false;
-        for (const auto& s : sections_of(lines))
-          if (row > s.first && row < s.second) reported = content(lines[s.first]) == "[reported]";
-        const bool finite_decimal = is_decimal(v) && v != "1e400" && v != "-1e400" && v != "1e-320";
-        k.nonsense = !finite_decimal || (beyond_range(v) && !reported);
-        break;
-      }
-      case Kind::kUnknownKey: {
-        const auto secs = sections_of(lines);
-        if (secs.empty()) continue;
-        const auto& s = secs[rng.below(secs.size())];
-        static const char* const extra[] = {"colour = red", "thrust_n = 3560", "mass = 1", "[vehical]\nx = 1",
-                                            "until_km = 5", "tolerance_s = 1"};
-        const std::string e = extra[rng.below(sizeof extra / sizeof extra[0])];
-        l.insert(l.begin() + s.first + 1, e + "\n");
-        k.what = "'" + e + "' in " + content(lines[s.first]);
-        k.text = join(l);
-        k.nonsense = true;
-        break;
-      }
-      case Kind::kHugeLine: {
-        // A number of 2 MB digits (a name or a source may be long).
-        const size_t row = numeric_lines[rng.below(numeric_lines.size())];
-        const std::string c = content(lines[row]);
-        l[row] = trim(c.substr(0, c.find('='))) + " = " + std::string(2 << 20, '7') + "\n";
-        k.what = "line " + std::to_string(row + 1) + " of 2 MB";
-        k.text = join(l);
-        k.nonsense = true;
-        break;
-      }
+      case Kind::kFlip:
+      case Kind::kCutAnywhere: mutate_bytes(src, rng, k); break;
+      case Kind::kCutAtLine:
+      case Kind::kDupLine:
+      case Kind::kDelLine:
+      case Kind::kSwapLines: mutate_lines(src, rng, k); break;
+      case Kind::kSwapSections: made = swap_sections(src, rng, k); break;
+      case Kind::kHostile: made = put_hostile_number(src, rng, k); break;
+      case Kind::kUnknownKey: made = add_unknown_key(src, rng, k); break;
+      case Kind::kHugeLine: put_huge_line(src, rng, k); break;
     }
-    out.push_back(k);
+    if (made) out.push_back(k);
   }
   return out;
 }
