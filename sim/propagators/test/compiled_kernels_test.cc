@@ -87,95 +87,123 @@ State state_for(const atmosphere::Region& reg, const FlightModel& fm) {
 // by running error analysis alongside the interpreter (first order: each
 // recurrence's error from its arguments' errors, plus u (k + 3) times the
 // magnitude of its terms). A wrong recurrence misses by far more.
-std::vector<std::vector<double>> rounding_errors(const Tape<double>& tape, const Series<double>& s,
-                                                 int order) {
-  using taylor::Op;
-  constexpr double u = 1.1102230246251565e-16;
-  const int n = tape.size();
-  std::vector<std::vector<double>> e(n, std::vector<double>(order + 1, 0.0));
-  auto val = [&](int node, int k) { return std::abs(s.coeffs(node)[k]); };
+class RoundingErrors {
+ public:
+  RoundingErrors(const Tape<double>& tape, const Series<double>& s, int order)
+      : tape_(tape), s_(s), e_(tape.size(), std::vector<double>(order + 1, 0.0)) {
+    for (int k = 0; k <= order; ++k) {
+      for (int v = 0; v < tape.num_vars(); ++v)
+        e_[v][k] = k == 0 ? 0.0 : e_[tape.deriv(v)][k - 1] / k + u * val(v, k);
+      for (int i = tape.num_vars(); i < tape.size(); ++i) e_[i][k] = node_error(i, k);
+    }
+  }
+  // Per node and order, the error bound of its coefficient.
+  const std::vector<std::vector<double>>& errors() const { return e_; }
+
+ private:
+  static constexpr double u = 1.1102230246251565e-16;
+
+  double val(int node, int k) const { return std::abs(s_.coeffs(node)[k]); }
   // sum_j (E_f[j] |g[k-j]| + |f[j]| E_g[k-j]) weighted, and sum_j |f[j] g[k-j]| weighted
-  auto prop = [&](int f, int g, int lo, int hi, int k, auto weight, double* terms) {
+  template <class Weight>
+  double prop(int f, int g, int lo, int hi, int k, Weight weight, double* terms) const {
     double err = 0, mag = 0;
     for (int j = lo; j <= hi; ++j) {
       const double wgt = weight(j);
-      err += wgt * (e[f][j] * val(g, k - j) + val(f, j) * e[g][k - j]);
+      err += wgt * (e_[f][j] * val(g, k - j) + val(f, j) * e_[g][k - j]);
       mag += wgt * val(f, j) * val(g, k - j);
     }
     *terms = mag;
     return err;
-  };
-  auto one = [](int) { return 1.0; };
-  for (int k = 0; k <= order; ++k) {
-    for (int v = 0; v < tape.num_vars(); ++v)
-      e[v][k] = k == 0 ? 0.0 : e[tape.deriv(v)][k - 1] / k + u * val(v, k);
-    for (int i = tape.num_vars(); i < n; ++i) {
-      const auto& nd = tape.nodes()[i];
-      const int a = nd.a, b = nd.b;
-      const double w = val(i, k), ru = (k + 3) * u;
-      double& E = e[i][k];
-      double mag = 0;
-      switch (nd.op) {
-        case Op::kVar: case Op::kTime: case Op::kConst: case Op::kParam: E = 0; break;
-        case Op::kAdd: case Op::kSub: E = e[a][k] + e[b][k] + u * w; break;
-        case Op::kAddC: case Op::kCSub: E = e[a][k] + u * w; break;
-        case Op::kMulC: E = std::abs(nd.c) * e[a][k] + u * w; break;
-        case Op::kAddP: case Op::kSubP: case Op::kPSub:
-          E = e[a][k] + (k == 0 ? e[b][0] : 0.0) + u * w;
-          break;
-        case Op::kMulP: E = e[a][k] * val(b, 0) + val(a, k) * e[b][0] + u * w; break;
-        case Op::kDivP: E = (e[a][k] + w * e[b][0]) / val(b, 0) + 2 * u * w; break;
-        case Op::kMul: E = prop(a, b, 0, k, k, one, &mag) + ru * mag; break;
-        case Op::kSqr: E = prop(a, a, 0, k, k, one, &mag) + ru * mag; break;
-        case Op::kDiv: {
-          const double err = k > 0 ? prop(b, i, 1, k, k, one, &mag) : 0.0;
-          E = (e[a][k] + err + w * e[b][0] + ru * (val(a, k) + mag)) / val(b, 0);
-          break;
-        }
-        case Op::kCDiv: case Op::kPDiv: {
-          const double c0 = k > 0 ? 0.0 : (nd.op == Op::kCDiv ? std::abs(nd.c) : val(b, 0));
-          const double ec = nd.op == Op::kPDiv && k == 0 ? e[b][0] : 0.0;
-          const double err = k > 0 ? prop(a, i, 1, k, k, one, &mag) : 0.0;
-          E = (ec + err + w * e[a][0] + ru * (c0 + mag)) / val(a, 0);
-          break;
-        }
-        case Op::kSqrt: {
-          const double w0 = val(i, 0);
-          if (k == 0) { E = e[a][0] / (2 * w0) + u * w; break; }
-          const double err = k > 1 ? prop(i, i, 1, k - 1, k, one, &mag) : 0.0;
-          E = (e[a][k] + err + 2 * w * e[i][0] + ru * (val(a, k) + mag)) / (2 * w0);
-          break;
-        }
-        case Op::kPow: {
-          const double al = nd.c, f0 = val(a, 0);
-          if (k == 0) { E = std::abs(al) * w * e[a][0] / f0 + u * w; break; }
-          const double err = prop(i, a, 0, k - 1, k, [&](int j) { return std::abs(k * al - j * (al + 1)); }, &mag);
-          E = (err + ru * mag) / (k * f0) + w * e[a][0] / f0;
-          break;
-        }
-        case Op::kExp: {
-          if (k == 0) { E = w * e[a][0] + u * w; break; }
-          const double err = prop(a, i, 1, k, k, [](int j) { return double(j); }, &mag);
-          E = (err + ru * mag) / k;
-          break;
-        }
-        case Op::kLog: {
-          const double f0 = val(a, 0);
-          if (k == 0) { E = e[a][0] / f0 + u * w; break; }
-          const double err = k > 1 ? prop(i, a, 1, k - 1, k, [](int j) { return double(j); }, &mag) : 0.0;
-          E = (e[a][k] + err / k + w * e[a][0] + ru * (val(a, k) + mag / k)) / f0;
-          break;
-        }
-        case Op::kSin: case Op::kCos: {
-          if (k == 0) { E = val(b, 0) * e[a][0] + u * w; break; }
-          const double err = prop(a, b, 1, k, k, [](int j) { return double(j); }, &mag);
-          E = (err + ru * mag) / k;
-          break;
-        }
+  }
+  static double one(int) { return 1.0; }
+  static double index(int j) { return double(j); }
+
+  double node_error(int i, int k) const {
+    const auto op = tape_.nodes()[i].op;
+    const bool function = op == taylor::Op::kSqrt || op == taylor::Op::kPow || op == taylor::Op::kExp ||
+                          op == taylor::Op::kLog || op == taylor::Op::kSin || op == taylor::Op::kCos;
+    return function ? function_error(i, k) : arithmetic_error(i, k);
+  }
+
+  // The leaves (no error), sums, products and quotients.
+  double arithmetic_error(int i, int k) const {
+    using taylor::Op;
+    const auto& nd = tape_.nodes()[i];
+    const int a = nd.a, b = nd.b;
+    const double w = val(i, k), ru = (k + 3) * u;
+    double mag = 0;
+    switch (nd.op) {
+      case Op::kAdd: case Op::kSub: return e_[a][k] + e_[b][k] + u * w;
+      case Op::kAddC: case Op::kCSub: return e_[a][k] + u * w;
+      case Op::kMulC: return std::abs(nd.c) * e_[a][k] + u * w;
+      case Op::kAddP: case Op::kSubP: case Op::kPSub: return e_[a][k] + (k == 0 ? e_[b][0] : 0.0) + u * w;
+      case Op::kMulP: return e_[a][k] * val(b, 0) + val(a, k) * e_[b][0] + u * w;
+      case Op::kDivP: return (e_[a][k] + w * e_[b][0]) / val(b, 0) + 2 * u * w;
+      case Op::kMul: return prop(a, b, 0, k, k, one, &mag) + ru * mag;
+      case Op::kSqr: return prop(a, a, 0, k, k, one, &mag) + ru * mag;
+      case Op::kDiv: {
+        const double err = k > 0 ? prop(b, i, 1, k, k, one, &mag) : 0.0;
+        return (e_[a][k] + err + w * e_[b][0] + ru * (val(a, k) + mag)) / val(b, 0);
       }
+      case Op::kCDiv: case Op::kPDiv: {
+        const double c0 = k > 0 ? 0.0 : (nd.op == Op::kCDiv ? std::abs(nd.c) : val(b, 0));
+        const double ec = nd.op == Op::kPDiv && k == 0 ? e_[b][0] : 0.0;
+        const double err = k > 0 ? prop(a, i, 1, k, k, one, &mag) : 0.0;
+        return (ec + err + w * e_[a][0] + ru * (c0 + mag)) / val(a, 0);
+      }
+      default: return 0;  // kVar, kTime, kConst, kParam
     }
   }
-  return e;
+
+  // sqrt, pow, exp, log, sin and cos.
+  double function_error(int i, int k) const {
+    using taylor::Op;
+    const auto& nd = tape_.nodes()[i];
+    const int a = nd.a, b = nd.b;
+    const double w = val(i, k), ru = (k + 3) * u;
+    double mag = 0;
+    switch (nd.op) {
+      case Op::kSqrt: {
+        const double w0 = val(i, 0);
+        if (k == 0) return e_[a][0] / (2 * w0) + u * w;
+        const double err = k > 1 ? prop(i, i, 1, k - 1, k, one, &mag) : 0.0;
+        return (e_[a][k] + err + 2 * w * e_[i][0] + ru * (val(a, k) + mag)) / (2 * w0);
+      }
+      case Op::kPow: {
+        const double al = nd.c, f0 = val(a, 0);
+        if (k == 0) return std::abs(al) * w * e_[a][0] / f0 + u * w;
+        const double err = prop(i, a, 0, k - 1, k, [&](int j) { return std::abs(k * al - j * (al + 1)); }, &mag);
+        return (err + ru * mag) / (k * f0) + w * e_[a][0] / f0;
+      }
+      case Op::kExp: {
+        if (k == 0) return w * e_[a][0] + u * w;
+        const double err = prop(a, i, 1, k, k, index, &mag);
+        return (err + ru * mag) / k;
+      }
+      case Op::kLog: {
+        const double f0 = val(a, 0);
+        if (k == 0) return e_[a][0] / f0 + u * w;
+        const double err = k > 1 ? prop(i, a, 1, k - 1, k, index, &mag) : 0.0;
+        return (e_[a][k] + err / k + w * e_[a][0] + ru * (val(a, k) + mag / k)) / f0;
+      }
+      case Op::kSin: case Op::kCos: {
+        if (k == 0) return val(b, 0) * e_[a][0] + u * w;
+        const double err = prop(a, b, 1, k, k, index, &mag);
+        return (err + ru * mag) / k;
+      }
+      default: return 0;
+    }
+  }
+
+  const Tape<double>& tape_;
+  const Series<double>& s_;
+  std::vector<std::vector<double>> e_;
+};
+
+std::vector<std::vector<double>> rounding_errors(const Tape<double>& tape, const Series<double>& s,
+                                                 int order) {
+  return RoundingErrors(tape, s, order).errors();
 }
 
 // |got - want| <= max(1e-14 |want|, 2 x its rounding error), per coefficient.
