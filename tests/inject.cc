@@ -252,6 +252,94 @@ int follow_and_forge(lcm::LCM& lcm, std::int64_t run_id, int n, bool atmosphere)
   return sent > 0 ? 0 : 1;
 }
 
+// The malformed messages of the flood: a valid command cut short, with a
+// wrong fingerprint, noise; valid fingerprints with hostile counts.
+struct Malformed {
+  std::vector<unsigned char> ok, wrong_fingerprint, noise;
+  std::vector<unsigned char> abort_empty_string, taylor_negative, atmosphere_negative;
+};
+
+Malformed malformed_messages() {
+  Malformed mm;
+  // A valid command, then its truncated and corrupted versions.
+  marsim::guidance_command_t c{};
+  c.run_id = 7;
+  mm.ok.resize(c.getEncodedSize());
+  c.encode(mm.ok.data(), 0, static_cast<int>(mm.ok.size()));
+  mm.wrong_fingerprint = mm.ok;
+  mm.wrong_fingerprint[0] ^= 0xff;
+  mm.noise.resize(64);
+  for (size_t i = 0; i < mm.noise.size(); ++i) mm.noise[i] = static_cast<unsigned char>(i * 37 + 11);
+  // Valid fingerprints, hostile counts: an abort whose participant string
+  // has length 0, a Taylor step with n_coefficients = -1, an atmosphere
+  // with n_sections = -1 (offsets from the .lcm field order).
+  marsim::abort_t a{};
+  a.run_id = 7;
+  mm.abort_empty_string = encoded(a);
+  put_int32(mm.abort_empty_string, 8 + 8, 0);
+  marsim::taylor_step_t ts{};
+  mm.taylor_negative = encoded(ts);
+  put_int32(mm.taylor_negative, 8 + 8 + 8 + 4 + 8 + 8 + 4 + 4, -1);
+  marsim::atmosphere_model_t am{};
+  mm.atmosphere_negative = encoded(am);
+  put_int32(mm.atmosphere_negative, 8 + 8 * 3 + 8 * 2 + 1 + 8 * 4, -1);
+  return mm;
+}
+
+// Malformed messages on every channel for `seconds`, in rounds 20 ms apart.
+int flood_malformed(lcm::LCM& lcm, double seconds) {
+  const Malformed mm = malformed_messages();
+  const struct {
+    const char* channel;
+    const std::vector<unsigned char>* bytes;
+  } hostile[] = {{marsim::lockstep::kAbort, &mm.abort_empty_string},
+                 {marsim::lockstep::kTaylor, &mm.taylor_negative},
+                 {marsim::lockstep::kAtmosphere, &mm.atmosphere_negative}};
+  const char* channels[] = {marsim::lockstep::kTick, marsim::lockstep::kAck, marsim::lockstep::kCommand,
+                            marsim::lockstep::kAtmosphere, marsim::lockstep::kTaylor, marsim::lockstep::kEvent,
+                            marsim::lockstep::kSummary, marsim::lockstep::kAbort};
+  // Random bodies behind each channel's own fingerprint (the first 8 bytes
+  // of its type), of random lengths up to 2 kB, and every tenth round one of
+  // 70 kB (fragmented by udpm): they ended in liblcm's ringbuffer assertion.
+  const std::pair<const char*, std::vector<unsigned char>> typed[] = {
+      {marsim::lockstep::kTick, encoded(marsim::frame_tick_t{})},
+      {marsim::lockstep::kAck, encoded(marsim::frame_ack_t{})},
+      {marsim::lockstep::kCommand, encoded(marsim::guidance_command_t{})},
+      {marsim::lockstep::kAtmosphere, encoded(marsim::atmosphere_model_t{})},
+      {marsim::lockstep::kTaylor, encoded(marsim::taylor_step_t{})},
+      {marsim::lockstep::kEvent, encoded(marsim::event_t{})},
+      {marsim::lockstep::kSummary, encoded(marsim::run_summary_t{})},
+      {marsim::lockstep::kAbort, encoded(marsim::abort_t{})}};
+  std::mt19937_64 rng(20261213);
+  auto random_body = [&](const std::vector<unsigned char>& of, size_t n) {
+    std::vector<unsigned char> b(of.begin(), of.begin() + 8);
+    for (size_t i = 0; i < n; ++i) b.push_back(static_cast<unsigned char>(rng()));
+    return b;
+  };
+  long sent = 0, round = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    for (const auto& [ch, of] : typed) {
+      const auto body = random_body(of, ++round % 10 == 0 ? 70000 : rng() % 2048);
+      lcm.publish(ch, body.data(), static_cast<unsigned>(body.size()));
+      ++sent;
+    }
+    for (const char* ch : channels) {
+      lcm.publish(ch, mm.ok.data(), static_cast<unsigned>(mm.ok.size() / 2));  // truncated
+      lcm.publish(ch, mm.wrong_fingerprint.data(), static_cast<unsigned>(mm.wrong_fingerprint.size()));
+      lcm.publish(ch, mm.noise.data(), static_cast<unsigned>(mm.noise.size()));
+      sent += 3;
+    }
+    for (const auto& h : hostile) {
+      lcm.publish(h.channel, h.bytes->data(), static_cast<unsigned>(h.bytes->size()));
+      ++sent;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::printf("marsim-inject: %ld malformed messages sent\n", sent);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -283,76 +371,5 @@ int main(int argc, char** argv) {
     if (mode == "each-kind") return each_kind(lcm, run_id);
     return follow_and_forge(lcm, run_id, pos.size() > 2 ? std::atoi(pos[2].c_str()) : 20, mode == "bad-atmosphere");
   }
-  const double seconds = std::atof(mode.c_str());
-  // A valid command, then its truncated and corrupted versions.
-  marsim::guidance_command_t c{};
-  c.run_id = 7;
-  std::vector<unsigned char> ok(c.getEncodedSize());
-  c.encode(ok.data(), 0, static_cast<int>(ok.size()));
-  std::vector<unsigned char> wrong_fingerprint = ok;
-  wrong_fingerprint[0] ^= 0xff;
-  std::vector<unsigned char> noise(64);
-  for (size_t i = 0; i < noise.size(); ++i) noise[i] = static_cast<unsigned char>(i * 37 + 11);
-  // Valid fingerprints, hostile counts: an abort whose participant string
-  // has length 0, a Taylor step with n_coefficients = -1, an atmosphere
-  // with n_sections = -1 (offsets from the .lcm field order).
-  marsim::abort_t a{};
-  a.run_id = 7;
-  std::vector<unsigned char> abort_empty_string = encoded(a);
-  put_int32(abort_empty_string, 8 + 8, 0);
-  marsim::taylor_step_t ts{};
-  std::vector<unsigned char> taylor_negative = encoded(ts);
-  put_int32(taylor_negative, 8 + 8 + 8 + 4 + 8 + 8 + 4 + 4, -1);
-  marsim::atmosphere_model_t am{};
-  std::vector<unsigned char> atmosphere_negative = encoded(am);
-  put_int32(atmosphere_negative, 8 + 8 * 3 + 8 * 2 + 1 + 8 * 4, -1);
-  const struct {
-    const char* channel;
-    const std::vector<unsigned char>* bytes;
-  } hostile[] = {{marsim::lockstep::kAbort, &abort_empty_string},
-                 {marsim::lockstep::kTaylor, &taylor_negative},
-                 {marsim::lockstep::kAtmosphere, &atmosphere_negative}};
-  const char* channels[] = {marsim::lockstep::kTick, marsim::lockstep::kAck, marsim::lockstep::kCommand,
-                            marsim::lockstep::kAtmosphere, marsim::lockstep::kTaylor, marsim::lockstep::kEvent,
-                            marsim::lockstep::kSummary, marsim::lockstep::kAbort};
-  // Random bodies behind each channel's own fingerprint (the first 8 bytes
-  // of its type), of random lengths up to 2 kB, and every tenth round one of
-  // 70 kB (fragmented by udpm): they ended in liblcm's ringbuffer assertion.
-  const std::pair<const char*, std::vector<unsigned char>> typed[] = {
-      {marsim::lockstep::kTick, encoded(marsim::frame_tick_t{})},
-      {marsim::lockstep::kAck, encoded(marsim::frame_ack_t{})},
-      {marsim::lockstep::kCommand, encoded(marsim::guidance_command_t{})},
-      {marsim::lockstep::kAtmosphere, encoded(marsim::atmosphere_model_t{})},
-      {marsim::lockstep::kTaylor, encoded(marsim::taylor_step_t{})},
-      {marsim::lockstep::kEvent, encoded(marsim::event_t{})},
-      {marsim::lockstep::kSummary, encoded(marsim::run_summary_t{})},
-      {marsim::lockstep::kAbort, encoded(marsim::abort_t{})}};
-  std::mt19937_64 rng(20261213);
-  auto random_body = [&](const std::vector<unsigned char>& of, size_t n) {
-    std::vector<unsigned char> b(of.begin(), of.begin() + 8);
-    for (size_t i = 0; i < n; ++i) b.push_back(static_cast<unsigned char>(rng()));
-    return b;
-  };
-  long sent = 0, round = 0;
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    for (const auto& [ch, of] : typed) {
-      const auto body = random_body(of, ++round % 10 == 0 ? 70000 : rng() % 2048);
-      lcm.publish(ch, body.data(), static_cast<unsigned>(body.size()));
-      ++sent;
-    }
-    for (const char* ch : channels) {
-      lcm.publish(ch, ok.data(), static_cast<unsigned>(ok.size() / 2));  // truncated
-      lcm.publish(ch, wrong_fingerprint.data(), static_cast<unsigned>(wrong_fingerprint.size()));
-      lcm.publish(ch, noise.data(), static_cast<unsigned>(noise.size()));
-      sent += 3;
-    }
-    for (const auto& h : hostile) {
-      lcm.publish(h.channel, h.bytes->data(), static_cast<unsigned>(h.bytes->size()));
-      ++sent;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  std::printf("marsim-inject: %ld malformed messages sent\n", sent);
-  return 0;
+  return flood_malformed(lcm, std::atof(mode.c_str()));
 }
