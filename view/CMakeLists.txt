@@ -9,3 +9,8 @@ add_test(NAME view.relay_and_replay COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view
 set_tests_properties(view.relay_and_replay PROPERTIES
   ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
   TIMEOUT 120 LABELS system)
+# Forged packets and connections: bounded memory and threads, the real run kept.
+add_test(NAME view.hostile COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view_hostile.sh)
+set_tests_properties(view.hostile PROPERTIES
+  ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
+  TIMEOUT 120 LABELS system)

@@ -25,7 +25,9 @@ view_serve() {
   local port="$1"; shift
   [ -n "$view_dir" ] || view_dir="$(mktemp -d /tmp/marsim-view.XXXXXX)"
   # Not a child of run.sh (whose plain `wait` waits for the run's processes).
-  view_pid=$( ("$view_exe" --port "$port" --url-file "$view_dir/url" --client-file "$view_dir/client" "$@" > /dev/null \
+  # run.sh's --key (its $key): the page shows only messages with the run's tag.
+  view_pid=$( ("$view_exe" --port "$port" --url-file "$view_dir/url" --client-file "$view_dir/client" \
+                ${key:+--key "$key"} "$@" > /dev/null \
                 2> >(sed 's/^/[view] /' >&2) & echo $!) )
   local i
   for i in $(seq 200); do
