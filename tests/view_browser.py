@@ -147,8 +147,21 @@ try:
               count.get("MARSIM_EVENT")))
     expect(s["drawnPoints"] == 9 * s["steps"], "drawn path: %d dense-output points (9 per step)" % s["drawnPoints"])
     phase = b.eval("document.getElementById('phase').textContent")
-    events = b.eval("document.getElementById('eventlist').children.length")
-    expect("ended" in phase and events == count.get("MARSIM_EVENT"), "phase %r, %s events listed" % (phase, events))
+    # Every event is listed, the atmosphere sections folded into groups.
+    events = b.eval("document.querySelectorAll('#eventlist li:not(.sections)').length")
+    lines_shown = b.eval("document.getElementById('eventlist').children.length")
+    expect("ended" in phase and events == count.get("MARSIM_EVENT"),
+           "phase %r, %s events listed in %s lines" % (phase, events, lines_shown))
+    expect(lines_shown < events, "the atmosphere-section events are folded (%s lines for %s events)"
+           % (lines_shown, events))
+    side = json.loads(b.eval("JSON.stringify([document.getElementById('side').scrollWidth, "
+                             "document.getElementById('side').clientWidth])"))
+    # (Headless Chromium's scrollbars overlay the content, so this cannot see
+    # the 15 px a desktop scrollbar took from the old fixed 404 px plots; it
+    # does catch content wider than the panel.)
+    expect(side[0] <= side[1], "the side panel's content is not wider than it (%d px, panel %d px)" % tuple(side))
+    source = b.eval("document.getElementById('source').textContent")
+    expect("lcm.sock" not in source and "/tmp/" not in source, "the page names no socket path: %r" % source)
 
     # Let the last frames render, then the screenshot.
     r0 = s["renders"]
@@ -168,6 +181,40 @@ try:
            "the control (a viewer that hears no run) shows Mars and no trajectory")
     expect(burn >= 30 and coast >= 500, "the screenshot shows the trajectory: burn and coast colours")
     expect(mars >= 50000, "the screenshot shows Mars")
+
+    # The finished run's playback controls: pause, scrub to half the flight
+    # (the path drawn up to there), then play at 500x back to the end.
+    st = view_state(b)
+    expect(st["controls"] and st["following"], "the finished run offers the playback controls: %s" % st)
+    t_end = float(b.eval("document.getElementById('scrub').max"))
+    b.eval("document.getElementById('playpause').click()")
+    b.eval("(() => { const s = document.getElementById('scrub'); s.value = %f; "
+           "s.dispatchEvent(new Event('input')); })()" % (t_end / 2))
+    for _ in range(50):
+        st = view_state(b)
+        if 0 < st["drawnPoints"] < st["points"]:
+            break
+        time.sleep(0.1)
+    shown_t = float(b.eval("document.getElementById('v_t').textContent").split()[0])
+    expect(st["cursor"] is not None and abs(st["cursor"] - t_end / 2) < 0.2
+           and 0.3 * st["points"] < st["drawnPoints"] < 0.9 * st["points"] and shown_t <= t_end / 2 + 1e-6,
+           "scrubbed to %.1f s of %.1f: %d of %d points drawn, the overlay at %.2f s"
+           % (t_end / 2, t_end, st["drawnPoints"], st["points"], shown_t))
+    b.screenshot(os.path.join(out_dir, "view_scrubbed.png"))
+    b.eval("(() => { const s = document.getElementById('speed'); s.value = '500'; "
+           "s.dispatchEvent(new Event('change')); document.getElementById('playpause').click(); })()")
+    t_play = time.monotonic()
+    mid = None
+    for _ in range(100):
+        st = view_state(b)
+        if mid is None and st["cursor"] is not None and st["cursor"] > t_end / 2 + 1:
+            mid = st["drawnPoints"]
+        if st["following"] and st["drawnPoints"] == st["points"]:
+            break
+        time.sleep(0.1)
+    took = time.monotonic() - t_play
+    expect(st["following"] and st["drawnPoints"] == st["points"] and mid is not None and took < 30,
+           "played at 500x from the cursor to the end in %.1f s (%s points drawn on the way)" % (took, mid))
 
     # Ctrl-C (here TERM) ends run.sh and its viewer.
     os.kill(run.pid, signal.SIGTERM)

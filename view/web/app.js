@@ -14,9 +14,13 @@ const $ = (id) => document.getElementById(id);
 
 // ------------------------------------------------------------------ state
 let run = null;
-function newRun(id, source) {
-  run = { id, source, R: 3396.0, steps: new Map(), ticks: [], commands: [], events: [],
-          cutoffT: null, final: false, summary: null, abort: null, dirty: true };
+// The time shown: the latest of the run (following), or a cursor that the
+// playback controls move (replays and finished runs: pause, scrub, speed).
+const play = { follow: true, playing: false, t: 0, speed: 20 };
+function newRun(id, source, mode) {
+  run = { id, source, mode: mode || 'live', R: 3396.0, steps: new Map(), ticks: [], commands: [], events: [],
+          cutoffT: null, final: false, summary: null, abort: null, dirty: true, tEnd: 0 };
+  play.follow = true; play.playing = false; play.t = 0;
   $('runid').textContent = id === null ? '' : `run ${id}`;
   $('source').textContent = source || '';
   $('eventlist').innerHTML = '';
@@ -25,18 +29,22 @@ newRun(null, '');
 
 // What the browser test (tests/view_browser.sh) reads.
 window.marsimView = { items: 0, ticks: 0, steps: 0, points: 0, events: 0, drawnPoints: 0, final: false,
-                      renders: 0, webgl: false };
+                      renders: 0, webgl: false, cursor: null, following: true, controls: false };
 
 function handle(it) {
   switch (it.type) {
-    case 'run': newRun(it.run_id, it.source); break;
+    case 'run': newRun(it.run_id, it.source, it.mode); break;
     case 'tick':
       run.ticks.push(it);
+      run.tEnd = Math.max(run.tEnd, it.t);
       if (it.frame === 0 && it.alt_km !== undefined) run.R = Math.hypot(...it.r) / 1000 - it.alt_km;
       if (it.final) run.final = true;
       if (it.phase >= 1 && run.cutoffT === null) run.cutoffT = it.t;  // refined by the cut-off event
       break;
-    case 'step': run.steps.set(it.frame * 100000 + it.index, it); break;
+    case 'step':
+      run.steps.set(it.frame * 100000 + it.index, it);
+      run.tEnd = Math.max(run.tEnd, it.t0 + it.h);
+      break;
     case 'command': run.commands.push(it); break;
     case 'event':
       run.events.push(it);
@@ -50,13 +58,34 @@ function handle(it) {
   run.dirty = true;
 }
 
-function addEvent(e) {
+function eventItem(e) {
   const li = document.createElement('li');
   li.className = e.kind;
+  li.dataset.t = e.t;
   li.innerHTML = `<span class="t">${e.t.toFixed(3)} s</span><span class="k"></span><span class="d"></span>`;
   li.querySelector('.k').textContent = e.kind;
   li.querySelector('.d').textContent = e.detail;
-  $('eventlist').appendChild(li);
+  return li;
+}
+
+// Consecutive atmosphere-section events (most of a run's events) fold into
+// one line, "N atmosphere sections, t1 - t2 s", that opens to list them.
+function addEvent(e) {
+  const list = $('eventlist');
+  if (e.kind !== 'section') { list.appendChild(eventItem(e)); return; }
+  let group = list.lastElementChild;
+  if (!group || !group.classList.contains('sections')) {
+    group = document.createElement('li');
+    group.className = 'sections';
+    group.innerHTML = '<details><summary></summary><ol></ol></details>';
+    group.dataset.t = e.t;
+    group.dataset.t0 = e.t;
+    list.appendChild(group);
+  }
+  group.querySelector('ol').appendChild(eventItem(e));
+  const n = group.querySelectorAll('ol > li').length;
+  group.querySelector('summary').textContent = n === 1 ? `${Number(group.dataset.t0).toFixed(3)} s  atmosphere section`
+    : `${n} atmosphere sections, ${Number(group.dataset.t0).toFixed(1)} - ${e.t.toFixed(1)} s`;
 }
 
 function connect() {
@@ -141,12 +170,16 @@ function sortedSteps() {
   return [...run.steps.values()].sort((a, b) => a.t0 - b.t0);
 }
 
+function cursor() { return play.follow ? Infinity : play.t; }
+
 function rebuildPath() {
-  const k = Number($('exag').value), R = run.R;
-  const pos = [], col = [];
+  const k = Number($('exag').value), R = run.R, tc = cursor();
+  const pos = [], col = [], all = [];  // drawn (up to the cursor); all, which the framing uses
   for (const s of sortedSteps()) {
     for (const p of s.pts) {
       const d = display(p[1], p[2], p[3], k, R);
+      all.push(d[0], d[1], d[2]);
+      if (p[0] > tc + 1e-9) continue;
       pos.push(d[0], d[1], d[2]);
       const c = run.cutoffT !== null && p[0] > run.cutoffT + 1e-9 ? COAST : BURN;
       col.push(c.r, c.g, c.b);
@@ -165,7 +198,7 @@ function rebuildPath() {
     craft.position.set(pos[n - 3], pos[n - 2], pos[n - 1]);
     site.position.set(pos[0], pos[1], pos[2]);
     craft.visible = site.visible = true;
-    if (autoFrame) frame(pos);
+    if (autoFrame) frame(all);
   }
 }
 
@@ -201,7 +234,7 @@ function resize() {
 window.addEventListener('resize', resize);
 
 // ------------------------------------------------------------------ plots
-function drawPlot(id, title, unit, series, tmax) {
+function drawPlot(id, title, unit, series, tmax, tc) {
   const cv = $(id), dpr = window.devicePixelRatio || 1;
   const W = cv.clientWidth, H = cv.clientHeight;
   if (cv.width !== W * dpr) { cv.width = W * dpr; cv.height = H * dpr; }
@@ -211,7 +244,7 @@ function drawPlot(id, title, unit, series, tmax) {
   g.fillStyle = '#0e1420'; g.fillRect(0, 0, W, H);
   const L = 52, Rr = 8, T = 18, B = 20, w = W - L - Rr, h = H - T - B;
   let lo = Infinity, hi = -Infinity;
-  for (const s of series) for (const y of s.ys) { if (y < lo) lo = y; if (y > hi) hi = y; }
+  for (const s of series) for (const y of s.ys) { if (y === null) continue; if (y < lo) lo = y; if (y > hi) hi = y; }
   g.fillStyle = '#c8d0de'; g.font = '12px system-ui, sans-serif';
   const head = `${title} [${unit}]`;
   g.fillText(head, L, 12);
@@ -230,15 +263,24 @@ function drawPlot(id, title, unit, series, tmax) {
     const txt = Math.abs(y) < 1e-12 ? '0' : (Math.abs(step) < 1 ? y.toFixed(Math.ceil(-Math.log10(step))) : y.toFixed(0));
     g.fillText(txt, L - 4 - g.measureText(txt).width, Y(y) + 3);
   }
-  const ts = niceStep(tmax / 5);
-  for (let t = 0; t <= tmax * 0.93; t += ts) g.fillText(`${t.toFixed(0)}`, X(t) - 6, T + h + 12);
-  g.fillText('t [s]', L + w - 22, T + h + 12);
-  // Series.
+  // Time ticks, none reaching into the axis name at the right end.
+  const ts = niceStep(tmax / 5), axis = 't [s]', axisX = L + w - g.measureText(axis).width - 2;
+  for (let t = 0; t <= tmax; t += ts) {
+    const txt = `${t.toFixed(0)}`, tw = g.measureText(txt).width;
+    if (X(t) + tw / 2 > axisX - 6) break;
+    g.fillText(txt, Math.max(L, X(t) - tw / 2), T + h + 12);
+  }
+  g.fillText(axis, axisX, T + h + 12);
+  // Series; a null value (no meaning there, e.g. the attitude with the engine off) is a gap.
   for (const s of series) {
     g.strokeStyle = s.color; g.lineWidth = 1.6; g.beginPath();
+    let pen = false;
     for (let i = 0; i < s.xs.length; i++) {
+      if (s.xs[i] > tc) break;
+      if (s.ys[i] === null) { pen = false; continue; }
       const px = X(s.xs[i]), py = Y(s.ys[i]);
-      if (i === 0) g.moveTo(px, py); else g.lineTo(px, py);
+      if (!pen) g.moveTo(px, py); else g.lineTo(px, py);
+      pen = true;
     }
     g.stroke();
     if (series.length > 1) {
@@ -246,13 +288,20 @@ function drawPlot(id, title, unit, series, tmax) {
     }
   }
 }
+function drawCursor(id, tmax, tc) {  // the playback cursor's time, a vertical line
+  if (!(tc < Infinity)) return;
+  const cv = $(id), g = cv.getContext('2d'), W = cv.clientWidth, H = cv.clientHeight;
+  const L = 52, w = W - L - 8, x = L + w * Math.min(tc, tmax) / tmax;
+  g.strokeStyle = '#e5e7eb'; g.lineWidth = 1; g.setLineDash([3, 3]);
+  g.beginPath(); g.moveTo(x, 18); g.lineTo(x, H - 20); g.stroke(); g.setLineDash([]);
+}
 function niceStep(x) {
   const e = Math.pow(10, Math.floor(Math.log10(x))), f = x / e;
   return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * e;
 }
 
 function drawPlots() {
-  const steps = sortedSteps();
+  const steps = sortedSteps(), tc = cursor();
   const td = [], alt = [], vi = [], m = [];
   for (const s of steps) for (const p of s.pts) {
     td.push(p[0]);
@@ -262,36 +311,47 @@ function drawPlots() {
   }
   const ticks = [...run.ticks].sort((a, b) => a.t - b.t);
   const tt = ticks.map((x) => x.t);
+  // The axes span the whole run received so far, also when the cursor is earlier.
   const tmax = Math.max(10, ...(td.length ? [td[td.length - 1]] : []), ...(tt.length ? [tt[tt.length - 1]] : []));
-  drawPlot('p_alt', 'altitude (dense output)', 'km', [{ label: 'h', color: '#00e5ff', xs: td, ys: alt }], tmax);
-  drawPlot('p_speed', 'speed', 'm/s', [
+  const plot = (id, title, unit, series) => { drawPlot(id, title, unit, series, tmax, tc); drawCursor(id, tmax, tc); };
+  plot('p_alt', 'altitude (dense output)', 'km', [{ label: 'h', color: '#00e5ff', xs: td, ys: alt }]);
+  plot('p_speed', 'speed', 'm/s', [
     { label: 'inertial (dense)', color: '#00e5ff', xs: td, ys: vi },
-    { label: 'ground (frames)', color: '#ff9f43', xs: tt, ys: ticks.map((x) => x.vg) }], tmax);
-  drawPlot('p_fpa', 'flight-path angle (frames)', 'deg', [{ label: 'FPA', color: '#a3e635', xs: tt, ys: ticks.map((x) => x.fpa) }], tmax);
-  drawPlot('p_mass', 'mass (dense output)', 'kg', [{ label: 'm', color: '#f472b6', xs: td, ys: m }], tmax);
+    { label: 'ground (frames)', color: '#ff9f43', xs: tt, ys: ticks.map((x) => x.vg) }]);
+  plot('p_fpa', 'flight-path angle (frames)', 'deg', [{ label: 'FPA', color: '#a3e635', xs: tt, ys: ticks.map((x) => x.fpa) }]);
+  plot('p_mass', 'mass (dense output)', 'kg', [{ label: 'm', color: '#f472b6', xs: td, ys: m }]);
+  // The command means nothing with the engine off (guidance sends its last
+  // angles, or wraps them): not drawn there.
   const cmds = [...run.commands].sort((a, b) => a.t - b.t);
-  const deg = 180 / Math.PI, tc = cmds.map((c) => c.t);
+  const deg = 180 / Math.PI, tcm = cmds.map((c) => c.t);
+  const on = (c, x) => (c.engine_on ? x * deg : null);
   const attitude = cmds.some((c) => c.mode === 1);
-  drawPlot('p_cmd', attitude ? 'guidance: attitude' : 'guidance: gimbal', 'deg', attitude ? [
-    { label: 'pitch', color: '#60a5fa', xs: tc, ys: cmds.map((c) => c.pitch * deg) },
-    { label: 'azimuth', color: '#facc15', xs: tc, ys: cmds.map((c) => c.azimuth * deg) }] : [
-    { label: 'eps', color: '#60a5fa', xs: tc, ys: cmds.map((c) => c.eps * deg) },
-    { label: 'psi', color: '#facc15', xs: tc, ys: cmds.map((c) => c.psi * deg) }], tmax);
+  const off = cmds.some((c) => !c.engine_on) ? ' (engine on)' : '';
+  plot('p_cmd', (attitude ? 'guidance: attitude' : 'guidance: gimbal') + off, 'deg', attitude ? [
+    { label: 'pitch', color: '#60a5fa', xs: tcm, ys: cmds.map((c) => on(c, c.pitch)) },
+    { label: 'azimuth', color: '#facc15', xs: tcm, ys: cmds.map((c) => on(c, c.azimuth)) }] : [
+    { label: 'eps', color: '#60a5fa', xs: tcm, ys: cmds.map((c) => on(c, c.eps)) },
+    { label: 'psi', color: '#facc15', xs: tcm, ys: cmds.map((c) => on(c, c.psi)) }]);
 }
 
 function updateStatus() {
-  const last = run.ticks.reduce((a, b) => (!a || b.frame > a.frame ? b : a), null);
+  const tc = cursor();
+  const latest = (xs) => xs.reduce((a, b) => (b.t <= tc && (!a || b.frame > a.frame) ? b : a), null);
+  const last = latest(run.ticks);
+  for (const li of document.querySelectorAll('#eventlist li[data-t]'))
+    li.classList.toggle('future', Number(li.dataset.t) > tc);
   const ph = $('phase');
   if (!last) { ph.textContent = run.id === null ? 'waiting for a run' : 'starting'; ph.className = 'phase'; return; }
   const name = ['burn', 'coast', 'ended'][last.phase] || '?';
-  ph.textContent = run.abort ? `aborted: ${run.abort.reason}` : run.final ? `${name}, run over` : name;
+  const over = run.final && play.follow;
+  ph.textContent = run.abort && play.follow ? `aborted: ${run.abort.reason}` : over ? `${name}, run over` : name;
   ph.className = 'phase ' + name;
   $('v_t').textContent = `${last.t.toFixed(2)} s (frame ${last.frame})`;
   $('v_alt').textContent = `${last.alt_km.toFixed(3)} km`;
   $('v_vg').textContent = `${last.vg.toFixed(2)} m/s (inertial ${last.vi.toFixed(2)})`;
   $('v_fpa').textContent = `${last.fpa.toFixed(3)} deg`;
   $('v_mass').textContent = `${last.mass.toFixed(3)} kg`;
-  const c = run.commands.reduce((a, b) => (!a || b.frame > a.frame ? b : a), null);
+  const c = latest(run.commands);
   if (c) {
     const deg = 180 / Math.PI;
     $('v_cmd').textContent = !c.engine_on ? 'engine off' : c.mode === 1
@@ -300,11 +360,54 @@ function updateStatus() {
   }
 }
 
+// ------------------------------------------------------------------ playback
+// Replays and finished runs: pause, scrub over simulation time, play at a speed.
+function updatePlayback() {
+  const bar = $('playback'), on = run.mode === 'replay' || run.final;
+  bar.hidden = !on;
+  window.marsimView.controls = on;
+  window.marsimView.cursor = play.follow ? null : play.t;
+  window.marsimView.following = play.follow;
+  if (!on) return;
+  const sl = $('scrub');
+  sl.max = run.tEnd.toFixed(1);
+  if (document.activeElement !== sl || play.playing) sl.value = (play.follow ? run.tEnd : play.t).toFixed(1);
+  $('playpause').textContent = play.follow || play.playing ? 'pause' : 'play';
+  $('playtime').textContent = `${(play.follow ? run.tEnd : play.t).toFixed(1)} / ${run.tEnd.toFixed(1)} s`;
+}
+$('playpause').onclick = () => {
+  if (play.follow || play.playing) {
+    if (play.follow) play.t = run.tEnd;
+    play.follow = play.playing = false;
+  } else {
+    if (play.t >= run.tEnd - 1e-6) play.t = 0;
+    play.playing = true;
+  }
+  run.dirty = true;
+  updatePlayback();
+};
+$('scrub').oninput = () => {
+  const t = Number($('scrub').value);
+  play.follow = t >= run.tEnd - 0.05;
+  play.t = Math.min(t, run.tEnd);
+  run.dirty = true;
+  updatePlayback();
+};
+$('speed').onchange = () => { play.speed = Number($('speed').value); };
+play.speed = Number($('speed').value);
+
 // ------------------------------------------------------------------ loop
-let lastBuild = 0;
+let lastBuild = 0, lastFrame = 0;
 function tick(now) {
   requestAnimationFrame(tick);
-  if (run.dirty && now - lastBuild > 150) {
+  const dt = lastFrame ? Math.min(2, (now - lastFrame) / 1000) : 0;  // s of wall time (a slow page plays on in time)
+  lastFrame = now;
+  if (play.playing) {
+    play.t += dt * play.speed;
+    if (play.t >= run.tEnd) { play.t = run.tEnd; play.playing = false; play.follow = true; }
+    run.dirty = true;
+  }
+  if (run.dirty && now - lastBuild > (play.playing ? 80 : 150)) {
     lastBuild = now;
     run.dirty = false;
     if (builtR !== run.R) { buildMars(run.R); builtR = run.R; }
@@ -313,6 +416,7 @@ function tick(now) {
     craft.scale.setScalar(s); site.scale.setScalar(s);
     drawPlots();
     updateStatus();
+    updatePlayback();
     const v = window.marsimView;
     v.ticks = run.ticks.length; v.steps = run.steps.size; v.events = run.events.length; v.final = run.final;
     v.points = [...run.steps.values()].reduce((a, s) => a + s.pts.length, 0);
