@@ -172,13 +172,13 @@ class RkPropagatorBase : public Propagator<double> {
     x = xb;
   }
 
-  // A crossing this close to either end of a step (in time, at the step's
-  // mean rate) is left alone: the kink's error there is of order
-  // jump x dt^2, far below any tolerance (predicted cuts end within it).
+  // A knot crossing this close to either end of a step (in time, at the
+  // step's mean rate) is left alone, and a located knot ends its step
+  // within it: the kink's error there is of order jump x dt^2, far below
+  // any tolerance (predicted cuts end within it too). Stops get no slack.
   static constexpr double kKnotSlack_s = 1e-6;
   template <class G>
-  bool at_an_end(const G& g, const V7& x0, const V7& x1, double h) const {
-    if (!opt_.predict_knots) return false;
+  static bool at_an_end(const G& g, const V7& x0, const V7& x1, double h) {
     const double g0 = g(x0), g1 = g(x1);
     const double rate = std::abs(g1 - g0) / h;
     return rate > 0.0 && std::min(std::abs(g0), std::abs(g1)) < kKnotSlack_s * rate;
@@ -209,10 +209,39 @@ class RkPropagatorBase : public Propagator<double> {
 
   double last_t_ = HUGE_VAL, last_mach_ = 0.0;
 
+  // Whether g (a bound's g0 -> g1 over a step of h) is crossed at the
+  // step's start, within the slack.
+  static bool starts_on(double g0, double g1, double h) {
+    const double rate = std::abs(g1 - g0) / h;
+    return rate > 0.0 && std::abs(g0) < kKnotSlack_s * rate;
+  }
+
+  // The regime a step from x0 to x1 (regime r1) runs in after its start:
+  // x0's, or when x0 lies within the slack short of bounds the step crosses
+  // (the step before ended just short of them), the regime beyond them. So
+  // a second bound the step crosses is located, not skipped.
+  Regime regime_past_start(Regime r0, const Regime& r1, const V7& x0, const V7& x1, double h) const {
+    const auto& atm = *fm_.atmosphere;
+    while (r0.atmosphere != r1.atmosphere) {
+      const bool up = r1.atmosphere > r0.atmosphere;
+      const double bound = up ? atm.upper(r0.atmosphere) : atm.lower(r0.atmosphere);
+      if (!starts_on(altitude_m(fm_, x0) - bound, altitude_m(fm_, x1) - bound, h)) break;
+      r0.atmosphere += up ? 1 : -1;
+    }
+    while (r0.drag != r1.drag) {
+      const bool up = r1.drag > r0.drag;
+      const double knot = up ? fm_.drag.upper(r0.drag) : fm_.drag.lower(r0.drag);
+      if (!starts_on(mach_of(fm_, x0) - knot, mach_of(fm_, x1) - knot, h)) break;
+      r0.drag += up ? 1 : -1;
+    }
+    return r0;
+  }
+
   // Ends the step from (t0, x0) to (t, x) at the first C_D knot or
   // atmosphere section bound it crosses, where the model's derivatives jump.
   void end_at_knot(Rhs& f, double t0, const V7& x0, double& t, V7& x) {
-    const Regime r0 = regime_at(fm_, x0), r1 = regime_at(fm_, x);
+    const Regime r1 = regime_at(fm_, x);
+    const Regime r0 = regime_past_start(regime_at(fm_, x0), r1, x0, x, t - t0);
     if (r0 == r1) return;
     double best_t = t;
     V7 best_x = x;
@@ -221,7 +250,7 @@ class RkPropagatorBase : public Propagator<double> {
       if (at_an_end(g, x0, x, t - t0)) return;
       double tt = t;
       V7 xx = x;
-      locate(f, g, t0, x0, t - t0, tt, xx, opt_.predict_knots ? kKnotSlack_s : 0.0);
+      locate(f, g, t0, x0, t - t0, tt, xx, kKnotSlack_s);
       if (tt < best_t) { best_t = tt; best_x = xx; }
     };
     if (r1.atmosphere != r0.atmosphere) {

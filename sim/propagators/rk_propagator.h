@@ -19,7 +19,9 @@ struct RkOptions {
   double initial_step_s = 1e-3;  // first attempt of the adaptive methods
   // End steps at C_D knots and atmosphere section bounds, where the model's
   // derivatives jump (an embedded pair's error estimate does not see the
-  // kink, so crossing it silently costs accuracy).
+  // kink, so crossing it silently costs accuracy). A crossed knot is
+  // located to within 1e-6 s (the event slack), a crossing that close to a
+  // step's end left alone; the request's stops are located exactly.
   bool stop_at_knots = true;
   // With stop_at_knots: also cut a step short to end on the next knot or
   // bound, predicted from the state (altitude rate r.v/|r|, Mach rate from
