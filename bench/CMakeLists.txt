@@ -1,3 +1,6 @@
+# The benchmarks' timing protocol (a library the study can share).
+add_subdirectory(timing)
+
 add_executable(tsi_vs_rkf78 tsi_vs_rkf78.cc)
 target_link_libraries(tsi_vs_rkf78 PRIVATE marsim_flight marsim_version)
 target_compile_definitions(tsi_vs_rkf78 PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")
