@@ -1,49 +1,91 @@
-// TSI against Boost.Odeint's RKF78 (and Dormand-Prince 8(7)) on full ascents
-// (burn and coast to apoapsis) of both vehicles (Woolley, Benito), on the
-// thesis launch (ground speed 1e-5 km/s, FPA 89 deg) and a 60 m/s, 75 deg
-// launch, tolerances 1e-6 to 1e-15: steps, evaluations, time (the thread's
-// CPU time, best of 5 batches), end-state error against the float128 TSI
+// TSI against the Runge-Kutta methods (Boost.Odeint's RKF78, Dormand-Prince
+// 8(7), RKF56) on full ascents (burn and coast to apoapsis) of both vehicles
+// (Woolley, Benito), on the thesis launch (ground speed 1e-5 km/s, FPA 89
+// deg) and a 60 m/s, 75 deg launch, and on a vacuum coast
+// (scenarios/coast_only.ini, lengthened to 5000 s), tolerances 1e-8 to
+// 1e-15 (--quick: six of them): steps, evaluations, time, end-state error against the float128 TSI
 // reference.
 //
-// Methods: tsi (the compiled kernels, Jorba-Zou's order), tsi-int (the
-// interpreter), tsi-p10 and tsi-p12 (compiled, fixed orders), rkf78 as
-// Odeint users run it (through the kinks, rk_knots = ignore), rkf78-loc
-// (marsim's default: a crossed knot located by re-stepping), rkf78-kn
-// (knot-aware: steps cut to end on the predicted knot, rk_knots = predict),
-// dopri87 (knots located).
+// Timing (bench/timing/timing_protocol.h): the thread's CPU time; every
+// configuration warmed once untimed; a flight's configurations (method x
+// tolerance) timed round-robin, interleaved, in batches of >= 5 ms; the
+// minimum of 9 rounds; the whole repeated 3 times, and the spread over the
+// repeats reported.
 //
-// Prints the table, the speed ratios at matched error (1e-9, 1e-12, the
-// tightest both reach), ns per tape node and order of one Taylor sweep, the
-// step anatomy at 1e-12 (where each method's steps go, which limit set
-// TSI's), and last the ratio against the faster RKF78 variant on the Woolley 60 m/s
-// launch at the tightest matched error.
+// Methods: tsi (the compiled kernels, Jorba-Zou's order), tsi-int (the
+// interpreter), tsi-p10 and tsi-p12 (compiled, fixed orders; these three on
+// the first scenario's 60 m/s launch only); rkf78 as Odeint
+// users run it (through the kinks, rk_knots = ignore), rkf78-loc (marsim's
+// default, rk_knots = stop: a crossed knot located, to the 1e-6 s event
+// slack), rkf78-kn (knot-aware: steps cut to end on the predicted knot,
+// rk_knots = predict), dopri87 and rkf56 (located), dopri87-kn (knot-aware).
+//
+// The speed ratios are at matched end-state error: each method's Pareto
+// front (a point is dropped when another point of the same method is both
+// faster and at least as accurate), the fastest front point that reaches
+// the error, only where both methods reach it. "Best RK" is, at each
+// error, the fastest of every Runge-Kutta variant above.
 //
 //   bench/tsi_vs_rkf78 [SCENARIO ...] [--quick]
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "marsim/version.h"
-#include "sim/flight/setup.h"
 #include "sim/flight/run.h"
+#include "sim/flight/setup.h"
 #include "sim/propagators/compiled/flight_series.h"
-#include "sim/propagators/tsi_propagator.h"
+#include "tsi_vs_rkf78.h"
+
+namespace marsim::bench {
+
+const Method kMethods[10] = {
+    {"tsi", "tsi", "stop", true, 0},          {"tsi-int", "tsi", "stop", false, 0},
+    {"tsi-p10", "tsi", "stop", true, 10},     {"tsi-p12", "tsi", "stop", true, 12},
+    {"rkf78", "rkf78", "ignore", false, 0},   {"rkf78-loc", "rkf78", "stop", false, 0},
+    {"rkf78-kn", "rkf78", "predict", false, 0}, {"dopri87", "dopri87", "stop", false, 0},
+    {"dopri87-kn", "dopri87", "predict", false, 0}, {"rkf56", "rkf56", "stop", false, 0}};
+const char* const kRkPeers[6] = {"rkf78", "rkf78-loc", "rkf78-kn", "dopri87", "dopri87-kn", "rkf56"};
+
+FlightSetup with_method(const FlightSetup& base, const Method& m, double tol) {
+  FlightSetup s = base;
+  auto& ig = s.scenario.integrator;
+  ig.method = m.integrator;
+  ig.tolerance = tol;
+  ig.tsi_compiled = m.compiled;
+  ig.order = m.order;
+  ig.rk_stop_at_knots = std::strcmp(m.knots, "ignore") != 0;
+  ig.rk_predict_knots = std::strcmp(m.knots, "predict") == 0;
+  return s;
+}
+
+}  // namespace marsim::bench
 
 using namespace marsim;
+using namespace marsim::bench;
+using timing::Configuration;
+using timing::ProtocolResult;
 
 namespace {
 
-struct Row {
-  std::string vehicle, launch, method;
-  double tol;
-  long steps, rhs;
-  double wall_s;
-  double error;  // max relative position/velocity error at apoapsis
-};
+Options options_for(bool quick) {
+  Options o;
+  o.quick = quick;
+  if (quick) {
+    o.tol_exponents = {8, 10, 12, 13, 14, 15};
+    o.timing.rounds = 3;
+    o.timing.repeats = 2;
+    o.timing.min_batch_s = 2e-3;
+    o.sweep_cases = 10;
+  } else {
+    for (int e = 8; e <= 15; ++e) o.tol_exponents.push_back(e);  // 1e-6, 1e-7: errors of 1e-5 and more
+  }
+  return o;
+}
 
 double rel_error(const FlightResult<double>& f, const FlightResult<quad>& ref) {
   double e = 0;
@@ -59,145 +101,232 @@ double rel_error(const FlightResult<double>& f, const FlightResult<quad>& ref) {
   return e;
 }
 
-// The thread's CPU time [s]: on a shared machine, wall time mostly measures
-// the other processes.
-double cpu_now() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+// Every method at every tolerance on one flight: errors and counts, then
+// the times, all of the flight's configurations under one protocol.
+void measure(Flight& f, const std::vector<const Method*>& methods, const Options& opt) {
+  const auto ref = run_reference(f.base, 1e-30);
+  std::vector<FlightSetup> setups;
+  for (const Method* m : methods)
+    for (int e : opt.tol_exponents) {
+      const FlightSetup s = with_method(f.base, *m, std::pow(10.0, -e));
+      const RunResult r = run_flight(s);
+      Point p;
+      p.method = m->name;
+      p.tol = s.scenario.integrator.tolerance;
+      p.steps = r.flight.stats.steps;
+      p.rhs = r.flight.stats.rhs_evals;
+      p.error = rel_error(r.flight, ref);
+      f.points.push_back(p);
+      setups.push_back(s);
+    }
+  std::vector<Configuration> configs;
+  for (size_t i = 0; i < setups.size(); ++i)
+    configs.push_back({f.points[i].method, [&s = setups[i]] { run_flight(s); }});
+  const ProtocolResult t = timing::run_protocol(configs, opt.timing);
+  for (size_t i = 0; i < f.points.size(); ++i) {
+    f.points[i].repeat_s = t.configs[i].repeat_min_s;
+    f.points[i].best_s = t.configs[i].best_s();
+  }
 }
 
-template <class F>
-double best_time(const F& run, double min_total_s) {
-  // Best of 5 batches, each long enough to time reliably.
-  int reps = 1;
-  double best = HUGE_VAL;
-  for (int batch = 0; batch < 5; ++batch) {
-    while (true) {
-      const double t0 = cpu_now();
-      for (int i = 0; i < reps; ++i) run();
-      const double dt = cpu_now() - t0;
-      if (dt >= min_total_s / 5 || reps > (1 << 20)) {
-        best = std::min(best, dt / reps);
-        break;
-      }
-      reps *= 2;
-    }
+void print_points(const Flight& f) {
+  for (const Point& p : f.points) {
+    std::printf("%-14s %-22s %-10s %8.0e %7ld %9ld %12.1f %8.3f %12.3e\n", f.vehicle.c_str(),
+                f.launch.c_str(), p.method.c_str(), p.tol, p.steps, p.rhs, p.best_s * 1e6,
+                timing::spread_of(p.repeat_s), p.error);
+  }
+  std::fflush(stdout);
+}
+
+// A method's Pareto front under time `which` (-1: best over the repeats):
+// no other point of the method is both faster and at least as accurate.
+std::vector<const Point*> front(const Flight& f, const std::string& method, int which) {
+  std::vector<const Point*> all, out;
+  for (const Point& p : f.points)
+    if (p.method == method) all.push_back(&p);
+  for (const Point* p : all) {
+    bool dominated = false;
+    for (const Point* q : all)
+      if (q != p && q->time_s(which) < p->time_s(which) && q->error <= p->error) dominated = true;
+    if (!dominated) out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(), [&](const Point* a, const Point* b) { return a->time_s(which) < b->time_s(which); });
+  return out;
+}
+
+// The fastest front point of `method` with error <= e [s]; HUGE_VAL if none.
+double time_at(const Flight& f, const std::string& method, double e, int which) {
+  for (const Point* p : front(f, method, which))
+    if (p->error <= e) return p->time_s(which);
+  return HUGE_VAL;
+}
+
+double best_error(const Flight& f, const std::string& method) {
+  double b = HUGE_VAL;
+  for (const Point& p : f.points)
+    if (p.method == method) b = std::min(b, p.error);
+  return b;
+}
+
+struct Peer {
+  std::string name;
+  double time_s = HUGE_VAL;
+};
+
+// The fastest Runge-Kutta variant at error e.
+Peer best_rk_at(const Flight& f, double e, int which) {
+  Peer best;
+  for (const char* m : kRkPeers) {
+    const double t = time_at(f, m, e, which);
+    if (t < best.time_s) best = {m, t};
   }
   return best;
 }
 
-struct Method {
-  const char* name;
-  const char* integrator;
-  const char* knots;  // rk_knots
-  bool compiled;
-  int order;  // TSI: 0 = Jorba-Zou's from the tolerance
-};
-const Method kMethods[] = {{"tsi", "tsi", "stop", true, 0},          {"tsi-int", "tsi", "stop", false, 0},
-                           {"tsi-p10", "tsi", "stop", true, 10},     {"tsi-p12", "tsi", "stop", true, 12},
-                           {"rkf78", "rkf78", "ignore", false, 0},   {"rkf78-loc", "rkf78", "stop", false, 0},
-                           {"rkf78-kn", "rkf78", "predict", false, 0}, {"dopri87", "dopri87", "stop", false, 0}};
-
-// The flight `base` flown by method m at tolerance tol.
-FlightSetup with_method(const FlightSetup& base, const Method& m, double tol) {
-  FlightSetup s = base;
-  auto& ig = s.scenario.integrator;
-  ig.method = m.integrator;
-  ig.tolerance = tol;
-  ig.tsi_compiled = m.compiled;
-  ig.order = m.order;
-  ig.rk_stop_at_knots = std::strcmp(m.knots, "ignore") != 0;
-  ig.rk_predict_knots = std::strcmp(m.knots, "predict") == 0;
-  return s;
+double best_rk_error(const Flight& f) {
+  double e = HUGE_VAL;
+  for (const char* m : kRkPeers) e = std::min(e, best_error(f, m));
+  return e;
 }
 
-// Time of one Taylor sweep set (all orders to p) of the burn tape in a
-// section, compiled and interpreted, per computed node and order.
-void per_node_figures(const FlightSetup& setup, double min_total) {
-  const auto& atm = *setup.model.atmosphere;
-  const atmosphere::Region& reg = atm.region(3);
-  TapeShape shape;
-  shape.engine_on = true;
-  shape.temperature_degree = reg.temperature_K.degree;
-  shape.density_degree = reg.ln_density.degree;
-  auto tape = record_flight_tape<double>(setup.model, shape);
-  std::vector<double> values;
-  append_param_values<double>(values, reg, drag_coeffs(setup.model.drag, 2),
-                              thrust_coeffs(setup.model.vehicle, setup.burn_command));
-  for (int i = 0; i < tape->num_params(); ++i) tape->set_param(i, values[i]);
-  int computed = 0;
-  for (int i = tape->num_vars(); i < tape->size(); ++i)
-    if (!tape->constant_series(i)) ++computed;
-  computed += tape->num_vars();
-  const double h = 0.5 * (atm.lower(3) + atm.upper(3)), r = setup.model.planet.radius_m + h;
-  const State x{r * 0.6, r * 0.8, 0.0, -900.0, 1000.0, 700.0, 180.0};
-  std::printf("\nper_sweep: burn tape in section 3 (degrees %d/%d), %d nodes, %d computed per order\n",
-              shape.temperature_degree, shape.density_degree, tape->size(), computed);
-  std::printf("%-6s %12s %12s %14s %14s %8s\n", "order", "compiled_us", "interp_us", "compiled_ns/no",
-              "interp_ns/no", "speedup");
-  for (int p : {10, 12, 16, 19}) {
-    taylor::compiled::CompiledSeries cs;
-    if (!cs.reset(setup.model, shape, *tape, p)) {
-      std::printf("no kernel\n");
-      return;
+// A speed ratio (peer time / TSI time) with its spread over the repeats.
+struct Ratio {
+  double value = NAN, spread = NAN;
+  std::string peer;
+};
+
+template <class PeerTime>
+Ratio ratio_over_repeats(const Flight& f, double e, int repeats, const PeerTime& peer_time) {
+  Ratio r;
+  const double tsi = time_at(f, "tsi", e, -1);
+  const Peer best = peer_time(-1);
+  if (!std::isfinite(tsi) || !std::isfinite(best.time_s)) return r;
+  r.value = best.time_s / tsi;
+  r.peer = best.name;
+  std::vector<double> per;
+  for (int k = 0; k < repeats; ++k) per.push_back(peer_time(k).time_s / time_at(f, "tsi", e, k));
+  r.spread = timing::spread_of(per);
+  return r;
+}
+
+Ratio vs_best_rk(const Flight& f, double e, int repeats) {
+  return ratio_over_repeats(f, e, repeats, [&](int k) { return best_rk_at(f, e, k); });
+}
+
+Ratio vs_method(const Flight& f, const std::string& m, double e, int repeats) {
+  return ratio_over_repeats(f, e, repeats, [&](int k) { return Peer{m, time_at(f, m, e, k)}; });
+}
+
+void print_fronts(const std::vector<Flight>& flights) {
+  std::printf("\nPareto fronts (best times; time_us:error, fastest first)\n");
+  for (const Flight& f : flights)
+    for (const Method& m : kMethods) {
+      const auto fr = front(f, m.name, -1);
+      if (fr.empty()) continue;
+      std::printf("%-14s %-22s %-10s", f.vehicle.c_str(), f.launch.c_str(), m.name);
+      for (const Point* p : fr) std::printf(" %.1f:%.2e", p->best_s * 1e6, p->error);
+      std::printf("\n");
     }
-    taylor::Series<double> s(tape.get(), p);
-    double sink = 0;
-    const double tc = best_time([&] { cs.compute(10.0, x.data(), p); sink += cs.coeffs(0)[p]; }, min_total);
-    const double ti = best_time([&] { s.compute(10.0, x.data(), p); sink += s.coeffs(0)[p]; }, min_total);
-    const double per = static_cast<double>(computed) * p;
-    std::printf("%-6d %12.3f %12.3f %14.2f %14.2f %8.2f%s\n", p, tc * 1e6, ti * 1e6, tc * 1e9 / per,
-                ti * 1e9 / per, ti / tc, sink == 12345.678 ? " " : "");
-  }
 }
 
-// Where a flight's steps go: each accepted step counted by where it ends.
-// Stretches: lift-off (the first 10 s), below 50 km, 50 km to the top of
-// the atmosphere table (thin air, drag still on), above the table.
-class StepAnatomy : public StepObserver<double> {
- public:
-  static constexpr int kStretches = 4;
-  StepAnatomy(double radius_m, double top_m) : radius_m_(radius_m), top_m_(top_m) {}
-  void on_step(const double& t, const State& x) override {
-    const double alt = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - radius_m_;
-    const int k = t < 10.0 ? 0 : alt < 50e3 ? 1 : alt < top_m_ ? 2 : 3;
-    ++steps[k];
-    // Lift-off: the step against the time flown so far (t0 = 0).
-    if (k == 0 && t_prev_ > 0) liftoff_ratios.push_back((t - t_prev_) / t_prev_);
-    t_prev_ = t;
+void print_ratio_tables(const std::vector<Flight>& flights, int repeats) {
+  const double grid[] = {1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14};
+  std::printf("\nspeedup at matched error against the best Runge-Kutta (peer time / tsi time, "
+              "spread over the repeats, peer); '-': one of the two does not reach it\n");
+  std::printf("%-14s %-22s %8s %-30s\n", "vehicle", "launch", "error", "ratio (spread, peer)");
+  for (const Flight& f : flights) {
+    const double tight = std::max(best_error(f, "tsi"), best_rk_error(f));
+    std::vector<double> es(std::begin(grid), std::end(grid));
+    es.push_back(tight);
+    for (double e : es) {
+      const Ratio r = vs_best_rk(f, e, repeats);
+      if (!std::isfinite(r.value)) {
+        std::printf("%-14s %-22s %8.1e -\n", f.vehicle.c_str(), f.launch.c_str(), e);
+        continue;
+      }
+      std::printf("%-14s %-22s %8.1e %.3f (%.3f, %s)%s\n", f.vehicle.c_str(), f.launch.c_str(), e, r.value,
+                  r.spread, r.peer.c_str(), e == tight ? " tightest" : "");
+    }
   }
-  long steps[kStretches] = {0, 0, 0, 0};
-  std::vector<double> liftoff_ratios;
+  std::printf("\nspeedup at matched error against each method (peer time / tsi time)\n");
+  std::printf("%-14s %-22s %-10s %9s %9s %9s %11s\n", "vehicle", "launch", "peer", "at_1e-9", "at_1e-12",
+              "tightest", "(error)");
+  for (const Flight& f : flights)
+    for (const Method& m : kMethods) {
+      if (!std::strcmp(m.name, "tsi") || best_error(f, m.name) == HUGE_VAL) continue;
+      const double tight = std::max(best_error(f, "tsi"), best_error(f, m.name));
+      std::printf("%-14s %-22s %-10s %9.3f %9.3f %9.3f %11.3e\n", f.vehicle.c_str(), f.launch.c_str(), m.name,
+                  vs_method(f, m.name, 1e-9, repeats).value, vs_method(f, m.name, 1e-12, repeats).value,
+                  vs_method(f, m.name, tight, repeats).value, tight);
+    }
+}
 
- private:
-  double radius_m_, top_m_, t_prev_ = 0;
+struct Headline {
+  Ratio best_rk, dopri, coast;
+  double error_best = NAN, error_dopri = NAN, error_coast = NAN;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+Headline headline(const Flight& main, const Flight& coast, int repeats) {
+  Headline h;
+  h.error_best = std::max(best_error(main, "tsi"), best_rk_error(main));
+  h.best_rk = vs_best_rk(main, h.error_best, repeats);
+  h.error_dopri = std::max(best_error(main, "tsi"), best_error(main, "dopri87"));
+  h.dopri = vs_method(main, "dopri87", h.error_dopri, repeats);
+  h.error_coast = std::max(best_error(coast, "tsi"), best_rk_error(coast));
+  h.coast = vs_best_rk(coast, h.error_coast, repeats);
+  return h;
 }
 
-// Step anatomy of each method at one tolerance: where the steps go, and for
-// TSI which limit set them (the state's step rule, the drag or Mach series'
-// own convergence, an event or knot ending the step).
-void step_anatomy(const FlightSetup& base, const std::string& vehicle, const char* launch, double tol) {
-  for (const Method& m : kMethods) {
-    const std::string name = m.name;
-    if (name != "tsi" && name != "rkf78-loc" && name != "rkf78-kn" && name != "dopri87") continue;
-    const FlightSetup s = with_method(base, m, tol);
-    StepAnatomy a(s.model.planet.radius_m, s.model.atmosphere ? s.model.atmosphere->top_m() : 0.0);
-    const RunResult r = run_flight(s, &a);
-    const auto& st = r.flight.stats;
-    std::printf("%-14s %-22s %-9s %7ld %8ld %8ld %8ld %8ld %7ld", vehicle.c_str(), launch, m.name,
-                st.steps, a.steps[0], a.steps[1], a.steps[2], a.steps[3], st.event_steps);
-    if (name == "tsi")
-      std::printf(" %6ld %6ld %6ld %8.3f", st.steps - st.event_steps - st.drag_limited_steps - st.mach_limited_steps,
-                  st.drag_limited_steps, st.mach_limited_steps, median(a.liftoff_ratios));
-    std::printf("\n");
+std::vector<std::string> scenario_paths(int argc, char** argv, bool& quick, bool& bad) {
+  std::vector<std::string> paths;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (argv[i][0] == '-') bad = true;
+    else paths.push_back(argv[i]);
   }
+  if (paths.empty())
+    for (const char* s : {"mars_woolley.ini", "mars_benito.ini"})
+      paths.push_back(std::string(MARSIM_SOURCE_DIR) + "/scenarios/" + s);
+  return paths;
+}
+
+// Both launches of each scenario, measured and printed.
+std::vector<Flight> ascents(const std::vector<std::string>& paths, const Options& opt) {
+  struct Launch { const char* name; double speed, fpa; };
+  const Launch launches[] = {{"thesis_1e-5kms_89deg", 0.01, 89.0}, {"60ms_75deg", 60.0, 75.0}};
+  // The TSI variants (interpreter, fixed orders) on the first scenario's
+  // 60 m/s launch only: they compare TSI with itself, and the machine is shared.
+  std::vector<const Method*> all, core;
+  for (const Method& m : kMethods) {
+    all.push_back(&m);
+    if (!std::strcmp(m.name, "tsi") || std::strncmp(m.name, "tsi", 3)) core.push_back(&m);
+  }
+  std::vector<Flight> flights;
+  for (const auto& path : paths)
+    for (const auto& l : launches) {
+      const Scenario sc = load_scenario(path, {"launch.ground_speed_m_s=" + std::to_string(l.speed),
+                                               "launch.flight_path_deg=" + std::to_string(l.fpa)});
+      Flight f{sc.name, l.name, prepare_flight(sc), {}};
+      const bool first = flights.size() == 1;  // the first scenario's second launch: 60 m/s
+      measure(f, first ? all : core, opt);
+      print_points(f);
+      flights.push_back(std::move(f));
+    }
+  return flights;
+}
+
+Flight vacuum_coast(const Options& opt) {
+  const Scenario sc = load_scenario(std::string(MARSIM_SOURCE_DIR) + "/scenarios/coast_only.ini",
+                                    {"coast.until=time_s=5000"});
+  Flight f{sc.name, "coast_5000s", prepare_flight(sc), {}};
+  std::vector<const Method*> ms;
+  for (const Method& m : kMethods)
+    if (!std::strcmp(m.name, "tsi") || !std::strcmp(m.name, "rkf78") || !std::strcmp(m.name, "dopri87") ||
+        !std::strcmp(m.name, "rkf56"))
+      ms.push_back(&m);
+  measure(f, ms, opt);
+  print_points(f);
+  return f;
 }
 
 }  // namespace
@@ -206,133 +335,49 @@ int main(int argc, char** argv) {
   if (marsim::answer_version(argc, argv, "tsi_vs_rkf78")) return 0;
   constexpr const char* kUsage =
       "usage: tsi_vs_rkf78 [--quick] [SCENARIO.ini ...]\n"
-      "  TSI against RKF78 on each scenario (default: mars_woolley, mars_benito) at two launches:\n"
-      "  steps, right-hand-side evaluations, CPU time and error against the float128 reference;\n"
-      "  --quick: shorter timings. --help, --version\n";
+      "  TSI against the Runge-Kutta methods on each scenario (default: mars_woolley, mars_benito) at\n"
+      "  two launches, and on a vacuum coast: steps, evaluations, CPU time (interleaved rounds, minimum,\n"
+      "  3 repeats) and error against the float128 reference; --quick: fewer tolerances and rounds.\n"
+      "  --help, --version\n";
   if (marsim::answer_help(argc, argv, kUsage)) return 0;
-  std::vector<std::string> paths;
-  bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (argv[i][0] == '-') {
-      std::fprintf(stderr, "tsi_vs_rkf78: unknown option %s\n%s", argv[i], kUsage);
-      return 2;
-    } else paths.push_back(argv[i]);
+  bool quick = false, bad = false;
+  const std::vector<std::string> paths = scenario_paths(argc, argv, quick, bad);
+  if (bad) {
+    std::fprintf(stderr, "tsi_vs_rkf78: unknown option\n%s", kUsage);
+    return 2;
   }
-  if (paths.empty())
-    for (const char* s : {"mars_woolley.ini", "mars_benito.ini"})
-      paths.push_back(std::string(MARSIM_SOURCE_DIR) + "/scenarios/" + s);
-  const double min_total = quick ? 0.05 : 0.5;
-  struct Launch { const char* name; double speed, fpa; };
-  const Launch launches[] = {{"thesis_1e-5kms_89deg", 0.01, 89.0}, {"60ms_75deg", 60.0, 75.0}};
-  std::vector<Row> rows;
-  std::printf("%-14s %-22s %-9s %8s %7s %9s %12s %12s\n", "vehicle", "launch", "method", "tol",
-              "steps", "rhs_evals", "cpu_us", "rel_error");
+  const Options opt = options_for(quick);
+  print_header(opt);
+  std::printf("%-14s %-22s %-10s %8s %7s %9s %12s %8s %12s\n", "vehicle", "launch", "method", "tol", "steps",
+              "rhs_evals", "cpu_us", "spread", "rel_error");
   const long fallbacks0 = taylor::compiled::CompiledSeries::num_fallbacks();
-  struct Flown { FlightSetup setup; std::string vehicle; const char* launch; };
-  std::vector<Flown> flown;  // for the step anatomy after the tables
-  std::vector<std::string> vehicles;
-  for (const auto& path : paths) {
-    for (const auto& l : launches) {
-      Scenario sc = load_scenario(path, {"launch.ground_speed_m_s=" + std::to_string(l.speed),
-                                         "launch.flight_path_deg=" + std::to_string(l.fpa)});
-      const std::string vehicle = sc.name;
-      if (std::find(vehicles.begin(), vehicles.end(), vehicle) == vehicles.end())
-        vehicles.push_back(vehicle);
-      FlightSetup base = prepare_flight(sc);
-      const auto ref = run_reference(base, 1e-30);
-      flown.push_back({base, vehicle, l.name});
-      if (vehicle == vehicles.front() && std::string(l.name) == "60ms_75deg")
-        per_node_figures(base, min_total), std::printf("\n");
-      for (const Method& m : kMethods) {
-        for (int e = 6; e <= 15; ++e) {
-          const FlightSetup s = with_method(base, m, std::pow(10.0, -e));
-          const RunResult r = run_flight(s);
-          Row row{vehicle, l.name, m.name, s.scenario.integrator.tolerance, r.flight.stats.steps,
-                  r.flight.stats.rhs_evals, best_time([&] { run_flight(s); }, min_total),
-                  rel_error(r.flight, ref)};
-          rows.push_back(row);
-          std::printf("%-14s %-22s %-9s %8.0e %7ld %9ld %12.1f %12.3e\n", vehicle.c_str(), l.name,
-                      m.name, row.tol, row.steps, row.rhs, row.wall_s * 1e6, row.error);
-          std::fflush(stdout);
-        }
-      }
-    }
-  }
+  const std::vector<Flight> flights = ascents(paths, opt);
+  const Flight coast = vacuum_coast(opt);
   if (taylor::compiled::CompiledSeries::num_fallbacks() != fallbacks0)
     std::printf("note: some TSI tapes ran on the interpreter (no kernel for their shape)\n");
+  std::vector<Flight> all = flights;
+  all.push_back(coast);
+  print_fronts(all);
+  print_ratio_tables(all, opt.timing.repeats);
+  // The headline flight: the first vehicle's 60 m/s launch.
+  const Flight* main_flight = &flights.front();
+  for (const Flight& f : flights)
+    if (f.vehicle == flights.front().vehicle && f.launch == "60ms_75deg") main_flight = &f;
+  print_compiled_vs_interpreter(flights);
+  per_node_figures(main_flight->base, opt);
+  std::printf("\nstep anatomy at tol 1e-12\n");
+  for (const Flight& f : flights) step_anatomy(f.base, f.vehicle, f.launch.c_str(), 1e-12);
+  const SweepRate sweep = sweep_rate(opt);
+  const double fma_fraction = fma_peak_fraction(flights, opt);
 
-  auto best_error = [&](const std::string& v, const std::string& l, const std::string& m) {
-    double b = HUGE_VAL;
-    for (const auto& r : rows)
-      if (r.vehicle == v && r.launch == l && r.method == m) b = std::min(b, r.error);
-    return b;
-  };
-  auto fastest_within = [&](const std::string& v, const std::string& l, const std::string& m,
-                            double matched) {
-    double t = HUGE_VAL;
-    for (const auto& r : rows)
-      if (r.vehicle == v && r.launch == l && r.method == m && r.error <= matched)
-        t = std::min(t, r.wall_s);
-    return t;
-  };
-  // Ratio peer time / TSI time at error E (both must reach it).
-  auto ratio = [&](const std::string& v, const std::string& l, const std::string& peer,
-                   const std::string& tsi, double e) {
-    const double a = fastest_within(v, l, peer, e), b = fastest_within(v, l, tsi, e);
-    return std::isfinite(a) && std::isfinite(b) ? a / b : NAN;
-  };
-  std::printf("\nspeedup at matched error (peer time / tsi time; tightest: the tightest error both reach)\n");
-  std::printf("%-14s %-22s %-10s %9s %9s %9s %11s\n", "vehicle", "launch", "peer", "at_1e-9",
-              "at_1e-12", "tightest", "(error)");
-  for (const auto& v : vehicles)
-    for (const auto& l : launches)
-      for (const char* peer : {"rkf78", "rkf78-loc", "rkf78-kn", "dopri87", "tsi-int", "tsi-p10", "tsi-p12"}) {
-        const double tight = std::max(best_error(v, l.name, "tsi"), best_error(v, l.name, peer));
-        std::printf("%-14s %-22s %-10s %9.3f %9.3f %9.3f %11.3e\n", v.c_str(), l.name, peer,
-                    ratio(v, l.name, peer, "tsi", 1e-9), ratio(v, l.name, peer, "tsi", 1e-12),
-                    ratio(v, l.name, peer, "tsi", tight), tight);
-      }
-  // Compiled against the interpreter, tolerance by tolerance (same steps).
-  std::printf("\ncompiled vs interpreter, end to end (interpreter time / compiled time)\n");
-  for (const auto& v : vehicles)
-    for (const auto& l : launches) {
-      std::printf("%-14s %-22s", v.c_str(), l.name);
-      for (const auto& r : rows)
-        if (r.vehicle == v && r.launch == l.name && r.method == "tsi")
-          for (const auto& q : rows)
-            if (q.vehicle == v && q.launch == l.name && q.method == "tsi-int" && q.tol == r.tol)
-              std::printf(" %.2f", q.wall_s / r.wall_s);
-      std::printf("\n");
-    }
-
-  std::printf("\nstep anatomy at tol 1e-12: steps ending in each stretch (liftoff: t < 10 s; "
-              "dense: below 50 km; thin: 50 km to the table's top; above), event-ended steps; TSI:\n"
-              "the steps each limit set (state: the state's step rule, or an end time such as cut-off; drag series; "
-              "Mach series), and at lift-off the median step / time flown\n");
-  std::printf("%-14s %-22s %-9s %7s %8s %8s %8s %8s %7s %6s %6s %6s %8s\n", "vehicle", "launch", "method",
-              "steps", "liftoff", "dense", "thin", "above", "events", "state", "drag", "mach", "h/t");
-  for (const auto& f : flown) step_anatomy(f.setup, f.vehicle, f.launch, 1e-12);
-
-  // Headline: the first vehicle's 60 m/s launch, against the faster RKF78
-  // variant at the tightest error both reach.
-  const std::string hv = vehicles.front(), hl = "60ms_75deg";
-  const double matched_dp = std::max(best_error(hv, hl, "tsi"), best_error(hv, hl, "dopri87"));
-  std::printf("\ntsi_vs_dopri87_speedup_at_matched_error: %.3f (error %.3e)\n",
-              fastest_within(hv, hl, "dopri87", matched_dp) / fastest_within(hv, hl, "tsi", matched_dp),
-              matched_dp);
-  // The tightest error TSI and some RKF78 variant reach; there, the fastest
-  // RKF78 run of any variant.
-  double rk_error = HUGE_VAL;
-  for (const char* peer : {"rkf78", "rkf78-loc", "rkf78-kn"})
-    rk_error = std::min(rk_error, best_error(hv, hl, peer));
-  const double matched = std::max(best_error(hv, hl, "tsi"), rk_error);
-  double best_rk = HUGE_VAL;
-  for (const char* peer : {"rkf78", "rkf78-loc", "rkf78-kn"})
-    best_rk = std::min(best_rk, fastest_within(hv, hl, peer, matched));
-  if (matched > 1e-9)
-    std::printf("note: the tightest error both reach (%.3e) is looser than 1e-9\n", matched);
-  std::printf("tsi_vs_rkf78_speedup_at_matched_error: %.3f (error %.3e)\n",
-              best_rk / fastest_within(hv, hl, "tsi", matched), matched);
+  const Headline h = headline(*main_flight, coast, opt.timing.repeats);
+  std::printf("\nspread over the %d repeats: best rk %.3f, dopri87 %.3f, coast %.3f, sweep %.3f\n",
+              opt.timing.repeats, h.best_rk.spread, h.dopri.spread, h.coast.spread, sweep.spread);
+  std::printf("\ntsi_vs_best_rk_speedup_at_matched_error: %.3f (error %.3e, peer %s)\n", h.best_rk.value,
+              h.error_best, h.best_rk.peer.c_str());
+  std::printf("tsi_vs_dopri87_speedup_at_matched_error: %.3f (error %.3e)\n", h.dopri.value, h.error_dopri);
+  std::printf("tsi_coast_vs_best_rk_speedup_at_matched_error: %.3f (error %.3e)\n", h.coast.value, h.error_coast);
+  std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes 1)\n", sweep.ratio, sweep.name.c_str());
+  std::printf("tsi_step_fraction_of_fma_peak: %.3f\n", fma_fraction);
   return 0;
 }
