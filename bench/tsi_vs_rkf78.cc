@@ -3,8 +3,8 @@
 // (Woolley, Benito), on the thesis launch (ground speed 1e-5 km/s, FPA 89
 // deg) and a 60 m/s, 75 deg launch, and on a vacuum coast
 // (scenarios/coast_only.ini, lengthened to 5000 s), tolerances 1e-8 to
-// 1e-15 (--quick: six of them): steps, evaluations, time, end-state error against the float128 TSI
-// reference.
+// 1e-15 (--quick: 1e-6 to 1e-15, the work-precision figure's): steps,
+// evaluations, time, end-state error against the float128 TSI reference.
 //
 // Timing (bench/timing/timing_protocol.h): the thread's CPU time; every
 // configuration warmed once untimed; a flight's configurations (method x
@@ -76,7 +76,7 @@ Options options_for(bool quick) {
   Options o;
   o.quick = quick;
   if (quick) {
-    o.tol_exponents = {8, 10, 12, 13, 14, 15};
+    for (int e = 6; e <= 15; ++e) o.tol_exponents.push_back(e);  // the figure's ten
     o.timing.rounds = 3;
     o.timing.repeats = 2;
     o.timing.min_batch_s = 2e-3;
@@ -129,12 +129,17 @@ void measure(Flight& f, const std::vector<const Method*>& methods, const Options
   }
 }
 
+// Eight columns a row: scripts/plots.sh reads them (time 7, error 8).
 void print_points(const Flight& f) {
+  std::vector<double> spreads;
   for (const Point& p : f.points) {
-    std::printf("%-14s %-22s %-10s %8.0e %7ld %9ld %12.1f %8.3f %12.3e\n", f.vehicle.c_str(),
-                f.launch.c_str(), p.method.c_str(), p.tol, p.steps, p.rhs, p.best_s * 1e6,
-                timing::spread_of(p.repeat_s), p.error);
+    std::printf("%-14s %-22s %-10s %8.0e %7ld %9ld %12.1f %12.3e\n", f.vehicle.c_str(), f.launch.c_str(),
+                p.method.c_str(), p.tol, p.steps, p.rhs, p.best_s * 1e6, p.error);
+    spreads.push_back(timing::spread_of(p.repeat_s));
   }
+  std::sort(spreads.begin(), spreads.end());
+  std::printf("(%s %s: spread of a point's time over the repeats: median %.3f, max %.3f)\n", f.vehicle.c_str(),
+              f.launch.c_str(), spreads[spreads.size() / 2], spreads.back());
   std::fflush(stdout);
 }
 
@@ -294,12 +299,15 @@ std::vector<std::string> scenario_paths(int argc, char** argv, bool& quick, bool
 std::vector<Flight> ascents(const std::vector<std::string>& paths, const Options& opt) {
   struct Launch { const char* name; double speed, fpa; };
   const Launch launches[] = {{"thesis_1e-5kms_89deg", 0.01, 89.0}, {"60ms_75deg", 60.0, 75.0}};
-  // The TSI variants (interpreter, fixed orders) on the first scenario's
-  // 60 m/s launch only: they compare TSI with itself, and the machine is shared.
+  // Full: the TSI variants (interpreter, fixed orders) on the first
+  // scenario's 60 m/s launch only (they compare TSI with itself, and the
+  // machine is shared). Quick: the work-precision figure's eight methods
+  // (scripts/plots.sh) on every flight, without dopri87-kn and rkf56.
   std::vector<const Method*> all, core;
   for (const Method& m : kMethods) {
-    all.push_back(&m);
-    if (!std::strcmp(m.name, "tsi") || std::strncmp(m.name, "tsi", 3)) core.push_back(&m);
+    const bool extra_peer = !std::strcmp(m.name, "dopri87-kn") || !std::strcmp(m.name, "rkf56");
+    if (!opt.quick || !extra_peer) all.push_back(&m);
+    if (opt.quick ? !extra_peer : !std::strcmp(m.name, "tsi") || std::strncmp(m.name, "tsi", 3)) core.push_back(&m);
   }
   std::vector<Flight> flights;
   for (const auto& path : paths)
@@ -348,8 +356,8 @@ int main(int argc, char** argv) {
   }
   const Options opt = options_for(quick);
   print_header(opt);
-  std::printf("%-14s %-22s %-10s %8s %7s %9s %12s %8s %12s\n", "vehicle", "launch", "method", "tol", "steps",
-              "rhs_evals", "cpu_us", "spread", "rel_error");
+  std::printf("%-14s %-22s %-10s %8s %7s %9s %12s %12s\n", "vehicle", "launch", "method", "tol", "steps",
+              "rhs_evals", "cpu_us", "rel_error");
   const long fallbacks0 = taylor::compiled::CompiledSeries::num_fallbacks();
   const std::vector<Flight> flights = ascents(paths, opt);
   const Flight coast = vacuum_coast(opt);

@@ -44,8 +44,8 @@ const char* rk_side_isa() {
 
 void print_header(const Options& opt) {
   if (opt.quick)
-    std::printf("QUICK RUN (--quick): %zu tolerances, %d rounds x %d repeats, batches >= %.0f ms; "
-                "figures are indicative only\n",
+    std::printf("QUICK RUN (--quick): %zu tolerances, %d rounds x %d repeats, batches >= %.0f ms, without the "
+                "peers dopri87-kn and rkf56; figures are indicative only\n",
                 opt.tol_exponents.size(), opt.timing.rounds, opt.timing.repeats, opt.timing.min_batch_s * 1e3);
   std::printf("build: Runge-Kutta side and benchmark compiled with '%s': %s\n", MARSIM_BENCH_CXX_FLAGS,
               rk_side_isa());
@@ -214,13 +214,15 @@ SweepRate sweep_rate(const Options& opt) {
       study::parse_sweep_file(std::string(MARSIM_SOURCE_DIR) + "/study/sweeps/" + out.name + ".sweep");
   const long n = std::min(opt.sweep_cases, study::num_cases(sp));
   AtmosphereCache cache_tsi, cache_rk;
-  auto fly = [&sp, n](const char* method, AtmosphereCache* cache) {
+  bool noted = false;  // a failing case is named once, not every round
+  auto fly = [&sp, n, &noted](const char* method, AtmosphereCache* cache) {
     for (long i = 0; i < n; ++i) {
       study::Case c = study::case_at(sp, i);
       c.method = method;
       const study::CaseRow row = study::run_case(sp, c, nullptr, cache);
-      if (!row.ok) std::printf("note: sweep case %ld (%s) ended by %s\n", i, method, row.ended_by.c_str());
+      if (!row.ok && !noted) std::printf("note: sweep case %ld (%s) ended by %s\n", i, method, row.ended_by.c_str());
     }
+    if (!std::strcmp(method, "rkf78")) noted = true;
   };
   const std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi); }},
                                               {"rkf78", [&] { fly("rkf78", &cache_rk); }}};
