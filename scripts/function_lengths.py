@@ -16,6 +16,8 @@ import os
 import re
 import sys
 
+import tool_info  # scripts/tool_info.py: --help, --version
+
 HERE = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 SOURCE_DIRS = ["apps", "atmosphere", "bench", "guidance", "lockstep", "logger", "sim", "study", "tests",
                "testing"]
@@ -132,6 +134,7 @@ def sources(root):
 
 
 def main():
+    tool_info.answer_help_version(__doc__)
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--max-function", type=int, default=80)
     ap.add_argument("--max-main", type=int, default=60)
