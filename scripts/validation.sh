@@ -34,6 +34,21 @@ solo="$build/bin/marsim-solo"
     echo '```'
   done
   echo
+  echo "The thesis's own thrust elevations flown in this model (the rest of each"
+  echo "scenario as above): the difference between the solved and the reported"
+  echo "angle, measured as the apoapsis it costs."
+  echo
+  echo '```'
+  for case in "mars_woolley -0.184" "mars_benito -0.674"; do
+    set -- $case
+    echo "\$ build/bin/marsim-solo scenarios/$1.ini --set burn.eps_deg=$2"
+    "$solo" "scenarios/$1.ini" --set "burn.eps_deg=$2" | grep -E "^[a-z_]+:|apoapsis  " | sed 's/wall [0-9.]* s/wall (varies)/'
+  done
+  echo '```'
+  echo
+  echo "Neither reaches its target: the reported angles belong to the thesis's own"
+  echo "model and atmosphere, and a small change of eps_T moves the apoapsis far."
+  echo
   echo "Benito's reported propellant (213.85 kg) does not follow from its inputs:"
   echo "T/(g0 Isp) times the burn time is 193.04 kg, which is what the model burns."
   echo
