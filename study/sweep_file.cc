@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 
+#include "sim/propagators/methods.h"
 #include "sim/scenario/scenario.h"
 #include "study/inputs.h"
 
@@ -272,10 +272,9 @@ void read_sweep_key(const Line& l, const std::string& name, SweepSpec* sp) {
     sp->target_apoapsis_km = number(l.value, l.where, "[sweep] target_apoapsis_km");
     if (!(sp->target_apoapsis_km > 0)) throw ConfigError(ctx + ": must be above the surface (> 0 km MOLA)");
   } else if (l.key == "methods") {
-    static const std::set<std::string> known{"tsi", "rkf45", "rkf56", "rkf78", "dopri87", "rk4", "euler"};
     sp->methods = split_list(l.value, l.where);
     for (const auto& m : sp->methods)
-      if (!known.count(m)) throw ConfigError(ctx + ": unknown method '" + excerpt(m) + "' (tsi, rkf45, rkf56, rkf78, dopri87, rk4, euler)");
+      if (!find_method(m)) throw ConfigError(ctx + ": unknown method '" + excerpt(m) + "' (" + method_names() + ")");
   } else if (l.key == "tolerances") {
     sp->tolerances = axis_values(l.value, l.where);
     for (const auto& t : sp->tolerances)

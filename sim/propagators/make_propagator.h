@@ -15,7 +15,7 @@ using quad = boost::multiprecision::float128;
 
 // How a flight is integrated ([integrator] of a scenario).
 struct IntegratorSpec {
-  std::string method = "tsi";  // tsi, rkf45, rkf56, rkf78, dopri87, rk4, euler
+  std::string method = "tsi";  // one of kMethods (sim/propagators/methods.h)
   double tolerance = 1e-12;
   int order = 0;  // TSI: 0 = from the tolerance
   taylor::StepRule step_rule = taylor::StepRule::kJorbaZou;

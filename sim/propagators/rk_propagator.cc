@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/propagators/methods.h"
 #include "sim/rk/stepper.h"
 
 namespace marsim {
@@ -340,11 +341,14 @@ class OdeintRkf78 : public RkPropagatorBase {
 }  // namespace
 
 bool is_rk_method(const std::string& m) {
-  return m == "euler" || m == "rk4" || m == "rkf45" || m == "rkf56" || m == "dopri87" ||
-         m == "rkf78";
+  const MethodInfo* info = find_method(m);
+  return info && info->runge_kutta;
 }
 
-bool is_fixed_step_method(const std::string& m) { return m == "rk4" || m == "euler"; }
+bool is_fixed_step_method(const std::string& m) {
+  const MethodInfo* info = find_method(m);
+  return info && info->fixed_step;
+}
 
 std::unique_ptr<Propagator<double>> make_rk_propagator(const std::string& method,
                                                        const FlightModel& fm,

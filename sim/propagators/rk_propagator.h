@@ -30,7 +30,7 @@ struct RkOptions {
   bool predict_knots = false;
 };
 
-// method: euler, rk4, rkf45, rkf56, dopri87, rkf78.
+// method: a Runge-Kutta method of kMethods (sim/propagators/methods.h).
 std::unique_ptr<Propagator<double>> make_rk_propagator(const std::string& method,
                                                        const FlightModel& fm,
                                                        const RkOptions& opt);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/model/constants.h"
+#include "sim/propagators/methods.h"
 #include "sim/scenario/data_path.h"
 #include "sim/scenario/section_reader.h"
 
@@ -149,9 +150,7 @@ TargetSpec read_target(Ini& ini) {
 IntegratorSpec read_integrator(Ini& ini) {
   SectionReader rd(ini, "integrator");
   IntegratorSpec ig;
-  ig.method = rd.choice<std::string>("method", ig.method,
-                                     {{"tsi", "tsi"}, {"rkf45", "rkf45"}, {"rkf56", "rkf56"}, {"rkf78", "rkf78"},
-                                      {"dopri87", "dopri87"}, {"rk4", "rk4"}, {"euler", "euler"}});
+  ig.method = rd.name_of("method", ig.method, kMethods, [](const MethodInfo& m) { return m.name; });
   ig.tolerance = rd.number("tolerance", ig.tolerance, {1e-40, 1e-2});
   if (IniValue* v = rd.raw("order"); v && v->text != "auto") {
     const double k = rd.parse_number(*v, "order");

@@ -50,6 +50,18 @@ class SectionReader {
     for (const auto& c : choices) names.emplace_back(c.first);
     fail(*v, key, in_quotes(v->text) + " is not " + one_of(names));
   }
+  // One of the names, as written ("'x' is not a, b or c" otherwise).
+  template <class Names, class NameOf>
+  std::string name_of(const std::string& key, const std::string& def, const Names& names, NameOf name) {
+    IniValue* v = raw(key);
+    if (!v) return def;
+    std::vector<std::string> all;
+    for (const auto& n : names) {
+      if (v->text == name(n)) return v->text;
+      all.emplace_back(name(n));
+    }
+    fail(*v, key, in_quotes(v->text) + " is not " + one_of(all));
+  }
   // "a, b, c": the items, trimmed; an empty item is an error.
   std::vector<std::string> list(const std::string& key);
 
