@@ -11,7 +11,7 @@ target_link_libraries(marsim-guidance PRIVATE marsim_guidance marsim_flight_lcm 
 add_executable(marsim-atmosphere marsim_atmosphere.cc atmosphere_serve.cc)
 target_link_libraries(marsim-atmosphere PRIVATE marsim_flight marsim_atmosphere_lcm marsim_lockstep)
 
-add_executable(marsim-logger marsim_logger.cc output_file.cc)
+add_executable(marsim-logger marsim_logger.cc run_recorder.cc output_file.cc)
 target_link_libraries(marsim-logger PRIVATE marsim_logger marsim_atmosphere_lcm marsim_flight_lcm marsim_flight)
 
 add_executable(marsim-log marsim_log.cc)
