@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,31 +47,33 @@ void write_json_file(const std::string& path, Write&& write) {
   f.commit();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (answer_version(argc, argv, "marsim-solo")) return 0;
+struct SoloOptions {
   std::string scenario_path, integrator, summary_json, trajectory_csv, compare, solve, target;
   double tol = 0, frames_s = 0, sample_s = 1.0;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets;  // every override: --set, then --integrator and --tol
+  bool check = false, reference = false, wall_time = true;
+};
+
+// The command line into o; returns an exit code, or -1 to run.
+int parse_options(int argc, char** argv, SoloOptions& o) {
   po::options_description opts("marsim-solo SCENARIO [options]");
   opts.add_options()
       ("help,h", "this help")
       ("version", "print the version")
-      ("scenario", po::value(&scenario_path), "scenario file (INI)")
-      ("integrator", po::value(&integrator), "tsi|rkf45|rkf56|rkf78|dopri87|rk4|euler")
-      ("tol", po::value(&tol), "tolerance (overrides [integrator] tolerance)")
-      ("set", po::value(&sets)->composing(), "override a key: section.key=value (repeatable)")
-      ("summary-json", po::value(&summary_json), "write the summary JSON here")
-      ("trajectory-csv", po::value(&trajectory_csv), "write the trajectory CSV here (docs/trajectory.md)")
-      ("sample-s", po::value(&sample_s), "trajectory.csv: a row every S seconds of the dense output, plus every event; 0: every step (default 1)")
-      ("compare", po::value(&compare), "also run METHOD and compare the end states")
+      ("scenario", po::value(&o.scenario_path), "scenario file (INI)")
+      ("integrator", po::value(&o.integrator), "tsi|rkf45|rkf56|rkf78|dopri87|rk4|euler")
+      ("tol", po::value(&o.tol), "tolerance (overrides [integrator] tolerance)")
+      ("set", po::value(&o.sets)->composing(), "override a key: section.key=value (repeatable)")
+      ("summary-json", po::value(&o.summary_json), "write the summary JSON here")
+      ("trajectory-csv", po::value(&o.trajectory_csv), "write the trajectory CSV here (docs/trajectory.md)")
+      ("sample-s", po::value(&o.sample_s), "trajectory.csv: a row every S seconds of the dense output, plus every event; 0: every step (default 1)")
+      ("compare", po::value(&o.compare), "also run METHOD and compare the end states")
       ("reference", "also run the float128 TSI reference and print the relative errors")
-      ("solve", po::value(&solve), "solve for a variable: eps_deg, or any section.key of the scenario")
-      ("target", po::value(&target), "target of --solve: apoapsis_km=<km>")
+      ("solve", po::value(&o.solve), "solve for a variable: eps_deg, or any section.key of the scenario")
+      ("target", po::value(&o.target), "target of --solve: apoapsis_km=<km>")
       ("no-wall-time", "write \"wall_s\": null so repeated runs compare byte for byte")
       ("check", "only read and check the scenario (and its table); exit 0 or 2")
-      ("frames", po::value(&frames_s), "fly in lockstep frames of this period [s], as the distributed run does");
+      ("frames", po::value(&o.frames_s), "fly in lockstep frames of this period [s], as the distributed run does");
   po::positional_options_description pos;
   pos.add("scenario", 1);
   po::variables_map vm;
@@ -81,38 +84,44 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitConfig;
   }
-  if (vm.count("help") || scenario_path.empty()) {
+  if (vm.count("help") || o.scenario_path.empty()) {
     std::cout << opts << "\n";
     return vm.count("help") ? 0 : kExitConfig;
   }
-  if (!integrator.empty()) sets.push_back("integrator.method=" + integrator);
+  if (!o.integrator.empty()) o.sets.push_back("integrator.method=" + o.integrator);
   if (vm.count("tol")) {
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", tol);
-    sets.push_back(std::string("integrator.tolerance=") + buf);
+    std::snprintf(buf, sizeof buf, "%.17g", o.tol);
+    o.sets.push_back(std::string("integrator.tolerance=") + buf);
   }
+  o.check = vm.count("check") > 0;
+  o.reference = vm.count("reference") > 0;
+  o.wall_time = !vm.count("no-wall-time");
+  return -1;
+}
 
-  // The workshop's exercises (decay, shm) are scenarios of their own kind.
+// The workshop's exercises (decay, shm) are scenarios of their own kind:
+// one is run here whole. Returns its exit code, or nothing for a flight.
+std::optional<int> run_if_workshop(const SoloOptions& o) {
   try {
-    Ini ini = Ini::parse_file(scenario_path);
-    for (const auto& o : sets) ini.set(o);
-    if (is_workshop_scenario(ini)) {
-      const WorkshopProblem p = parse_workshop(ini);
-      if (vm.count("check")) return 0;  // read and checked; not run
-      // An earlier run's results go first: a failed run leaves none behind.
-      if (!trajectory_csv.empty()) output::remove_result(trajectory_csv);
-      if (!summary_json.empty()) output::remove_result(summary_json);
-      const auto rows = run_workshop(p);
-      print_workshop(p, rows);
-      if (!trajectory_csv.empty()) {
-        output::OutputFile f(trajectory_csv);
-        write_workshop_csv(f.get(), p, rows);
-        f.commit();
-      }
-      if (!summary_json.empty())
-        write_json_file(summary_json, [&](std::ostream& out) { write_workshop_json(out, p, rows); });
-      return 0;
+    Ini ini = Ini::parse_file(o.scenario_path);
+    for (const auto& s : o.sets) ini.set(s);
+    if (!is_workshop_scenario(ini)) return std::nullopt;
+    const WorkshopProblem p = parse_workshop(ini);
+    if (o.check) return 0;  // read and checked; not run
+    // An earlier run's results go first: a failed run leaves none behind.
+    if (!o.trajectory_csv.empty()) output::remove_result(o.trajectory_csv);
+    if (!o.summary_json.empty()) output::remove_result(o.summary_json);
+    const auto rows = run_workshop(p);
+    print_workshop(p, rows);
+    if (!o.trajectory_csv.empty()) {
+      output::OutputFile f(o.trajectory_csv);
+      write_workshop_csv(f.get(), p, rows);
+      f.commit();
     }
+    if (!o.summary_json.empty())
+      write_json_file(o.summary_json, [&](std::ostream& out) { write_workshop_json(out, p, rows); });
+    return 0;
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitConfig;
@@ -120,10 +129,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitIo;
   }
+}
 
-  FlightSetup setup;
+// The flight as the scenario says; returns an exit code, or -1 to fly.
+int prepare(const SoloOptions& o, FlightSetup& setup) {
   try {
-    setup = prepare_flight(load_scenario(scenario_path, sets));
+    setup = prepare_flight(load_scenario(o.scenario_path, o.sets));
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitConfig;
@@ -131,101 +142,123 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-solo: atmosphere table: %s\n", e.what());
     return kExitConfig;
   }
+  return -1;
+}
 
-  if (vm.count("check")) {
-    try {
-      guidance::Guidance gd(setup.scenario);  // the guidance's own checks
-    } catch (const ConfigError& e) {
-      std::fprintf(stderr, "marsim-solo: %s\n", e.what());
+// --check: the scenario is read; the guidance's own checks remain.
+int check_guidance(const FlightSetup& setup) {
+  try {
+    guidance::Guidance gd(setup.scenario);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "marsim-solo: %s\n", e.what());
+    return kExitConfig;
+  }
+  return 0;
+}
+
+// --solve: the flight re-made with the solved value. Returns an exit code
+// for a malformed --target, or -1 to fly.
+int solve_if_asked(SoloOptions& o, FlightSetup& setup) {
+  if (o.solve.empty()) return -1;
+  // What --solve is doing: each trial as it ends, on stderr.
+  const SolveTrace trace = [&](int n, double x, double apo_km) {
+    std::fprintf(stderr, "solve: trial %d: %s = %.12g -> apoapsis %.6f km\n", n, o.solve.c_str(), x, apo_km);
+  };
+  if (o.solve != "eps_deg") {
+    // Any number of the scenario ("section.key"), e.g. a guidance target:
+    // each trial flies the scenario with that key set.
+    if (o.target.rfind("apoapsis_km=", 0) != 0 || o.solve.find('.') == std::string::npos) {
+      std::fprintf(stderr, "marsim-solo: --solve section.key --target apoapsis_km=<km>\n");
       return kExitConfig;
     }
-    return 0;
+    const double km = std::stod(o.target.substr(o.target.find('=') + 1));
+    const SolveResult sol =
+        guidance::solve_key_for_apoapsis(o.scenario_path, o.sets, o.solve, km, guidance::SolveOptions{trace});
+    std::printf("solved: %s = %.12g reaches apoapsis %.6f km MOLA (target %g km) with %d simulations\n",
+                o.solve.c_str(), sol.value, sol.apoapsis_km, km, sol.simulations);
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.17g", sol.value);
+    o.sets.push_back(o.solve + "=" + buf);
+    setup = prepare_flight(load_scenario(o.scenario_path, o.sets));
+    return -1;
   }
-  bool off_plan = false;
+  if (o.target.rfind("apoapsis_km=", 0) != 0) {
+    std::fprintf(stderr, "marsim-solo: --solve eps_deg --target apoapsis_km=<km>\n");
+    return kExitConfig;
+  }
+  const double km = std::stod(o.target.substr(o.target.find('=') + 1));
+  SolveResult sol = solve_eps_for_apoapsis(setup, km, trace);
+  setup.scenario.burn.eps_deg = sol.value;
+  setup.burn_command.eps_rad = sol.value * kDegToRad;
+  std::printf("solved: eps_T = %.12f deg reaches apoapsis %.6f km MOLA (target %g km)\n", sol.value,
+              sol.apoapsis_km, km);
+  print_validation(setup, sol);
+  return -1;
+}
+
+// Flies the scenario into *run, with --trajectory-csv its rows as they come.
+// Returns an exit code for a bad --sample-s, or -1 when flown.
+int fly_recording(const SoloOptions& o, const FlightSetup& setup, RunResult* run) {
+  if (o.trajectory_csv.empty()) {
+    *run = guidance::fly_scenario(setup, o.frames_s);
+    return -1;
+  }
+  if (!(o.sample_s >= 0) || !std::isfinite(o.sample_s)) {
+    std::fprintf(stderr, "marsim-solo: --sample-s %g: must be a finite number >= 0 [s]\n", o.sample_s);
+    return kExitConfig;
+  }
+  output::OutputFile csv(o.trajectory_csv);
+  TrajectoryCsv traj(csv.get(), setup.scenario.planet, setup.model.atmosphere, o.sample_s);
+  traj.start(setup.x0);
+  // Runge-Kutta has no dense output: its rows are its step ends.
+  std::unique_ptr<TrajectoryStepRows> step_rows;
+  if (setup.scenario.integrator.method != "tsi") step_rows = std::make_unique<TrajectoryStepRows>(traj);
+  const FrameSink sink = [&](double t, const State& x, const std::vector<TaylorStepRecord>& steps,
+                             const std::vector<FlightEvent>& events) { traj.frame(t, x, steps, events); };
+  *run = guidance::fly_scenario(setup, o.frames_s, step_rows.get(), &sink);
+  csv.commit();
+  return -1;
+}
+
+// --compare: the same flight by another method, and the two end states.
+// Returns an exit code for an unknown method, or -1.
+int compare_if_asked(const SoloOptions& o, const FlightSetup& setup, const RunResult& run) {
+  if (o.compare.empty()) return -1;
+  FlightSetup other = setup;
+  other.scenario.integrator.method = o.compare;
+  if (o.compare != "tsi" && !is_rk_method(o.compare)) {
+    std::fprintf(stderr, "marsim-solo: --compare: unknown method '%s'\n", o.compare.c_str());
+    return kExitConfig;
+  }
+  RunResult b = run_flight(other);
+  print_summary(other, b);
+  print_compare(run, b);
+  return -1;
+}
+
+// Flies (after --solve), reports and writes the results; returns the exit code.
+int fly(SoloOptions& o, FlightSetup& setup) {
   try {
-    RunResult run;
-    // What --solve is doing: each trial as it ends, on stderr.
-    const SolveTrace trace = [&](int n, double x, double apo_km) {
-      std::fprintf(stderr, "solve: trial %d: %s = %.12g -> apoapsis %.6f km\n", n, solve.c_str(), x, apo_km);
-    };
-    if (!solve.empty() && solve != "eps_deg") {
-      // Any number of the scenario ("section.key"), e.g. a guidance target:
-      // each trial flies the scenario with that key set.
-      if (target.rfind("apoapsis_km=", 0) != 0 || solve.find('.') == std::string::npos) {
-        std::fprintf(stderr, "marsim-solo: --solve section.key --target apoapsis_km=<km>\n");
-        return kExitConfig;
-      }
-      const double km = std::stod(target.substr(target.find('=') + 1));
-      const SolveResult sol = guidance::solve_key_for_apoapsis(scenario_path, sets, solve, km, guidance::SolveOptions{trace});
-      std::printf("solved: %s = %.12g reaches apoapsis %.6f km MOLA (target %g km) with %d simulations\n",
-                  solve.c_str(), sol.value, sol.apoapsis_km, km, sol.simulations);
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "%.17g", sol.value);
-      sets.push_back(solve + "=" + buf);
-      setup = prepare_flight(load_scenario(scenario_path, sets));
-    } else if (!solve.empty()) {
-      if (target.rfind("apoapsis_km=", 0) != 0) {
-        std::fprintf(stderr, "marsim-solo: --solve eps_deg --target apoapsis_km=<km>\n");
-        return kExitConfig;
-      }
-      const double km = std::stod(target.substr(target.find('=') + 1));
-      SolveResult sol = solve_eps_for_apoapsis(setup, km, trace);
-      setup.scenario.burn.eps_deg = sol.value;
-      setup.burn_command.eps_rad = sol.value * kDegToRad;
-      std::printf("solved: eps_T = %.12f deg reaches apoapsis %.6f km MOLA (target %g km)\n",
-                  sol.value, sol.apoapsis_km, km);
-      print_validation(setup, sol);
-    }
+    if (int rc = solve_if_asked(o, setup); rc >= 0) return rc;
     // An earlier run's results go first: a failed run leaves none behind.
-    if (!summary_json.empty()) output::remove_result(summary_json);
-    std::unique_ptr<output::OutputFile> csv;
-    std::unique_ptr<TrajectoryCsv> traj;
-    std::unique_ptr<TrajectoryStepRows> step_rows;
-    if (!trajectory_csv.empty()) {
-      if (!(sample_s >= 0) || !std::isfinite(sample_s)) {
-        std::fprintf(stderr, "marsim-solo: --sample-s %g: must be a finite number >= 0 [s]\n", sample_s);
-        return kExitConfig;
-      }
-      csv = std::make_unique<output::OutputFile>(trajectory_csv);
-      traj = std::make_unique<TrajectoryCsv>(csv->get(), setup.scenario.planet, setup.model.atmosphere, sample_s);
-      traj->start(setup.x0);
-      // Runge-Kutta has no dense output: its rows are its step ends.
-      if (setup.scenario.integrator.method != "tsi") step_rows = std::make_unique<TrajectoryStepRows>(*traj);
-      const FrameSink sink = [&](double t, const State& x, const std::vector<TaylorStepRecord>& steps,
-                                 const std::vector<FlightEvent>& events) { traj->frame(t, x, steps, events); };
-      run = guidance::fly_scenario(setup, frames_s, step_rows.get(), &sink);
-    } else {
-      run = guidance::fly_scenario(setup, frames_s);
-    }
-    if (csv) csv->commit();
+    if (!o.summary_json.empty()) output::remove_result(o.summary_json);
+    RunResult run;
+    if (int rc = fly_recording(o, setup, &run); rc >= 0) return rc;
     print_summary(setup, run);
-    if (!summary_json.empty()) {
+    if (!o.summary_json.empty()) {
       SummaryOptions so;
-      so.wall_time = !vm.count("no-wall-time");
-      write_json_file(summary_json, [&](std::ostream& out) { write_summary_json(out, setup, run, so); });
+      so.wall_time = o.wall_time;
+      write_json_file(o.summary_json, [&](std::ostream& out) { write_summary_json(out, setup, run, so); });
     }
-    if (!compare.empty()) {
-      FlightSetup other = setup;
-      other.scenario.integrator.method = compare;
-      if (compare != "tsi" && !is_rk_method(compare)) {
-        std::fprintf(stderr, "marsim-solo: --compare: unknown method '%s'\n", compare.c_str());
-        return kExitConfig;
-      }
-      RunResult b = run_flight(other);
-      print_summary(other, b);
-      print_compare(run, b);
-    }
-    if (vm.count("reference")) {
-      print_reference_errors(run, run_reference(setup));
-    }
-    if (!planned(setup.scenario.coast, run.flight.ended_by)) {
-      off_plan = true;
-      std::fprintf(stderr, "marsim-solo: %s: the flight ended by %s, not as the scenario plans%s%s\n",
-                   scenario_path.c_str(), to_string(run.flight.ended_by), run.flight.end_detail.empty() ? "" : ": ",
-                   run.flight.end_detail.c_str());
-    }
+    if (int rc = compare_if_asked(o, setup, run); rc >= 0) return rc;
+    if (o.reference) print_reference_errors(run, run_reference(setup));
+    if (planned(setup.scenario.coast, run.flight.ended_by)) return exit_code::kOk;
+    std::fprintf(stderr, "marsim-solo: %s: the flight ended by %s, not as the scenario plans%s%s\n",
+                 o.scenario_path.c_str(), to_string(run.flight.ended_by), run.flight.end_detail.empty() ? "" : ": ",
+                 run.flight.end_detail.c_str());
+    return exit_code::kOffPlan;
   } catch (const SolveFailure& e) {
-    std::fprintf(stderr, "marsim-solo: --solve %s: %s\n", solve.c_str(), e.what());
+    std::fprintf(stderr, "marsim-solo: --solve %s: %s\n", o.solve.c_str(), e.what());
     return exit_code::kOffPlan;
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
@@ -237,5 +270,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-solo: %s\n", e.what());
     return kExitFailure;
   }
-  return off_plan ? exit_code::kOffPlan : exit_code::kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-solo")) return 0;
+  SoloOptions o;
+  if (int rc = parse_options(argc, argv, o); rc >= 0) return rc;
+  if (std::optional<int> rc = run_if_workshop(o)) return *rc;
+  FlightSetup setup;
+  if (int rc = prepare(o, setup); rc >= 0) return rc;
+  if (o.check) return check_guidance(setup);
+  return fly(o, setup);
 }
