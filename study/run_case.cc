@@ -93,6 +93,132 @@ ReferenceCache::End reference_end(const FlightSetup& s, double tol) {
   return e;
 }
 
+// A case's flight as it ended: its setup (re-made with the solved value),
+// the run, what solving took, how it ended and why.
+struct Flown {
+  std::optional<FlightSetup> setup;
+  std::optional<RunResult> run;
+  double solved = NAN;
+  int simulations = 0;
+  std::string ended_by, message;
+};
+
+// mode = solve: re-solves the case and re-makes its setup with the solved
+// value. A solve without solution ends the case "no_solution"; the wall
+// limit and scenario errors go on to fly_case.
+void solve_and_remake(const SweepSpec& sp, const std::vector<std::string>& sets, WallLimit* limit,
+                      AtmosphereCache* atm, Flown* fl) {
+  try {
+    SolveResult sol = solve_case(sp, sets, *fl->setup, limit, atm);
+    fl->solved = sol.value;
+    fl->simulations = sol.simulations;
+    fl->run = std::move(sol.run);
+    if (sp.solve_key == "burn.eps_deg") {
+      fl->setup->scenario.burn.eps_deg = fl->solved;
+      fl->setup->burn_command.eps_rad = fl->solved * kDegToRad;
+    } else {
+      auto s2 = sets;
+      s2.push_back(sp.solve_key + "=" + g17(fl->solved));
+      fl->setup = prepare_flight(load_scenario(sp.scenario_path, s2), atm);
+    }
+    fl->ended_by = to_string(fl->run->flight.ended_by);
+  } catch (const WallLimitExceeded&) {
+    throw;
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    fl->ended_by = "no_solution";
+    fl->message = e.what();
+  }
+}
+
+// Flies the case (or solves it) under its wall-clock limit; never throws:
+// a case past its limit ends "wall_limit", any other failure "error".
+Flown fly_case(const SweepSpec& sp, const std::vector<std::string>& sets, WallLimit* limit, AtmosphereCache* atm) {
+  Flown fl;
+  try {
+    fl.setup = prepare_flight(load_scenario(sp.scenario_path, sets), atm);
+    if (sp.mode == SweepMode::kSolve) {
+      solve_and_remake(sp, sets, limit, atm, &fl);
+    } else {
+      fl.run = guidance::fly_scenario(*fl.setup, 0.0, limit->get());
+      fl.ended_by = to_string(fl.run->flight.ended_by);
+    }
+  } catch (const WallLimitExceeded& e) {
+    fl.ended_by = "wall_limit";
+    fl.message = e.what();
+    fl.run.reset();
+  } catch (const std::exception& e) {
+    fl.ended_by = "error";
+    fl.message = e.what();
+    fl.run.reset();
+  }
+  return fl;
+}
+
+// With [sweep] reference: the distance of the case's end position from the
+// float128 reference's [m], shared by every method of the point; NaN
+// without one (a failed reference is said in the message).
+double error_vs_reference(const SweepSpec& sp, const std::vector<std::string>& sets, ReferenceCache* refs,
+                          Flown* fl) {
+  if (!(sp.reference && fl->run && fl->setup)) return NAN;
+  const FlightSetup& s = *fl->setup;
+  auto compute = [&] { return reference_end(s, sp.reference_tolerance); };
+  std::string key;
+  for (const auto& o : sets)
+    if (o.rfind("integrator.", 0) != 0) key += o + "\n";
+  if (!std::isnan(fl->solved)) key += sp.solve_key + "=" + g17(fl->solved);
+  const ReferenceCache::End ref = refs ? refs->get(key, compute) : compute();
+  if (!ref.ok) {
+    fl->message += (fl->message.empty() ? "" : "; ") + ref.error;
+    return NAN;
+  }
+  const State& x = fl->run->flight.coast_end.x;
+  return norm3(x[0] - ref.x[0], x[1] - ref.x[1], x[2] - ref.x[2]);
+}
+
+// The case's own columns: its numbers, axis values, draws, method and
+// tolerance (the scenario's when the case sets none) and how it ended.
+std::vector<std::string> case_fields(const SweepSpec& sp, const Case& c, const Flown& fl) {
+  std::vector<std::string> f{std::to_string(c.index), std::to_string(c.point)};
+  for (const auto& v : c.values) f.push_back(v);
+  if (sp.samples > 0) f.push_back(std::to_string(c.sample));
+  for (const auto& v : c.draws) f.push_back(v);
+  f.push_back(c.method.empty() && fl.setup ? fl.setup->scenario.integrator.method : c.method);
+  f.push_back(c.tolerance.empty() && fl.setup ? g17(fl.setup->scenario.integrator.tolerance) : c.tolerance);
+  f.push_back(fl.ended_by);
+  return f;
+}
+
+// The flight's columns, apoapsis_km to wall_s (empty without a flight).
+void append_flight_fields(const Flown& flown, double error_m, std::vector<std::string>* f) {
+  if (!(flown.run && flown.setup)) {
+    for (int i = 0; i < 27; ++i) f->push_back("");
+    return;
+  }
+  const FlightSetup& setup = *flown.setup;
+  const auto& fl = flown.run->flight;
+  const State& xb = fl.burnout.x;
+  const State& xe = fl.coast_end.x;
+  const double apo = apoapsis_km(setup, *flown.run);
+  const double R = setup.scenario.planet.radius_m;
+  const Derived db = derive(fl.burnout.t, xb, setup.scenario.planet, nullptr);
+  const double ascent_kg = ascent_propellant_kg(setup, fl);
+  for (double v : {std::abs(apo) == 1e9 ? NAN : apo, inclination_deg(xe), fl.burnout.t, fl.coast_end.t, ascent_kg,
+                   fl.circularisation.dv_m_s, fl.circularisation.propellant_kg,
+                   ascent_kg + fl.circularisation.propellant_kg, (norm3(xb[0], xb[1], xb[2]) - R) * 1e-3,
+                   norm3(xb[3], xb[4], xb[5]), db.flight_path_deg, xe[0], xe[1], xe[2], xe[3], xe[4], xe[5], xe[6]})
+    f->push_back(g17(v));
+  f->push_back(std::isnan(flown.solved) ? "" : g17(flown.solved));
+  f->push_back(std::to_string(flown.simulations));
+  for (long v : {fl.stats.steps, fl.stats.rejected, fl.stats.rhs_evals, fl.stats.event_steps})
+    f->push_back(std::to_string(v));
+  // The fitted atmosphere's sections at the launch site (0: vacuum).
+  f->push_back(std::to_string(setup.atmosphere ? setup.atmosphere->num_sections() : 0));
+  f->push_back(std::isnan(error_m) ? "" : g17(error_m));
+  f->push_back(g17(flown.run->wall_s));
+}
+
 }  // namespace
 
 std::vector<std::string> csv_columns(const SweepSpec& sp) {
@@ -150,105 +276,19 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, Atmos
   const auto start = Clock::now();
   WallLimit limit(start, sp.case_wall_limit_s);
   const std::vector<std::string> sets = case_sets(sp, c);
+  Flown fl = fly_case(sp, sets, &limit, atm);
   CaseRow row;
   row.index = c.index;
-  std::optional<FlightSetup> setup;
-  std::optional<RunResult> run;
-  double solved = NAN;
-  int simulations = 0;
-  std::string message;
-  try {
-    setup = prepare_flight(load_scenario(sp.scenario_path, sets), atm);
-    if (sp.mode == SweepMode::kSolve) {
-      try {
-        SolveResult sol = solve_case(sp, sets, *setup, &limit, atm);
-        solved = sol.value;
-        simulations = sol.simulations;
-        run = std::move(sol.run);
-        if (sp.solve_key == "burn.eps_deg") {
-          setup->scenario.burn.eps_deg = solved;
-          setup->burn_command.eps_rad = solved * kDegToRad;
-        } else {
-          auto s2 = sets;
-          s2.push_back(sp.solve_key + "=" + g17(solved));
-          setup = prepare_flight(load_scenario(sp.scenario_path, s2), atm);
-        }
-        row.ended_by = to_string(run->flight.ended_by);
-      } catch (const WallLimitExceeded&) {
-        throw;
-      } catch (const ConfigError&) {
-        throw;
-      } catch (const std::runtime_error& e) {
-        row.ended_by = "no_solution";
-        message = e.what();
-      }
-    } else {
-      run = guidance::fly_scenario(*setup, 0.0, limit.get());
-      row.ended_by = to_string(run->flight.ended_by);
-    }
-  } catch (const WallLimitExceeded& e) {
-    row.ended_by = "wall_limit";
-    message = e.what();
-    run.reset();
-  } catch (const std::exception& e) {
-    row.ended_by = "error";
-    message = e.what();
-    run.reset();
-  }
-  row.ok = run && setup && planned(*setup, row.ended_by);
-
-  double error_m = NAN;
-  if (sp.reference && run && setup) {
-    const FlightSetup& s = *setup;
-    auto compute = [&] { return reference_end(s, sp.reference_tolerance); };
-    std::string key;
-    for (const auto& o : sets)
-      if (o.rfind("integrator.", 0) != 0) key += o + "\n";
-    if (!std::isnan(solved)) key += sp.solve_key + "=" + g17(solved);
-    const ReferenceCache::End ref = refs ? refs->get(key, compute) : compute();
-    if (ref.ok) {
-      const State& x = run->flight.coast_end.x;
-      error_m = norm3(x[0] - ref.x[0], x[1] - ref.x[1], x[2] - ref.x[2]);
-    } else {
-      message += (message.empty() ? "" : "; ") + ref.error;
-    }
-  }
+  row.ended_by = fl.ended_by;
+  row.ok = fl.run && fl.setup && planned(*fl.setup, row.ended_by);
+  const double error_m = error_vs_reference(sp, sets, refs, &fl);
   const double case_wall_s = std::chrono::duration<double>(Clock::now() - start).count();
 
-  std::vector<std::string> f{std::to_string(c.index), std::to_string(c.point)};
-  for (const auto& v : c.values) f.push_back(v);
-  if (sp.samples > 0) f.push_back(std::to_string(c.sample));
-  for (const auto& v : c.draws) f.push_back(v);
-  f.push_back(c.method.empty() && setup ? setup->scenario.integrator.method : c.method);
-  f.push_back(c.tolerance.empty() && setup ? g17(setup->scenario.integrator.tolerance) : c.tolerance);
-  f.push_back(row.ended_by);
-  if (run && setup) {
-    const auto& fl = run->flight;
-    const State& xb = fl.burnout.x;
-    const State& xe = fl.coast_end.x;
-    const double apo = apoapsis_km(*setup, *run);
-    const double R = setup->scenario.planet.radius_m;
-    const Derived db = derive(fl.burnout.t, xb, setup->scenario.planet, nullptr);
-    const double ascent_kg = ascent_propellant_kg(*setup, fl);
-    for (double v : {std::abs(apo) == 1e9 ? NAN : apo, inclination_deg(xe), fl.burnout.t, fl.coast_end.t, ascent_kg,
-                     fl.circularisation.dv_m_s, fl.circularisation.propellant_kg,
-                     ascent_kg + fl.circularisation.propellant_kg, (norm3(xb[0], xb[1], xb[2]) - R) * 1e-3,
-                     norm3(xb[3], xb[4], xb[5]), db.flight_path_deg, xe[0], xe[1], xe[2], xe[3], xe[4], xe[5], xe[6]})
-      f.push_back(g17(v));
-    f.push_back(std::isnan(solved) ? "" : g17(solved));
-    f.push_back(std::to_string(simulations));
-    for (long v : {fl.stats.steps, fl.stats.rejected, fl.stats.rhs_evals, fl.stats.event_steps})
-      f.push_back(std::to_string(v));
-    // The fitted atmosphere's sections at the launch site (0: vacuum).
-    f.push_back(std::to_string(setup->atmosphere ? setup->atmosphere->num_sections() : 0));
-    f.push_back(std::isnan(error_m) ? "" : g17(error_m));
-    f.push_back(g17(run->wall_s));
-    row.wall_s = run->wall_s;
-  } else {
-    for (int i = 0; i < 27; ++i) f.push_back("");
-  }
+  std::vector<std::string> f = case_fields(sp, c, fl);
+  append_flight_fields(fl, error_m, &f);
+  if (fl.run && fl.setup) row.wall_s = fl.run->wall_s;
   f.push_back(g17(case_wall_s));
-  f.push_back(message);
+  f.push_back(fl.message);
   for (std::size_t i = 0; i < f.size(); ++i) row.csv += (i ? "," : "") + csv_field(f[i]);
   return row;
 }
