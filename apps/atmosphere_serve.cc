@@ -96,6 +96,92 @@ int ask(int argc, char** argv) {
   return 0;
 }
 
+namespace {
+
+// The profile the server publishes for a position: the grid's blend there
+// (a position outside the grid clamped to its edge, said once on stderr),
+// or the launch site's profile without a grid; no sections: no atmosphere.
+// Blends are kept (at most 1024 positions) so that a frame at the same
+// position as another gets the same message without blending again.
+class ModelAt {
+ public:
+  ModelAt(const FlightAtmosphere& atm, std::int64_t checksum) : atm_(atm), checksum_(checksum) {}
+
+  atmosphere_model_t operator()(double lat, double lon) {
+    atmosphere_model_t m{};
+    bool clamped = false;
+    double lat_used = lat, lon_used = lon;
+    if (atm_.grid) {
+      auto b = atm_.grid->at(lat, lon);
+      clamped = b.clamped;
+      if (clamped && !told_clamped_) tell_clamped(lat, lon, b.lat_used_deg, b.lon_used_deg);
+      lat_used = b.lat_used_deg;
+      lon_used = b.lon_used_deg;
+      auto it = cache_.find({lat_used, lon_used});
+      if (it != cache_.end()) return it->second;
+      m = net::to_message(*b.profile);
+    } else if (atm_.at_launch) {
+      m = net::to_message(*atm_.at_launch);
+    }
+    m.table_checksum = checksum_;
+    m.latitude_deg = lat_used;
+    m.longitude_deg = lon_used;
+    m.clamped = clamped;
+    if (atm_.grid) {
+      if (cache_.size() > 1024) cache_.clear();
+      cache_.emplace(std::make_pair(lat_used, lon_used), m);
+    }
+    return m;
+  }
+
+ private:
+  void tell_clamped(double lat, double lon, double lat_used, double lon_used) {
+    if (atm_.grid->latitudes().size() == 1 && atm_.grid->longitudes().size() == 1)
+      std::fprintf(stderr,
+                   "marsim-atmosphere: notice: one table column (lat %.4f, lon %.4f) stands for "
+                   "the atmosphere everywhere, as expected for a single-site table\n",
+                   lat_used, lon_used);
+    else
+      std::fprintf(stderr,
+                   "marsim-atmosphere: lat %.4f, lon %.4f is outside the table's grid; using its "
+                   "edge at lat %.4f, lon %.4f (said once; every message carries clamped)\n",
+                   lat, lon, lat_used, lon_used);
+    told_clamped_ = true;
+  }
+
+  const FlightAtmosphere& atm_;
+  std::int64_t checksum_;
+  std::map<std::pair<double, double>, atmosphere_model_t> cache_;
+  bool told_clamped_ = false;
+};
+
+// Point queries (marsim-atmosphere ask) answered from the profile at the
+// query's position; one whose position or height is not a number has no
+// answer (and must not become a key of the cache): counted in *ignored.
+void answer_queries(lockstep::Node& node, ModelAt& model_at, long* ignored) {
+  lockstep::Node* n = &node;
+  ModelAt* at = &model_at;
+  node.subscribe<atmosphere_query_t>(lockstep::kAtmQuery, [n, at, ignored](const atmosphere_query_t& q, const lcm::ReceiveBuffer&) {
+    if (!std::isfinite(q.latitude_deg) || !std::isfinite(q.longitude_deg) || !std::isfinite(q.height_km)) {
+      ++*ignored;
+      return;
+    }
+    atmosphere_reply_t r{};
+    r.request_id = q.request_id;
+    const atmosphere_model_t m = (*at)(q.latitude_deg, q.longitude_deg);
+    if (m.n_sections > 0) {
+      const atmosphere::Profile p = net::from_message(m);
+      p.eval(q.height_km * 1e3, r.temperature_K, r.density_kg_m3);
+      r.pressure_Pa = r.density_kg_m3 * p.gas_constant_J_kgK * r.temperature_K;
+      r.speed_of_sound_m_s = std::sqrt(p.gamma * p.gas_constant_J_kgK * r.temperature_K);
+    }
+    r.clamped = m.clamped;
+    n->publish(lockstep::kAtmReply, r);
+  }, false);
+}
+
+}  // namespace
+
 int serve(int argc, char** argv) {
   lockstep::ProcessOptions o;
   o.seed = 3;
@@ -113,69 +199,10 @@ int serve(int argc, char** argv) {
   const std::int64_t run_id = o.run_id;
   try {
     lockstep::UdpmNode node(o.node("atmosphere"));
-    const std::int64_t checksum =
-        sc.atmosphere.table.empty() ? 0 : lockstep::file_checksum(sc.atmosphere.table);
-    std::map<std::pair<double, double>, atmosphere_model_t> cache;
-    bool told_clamped = false;
-    auto model_at = [&](double lat, double lon) -> atmosphere_model_t {
-      atmosphere_model_t m{};
-      bool clamped = false;
-      double lat_used = lat, lon_used = lon;
-      if (atm.grid) {
-        auto b = atm.grid->at(lat, lon);
-        clamped = b.clamped;
-        if (clamped && !told_clamped) {
-          if (atm.grid->latitudes().size() == 1 && atm.grid->longitudes().size() == 1)
-            std::fprintf(stderr,
-                         "marsim-atmosphere: notice: one table column (lat %.4f, lon %.4f) stands for "
-                         "the atmosphere everywhere, as expected for a single-site table\n",
-                         b.lat_used_deg, b.lon_used_deg);
-          else
-            std::fprintf(stderr,
-                         "marsim-atmosphere: lat %.4f, lon %.4f is outside the table's grid; using its "
-                         "edge at lat %.4f, lon %.4f (said once; every message carries clamped)\n",
-                         lat, lon, b.lat_used_deg, b.lon_used_deg);
-          told_clamped = true;
-        }
-        lat_used = b.lat_used_deg;
-        lon_used = b.lon_used_deg;
-        auto it = cache.find({lat_used, lon_used});
-        if (it != cache.end()) return it->second;
-        m = net::to_message(*b.profile);
-      } else if (atm.at_launch) {
-        m = net::to_message(*atm.at_launch);
-      }
-      m.table_checksum = checksum;
-      m.latitude_deg = lat_used;
-      m.longitude_deg = lon_used;
-      m.clamped = clamped;
-      if (atm.grid) {
-        if (cache.size() > 1024) cache.clear();
-        cache.emplace(std::make_pair(lat_used, lon_used), m);
-      }
-      return m;
-    };
+    ModelAt model_at(atm, sc.atmosphere.table.empty() ? 0 : lockstep::file_checksum(sc.atmosphere.table));
     lockstep::AnswerCache<atmosphere_model_t> sent;
     long ignored_queries = 0;
-    node.subscribe<atmosphere_query_t>(lockstep::kAtmQuery, [&](const atmosphere_query_t& q, const lcm::ReceiveBuffer&) {
-      // A position or height that is not a number has no answer (and must
-      // not become a key of the cache).
-      if (!std::isfinite(q.latitude_deg) || !std::isfinite(q.longitude_deg) || !std::isfinite(q.height_km)) {
-        ++ignored_queries;
-        return;
-      }
-      atmosphere_reply_t r{};
-      r.request_id = q.request_id;
-      const atmosphere_model_t m = model_at(q.latitude_deg, q.longitude_deg);
-      if (m.n_sections > 0) {
-        const atmosphere::Profile p = net::from_message(m);
-        p.eval(q.height_km * 1e3, r.temperature_K, r.density_kg_m3);
-        r.pressure_Pa = r.density_kg_m3 * p.gas_constant_J_kgK * r.temperature_K;
-        r.speed_of_sound_m_s = std::sqrt(p.gamma * p.gas_constant_J_kgK * r.temperature_K);
-      }
-      r.clamped = m.clamped;
-      node.publish(lockstep::kAtmReply, r);
-    }, false);
+    answer_queries(node, model_at, &ignored_queries);
     lockstep::ParticipantOptions po_;
     po_.timeout_s = o.timeout_s;
     const int rc = lockstep::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
