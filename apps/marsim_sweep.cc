@@ -37,26 +37,28 @@ bool under_mpirun() {
   return false;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (answer_version(argc, argv, "marsim-sweep")) return exit_code::kOk;
+struct SweepArgs {
   std::string sweep_path, out_path, timing;
   SweepOptions opt;
   int repeats = 3, thin_to = 0;
   double wall_limit_s = -1;
+  bool list = false, check = false, strict = false;
+};
+
+// The command line into a; returns an exit code, or -1 to run.
+int parse_options(int argc, char** argv, SweepArgs& a) {
   po::options_description opts("marsim-sweep SWEEP_FILE [options]");
   opts.add_options()
       ("help,h", "this help")
       ("version", "print the version")
-      ("sweep", po::value(&sweep_path), "sweep file (INI, docs/sweeps.md)")
-      ("out,o", po::value(&out_path), "result CSV (default: the sweep file's name with .csv, here)")
-      ("workers", po::value(&opt.workers), "threads (default: every core)")
+      ("sweep", po::value(&a.sweep_path), "sweep file (INI, docs/sweeps.md)")
+      ("out,o", po::value(&a.out_path), "result CSV (default: the sweep file's name with .csv, here)")
+      ("workers", po::value(&a.opt.workers), "threads (default: every core)")
       ("resume", "continue the CSV: run only the cases it does not hold")
-      ("timing", po::value(&timing), "serial: one case at a time, best of --repeats (for timing columns)")
-      ("repeats", po::value(&repeats), "--timing serial: runs of each case (default 3)")
-      ("case-wall-limit", po::value(&wall_limit_s), "seconds a case may take (overrides [sweep] case_wall_limit_s; 0: none)")
-      ("thin", po::value(&thin_to), "keep N values of every axis and of the tolerances (a quick look)")
+      ("timing", po::value(&a.timing), "serial: one case at a time, best of --repeats (for timing columns)")
+      ("repeats", po::value(&a.repeats), "--timing serial: runs of each case (default 3)")
+      ("case-wall-limit", po::value(&a.wall_limit_s), "seconds a case may take (overrides [sweep] case_wall_limit_s; 0: none)")
+      ("thin", po::value(&a.thin_to), "keep N values of every axis and of the tolerances (a quick look)")
       ("no-progress", "no progress line on stderr")
       ("strict", "exit 3 when any case ended otherwise than planned")
       ("list", "print the number of points and cases and exit")
@@ -67,29 +69,35 @@ int main(int argc, char** argv) {
   try {
     po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
     po::notify(vm);
-    if (!timing.empty() && timing != "serial") throw po::error("--timing: '" + timing + "' is not 'serial'");
-    if (repeats < 1) throw po::error("--repeats must be at least 1");
-    if (opt.workers < 0) throw po::error("--workers must be at least 1 (0: every core)");
+    if (!a.timing.empty() && a.timing != "serial") throw po::error("--timing: '" + a.timing + "' is not 'serial'");
+    if (a.repeats < 1) throw po::error("--repeats must be at least 1");
+    if (a.opt.workers < 0) throw po::error("--workers must be at least 1 (0: every core)");
   } catch (const po::error& e) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
     return exit_code::kBadInput;
   }
-  if (vm.count("help") || sweep_path.empty()) {
+  if (vm.count("help") || a.sweep_path.empty()) {
     std::cout << opts << "\n";
     return vm.count("help") ? exit_code::kOk : exit_code::kBadInput;
   }
-  opt.resume = vm.count("resume") > 0;
-  opt.progress = vm.count("no-progress") == 0;
-  if (timing == "serial") opt.timing_repeats = repeats;
-  if (out_path.empty()) out_path = std::filesystem::path(sweep_path).stem().string() + ".csv";
+  a.opt.resume = vm.count("resume") > 0;
+  a.opt.progress = vm.count("no-progress") == 0;
+  if (a.timing == "serial") a.opt.timing_repeats = a.repeats;
+  if (a.out_path.empty()) a.out_path = std::filesystem::path(a.sweep_path).stem().string() + ".csv";
+  a.list = vm.count("list") > 0;
+  a.check = vm.count("check") > 0;
+  a.strict = vm.count("strict") > 0;
+  return -1;
+}
 
-  SweepSpec sp;
-  FileHead head;
+// Reads and checks the sweep file (--list: counts it) and makes the result
+// file's head; returns an exit code, or -1 to run.
+int read_sweep(const SweepArgs& a, SweepSpec& sp, FileHead& head) {
   try {
-    sp = parse_sweep_file(sweep_path);
-    if (thin_to > 0) thin(&sp, thin_to);
-    if (wall_limit_s >= 0) sp.case_wall_limit_s = wall_limit_s;
-    if (vm.count("list")) {
+    sp = parse_sweep_file(a.sweep_path);
+    if (a.thin_to > 0) thin(&sp, a.thin_to);
+    if (a.wall_limit_s >= 0) sp.case_wall_limit_s = a.wall_limit_s;
+    if (a.list) {
       std::printf("%ld points, %ld cases\n", num_points(sp), num_cases(sp));
       return exit_code::kOk;
     }
@@ -99,29 +107,31 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
     return exit_code::kBadInput;
   }
-  if (vm.count("check")) return exit_code::kOk;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  return -1;
+}
 
+// Flies the cases into the CSV (over the MPI ranks under mpirun) and says
+// how they ended; returns the exit code.
+int run_sweep(const SweepArgs& a, const SweepSpec& sp, const FileHead& head) {
   try {
     SweepTotals tot;
 #ifdef MARSIM_HAVE_MPI
     if (under_mpirun()) {
-      const int rc = run_mpi(sp, out_path, head, opt, &tot);
+      const int rc = run_mpi(sp, a.out_path, head, a.opt, &tot);
       if (rc >= 0) return rc;  // a worker rank
     } else
 #endif
     {
       if (under_mpirun())
         std::fprintf(stderr, "marsim-sweep: built without MPI: every rank would run the whole sweep; run it once\n");
-      CsvFile out(out_path, head, opt.resume);
-      tot = run_local(sp, out, opt);
+      CsvFile out(a.out_path, head, a.opt.resume);
+      tot = run_local(sp, out, a.opt);
       out.close();
     }
     std::fprintf(stderr, "marsim-sweep: %ld cases (%ld already in %s), %ld run, %ld ended otherwise than planned\n",
-                 tot.cases, tot.resumed, out_path.c_str(), tot.run, tot.failed);
+                 tot.cases, tot.resumed, a.out_path.c_str(), tot.run, tot.failed);
     if (tot.interrupted) return exit_code::kInterrupted;
-    if (vm.count("strict") && tot.failed > 0) return exit_code::kOffPlan;
+    if (a.strict && tot.failed > 0) return exit_code::kOffPlan;
     return exit_code::kOk;
   } catch (const IoError& e) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
@@ -130,4 +140,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
     return exit_code::kBadInput;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-sweep")) return exit_code::kOk;
+  SweepArgs a;
+  if (int rc = parse_options(argc, argv, a); rc >= 0) return rc;
+  SweepSpec sp;
+  FileHead head;
+  if (int rc = read_sweep(a, sp, head); rc >= 0) return rc;
+  if (a.check) return exit_code::kOk;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  return run_sweep(a, sp, head);
 }
