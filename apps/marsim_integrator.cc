@@ -118,55 +118,61 @@ class Flight : public lockstep::ClockWork {
   bool have_atm_msg_ = false;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (answer_version(argc, argv, "marsim-integrator")) return 0;
-  lockstep::ProcessOptions o;
+struct IntegratorOptions {
+  lockstep::ProcessOptions process;
   lockstep::ClockOptions clock;
   double resend_ms = 20.0;
   std::string progress_mode = "none";
   std::vector<std::string> extra_participants;
-  po::options_description extra("integrator");
-  extra.add_options()("version", "print the version")(
-      "period", po::value(&clock.period_s), "frame period [s] (the guidance period)")(
-      "rate", po::value(&clock.rate), "pace frames at this multiple of real time (0: as fast as possible)")(
-      "resend-ms", po::value(&resend_ms), "resend an unanswered tick after this long [ms]")(
-      "progress", po::value(&progress_mode), "status line on stdout: tty (rewritten in place), lines (every 5 s) or none")(
-      "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)")(
-      "participant", po::value(&extra_participants)->composing(),
-      "wait also on this process (its node name), which acknowledges every tick; repeatable");
-  if (int rc = lockstep::parse_process_options(argc, argv, "marsim-integrator", extra, true, o); rc >= 0) return rc;
-  if (progress_mode != "tty" && progress_mode != "lines" && progress_mode != "none") {
-    std::fprintf(stderr, "marsim-integrator: --progress %s: tty, lines or none\n", progress_mode.c_str());
-    return kExitConfig;
-  }
-  for (std::size_t i = 0; i < extra_participants.size(); ++i) {
-    const std::string& name = extra_participants[i];
+};
+
+// Every --participant needs a name of its own: not one of the run's
+// processes, nor another --participant's. Returns an exit code, or -1.
+int check_participant_names(const std::vector<std::string>& extra) {
+  for (std::size_t i = 0; i < extra.size(); ++i) {
+    const std::string& name = extra[i];
     const bool taken = name == kGuidance || name == kAtmosphereServer || name == kLogger || name == "integrator" ||
-                       std::find(extra_participants.begin(), extra_participants.begin() + i, name) !=
-                           extra_participants.begin() + i;
+                       std::find(extra.begin(), extra.begin() + i, name) != extra.begin() + i;
     if (name.empty() || taken) {
       std::fprintf(stderr, "marsim-integrator: --participant '%s': a name of its own is needed\n", name.c_str());
       return kExitConfig;
     }
   }
-  clock.resend_s = resend_ms * 1e-3;
-  clock.timeout_s = o.timeout_s;
-  FlightSetup setup;
-  try {
-    if (!(clock.period_s > 0)) throw ConfigError("--period must be > 0");
-    setup = prepare_flight(load_scenario(o.scenario, o.sets));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "marsim-integrator: %s\n", e.what());
+  return -1;
+}
+
+// The command line into io; returns an exit code, or -1 to run.
+int parse_options(int argc, char** argv, IntegratorOptions& io) {
+  po::options_description extra("integrator");
+  extra.add_options()("version", "print the version")(
+      "period", po::value(&io.clock.period_s), "frame period [s] (the guidance period)")(
+      "rate", po::value(&io.clock.rate), "pace frames at this multiple of real time (0: as fast as possible)")(
+      "resend-ms", po::value(&io.resend_ms), "resend an unanswered tick after this long [ms]")(
+      "progress", po::value(&io.progress_mode), "status line on stdout: tty (rewritten in place), lines (every 5 s) or none")(
+      "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)")(
+      "participant", po::value(&io.extra_participants)->composing(),
+      "wait also on this process (its node name), which acknowledges every tick; repeatable");
+  if (int rc = lockstep::parse_process_options(argc, argv, "marsim-integrator", extra, true, io.process); rc >= 0)
+    return rc;
+  if (io.progress_mode != "tty" && io.progress_mode != "lines" && io.progress_mode != "none") {
+    std::fprintf(stderr, "marsim-integrator: --progress %s: tty, lines or none\n", io.progress_mode.c_str());
     return kExitConfig;
   }
+  if (int rc = check_participant_names(io.extra_participants); rc >= 0) return rc;
+  io.clock.resend_s = io.resend_ms * 1e-3;
+  io.clock.timeout_s = io.process.timeout_s;
+  return -1;
+}
+
+// Runs the clock over the flight until its end and reports the run;
+// returns the exit code.
+int run_flight_clock(const IntegratorOptions& io, const FlightSetup& setup) {
   try {
-    lockstep::UdpmNode node(o.node("integrator"));
-    Progress progress(progress_mode, setup);
-    Flight flight(setup, !o.vm.count("no-wall-time"), &progress);
+    lockstep::UdpmNode node(io.process.node("integrator"));
+    Progress progress(io.progress_mode, setup);
+    Flight flight(setup, !io.process.vm.count("no-wall-time"), &progress);
     lockstep::ClockReport report;
-    const int clock_rc = lockstep::run_clock(node, clock, participants(extra_participants), flight, &report);
+    const int clock_rc = lockstep::run_clock(node, io.clock, participants(io.extra_participants), flight, &report);
     progress.done();
     if (int rc = clock_rc; rc != 0) {
       if (node.ignored_any())
@@ -175,7 +181,7 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr,
                  "marsim-integrator: run %lld done: frames %lld, %.3f s wall, %ld steps; ignored messages: %s\n",
-                 static_cast<long long>(o.run_id), static_cast<long long>(report.frames), report.wall_s,
+                 static_cast<long long>(io.process.run_id), static_cast<long long>(report.frames), report.wall_s,
                  flight.steps(), node.ignored_report().c_str());
     const RunResult r = flight.result();
     if (!planned(setup.scenario.coast, r.flight.ended_by)) {
@@ -188,4 +194,21 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-integrator: %s\n", e.what());
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (answer_version(argc, argv, "marsim-integrator")) return 0;
+  IntegratorOptions io;
+  if (int rc = parse_options(argc, argv, io); rc >= 0) return rc;
+  FlightSetup setup;
+  try {
+    if (!(io.clock.period_s > 0)) throw ConfigError("--period must be > 0");
+    setup = prepare_flight(load_scenario(io.process.scenario, io.process.sets));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "marsim-integrator: %s\n", e.what());
+    return kExitConfig;
+  }
+  return run_flight_clock(io, setup);
 }
