@@ -65,6 +65,8 @@ target_link_libraries(marsim-echo PRIVATE marsim_lockstep marsim_version)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME layers.include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/include_graph.py)
+  # No function over 80 lines, no main over 60 (scripts/function_lengths.py).
+  add_test(NAME layers.function_lengths COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py)
 endif()
 
 # summary.json against its JSON Schema (docs/summary.md), for every flight
