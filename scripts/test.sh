@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up (packages, build) and runs the whole test suite with CTest.
-# Usage: scripts/test.sh [--sanitize] [CTEST ARGS...]
+# Usage: scripts/test.sh [--sanitize] [--build-only] [CTEST ARGS...]
 #   --sanitize  builds a second tree (build-asan, or $BUILD_DIR_ASAN) with
 #               AddressSanitizer and UndefinedBehaviorSanitizer
 #               (-DMARSIM_SANITIZE=ON; -O1 with line tables, no benchmarks)
@@ -8,12 +8,18 @@
 #               in-process tests, the hostile-bus and fault tests:
 #               tests/CMakeLists.txt); any sanitizer report fails the test
 #               that triggered it. CTEST ARGS replace the label filter.
+#   --build-only  sets up and builds, runs no test (.ci/run builds the
+#               sanitizer tree while the normal suite runs).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
-sanitize=0
+sanitize=0 build_only=0
 if [ "${1:-}" = "--sanitize" ]; then
   sanitize=1
+  shift
+fi
+if [ "${1:-}" = "--build-only" ]; then  # set up and build, run no test (.ci/run)
+  build_only=1
   shift
 fi
 if [ "$sanitize" = 1 ]; then
@@ -32,5 +38,6 @@ else
   build="${BUILD_DIR:-$here/build}"
   "$here/scripts/setup.sh" "$build"
 fi
+[ "$build_only" = 0 ] || exit 0
 cd "$build"
 ctest --output-on-failure -j"$(nproc)" "$@"
