@@ -75,18 +75,25 @@ double crossing_time_s(const FlightSetup& s, double t0_s, const State& x0, doubl
   return 0.5 * (lo + hi);
 }
 
-class LocatedKnots : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(LocatedKnots, EndTheirStepWithinTheSlackOfTheTrueCrossing) {
-  const FlightSetup s = woolley_60ms();
-  RkOptions o;  // rk_knots = stop, the Runge-Kutta default
+// The burn of the Woolley 60 m/s launch by `method` at 1e-12 with the
+// Runge-Kutta default rk_knots = stop: every step's end.
+Recorder located_burn(const FlightSetup& s, const char* method) {
+  RkOptions o;
   o.tolerance = 1e-12;
-  auto p = make_rk_propagator(GetParam(), s.model, o);
+  auto p = make_rk_propagator(method, s.model, o);
   Recorder rec;
   rec.on_step(0.0, s.x0);
   StopRequest stop;
   stop.t_end_s = s.burn_end_s;
-  ASSERT_EQ(p->propagate(s.burn_command, 0.0, s.x0, stop, &rec).reason, StopReason::kTime);
+  EXPECT_EQ(p->propagate(s.burn_command, 0.0, s.x0, stop, &rec).reason, StopReason::kTime) << method;
+  return rec;
+}
+
+class LocatedKnots : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LocatedKnots, EndTheirStepWithinTheSlackOfTheTrueCrossing) {
+  const FlightSetup s = woolley_60ms();
+  const Recorder rec = located_burn(s, GetParam());
   int knots = 0;
   double worst_s = 0;
   for (size_t i = 1; i < rec.t_s.size(); ++i) {
@@ -112,14 +119,7 @@ TEST_P(LocatedKnots, AreNeverCrossedInsideAStep) {
   // change. A step that starts just short of a bound (the slack) and
   // crosses the next one too must end on that next one, not skip it.
   const FlightSetup s = woolley_60ms();
-  RkOptions o;
-  o.tolerance = 1e-12;
-  auto p = make_rk_propagator(GetParam(), s.model, o);
-  Recorder rec;
-  rec.on_step(0.0, s.x0);
-  StopRequest stop;
-  stop.t_end_s = s.burn_end_s;
-  p->propagate(s.burn_command, 0.0, s.x0, stop, &rec);
+  const Recorder rec = located_burn(s, GetParam());
   const double margin_s = 1.5 * kKnotSlack_s;
   int checked = 0;
   for (size_t i = 1; i < rec.t_s.size(); ++i) {
