@@ -26,7 +26,6 @@
 #include "sim/flight/summary.h"
 #include "sim/flight/trajectory_csv.h"
 #include "sim/workshop/workshop.h"
-#include "exit_codes.h"
 
 namespace po = boost::program_options;
 using namespace marsim;
