@@ -125,14 +125,14 @@ std::map<std::string, Entry> read_namelist(const std::filesystem::path& p) {
   return out;
 }
 
-// The namelists in the table's folder that name it as their OUTFL.
-std::vector<Expectation> expectations(const std::string& path) {
+}  // namespace
+
+std::vector<std::string> namelists_beside(const std::string& path) {
   namespace fs = std::filesystem;
-  std::vector<Expectation> out;
-  std::error_code ec;
   const fs::path table(path);
   const fs::path dir = table.has_parent_path() ? table.parent_path() : fs::path(".");
   std::vector<fs::path> candidates;
+  std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = lower(it->path().filename().string());
     if (name.find("namelist") == std::string::npos && name.rfind("input", 0) != 0) continue;
@@ -141,7 +141,19 @@ std::vector<Expectation> expectations(const std::string& path) {
     candidates.push_back(it->path());
   }
   std::sort(candidates.begin(), candidates.end());
-  for (const auto& c : candidates) {
+  std::vector<std::string> out;
+  for (const auto& c : candidates) out.push_back(c.string());
+  return out;
+}
+
+namespace {
+
+// The namelists in the table's folder that name it as their OUTFL.
+std::vector<Expectation> expectations(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::vector<Expectation> out;
+  const fs::path table(path);
+  for (const fs::path c : namelists_beside(path)) {
     const auto nl = read_namelist(c);
     auto get = [&](const char* key) -> const Entry* {
       auto it = nl.find(key);

@@ -57,4 +57,10 @@ struct TableError : std::runtime_error {
 // as it is, and the shape checks above are all it gets.
 std::vector<Column> read_table(const std::string& path);
 
+// The files read_table consults as namelists beside the table at `path`: a
+// regular file of at most 1 MiB in its folder whose name, any case, holds
+// "namelist" or starts with "input"; sorted. (Whether one names the table
+// as its OUTFL is read_table's question.)
+std::vector<std::string> namelists_beside(const std::string& path);
+
 }  // namespace marsim::atmosphere

@@ -46,10 +46,10 @@ if(MARSIM_BUILD_TESTS)
   add_test(NAME install.prefix COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_prefix.sh)
   set_tests_properties(install.prefix PROPERTIES
                        ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_TEST_PREFIX=${MARSIM_TEST_PREFIX}"
-                       FIXTURES_SETUP marsim_install TIMEOUT 120)
+                       FIXTURES_SETUP marsim_install TIMEOUT 120 LABELS system)
   # The consumer test: a project outside the tree builds against the install.
   add_test(NAME install.consumer COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_consumer.sh)
   set_tests_properties(install.consumer PROPERTIES
                        ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_TEST_PREFIX=${MARSIM_TEST_PREFIX}"
-                       TIMEOUT 300 FIXTURES_REQUIRED marsim_install)
+                       TIMEOUT 300 FIXTURES_REQUIRED marsim_install LABELS system)
 endif()

@@ -14,12 +14,11 @@
 #pragma once
 
 #include <cstdint>
-#include <exception>
 #include <string>
 #include <vector>
 
 #include "lockstep/auth.h"
-#include "lockstep/counts.h"
+#include "lockstep/node.h"
 
 namespace marsim::logger {
 
@@ -46,13 +45,10 @@ LogScan scan_log(const std::string& path);
 template <class M>
 bool decode_logged(const ScannedEvent& e, M& m) {
   const auto n = e.data.size();
-  if (!lockstep::counts_fit(static_cast<const M*>(nullptr), e.data.data(), n)) return false;
-  try {
-    const int used = m.decode(e.data.data(), 0, static_cast<int>(n));
-    return used >= 0 && (static_cast<std::size_t>(used) == n || static_cast<std::size_t>(used) + lockstep::kMacBytes == n);
-  } catch (const std::exception&) {
-    return false;
-  }
+  if (!lockstep::decode_message(e.data.data(), n, &m)) return false;  // the bus's own checks
+  // lcm-gen's decode consumes exactly the message's encoded size.
+  const auto used = static_cast<std::size_t>(m.getEncodedSize());
+  return used == n || used + lockstep::kMacBytes == n;
 }
 
 // A Taylor step whose sizes agree with its coefficients, so that its

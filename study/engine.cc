@@ -76,13 +76,19 @@ std::string column_differs(const std::string& column, const std::string& found, 
 
 }  // namespace
 
-std::string row_differs(const SweepSpec& sp, long index, const std::string& row) {
+namespace {
+
+// Why `row` is not one sp writes as case `index` ("" when it may be): its
+// column count (against the sweep's columns), the index (against its case
+// count), the case and point indices, axis values, sample and draws, method
+// and tolerance (where the sweep sets them), and an ended_by.
+std::string row_differs(const SweepSpec& sp, const std::vector<std::string>& columns, long cases, long index,
+                           const std::string& row) {
   std::vector<std::string> f;
   if (!csv_split(row, &f)) return "not a CSV row marsim-sweep writes (quoting)";
-  const std::vector<std::string> columns = csv_columns(sp);
   if (f.size() != columns.size())
     return std::to_string(f.size()) + " fields, the sweep's rows have " + std::to_string(columns.size());
-  if (index >= num_cases(sp)) return "a row beyond the sweep's " + std::to_string(num_cases(sp)) + " cases";
+  if (index >= cases) return "a row beyond the sweep's " + std::to_string(cases) + " cases";
   const Case c = case_at(sp, index);
   std::vector<std::string> expected{std::to_string(index), std::to_string(c.point)};
   expected.insert(expected.end(), c.values.begin(), c.values.end());
@@ -98,12 +104,17 @@ std::string row_differs(const SweepSpec& sp, long index, const std::string& row)
   return "";
 }
 
+}  // namespace
+
 FileHead result_file_head(const SweepSpec& sp, const std::vector<Input>& inputs) {
   FileHead head;
   head.comments = input_lines(inputs);
   head.header = csv_header(sp);
   head.comments_differ = [inputs](const std::vector<std::string>& lines) { return changed_input(lines, inputs); };
-  head.row_differs = [&sp](long index, const std::string& row) { return row_differs(sp, index, row); };
+  // A resume checks every kept row: the columns and the count once, not a row.
+  head.row_differs = [&sp, columns = csv_columns(sp), cases = num_cases(sp)](long index, const std::string& row) {
+    return row_differs(sp, columns, cases, index, row);
+  };
   return head;
 }
 

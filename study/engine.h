@@ -70,13 +70,10 @@ CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs,
 
 std::string csv_header(const SweepSpec& sp);
 
-// Why `row` is not one sp writes as case `index` ("" when it may be):
-// its column count, case and point indices, axis values, sample and draws,
-// method and tolerance (where the sweep sets them), and an ended_by.
-std::string row_differs(const SweepSpec& sp, long index, const std::string& row);
-
 // The result file of sp flown from `inputs` (record_inputs): the record,
-// the header, and what --resume checks (the record, then every row).
+// the header, and what --resume checks (the record, then every row: its
+// column count, index, case and point, axis values, sample and draws,
+// method, tolerance and ended_by).
 FileHead result_file_head(const SweepSpec& sp, const std::vector<Input>& inputs);
 
 }  // namespace marsim::study

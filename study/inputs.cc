@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "atmosphere/table.h"
 #include "sim/scenario/scenario.h"
 
 #ifndef MARSIM_SWEEP_TSI_ISA
@@ -55,27 +56,6 @@ std::vector<std::string> atmosphere_tables(const SweepSpec& sp) {
     }
   }
   return tables;
-}
-
-// The Mars-GRAM namelists the table reader consults beside a table
-// (atmosphere/table.h, read_table: a regular file of at most 1 MiB in the
-// table's folder whose name, any case, holds "namelist" or starts with
-// "input"), sorted.
-std::vector<std::string> namelists_beside(const std::string& table) {
-  namespace fs = std::filesystem;
-  const fs::path t(table);
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (fs::directory_iterator it(t.has_parent_path() ? t.parent_path() : fs::path("."), ec), end; !ec && it != end;
-       it.increment(ec)) {
-    std::string name = it->path().filename().string();
-    for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (name.find("namelist") == std::string::npos && name.rfind("input", 0) != 0) continue;
-    std::error_code e2;
-    if (it->is_regular_file(e2) && it->file_size(e2) <= (1u << 20) && !e2) out.push_back(it->path().string());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 Input parse_input_line(const std::string& line) {
@@ -127,7 +107,7 @@ std::vector<Input> record_inputs(const SweepSpec& sp, const std::string& marsim_
   std::vector<std::string> namelists;
   for (const std::string& t : atmosphere_tables(sp)) {
     inputs.push_back({"atmosphere_table", file_hash(t, "atmosphere table"), printable(t)});
-    for (const std::string& n : namelists_beside(t))
+    for (const std::string& n : atmosphere::namelists_beside(t))
       if (std::find(namelists.begin(), namelists.end(), n) == namelists.end()) namelists.push_back(n);
   }
   for (const std::string& n : namelists)

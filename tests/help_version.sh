@@ -19,6 +19,8 @@ not_tool() { case "$1" in *_test|gen_kernels) return 0 ;; esac; return 1; }
 tools=()
 for t in "$build"/bin/* "${installed[@]}" "$here/view/marsim-view" "$here"/scripts/*.sh "$here"/scripts/*.py; do
   [ -f "$t" ] && [ -x "$t" ] || continue  # (scripts/tool_info.sh and .py are sourced, not run)
+  # An installed tool is checked as installed, not a second time from build/bin.
+  [ "${t#"$build"/bin/}" != "$t" ] && [ -e "$prefix/bin/$(basename "$t")" ] && continue
   not_tool "$(basename "$t")" || tools+=("$t")
 done
 for must in marsim-solo marsim-inject sweep_bench marsim-view run.sh study.sh plots.sh results.py; do

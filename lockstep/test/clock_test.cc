@@ -67,7 +67,10 @@ TEST(Clock, WaitsForAParticipantThatSubscribesAfterTheHandshakeBegan) {
   RunSetup s;
   s.acker_start_delay_s = 0.2;  // four handshake ticks go unheard
   expect_whole(run_protocol(bus, s), 5);
-  EXPECT_GE(bus.published(kTick), 5);
+  // The handshake tick went out again until the late one heard it: at least
+  // one before it subscribed and one after, beside the run's 5 frame ticks
+  // and the final one (with no late joiner one handshake tick can do).
+  EXPECT_GE(bus.published(kTick), 2 + 5 + 1);
 }
 
 TEST(Clock, AbortsNamingASilentParticipantAfterItsTimeout) {

@@ -173,11 +173,6 @@ class RkPropagatorBase : public Propagator<double> {
     x = xb;
   }
 
-  // A knot crossing this close to either end of a step (in time, at the
-  // step's mean rate) is left alone, and a located knot ends its step
-  // within it: the kink's error there is of order jump x dt^2, far below
-  // any tolerance (predicted cuts end within it too). Stops get no slack.
-  static constexpr double kKnotSlack_s = 1e-6;
   template <class G>
   static bool at_an_end(const G& g, const V7& x0, const V7& x1, double h) {
     const double g0 = g(x0), g1 = g(x1);

@@ -13,6 +13,12 @@
 
 namespace marsim {
 
+// A knot crossing this close to either end of a step (in time, at the
+// step's mean rate) is left alone, and a located knot ends its step within
+// it: the kink's error there is of order jump x dt^2, far below any
+// tolerance (predicted cuts end within it too). Stops get no slack.
+inline constexpr double kKnotSlack_s = 1e-6;
+
 struct RkOptions {
   double tolerance = 1e-12;      // absolute and relative (embedded pairs)
   double fixed_step_s = 0.1;     // RK4 and Euler
@@ -20,7 +26,7 @@ struct RkOptions {
   // End steps at C_D knots and atmosphere section bounds, where the model's
   // derivatives jump (an embedded pair's error estimate does not see the
   // kink, so crossing it silently costs accuracy). A crossed knot is
-  // located to within 1e-6 s (the event slack), a crossing that close to a
+  // located to within kKnotSlack_s (the event slack), a crossing that close to a
   // step's end left alone; the request's stops are located exactly.
   bool stop_at_knots = true;
   // With stop_at_knots: also cut a step short to end on the next knot or

@@ -13,8 +13,6 @@
 namespace marsim {
 namespace {
 
-double dot3(const Vec3<double>& a, const Vec3<double>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
 TEST(LaunchState, DerivesBackToItsSite) {
   const Planet mars;
   for (const LaunchSite site : {LaunchSite{18.4, 77.5, -2.5, 60.0, 75.0, 90.0},
@@ -41,9 +39,9 @@ TEST(LaunchState, AtRestMovesWithThePlanet) {
   const double speed = std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5]);
   EXPECT_NEAR(speed, mars.omega_rad_s * (mars.radius_m + h) * std::cos(lat), 1e-9);
   const LocalBasis<double> b = local_basis_at(lat, 10.0 * kDegToRad);
-  EXPECT_NEAR(dot3({x[3], x[4], x[5]}, b.east), speed, 1e-9);
+  EXPECT_NEAR(dot({x[3], x[4], x[5]}, b.east), speed, 1e-9);
   const Vec3<double> vg = ground_velocity(x, mars);
-  EXPECT_NEAR(std::sqrt(dot3(vg, vg)), 0.0, 1e-9);
+  EXPECT_NEAR(std::sqrt(dot(vg, vg)), 0.0, 1e-9);
 }
 
 TEST(LocalBasis, IsOrthonormalAndTheSameFromPositionOrAngles) {
@@ -51,14 +49,14 @@ TEST(LocalBasis, IsOrthonormalAndTheSameFromPositionOrAngles) {
   const LocalBasis<double> a = local_basis_at(lat, lon);
   const Vec3<double> pos = a.up * r;
   const LocalBasis<double> b = local_basis(pos, r);
-  for (const auto* v : {&a.north, &a.east, &a.up}) EXPECT_NEAR(dot3(*v, *v), 1.0, 1e-15);
-  EXPECT_NEAR(dot3(a.north, a.east), 0.0, 1e-15);
-  EXPECT_NEAR(dot3(a.north, a.up), 0.0, 1e-15);
-  EXPECT_NEAR(dot3(a.east, a.up), 0.0, 1e-15);
+  for (const auto* v : {&a.north, &a.east, &a.up}) EXPECT_NEAR(dot(*v, *v), 1.0, 1e-15);
+  EXPECT_NEAR(dot(a.north, a.east), 0.0, 1e-15);
+  EXPECT_NEAR(dot(a.north, a.up), 0.0, 1e-15);
+  EXPECT_NEAR(dot(a.east, a.up), 0.0, 1e-15);
   for (int i = 0; i < 3; ++i) {
     const auto& p = i == 0 ? a.north : i == 1 ? a.east : a.up;
     const auto& q = i == 0 ? b.north : i == 1 ? b.east : b.up;
-    EXPECT_NEAR(dot3(p, q), 1.0, 1e-14) << "vector " << i;
+    EXPECT_NEAR(dot(p, q), 1.0, 1e-14) << "vector " << i;
   }
   EXPECT_GT(a.north.z, 0.0);  // north points towards +z
 }

@@ -119,19 +119,22 @@ class RoundingErrors {
   static double one(int) { return 1.0; }
   static double index(int j) { return double(j); }
 
+  // Node i at order k: its operands, |coefficient| and rounding allowance.
+  struct At {
+    int i, k, a, b;
+    double w, ru;
+  };
+
   double node_error(int i, int k) const {
-    const auto op = tape_.nodes()[i].op;
-    const bool function = op == taylor::Op::kSqrt || op == taylor::Op::kPow || op == taylor::Op::kExp ||
-                          op == taylor::Op::kLog || op == taylor::Op::kSin || op == taylor::Op::kCos;
-    return function ? function_error(i, k) : arithmetic_error(i, k);
+    const auto& nd = tape_.nodes()[i];
+    return arithmetic_error(nd, At{i, k, nd.a, nd.b, val(i, k), (k + 3) * u});
   }
 
-  // The leaves (no error), sums, products and quotients.
-  double arithmetic_error(int i, int k) const {
+  // The leaves (no error), sums, products and quotients; the rest are
+  // function_error's.
+  double arithmetic_error(const taylor::Node<double>& nd, const At& at) const {
     using taylor::Op;
-    const auto& nd = tape_.nodes()[i];
-    const int a = nd.a, b = nd.b;
-    const double w = val(i, k), ru = (k + 3) * u;
+    const auto [i, k, a, b, w, ru] = at;
     double mag = 0;
     switch (nd.op) {
       case Op::kAdd: case Op::kSub: return e_[a][k] + e_[b][k] + u * w;
@@ -140,8 +143,10 @@ class RoundingErrors {
       case Op::kAddP: case Op::kSubP: case Op::kPSub: return e_[a][k] + (k == 0 ? e_[b][0] : 0.0) + u * w;
       case Op::kMulP: return e_[a][k] * val(b, 0) + val(a, k) * e_[b][0] + u * w;
       case Op::kDivP: return (e_[a][k] + w * e_[b][0]) / val(b, 0) + 2 * u * w;
-      case Op::kMul: return prop(a, b, 0, k, k, one, &mag) + ru * mag;
-      case Op::kSqr: return prop(a, a, 0, k, k, one, &mag) + ru * mag;
+      case Op::kMul: case Op::kSqr: {  // (prop sets mag: two statements, not one sum)
+        const double err = prop(a, nd.op == Op::kSqr ? a : b, 0, k, k, one, &mag);
+        return err + ru * mag;
+      }
       case Op::kDiv: {
         const double err = k > 0 ? prop(b, i, 1, k, k, one, &mag) : 0.0;
         return (e_[a][k] + err + w * e_[b][0] + ru * (val(a, k) + mag)) / val(b, 0);
@@ -152,16 +157,15 @@ class RoundingErrors {
         const double err = k > 0 ? prop(a, i, 1, k, k, one, &mag) : 0.0;
         return (ec + err + w * e_[a][0] + ru * (c0 + mag)) / val(a, 0);
       }
-      default: return 0;  // kVar, kTime, kConst, kParam
+      case Op::kVar: case Op::kTime: case Op::kConst: case Op::kParam: return 0;
+      default: return function_error(nd, at);
     }
   }
 
-  // sqrt, pow, exp, log, sin and cos.
-  double function_error(int i, int k) const {
+  // sqrt, pow, exp, log, sin and cos (any other operation fails the test).
+  double function_error(const taylor::Node<double>& nd, const At& at) const {
     using taylor::Op;
-    const auto& nd = tape_.nodes()[i];
-    const int a = nd.a, b = nd.b;
-    const double w = val(i, k), ru = (k + 3) * u;
+    const auto [i, k, a, b, w, ru] = at;
     double mag = 0;
     switch (nd.op) {
       case Op::kSqrt: {
@@ -192,7 +196,9 @@ class RoundingErrors {
         const double err = prop(a, b, 1, k, k, index, &mag);
         return (err + ru * mag) / k;
       }
-      default: return 0;
+      default:
+        ADD_FAILURE() << "no error bound for operation " << static_cast<int>(nd.op);
+        return 0;
     }
   }
 

@@ -18,7 +18,6 @@
 namespace marsim {
 namespace {
 
-constexpr double kKnotSlack_s = 1e-6;  // rk_propagator.cc's event slack for knots
 
 FlightSetup woolley_60ms(const std::vector<std::string>& more = {}) {
   std::vector<std::string> sets = {"launch.ground_speed_m_s=60", "launch.flight_path_deg=75"};
