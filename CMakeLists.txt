@@ -96,6 +96,7 @@ install(FILES ${marsim_version_dir}/marsim/version.h DESTINATION ${CMAKE_INSTALL
 # The layers, lowest first (docs/architecture.md).
 add_subdirectory(lcmtypes)
 add_subdirectory(lockstep)
+add_subdirectory(sim/constants)  # below the atmosphere and the model
 add_subdirectory(atmosphere)
 add_subdirectory(sim)
 add_subdirectory(guidance)

@@ -11,7 +11,7 @@ target_link_libraries(marsim-guidance PRIVATE marsim_guidance marsim_flight_lcm 
                       marsim_lockstep marsim_lcmtypes)
 
 add_executable(marsim-atmosphere marsim_atmosphere.cc atmosphere_serve.cc)
-target_link_libraries(marsim-atmosphere PRIVATE marsim_flight marsim_atmosphere_lcm marsim_atmosphere marsim_model
+target_link_libraries(marsim-atmosphere PRIVATE marsim_flight marsim_atmosphere_lcm marsim_atmosphere marsim_constants marsim_model
                       marsim_lockstep marsim_lcmtypes)
 
 add_executable(marsim-logger marsim_logger.cc run_recorder.cc output_file.cc)

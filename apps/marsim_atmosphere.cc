@@ -14,13 +14,13 @@
 #include "atmosphere/parse_number.h"
 #include "atmosphere/report.h"
 #include "atmosphere/table.h"
-#include "sim/model/constants.h"
+#include "sim/constants/constants.h"
 
 using namespace marsim::atmosphere;
 
 namespace {
 
-// Mars (the flight model's defaults, sim/model/constants.h).
+// Mars (the flight model's defaults, sim/constants/constants.h).
 constexpr double kMu = marsim::kMuMars_m3_s2, kRadius = marsim::kRadiusMola_m;
 constexpr double kRStar = marsim::kGasConstantMars_J_kgK, kGamma = marsim::kGammaMarsAir;
 

@@ -11,15 +11,16 @@
 #include "atmosphere/fit.h"
 #include "atmosphere/profile.h"
 #include "atmosphere/table.h"
+#include "sim/constants/constants.h"
 
 namespace marsim::atmosphere {
 
 struct GridOptions {
   FitOptions fit;
-  double mu_m3_s2 = 4.282837e13;
-  double radius_m = 3396.0e3;
-  double gas_constant_J_kgK = 8.3144598 / 0.04334;
-  double gamma = 1.35;
+  double mu_m3_s2 = kMuMars_m3_s2;
+  double radius_m = kRadiusMola_m;
+  double gas_constant_J_kgK = kGasConstantMars_J_kgK;
+  double gamma = kGammaMarsAir;
 };
 
 class Grid {

@@ -16,7 +16,7 @@ target_link_libraries(marsim-lcm-rtt PRIVATE marsim_lockstep marsim_version)
 
 if(benchmark_FOUND)
   add_executable(atmosphere_bench atmosphere_bench.cc)
-  target_link_libraries(atmosphere_bench PRIVATE marsim_atmosphere benchmark::benchmark marsim_version)
+  target_link_libraries(atmosphere_bench PRIVATE marsim_atmosphere marsim_constants benchmark::benchmark marsim_version)
   target_compile_definitions(atmosphere_bench PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")
 endif()
 

@@ -8,13 +8,15 @@
 #include "benchmark_main.h"
 #include "atmosphere/grid.h"
 #include "atmosphere/table.h"
+#include "sim/constants/constants.h"
 
 using namespace marsim::atmosphere;
 
 namespace {
 
 const std::string kTable = std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt";
-constexpr double kMu = 4.282837e13, kR = 3396.0e3, kRStar = 8.3144598 / 0.04334, kGamma = 1.35;
+constexpr double kMu = marsim::kMuMars_m3_s2, kR = marsim::kRadiusMola_m;
+constexpr double kRStar = marsim::kGasConstantMars_J_kgK, kGamma = marsim::kGammaMarsAir;
 
 void BM_DensityAndTemperature(benchmark::State& state) {
   const Column col = read_table(kTable)[0];

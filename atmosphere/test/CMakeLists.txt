@@ -1,5 +1,5 @@
 marsim_gtest(dispersion_test dispersion_test.cc DEPENDS marsim_atmosphere)
-marsim_gtest(atmosphere_test atmosphere_test.cc DEPENDS marsim_atmosphere)
+marsim_gtest(atmosphere_test atmosphere_test.cc DEPENDS marsim_atmosphere marsim_constants)
 
 # The fuzz corpus of the table reader and the fit, and of marsim-atmosphere
 # fit as a process (bounded: a few seconds; the timeout catches a hang).

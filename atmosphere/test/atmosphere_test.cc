@@ -14,6 +14,7 @@
 #include "atmosphere/parse_number.h"
 #include "atmosphere/standin.h"
 #include "atmosphere/table.h"
+#include "sim/constants/constants.h"
 #include "testing/text_files.h"
 
 namespace marsim::atmosphere {
@@ -24,7 +25,8 @@ using marsim::test::lines_of;
 using marsim::test::read_text;
 
 const std::string kTable = std::string(MARSIM_SOURCE_DIR) + "/data/mars-gram/MarsGRAMNominal.txt";
-constexpr double kMu = 4.282837e13, kR = 3396.0e3, kRStar = 8.3144598 / 0.04334, kGamma = 1.35;
+constexpr double kMu = marsim::kMuMars_m3_s2, kR = marsim::kRadiusMola_m;
+constexpr double kRStar = marsim::kGasConstantMars_J_kgK, kGamma = marsim::kGammaMarsAir;
 
 std::string temp_file(const std::string& text, const char* ext = ".txt") {
   static int n = 0;

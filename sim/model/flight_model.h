@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "atmosphere/profile.h"
-#include "sim/model/constants.h"
+#include "sim/constants/constants.h"
 #include "sim/model/drag.h"
 #include "sim/model/local_basis.h"
 #include "sim/model/vec3.h"

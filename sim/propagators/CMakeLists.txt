@@ -28,7 +28,7 @@ option(MARSIM_TSI_EXACT "Generated kernels in series.h's exact arithmetic (bit f
 # linking it: the library holds what it generates.
 add_executable(gen_kernels gen/gen_kernels.cc)
 target_include_directories(gen_kernels PRIVATE ${CMAKE_BINARY_DIR}/include/marsim_propagators)
-target_link_libraries(gen_kernels PRIVATE marsim_model marsim_taylor marsim_rk Boost::headers)
+target_link_libraries(gen_kernels PRIVATE marsim_constants marsim_model marsim_taylor marsim_rk Boost::headers)
 
 # marsim_kernels(TARGET DIR FILES [--exact]): generate and build a kernel library.
 function(marsim_kernels target dir files)
@@ -64,7 +64,7 @@ install(TARGETS marsim_tsi_kernels EXPORT marsimTargets ARCHIVE DESTINATION ${CM
 
 marsim_library(marsim_propagators sim/propagators
                SOURCES rk_propagator.cc make_propagator.cc compiled/flight_series.cc
-               DEPENDS marsim_model marsim_taylor marsim_rk marsim_tsi_kernels Boost::headers ${QUADMATH_LIBRARY})
+               DEPENDS marsim_model marsim_constants marsim_taylor marsim_rk marsim_tsi_kernels Boost::headers ${QUADMATH_LIBRARY})
 
 # The generator's transcription checked bit for bit: the same kernels in
 # series.h's exact arithmetic, for compiled_kernels_test only. Built without

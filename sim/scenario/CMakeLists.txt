@@ -1,5 +1,5 @@
 # Scenario files: the INI reader and the typed, validated scenario.
-marsim_library(marsim_scenario sim/scenario SOURCES ini.cc section_reader.cc scenario.cc data_path.cc DEPENDS marsim_model marsim_propagators)
+marsim_library(marsim_scenario sim/scenario SOURCES ini.cc section_reader.cc scenario.cc data_path.cc DEPENDS marsim_model marsim_propagators marsim_constants)
 # Data paths: beside the scenario, then the installed and the source data folders.
 set_source_files_properties(data_path.cc PROPERTIES COMPILE_DEFINITIONS
   "MARSIM_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/marsim/data\";MARSIM_SOURCE_DATA_DIR=\"${MARSIM_SOURCE_DIR}/data\"")

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "sim/model/constants.h"
+#include "sim/constants/constants.h"
 #include "sim/propagators/methods.h"
 #include "sim/scenario/data_path.h"
 #include "sim/scenario/section_reader.h"

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "sim/model/constants.h"
+#include "sim/constants/constants.h"
 #include "sim/model/local_basis.h"
 #include "sim/model/reference_frames.h"
 

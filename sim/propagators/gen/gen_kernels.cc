@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/model/constants.h"
+#include "sim/constants/constants.h"
 #include "sim/taylor/compiled/kernel.h"
 #include "sim/propagators/compiled/shapes.h"
 #include "sim/taylor/compiled/signature.h"

@@ -1,4 +1,5 @@
-// Physical constants of the flight model (docs/model.md, Constants).
+// Physical constants of the flight model (docs/model.md, Constants), defined
+// once, below every layer that uses them (the atmosphere, the model).
 // Every value is a default a scenario file may override.
 #pragma once
 
