@@ -59,6 +59,9 @@ add_custom_command(
   COMMENT "javac DecodeLog"
   VERBATIM)
 add_custom_target(marsim_java_test ALL DEPENDS ${decode_class})
+# The jar first: both targets name it, and make -j would otherwise run its
+# command in each at once (one's rm -rf under the other's jar: "no such file").
+add_dependencies(marsim_java_test marsim_java)
 add_test(NAME java.decode_log COMMAND bash ${MARSIM_SOURCE_DIR}/tests/java_types.sh)
 set_tests_properties(java.decode_log PROPERTIES
   ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_LCM_JAR=${MARSIM_LCM_JAR};MARSIM_TYPES_JAR=${MARSIM_TYPES_JAR};MARSIM_JAVA_TEST_DIR=${java_dir}/test;JAVA=${Java_JAVA_EXECUTABLE}"
