@@ -1,5 +1,6 @@
-# cmake --install build --prefix P (docs/install.md): the tools, the
-# libraries with their headers, the message types, scenarios and data, and a
+# cmake --install build --prefix P (docs/install.md): the tools and
+# scripts, the libraries with their headers, the message types (C++,
+# Python, Java), scenarios, sweeps and data, the worked example, and a
 # package config for find_package(marsim) with the umbrella target
 # marsim::sim. The libraries install themselves (marsim_library).
 include(CMakePackageConfigHelpers)
@@ -17,7 +18,8 @@ if(MARSIM_SANITIZE)
 endif()
 install(TARGETS marsim_sim EXPORT marsimTargets)
 
-set(marsim_tools marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log)
+set(marsim_tools marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log
+    marsim-sweep)
 foreach(t tsi_vs_rkf78 marsim-lcm-rtt atmosphere_bench)
   if(TARGET ${t})
     list(APPEND marsim_tools ${t})
@@ -26,8 +28,19 @@ endforeach()
 install(TARGETS ${marsim_tools} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 set(MARSIM_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/marsim)
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenarios/ DESTINATION ${MARSIM_INSTALL_DATA_DIR}/scenarios)
+# (not the variants tests leave in scenarios/ while they run, nor a build of the example)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenarios/ DESTINATION ${MARSIM_INSTALL_DATA_DIR}/scenarios
+        PATTERN ".test_variant_*" EXCLUDE)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/ DESTINATION ${MARSIM_INSTALL_DATA_DIR}/data)
+# The sweeps keep their place beside the scenarios (scenario = ../../scenarios/...).
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/study/sweeps/ DESTINATION ${MARSIM_INSTALL_DATA_DIR}/study/sweeps)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${MARSIM_INSTALL_DATA_DIR}/examples PATTERN "build*" EXCLUDE)
+# share/marsim/VERSION marks an install: scripts/run.sh, spy.sh and
+# marsim-view, installed, find the tools and their files relative to
+# themselves through it, and read the version from it (no CMakeLists.txt).
+file(WRITE ${CMAKE_BINARY_DIR}/VERSION "${PROJECT_VERSION}\n")
+install(FILES ${CMAKE_BINARY_DIR}/VERSION DESTINATION ${MARSIM_INSTALL_DATA_DIR})
+include(${CMAKE_SOURCE_DIR}/cmake/MarsimInstallScripts.cmake)
 
 set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/marsim)
 install(EXPORT marsimTargets NAMESPACE marsim:: DESTINATION ${config_dir})
@@ -42,6 +55,8 @@ install(FILES ${CMAKE_BINARY_DIR}/marsimConfig.cmake ${CMAKE_BINARY_DIR}/marsimC
 
 # One install for the tests that read it (install.consumer, tools.help_version):
 # the fixture install.prefix puts the build into build/test-prefix first.
+# install.consumer: every tool, marsim-run, the Python package and the
+# example, from the prefix alone (docs/install.md, The tests of the install).
 if(MARSIM_BUILD_TESTS)
   add_test(NAME install.prefix COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install_prefix.sh)
   set_tests_properties(install.prefix PROPERTIES

@@ -41,9 +41,17 @@
 # flight once more at half the step; a warning says when that moves the end.
 # Exit codes: docs/exit-codes.md (0 only for a complete, correct run; 3 for a
 # complete run whose flight ended otherwise than planned: summary.json says how).
+# Installed (cmake --install) as P/bin/marsim-run: it runs the tools beside
+# it in P/bin (BUILD_DIR is not read), never sets up, flies
+# P/share/marsim/scenarios/mars_woolley.ini by default and writes into
+# ./out/NAME of the current folder (docs/install.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$here/build}"
+out_root="$here/out"
+if [ -f "$here/share/marsim/VERSION" ]; then  # installed: $here is P
+  build="$here" here="$here/share/marsim" out_root="$PWD/out" MARSIM_SKIP_SETUP=1
+fi
 source "$here/scripts/tool_info.sh"  # --help, --version, the checks of numbers
 
 # The inner run: started by this script (below) in fresh network and PID
@@ -132,7 +140,7 @@ fi
 wants() { [ -z "$only" ] || [[ ",$only," == *",$1,"* ]]; }
 scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 name="$(basename "$scenario" .ini)"
-[ -n "$out" ] || out="$here/out/$name"
+[ -n "$out" ] || out="$out_root/$name"
 # The run id: given, or derived from what the run computes (so that a
 # repeated run is byte-for-byte comparable).
 if [ -z "$run_id" ]; then

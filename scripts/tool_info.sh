@@ -2,8 +2,12 @@
 # header comment, --version the marsim version, and the script exits 0.
 #   answer_help_version "$0" "$@"
 # The version is the CMake project version, CMakeLists.txt's project() line
-# (which the build's generated marsim/version.h carries too).
-marsim_version() { sed -n 's/^project(marsim VERSION \([0-9.]*\).*/\1/p' "$here/CMakeLists.txt"; }
+# (which the build's generated marsim/version.h carries too); installed
+# (cmake --install, $here = P/share/marsim), the file VERSION that says so.
+marsim_version() {
+  if [ -f "$here/VERSION" ]; then cat "$here/VERSION"; return; fi
+  sed -n 's/^project(marsim VERSION \([0-9.]*\).*/\1/p' "$here/CMakeLists.txt"
+}
 script_help() { awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$1"; }
 script_version() { echo "$(basename "$1") (marsim $(marsim_version))"; }
 answer_help_version() {
