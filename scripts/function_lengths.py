@@ -19,8 +19,8 @@ import sys
 import tool_info  # scripts/tool_info.py: --help, --version
 
 HERE = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
-SOURCE_DIRS = ["apps", "atmosphere", "bench", "guidance", "lockstep", "logger", "sim", "study", "tests",
-               "testing"]
+SOURCE_DIRS = ["apps", "atmosphere", "bench", "examples", "guidance", "lockstep", "logger", "sim", "study",
+               "tests", "testing"]
 EXTENSIONS = (".cc", ".h", ".cpp", ".hpp")
 
 

@@ -23,7 +23,7 @@ for t in "$build"/bin/* "${installed[@]}" "$here/view/marsim-view" "$here"/scrip
   [ "${t#"$build"/bin/}" != "$t" ] && [ -e "$prefix/bin/$(basename "$t")" ] && continue
   not_tool "$(basename "$t")" || tools+=("$t")
 done
-for must in marsim-solo marsim-inject sweep_bench marsim-view run.sh study.sh plots.sh results.py; do
+for must in marsim-solo marsim-inject sweep_bench marsim-view marsim-run marsim-spy marsim-sweep run.sh study.sh plots.sh results.py; do
   printf '%s\n' "${tools[@]}" | grep -q "/$must\$" || fail "$must is not among the tools checked"
 done
 failed=0 checked=0
