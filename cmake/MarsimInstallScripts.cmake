@@ -5,7 +5,8 @@
 #                        and three.js (when view/node_modules has it, scripts/setup.sh)
 #   P/share/marsim/python  the Python message types (marsim/) and marsim_log.py:
 #                        PYTHONPATH=P/share/marsim/python
-# The installed scripts know they are installed by P/share/marsim/VERSION.
+# The installed scripts know they are installed by P/share/marsim/VERSION
+# (they expect the default layout: bin/ and share/ side by side).
 set(share ${MARSIM_INSTALL_DATA_DIR})
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/run.sh DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME marsim-run)
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/spy.sh DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME marsim-spy)
@@ -14,9 +15,10 @@ install(FILES ${CMAKE_SOURCE_DIR}/scripts/tool_info.sh DESTINATION ${share}/scri
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/view/marsim-view DESTINATION ${share}/view)
 install(FILES ${CMAKE_SOURCE_DIR}/view/run_view.sh DESTINATION ${share}/view)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/view/web/ DESTINATION ${share}/view/web)
-install(CODE "file(CREATE_LINK ../${share}/view/marsim-view
+file(RELATIVE_PATH view_link /P/${CMAKE_INSTALL_BINDIR} /P/${share}/view/marsim-view)
+install(CODE "file(CREATE_LINK ${view_link}
                 \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/marsim-view\" SYMBOLIC)
-              message(STATUS \"Installing: \${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/marsim-view -> ../${share}/view/marsim-view\")")
+              message(STATUS \"Installing: \${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/marsim-view -> ${view_link}\")")
 # Of three.js (MIT, its LICENSE with it), only what the page loads (view/web/index.html's import map).
 set(three ${CMAKE_SOURCE_DIR}/view/node_modules/three)
 set(three_dest ${share}/view/node_modules/three)
