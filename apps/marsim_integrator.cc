@@ -17,6 +17,7 @@
 #include "lockstep/clock.h"
 #include "lockstep/process_options.h"
 #include "lockstep/udpm_node.h"
+#include "sim/flight/console.h"
 #include "sim/flight/sequencer.h"
 #include "sim/flight/summary.h"
 #include "sim/lcm/command_codec.h"
@@ -184,6 +185,7 @@ int run_flight_clock(const IntegratorOptions& io, const FlightSetup& setup) {
                  static_cast<long long>(io.process.run_id), static_cast<long long>(report.frames), report.wall_s,
                  flight.steps(), node.ignored_report().c_str());
     const RunResult r = flight.result();
+    warn_above_table("marsim-integrator", setup, r);
     if (!planned(setup.scenario.coast, r.flight.ended_by)) {
       std::fprintf(stderr, "marsim-integrator: the flight ended by %s, not as the scenario plans%s%s\n",
                    to_string(r.flight.ended_by), r.flight.end_detail.empty() ? "" : ": ", r.flight.end_detail.c_str());

@@ -244,6 +244,7 @@ int fly(SoloOptions& o, FlightSetup& setup) {
     RunResult run;
     if (int rc = fly_recording(o, setup, &run); rc >= 0) return rc;
     print_summary(setup, run);
+    warn_above_table("marsim-solo", setup, run);
     if (!o.summary_json.empty()) {
       SummaryOptions so;
       so.wall_time = o.wall_time;

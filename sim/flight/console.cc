@@ -146,4 +146,10 @@ void print_reference_errors(const RunResult& run, const FlightResult<quad>& ref)
   }
 }
 
+void warn_above_table(const char* program, const FlightSetup& s, const RunResult& r) {
+  if (r.flight.ended_by == EndedBy::kAboveTable) return;  // an error, said as the flight's end
+  const std::string w = above_table_warning(s.scenario.atmosphere.tables, r.flight.above_table);
+  if (!w.empty()) std::fprintf(stderr, "%s: warning: %s\n", program, w.c_str());
+}
+
 }  // namespace marsim

@@ -95,6 +95,8 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   StepObserver<S>* forward = nullptr;
   const FlightModel* model = nullptr;
   int* section = nullptr;  // atmosphere region at the last step end
+  TableCoverage* coverage = nullptr;  // null: no table
+  const std::string* stop_above_table = nullptr;  // above_table = error: the tables' names
   Guard* guard = nullptr;
   void on_step(const S& t, const StateT<S>& x) override {
     guard->accept(t, x);
@@ -111,7 +113,20 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
       }
       *section = now;
     }
+    if (coverage) above_table(static_cast<double>(t), x);
     guard->caps(t);
+  }
+
+  // The step end against the table's top; above it under above_table =
+  // error, the flight ends here.
+  void above_table(double t_s, const StateT<S>& x) {
+    coverage->observe(t_s, altitude_m(x, *model));
+    if (stop_above_table && coverage->exceeded()) {
+      char b[200];
+      std::snprintf(b, sizeof b, " ends at %.3f km; the flight rose above it at t = %.3f s ([atmosphere] above_table = error)",
+                    coverage->table_top_m * 1e-3, coverage->first_above_t_s);
+      throw OffPlan{EndedBy::kAboveTable, "the atmosphere table " + *stop_above_table + b};
+    }
   }
 
   void on_taylor_step(const S& t0, const S& h, int order, const std::array<const S*, kStateSize>& c) override {
@@ -149,6 +164,7 @@ FlightSequencer<S>::FlightSequencer(const FlightSetup& setup, const IntegratorSp
   guard_->max_steps = spec_.max_steps;
   guard_->max_wall_s = spec_.max_wall_s;
   guard_->last_x = x_;
+  tables_ = joined_tables(setup_.scenario.atmosphere.tables);
 }
 
 template <class S>
@@ -265,6 +281,16 @@ void FlightSequencer<S>::record_into(Recorder& rec, std::vector<TaylorStepRecord
   if (model_.atmosphere) {
     if (section_ == kUnknownSection) section_ = model_.atmosphere->index(altitude_m(x_, model_));
     rec.section = &section_;
+  }
+  // The table the flight is measured against: the setup's (at the launch
+  // site; a grid's columns share their rows), so every frame's profile and
+  // every process (solo, the integrator) measures the same.
+  const atmosphere::Profile* table = setup_.model.vehicle.drag ? setup_.model.atmosphere : nullptr;
+  if (table && !coverage_.has_table())
+    coverage_.start(table->top_m(), static_cast<double>(t_), altitude_m(x_, model_));
+  if (table) {
+    rec.coverage = &coverage_;
+    if (setup_.scenario.atmosphere.above_table_is_error) rec.stop_above_table = &tables_;
   }
 }
 
@@ -488,6 +514,7 @@ void FlightSequencer<S>::end_off_plan(EndedBy why, const std::string& detail, st
 template <class S>
 FlightResult<S> FlightSequencer<S>::flight_result() const {
   FlightResult<S> r = result_;
+  r.above_table = coverage_;
   r.stats = props_.main->stats();
   if (props_.prephase) r.stats.add(props_.prephase->stats());
   return r;

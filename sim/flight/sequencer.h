@@ -110,6 +110,8 @@ class FlightSequencer {
   static constexpr int kUnknownSection = -1000;
   static constexpr double kLaunchFromRestPrephase_s = 0.01;
   int section_ = kUnknownSection;
+  TableCoverage coverage_;
+  std::string tables_;      // the scenario's table files, for the messages  // the flight against its table's top (started with the first frame)
   bool lifted_off_ = false;
   // Attitude dynamics (attitude-mode commands): angles and rates at t_.
   bool has_attitude_ = false;

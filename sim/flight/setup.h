@@ -9,6 +9,7 @@
 #include "atmosphere/grid.h"
 #include "atmosphere/profile.h"
 #include "sim/flight/ending.h"
+#include "sim/flight/table_coverage.h"
 #include "sim/propagators/propagator.h"
 #include "sim/scenario/scenario.h"
 
@@ -76,6 +77,7 @@ struct FlightResult {
   std::string end_detail;       // what ended it, in words (caps, non-finite, impact)
   bool ended_in_burn = false;   // burnout is then the end state, not a burn-out
   bool circularised = false;
+  TableCoverage above_table;    // how much of the flight was above the atmosphere table's top
   IntegratorStats stats;
 };
 

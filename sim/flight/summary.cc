@@ -92,6 +92,16 @@ void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& 
   else
     j["circularisation"] = nullptr;
   j["ascent_propellant_kg"] = number(ascent_propellant_kg(s, f));
+  // The flight against its atmosphere table's top (null: no table).
+  const TableCoverage& c = f.above_table;
+  if (c.has_table())
+    j["above_table"] = {{"table_top_km", number(c.table_top_m * 1e-3)},
+                        {"highest_km", number(c.highest_m * 1e-3)},
+                        {"time_above_s", number(c.above_s)},
+                        {"span_above_km", number(c.span_above_m() * 1e-3)},
+                        {"first_above_t_s", number(c.first_above_t_s)}};
+  else
+    j["above_table"] = nullptr;
   if (!f.stages.empty()) {
     Json st = Json::array();
     for (const auto& x : f.stages)

@@ -217,6 +217,7 @@ AtmosphereSpec read_atmosphere(Ini& ini, const std::string& scenario_path) {
   a.density_dispersion = rd.number("density_dispersion", a.density_dispersion, {0, 10});
   a.density_correlation_km = rd.number("density_correlation_km", a.density_correlation_km, {0.1, 1e4});
   a.density_seed = rd.whole("density_seed", a.density_seed, 0, 2147483647);
+  a.above_table_is_error = rd.choice<bool>("above_table", false, {{"warn", false}, {"error", true}});
   return a;
 }
 

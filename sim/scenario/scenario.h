@@ -60,6 +60,10 @@ struct AtmosphereSpec {
   double density_dispersion = 0.0;       // [standard deviations of the table's sigD]
   double density_correlation_km = 10.0;  // [km]
   int density_seed = 1;
+  // A flight that rises above the table's top (into the isothermal
+  // extension, docs/model.md): warn (stderr, summary.json above_table) or
+  // error (the flight ends there: ended_by above_table, exit 3).
+  bool above_table_is_error = false;
 };
 
 enum class GuidanceMode { kFixed, kProfile, kAscent };
