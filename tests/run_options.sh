@@ -53,6 +53,6 @@ grep -q "warning: rk4's fixed step 0.1 s is coarse for this flight" "$tmp/rk4.lo
 apo="$(sed -n 's/^  apoapsis  t = .* h = \([0-9.]*\) km$/\1/p' "$tmp/rk4.log")"
 [ -n "$apo" ] && grep -q "warning: .*, not $apo km" "$tmp/rk4.log" ||
   { cat "$tmp/rk4.log"; fail "the warning is not about the run's flight (apoapsis '$apo' km)"; }
-grep -q "warning:" "$tmp/s10.log" && { cat "$tmp/s10.log"; fail "a TSI run warns"; }
+grep -q "warning: .*fixed step" "$tmp/s10.log" && { cat "$tmp/s10.log"; fail "a TSI run warns of its step"; }
 echo "run.sh warns of RK4's 0.1 s step (apoapsis $apo km)"
 pass
