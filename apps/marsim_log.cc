@@ -1,9 +1,10 @@
 // marsim-log: reads a run's event log.
-//   marsim-log check RUN.lcmlog
+//   marsim-log check RUN.lcmlog [--key FILE]
 //       decodes every message, checks that the frames are all there, and
 //       rebuilds the trajectory between frames from the Taylor telemetry
 //       (dense output): each step must start where the one before ended and
 //       the last step of a frame must end on the next frame's logged state.
+//       With --key, every message must carry its MAC under the run's key.
 //   marsim-log taylor RUN.lcmlog
 //       prints, per Taylor step and order k, the largest |c_k| h^k (CSV).
 //   marsim-log compare-replay RUN.lcmlog [--lcm-url URL] [--timeout S]
@@ -22,11 +23,13 @@ using namespace marsim;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: marsim-log check RUN.lcmlog\n"
+    "usage: marsim-log check RUN.lcmlog [--key FILE]\n"
     "       marsim-log taylor RUN.lcmlog\n"
     "       marsim-log compare-replay RUN.lcmlog [--lcm-url URL] [--timeout S]\n"
     "  check           decodes every message, checks every frame is there and that the Taylor\n"
-    "                  telemetry chains from frame state to frame state (dense output)\n"
+    "                  telemetry chains from frame state to frame state (dense output);\n"
+    "                  --key FILE: and that every message carries its MAC under the run's key\n"
+    "                  (a forged or foreign one fails the check, named)\n"
     "  taylor          per Taylor step and order k, the largest |c_k| h^k (CSV)\n"
     "  compare-replay  compares a replaying guidance computer's MARSIM_COMMAND_REPLAY with\n"
     "                  the logged commands, frame by frame\n"
@@ -42,7 +45,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string mode = argv[1], path = argv[2];
-  if (mode == "check") return logger::check_log(path);
+  if (mode == "check") {
+    std::string key_file;
+    for (int i = 3; i < argc; i += 2) {
+      if (std::strcmp(argv[i], "--key") != 0 || i + 1 >= argc || !*argv[i + 1]) {
+        std::fprintf(stderr, "marsim-log: check: unknown or incomplete argument %s (--key FILE)\n", argv[i]);
+        return 2;
+      }
+      key_file = argv[i + 1];
+    }
+    return logger::check_log(path, key_file);
+  }
   if (mode == "taylor") return logger::taylor_sizes(path);
   if (mode == "compare-replay") {
     std::string url;

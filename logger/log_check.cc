@@ -13,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "lockstep/auth.h"
 #include "lockstep/node.h"
 #include "logger/log_scan.h"
 #include "logger/log_tools.h"
@@ -189,11 +190,27 @@ double dense_mismatch(const Messages& m, long& checked) {
   return worst;
 }
 
+// The events that carry no valid MAC under the key: how many, and the first.
+struct Unauthenticated {
+  long count = 0;
+  std::string first;  // "event N (CHANNEL)"
+  bool authentic(const lockstep::Key& key, const ScannedEvent& e) {
+    const std::size_t n = e.data.size();
+    if (n >= lockstep::kMacBytes &&
+        lockstep::verify_mac(key, e.channel, e.data.data(), n - lockstep::kMacBytes, e.data.data() + n - lockstep::kMacBytes))
+      return true;
+    if (count++ == 0) first = "event " + std::to_string(e.eventnum) + " (" + e.channel + ")";
+    return false;
+  }
+};
+
 }  // namespace
 
-int check_log(const std::string& path) {
+int check_log(const std::string& path, const std::string& key_file) {
   LogScan scan;
+  lockstep::Key key{};
   try {
+    if (!key_file.empty()) key = lockstep::load_key(key_file);
     scan = scan_log(path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-log: %s\n", e.what());
@@ -202,10 +219,16 @@ int check_log(const std::string& path) {
   std::vector<std::string> problems;
   if (!scan.problem.empty()) problems.push_back(scan.problem);
   Messages m;
+  Unauthenticated forged;
   for (const ScannedEvent& e : scan.events) {
     ++m.per_channel[e.channel];
+    if (!key_file.empty() && !forged.authentic(key, e)) continue;  // not the run's: not judged as its record
     if (!add_event(e, m)) ++m.rec.malformed;
   }
+  if (forged.count > 0)
+    problems.push_back("forged: " + forged.first + " carries no valid MAC under the key " + key_file + " (" +
+                       std::to_string(forged.count) + " of " + std::to_string(scan.events.size()) +
+                       " events unauthenticated)");
   problems.insert(problems.end(), m.aborts.begin(), m.aborts.end());
   for (const auto& [ch, n] : m.per_channel) std::printf("%-20s %8ld messages\n", ch.c_str(), n);
   const Record& rec = m.rec;

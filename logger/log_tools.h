@@ -15,8 +15,12 @@ namespace marsim::logger {
 // Taylor telemetry (dense output): each step must start where the one
 // before ended and the last step of a frame must end on the next frame's
 // logged state. Resent copies (in an lcm-logger capture) and other channels
-// are counted, not judged. Prints each problem; 0: whole, 1: not, 2: unreadable.
-int check_log(const std::string& path);  // logger/log_check.cc
+// are counted, not judged. With a key file (key_file not empty), every
+// event must carry its message's MAC under that key, as the run's
+// processes demand (docs/lockstep.md): the first that does not is named
+// (forged, or of another key) and set aside, unjudged. Prints each problem;
+// 0: whole, 1: not, 2: unreadable (the log, or the key file).
+int check_log(const std::string& path, const std::string& key_file = "");  // logger/log_check.cc
 
 // Per Taylor step and order k, the largest |c_k| h^k (CSV on stdout).
 int taylor_sizes(const std::string& path);

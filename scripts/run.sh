@@ -6,7 +6,7 @@
 #   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--rate R]
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
 #                  [--period S] [--drop-rate P] [--view] [--view-port P]
-#                  [--key FILE|generate] [--sample-s S] [--only P,P...]
+#                  [--key FILE|generate] [--insecure] [--sample-s S] [--only P,P...]
 #
 # Setup (scripts/setup.sh: packages, configure, build) runs only when a file
 # of the source tree is newer than the last setup that succeeded for this
@@ -27,7 +27,12 @@
 # dies with this script through its parent-death signal).
 # --key FILE authenticates every message with the 32-byte key in FILE (mode
 # 0600, raw or 64 hex digits; docs/lockstep.md); --key generate makes a
-# fresh key for this run, DIR/run.key (mode 0600), kept to check the log with.
+# fresh key for this run, DIR/run.key (mode 0600), kept to check the log with
+# (marsim-log check --key DIR/run.key). A run on --lcm-url is keyed by
+# default: without --key it generates one (--only needs --key FILE, the
+# same file on every machine); --insecure runs it without a key, and says
+# so on stderr: anyone on that network can then change its result. The
+# default private run needs no key (no other process can reach its bus).
 # A workshop problem (decay.ini, shm.ini: no flight) runs with marsim-solo.
 # Ctrl-C, or any process failing, stops every process this script started.
 # The output folder (--out, default out/NAME) is locked for the run; it holds
@@ -81,12 +86,12 @@ setup_if_stale() {
   mv -f "$stamp.new" "$stamp"
 }
 scenario="$here/scenarios/mars_woolley.ini"
-out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2 key=""
+out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2 key="" insecure=""
 sample_s=1 only="" view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
 while [ $# -gt 0 ]; do
-  case "$1" in --view|-h|--help|--version) ;; *) [ $# -ge 2 ] || { echo "run.sh: $1 needs a value" >&2; exit 2; } ;; esac
+  case "$1" in --view|--insecure|-h|--help|--version) ;; *) [ $# -ge 2 ] || { echo "run.sh: $1 needs a value" >&2; exit 2; } ;; esac
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --integrator) sets+=(--set "integrator.method=$2"); shift 2 ;;
@@ -100,6 +105,7 @@ while [ $# -gt 0 ]; do
     --view) view=1; shift ;;
     --view-port) view=1; view_port="$2"; shift 2 ;;
     --key) key="$2"; shift 2 ;;
+    --insecure) insecure=1; shift ;;
     --sample-s) sample_s="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
     -h|--help) script_help "$0"; exit 0 ;;
@@ -130,6 +136,17 @@ if [ -n "$only" ]; then
   done
 fi
 wants() { [ -z "$only" ] || [[ ",$only," == *",$1,"* ]]; }
+# The key: a run on a network (--lcm-url) is authenticated unless told not to.
+if [ -n "$insecure" ] && [ -n "$key" ]; then
+  echo "run.sh: --insecure and --key exclude each other (a run is keyed, or not)" >&2; exit 2
+fi
+if [ -n "$url" ] && [ -z "$key" ] && [ -z "$insecure" ] && [ -z "$inner" ]; then
+  if [ -n "$only" ]; then
+    echo "run.sh: --only on --lcm-url: the processes elsewhere need this run's key: --key FILE (the same file on every machine; docs/lockstep.md), or --insecure" >&2
+    exit 2
+  fi
+  key=generate
+fi
 scenario="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 name="$(basename "$scenario" .ini)"
 [ -n "$out" ] || out="$here/out/$name"
@@ -161,6 +178,11 @@ if [ -z "$inner" ]; then
   if [ "$key" = generate ]; then  # a fresh key for this run, readable by us only
     key="$out/run.key"
     (umask 077 && head -c 32 /dev/urandom > "$key") || { echo "run.sh: cannot write $key" >&2; exit 5; }
+    # Handed to the processes as this file's name (never the key itself on a command line).
+    [ -z "$url" ] || echo "run.sh: every message on $url authenticated with a fresh key, $key (mode 0600; marsim-log check --key it)" >&2
+  fi
+  if [ -n "$insecure" ] && [ -n "$url" ]; then
+    echo "run.sh: WARNING: --insecure: run $run_id on $url is NOT authenticated: any process that can reach that multicast group can change its result, abort it, or put forged frames into its log (docs/lockstep.md, threat model)" >&2
   fi
 fi
 

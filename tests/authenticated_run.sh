@@ -90,7 +90,7 @@ forged() {  # forged NAME [run.sh options]
   timeout 120 "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --run-id "$id" --out "$tmp/$name" "$@" > /dev/null 2> "$tmp/$name.err" || true
   wait "$inj" || { cat "$tmp/$name.inject"; fail "$name: the injector sent nothing"; }
 }
-forged forged_plain
+forged forged_plain --insecure
 cmp -s "$tmp/plain/summary.json" "$tmp/forged_plain/summary.json" &&
   fail "20 forged engine-off commands did not change an unkeyed run (the test's attack no longer works)"
 forged forged_keyed --key "$key"

@@ -17,7 +17,7 @@ echo_bin="$build/bin/marsim-echo"
 # the echo are started here.
 five() {  # OUT TIMEOUT ECHO-OPTIONS...
   local out="$1" timeout="$2"; shift 2
-  "$runsh" "$woolley" --run-id "$id" --lcm-url "$url" --timeout "$timeout" --only guidance,atmosphere,logger \
+  "$runsh" "$woolley" --run-id "$id" --lcm-url "$url" --timeout "$timeout" --only guidance,atmosphere,logger --insecure \
     --out "$tmp/$out" > /dev/null 2> "$tmp/$out.err" & three=$!
   "$echo_bin" --run-id "$id" --lcm-url "$url" --timeout "$timeout" "$@" 2> "$tmp/$out.echo.err" & echo_pid=$!
   rc_int=0

@@ -6,7 +6,8 @@
 # and the result is byte-identical to a clean run. Atmosphere models for the
 # current frame that decode but cannot be flown (the integrator died on
 # them) are ignored as malformed, whichever comes first, the server's or
-# the forger's.
+# the forger's. (--insecure: unkeyed, so that the frame windows, not the
+# MAC, are what stops them; tests/secure_bus.sh has the keyed default.)
 source "$(dirname "$0")/lib.sh"
 id=4242
 run() {  # run NAME [INJECT MODE]: a run of $woolley, with the injector during it
@@ -16,7 +17,7 @@ run() {  # run NAME [INJECT MODE]: a run of $woolley, with the injector during i
     "$build/bin/marsim-inject" "$1" "$id" > "$tmp/$name.inject" 2>&1 &
     inj=$!
   fi
-  timeout 120 "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --run-id "$id" --rate 400 --out "$tmp/$name" > /dev/null 2> "$tmp/$name.err" ||
+  timeout 120 "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --run-id "$id" --rate 400 --insecure --out "$tmp/$name" > /dev/null 2> "$tmp/$name.err" ||
     { cat "$tmp/$name.err"; fail "$name: the run failed or hung"; }
   if [ -n "$inj" ]; then
     wait "$inj" || { cat "$tmp/$name.inject"; fail "$name: the injector saw no run"; }

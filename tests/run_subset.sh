@@ -2,12 +2,15 @@
 # run.sh --only: a run split in two halves (as on two machines), each
 # run.sh starting some of the processes on one --lcm-url, gives the same
 # summary.json and trajectory.csv as one run.sh starting all four.
+# Both halves are given the same key file (--only on --lcm-url needs one).
 # --only without --lcm-url, or with an unknown process, is refused (2).
 source "$(dirname "$0")/lib.sh"
 url="udpm://239.255.76.67:7667?ttl=0"
+key="$tmp/run.key"
+(umask 077 && head -c 32 /dev/urandom > "$key")
 "$runsh" "$woolley" --out "$tmp/whole" > /dev/null 2> "$tmp/whole.err" || { cat "$tmp/whole.err"; fail "the whole run failed"; }
-"$runsh" "$woolley" --lcm-url "$url" --only guidance,logger --out "$tmp/b" > "$tmp/b.out" 2> "$tmp/b.err" & b=$!
-"$runsh" "$woolley" --lcm-url "$url" --only integrator,atmosphere --out "$tmp/a" > "$tmp/a.out" 2> "$tmp/a.err" || {
+"$runsh" "$woolley" --lcm-url "$url" --only guidance,logger --key "$key" --out "$tmp/b" > "$tmp/b.out" 2> "$tmp/b.err" & b=$!
+"$runsh" "$woolley" --lcm-url "$url" --only integrator,atmosphere --key "$key" --out "$tmp/a" > "$tmp/a.out" 2> "$tmp/a.err" || {
   cat "$tmp/a.err"; fail "the integrator's half failed"; }
 wait "$b" || { cat "$tmp/b.err"; fail "the logger's half failed"; }
 for f in summary.json trajectory.csv; do

@@ -3,11 +3,14 @@
 # results it would have alone: the run id keeps them apart (one bus:
 # --lcm-url, this namespace's). Both are paced
 # (--rate 300: about 5 s each) so that they surely overlap, even when one
-# starts late on a loaded machine.
+# starts late on a loaded machine. Both have the same key, so that each
+# run's messages reach the other's decoders (and are counted foreign).
 source "$(dirname "$0")/lib.sh"
-"$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/a" --run-id 101 --rate 300 > /dev/null 2> "$tmp/a.err" &
+key="$tmp/run.key"
+(umask 077 && head -c 32 /dev/urandom > "$key")
+"$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/a" --run-id 101 --rate 300 --key "$key" > /dev/null 2> "$tmp/a.err" &
 pa=$!
-"$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/b" --run-id 202 --integrator rkf78 --rate 300 > /dev/null 2> "$tmp/b.err" &
+"$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --out "$tmp/b" --run-id 202 --integrator rkf78 --rate 300 --key "$key" > /dev/null 2> "$tmp/b.err" &
 pb=$!
 wait $pa || { cat "$tmp/a.err"; fail "run a failed"; }
 wait $pb || { cat "$tmp/b.err"; fail "run b failed"; }
