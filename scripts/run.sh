@@ -32,7 +32,8 @@
 # default: without --key it generates one (--only needs --key FILE, the
 # same file on every machine); --insecure runs it without a key, and says
 # so on stderr: anyone on that network can then change its result. The
-# default private run needs no key (no other process can reach its bus).
+# default private run needs no key (no other process can reach its bus), so
+# --insecure without --lcm-url changes nothing.
 # A workshop problem (decay.ini, shm.ini: no flight) runs with marsim-solo.
 # Ctrl-C, or any process failing, stops every process this script started.
 # The output folder (--out, default out/NAME) is locked for the run; it holds
