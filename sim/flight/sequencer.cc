@@ -283,8 +283,9 @@ void FlightSequencer<S>::record_into(Recorder& rec, std::vector<TaylorStepRecord
     rec.section = &section_;
   }
   // The table the flight is measured against: the setup's (at the launch
-  // site; a grid's columns share their rows), so every frame's profile and
-  // every process (solo, the integrator) measures the same.
+  // site; a grid's columns cover one altitude range, or do not blend), so
+  // every frame's profile and every process (solo, the integrator) measures
+  // the same.
   const atmosphere::Profile* table = setup_.model.vehicle.drag ? setup_.model.atmosphere : nullptr;
   if (table && !coverage_.has_table())
     coverage_.start(table->top_m(), static_cast<double>(t_), altitude_m(x_, model_));
