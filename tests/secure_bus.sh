@@ -5,7 +5,8 @@
 # so; forged engine-off commands (marsim-inject) are then counted and
 # ignored, the run's result that of a private run; its log checks clean with
 # marsim-log check --key, and a log with a forged frame fails that check,
-# naming the first forged event. --insecure runs it without a key and warns
+# naming the first forged event (and marsim-view --key, replaying it, counts
+# that one event unauthenticated). --insecure runs it without a key and warns
 # on stderr (the forged commands then change the result); --insecure with
 # --key, and --only without a key, are refused.
 source "$(dirname "$0")/lib.sh"
@@ -66,6 +67,20 @@ rc=0; "$log" check "$tmp/forged.lcmlog" --key "$tmp/keyed/run.key" > "$tmp/fchec
 [ "$rc" -eq 1 ] || { cat "$tmp/fcheck.txt" "$tmp/fcheck.err"; fail "check --key of a forged log: exit $rc, want 1"; }
 grep -q "forged: event $want (MARSIM_COMMAND) carries no valid MAC under the key $tmp/keyed/run.key (1 of " "$tmp/fcheck.err" ||
   { cat "$tmp/fcheck.txt" "$tmp/fcheck.err"; fail "check --key did not name the forged event $want"; }
+# The viewer checks what check --key checks: replaying the forged log with
+# the key, it counts that one command as unauthenticated and shows the rest.
+source "$(dirname "$0")/bin.sh"
+view_exe="$(marsim_view)"
+"$view_exe" --log "$tmp/forged.lcmlog" --rate 0 --port 0 --url-file "$tmp/view.url" --key "$tmp/keyed/run.key" \
+  > /dev/null 2> "$tmp/view.err" &
+view_pid=$!
+for _ in $(seq 200); do [ -f "$tmp/view.url" ] && break; sleep 0.05; done
+[ -f "$tmp/view.url" ] || { cat "$tmp/view.err"; fail "marsim-view did not start"; }
+for _ in $(seq 100); do grep -q "replayed" "$tmp/view.err" && break; sleep 0.1; done
+status=$(python3 -c "import sys, urllib.request; print(urllib.request.urlopen(sys.argv[1] + 'status').read().decode())" "$(cat "$tmp/view.url")")
+kill "$view_pid"; wait "$view_pid" 2>/dev/null || true
+python3 -c 'import json, sys; s = json.loads(sys.argv[1]); assert s["unauthenticated"] == 1 and s["final"], s' "$status" ||
+  fail "marsim-view --key on the forged log: $status"
 # Another key: the first event is already foreign.
 (umask 077 && head -c 32 /dev/urandom > "$tmp/other.key")
 rc=0; "$log" check "$tmp/keyed/run.lcmlog" --key "$tmp/other.key" > /dev/null 2> "$tmp/other.err" || rc=$?
