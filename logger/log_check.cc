@@ -196,8 +196,8 @@ struct Unauthenticated {
   std::string first;  // "event N (CHANNEL)"
   bool authentic(const lockstep::Key& key, const ScannedEvent& e) {
     const std::size_t n = e.data.size();
-    if (n >= lockstep::kMacBytes &&
-        lockstep::verify_mac(key, e.channel, e.data.data(), n - lockstep::kMacBytes, e.data.data() + n - lockstep::kMacBytes))
+    const std::size_t body = n - lockstep::kMacBytes;
+    if (n >= lockstep::kMacBytes && lockstep::verify_mac(key, e.channel, e.data.data(), body, e.data.data() + body))
       return true;
     if (count++ == 0) first = "event " + std::to_string(e.eventnum) + " (" + e.channel + ")";
     return false;

@@ -123,7 +123,8 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
     coverage->observe(t_s, altitude_m(x, *model));
     if (stop_above_table && coverage->exceeded()) {
       char b[200];
-      std::snprintf(b, sizeof b, " ends at %.3f km; the flight rose above it at t = %.3f s ([atmosphere] above_table = error)",
+      std::snprintf(b, sizeof b,
+                    " ends at %.3f km; the flight rose above it at t = %.3f s ([atmosphere] above_table = error)",
                     coverage->table_top_m * 1e-3, coverage->first_above_t_s);
       throw OffPlan{EndedBy::kAboveTable, "the atmosphere table " + *stop_above_table + b};
     }
