@@ -22,6 +22,15 @@ double altitude_m(const StateT<S>& x, const FlightModel& m) {
   return std::sqrt(r0 * r0 + r1 * r1 + r2 * r2) - m.planet.radius_m;
 }
 
+// The drag acceleration at x [m/s^2] (for the table coverage: thrust has
+// no part in it, so the engine is taken off).
+template <class S>
+double drag_m_s2(const StateT<S>& x, const FlightModel& m) {
+  const State xd = to_double(x);
+  State dxdt;
+  return flight_rhs(m, ThrustCommand{}, 0.0, xd.data(), dxdt.data()).drag_accel;
+}
+
 // Why a flight stops before its plan: thrown from a step by the guard,
 // caught by advance().
 struct OffPlan {
@@ -120,7 +129,7 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   // The step end against the table's top; above it under above_table =
   // error, the flight ends here.
   void above_table(double t_s, const StateT<S>& x) {
-    coverage->observe(t_s, altitude_m(x, *model));
+    coverage->observe(t_s, altitude_m(x, *model), drag_m_s2(x, *model));
     if (stop_above_table && coverage->exceeded()) {
       char b[200];
       std::snprintf(b, sizeof b,
@@ -289,7 +298,7 @@ void FlightSequencer<S>::record_into(Recorder& rec, std::vector<TaylorStepRecord
   // the same.
   const atmosphere::Profile* table = setup_.model.vehicle.drag ? setup_.model.atmosphere : nullptr;
   if (table && !coverage_.has_table())
-    coverage_.start(table->top_m(), static_cast<double>(t_), altitude_m(x_, model_));
+    coverage_.start(table->top_m(), static_cast<double>(t_), altitude_m(x_, model_), drag_m_s2(x_, model_));
   if (table) {
     rec.coverage = &coverage_;
     if (setup_.scenario.atmosphere.above_table_is_error) rec.stop_above_table = &tables_;

@@ -99,7 +99,8 @@ void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& 
                         {"highest_km", number(c.highest_m * 1e-3)},
                         {"time_above_s", number(c.above_s)},
                         {"span_above_km", number(c.span_above_m() * 1e-3)},
-                        {"first_above_t_s", number(c.first_above_t_s)}};
+                        {"first_above_t_s", number(c.first_above_t_s)},
+                        {"drag_dv_above_m_s", number(c.drag_dv_above_m_s)}};
   else
     j["above_table"] = nullptr;
   if (!f.stages.empty()) {

@@ -17,14 +17,19 @@
 namespace marsim {
 namespace {
 
-// h(t) sampled at step ends t0, t0 + dt, ..., t1 (the last one exactly t1).
+// h(t) and the drag a(t) sampled at step ends t0, t0 + dt, ..., t1 (the
+// last one exactly t1).
+template <class H, class A>
+TableCoverage fly_samples(double top_m, double t0, double t1, double dt, H h, A a) {
+  TableCoverage c;
+  c.start(top_m, t0, h(t0), a(t0));
+  for (double t = t0 + dt; t < t1; t += dt) c.observe(t, h(t), a(t));
+  c.observe(t1, h(t1), a(t1));
+  return c;
+}
 template <class H>
 TableCoverage fly_samples(double top_m, double t0, double t1, double dt, H h) {
-  TableCoverage c;
-  c.start(top_m, t0, h(t0));
-  for (double t = t0 + dt; t < t1; t += dt) c.observe(t, h(t));
-  c.observe(t1, h(t1));
-  return c;
+  return fly_samples(top_m, t0, t1, dt, h, [](double) { return 0.0; });
 }
 
 TEST(TableCoverage, LinearClimbIsExact) {
@@ -80,11 +85,32 @@ TEST(TableCoverage, StartAboveTheTop) {
   EXPECT_NEAR(c.above_s, 10.0, 1e-12);
 }
 
+TEST(TableCoverage, DragLostAboveTheTopIsItsIntegral) {
+  // a = 1e-3 t [m/s^2], linear, so the trapezoid is exact: the integral
+  // of a from the crossing at 55 s to 100 s is 0.5e-3 (100^2 - 55^2).
+  const TableCoverage c =
+      fly_samples(5500, 0, 100, 7, [](double t) { return 100 * t; }, [](double t) { return 1e-3 * t; });
+  EXPECT_NEAR(c.drag_dv_above_m_s, 0.5e-3 * (100.0 * 100.0 - 55.0 * 55.0), 1e-12);
+  EXPECT_TRUE(c.matters());
+}
+
+TEST(TableCoverage, NegligibleDragAboveTheTopIsNoWarning) {
+  // 45 s above the top at 1e-8 m/s^2: 4.5e-7 m/s lost, under the threshold.
+  const TableCoverage c =
+      fly_samples(5500, 0, 100, 7, [](double t) { return 100 * t; }, [](double) { return 1e-8; });
+  EXPECT_TRUE(c.exceeded());
+  EXPECT_NEAR(c.drag_dv_above_m_s, 4.5e-7, 1e-18);
+  EXPECT_FALSE(c.matters());
+  EXPECT_EQ(above_table_warning({"t.txt"}, c), "");
+}
+
 TEST(TableCoverage, WarningNamesTheTableAndTheFigures) {
-  const TableCoverage c = fly_samples(5500, 0, 100, 7, [](double t) { return 100 * t; });
+  const TableCoverage c =
+      fly_samples(5500, 0, 100, 7, [](double t) { return 100 * t; }, [](double) { return 0.01; });
   const std::string w = above_table_warning({"cut.txt", "b.txt"}, c);
   for (const char* part : {"table cut.txt, b.txt ends at 5.500 km", "rose to 10.000 km", "45.000 s",
-                           "from t = 55.000 s", "4.500 km of altitude", "isothermal", "above_table = error"})
+                           "from t = 55.000 s", "4.500 km of altitude", "isothermal", "lost 0.45 m/s to drag",
+                           "above_table = error"})
     EXPECT_NE(w.find(part), std::string::npos) << part << " not in: " << w;
 }
 
@@ -122,6 +148,23 @@ TEST(TableCoverage, WoolleyOverACutTableWarns) {
   EXPECT_NEAR(c.above_s, r.flight.coast_end.t - c.first_above_t_s, 1e-9 * r.flight.coast_end.t);
   EXPECT_DOUBLE_EQ(c.highest_m, altitude_m(s, r.flight.coast_end.x));
   EXPECT_GT(c.span_above_m(), 300e3);
+  // From 5.5 km up the flight is in the dense atmosphere: the extension's
+  // drag is far from negligible (the flight loses tens of m/s there).
+  EXPECT_GT(c.drag_dv_above_m_s, 1.0);
+  EXPECT_TRUE(c.matters());
+}
+
+TEST(TableCoverage, WoolleyOverTheShippedTableIsAboveItOnlyWhereDragIsNegligible) {
+  // The shipped table ends at 200 km; the ascent climbs to 390 km, but the
+  // density there (under 1e-12 kg/m^3) costs less than the threshold.
+  const FlightSetup s = prepare_flight(load_scenario(std::string(MARSIM_SOURCE_DIR) + "/scenarios/mars_woolley.ini"));
+  const RunResult r = run_flight(s);
+  const TableCoverage& c = r.flight.above_table;
+  EXPECT_DOUBLE_EQ(c.table_top_m, 200e3);
+  EXPECT_TRUE(c.exceeded());
+  EXPECT_GT(c.drag_dv_above_m_s, 0.0);
+  EXPECT_LT(c.drag_dv_above_m_s, kNegligibleDragAboveTable_m_s);
+  EXPECT_EQ(above_table_warning({"MarsGRAMNominal.txt"}, c), "");
 }
 
 // Every step end of a flight, as (t, altitude).
