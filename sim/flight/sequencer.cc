@@ -306,7 +306,9 @@ void FlightSequencer<S>::fly_burn(double t_next, const FrameCommand& cmd, const 
   const double m_end = stage_end_mass();
   const double cutoff = burn_cutoff_s(cmd, m_end);
   if (cutoff > static_cast<double>(t_)) {
+    // The ground (docs/model.md, Phases, item 4): the coast's impact level.
     StopRequest burn;
+    burn.impact_altitude_m = setup_.coast_stop.impact_altitude_m;
     const auto s = propagate(thrust, std::min(t_next, cutoff), burn, &rec);
     t_ = s.t;
     x_ = s.x;

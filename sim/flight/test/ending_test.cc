@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
@@ -47,6 +48,71 @@ TEST(Ending, BallisticFlightPlannedToImpactEndsThereAtTheEnergyOfItsStart) {
   const double v_expected = std::sqrt(v0 * v0 + 2 * mu * (1 / (R - 1.0) - 1 / R));
   const auto& x = f.coast_end.x;
   EXPECT_NEAR(std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5]), v_expected, 1e-6);
+}
+
+// Altitude [m] of a vertical burn from rest in uniform gravity g, t s into
+// it: h = v_e (t - (m/mdot) ln(m0/m)) - g t^2/2, m = m0 - mdot t.
+double vertical_burn_altitude_m(double v_e, double m0, double mdot, double g, double t) {
+  const double m = m0 - mdot * t;
+  return v_e * (t - m / mdot * std::log(m0 / m)) - 0.5 * g * t * t;
+}
+
+// Woolley flown straight up (attitude mode, pitch 90 deg) from rest in
+// vacuum over a non-rotating planet of radius 1e6 km (the reader's largest) with Mars's
+// surface gravity (g varies by 4e-6 over the climb, so the uniform-gravity
+// formulas hold to about 1e-4 s), launch altitude 0 (the sphere of the
+// ground, docs/model.md, Phases, item 4).
+std::vector<std::string> vertical_launch_sets(double thrust_N, double burn_s) {
+  const double R = 1e9, g = 4.282837e13 / (3396.0e3 * 3396.0e3);
+  char mu[64], r[64], thrust[64], burn[64];
+  std::snprintf(mu, sizeof mu, "planet.mu_m3_s2=%.17g", g * R * R);
+  std::snprintf(r, sizeof r, "planet.radius_m=%.17g", R);
+  std::snprintf(thrust, sizeof thrust, "vehicle.thrust_N=%.17g", thrust_N);
+  std::snprintf(burn, sizeof burn, "burn.duration_s=%.17g", burn_s);
+  return {mu, r, thrust, burn, "planet.omega_rad_s=0", "vehicle.drag=off", "launch.altitude_km=0",
+          "launch.ground_speed_m_s=0", "burn.mode=attitude", "burn.pitch_deg=90", "burn.azimuth_deg=90",
+          "coast.until=impact"};
+}
+
+// Thrust cut at t1 = 10 s: the vehicle rises, falls back and ends `impact`
+// 1 m below the pad at t1 + (v1 + sqrt(v1^2 + 2 g (h1 + 1))) / g.
+TEST(Ending, VerticalLaunchCutOffFallsBackToThePadAtTheBallisticTime) {
+  const double t1 = 10.0;
+  const FlightSetup s = setup("mars_woolley.ini", vertical_launch_sets(3560.0, t1));
+  const RunResult r = run_flight(s);
+  const auto& sc = s.scenario;
+  const double g = sc.planet.mu_m3_s2 / (sc.planet.radius_m * sc.planet.radius_m);
+  const double v_e = kG0_m_s2 * sc.vehicle.isp_s, mdot = sc.vehicle.mass_flow_kg_s(), m0 = sc.vehicle.mass_kg;
+  const double h1 = vertical_burn_altitude_m(v_e, m0, mdot, g, t1);
+  const double v1 = v_e * std::log(m0 / (m0 - mdot * t1)) - g * t1;
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kImpact);
+  EXPECT_FALSE(r.flight.ended_in_burn);
+  EXPECT_NEAR(r.flight.burnout.t, t1, 1e-9);
+  EXPECT_NEAR(altitude_m(s, r.flight.burnout.x), h1, 1e-3);
+  EXPECT_NEAR(altitude_m(s, r.flight.coast_end.x), -1.0, 1e-4);
+  EXPECT_NEAR(r.flight.coast_end.t, t1 + (v1 + std::sqrt(v1 * v1 + 2 * g * (h1 + 1.0))) / g, 1e-3);
+}
+
+// Thrust below the weight (500 N on 992 N): the vehicle sinks from the pad
+// under its burning engine and ends `impact` in the burn, 1 m down, when
+// h(t) of the formula above reaches -1 m (1.04 s), not at -10 km MOLA after
+// 104 s of burning underground, as it did before issue 21.
+TEST(Ending, ThrustBelowTheWeightSinksOneMetreAndEndsImpactInTheBurn) {
+  const FlightSetup s = setup("mars_woolley.ini", vertical_launch_sets(500.0, 142.5));
+  const RunResult r = run_flight(s);
+  const auto& sc = s.scenario;
+  const double g = sc.planet.mu_m3_s2 / (sc.planet.radius_m * sc.planet.radius_m);
+  const double v_e = kG0_m_s2 * sc.vehicle.isp_s, mdot = sc.vehicle.mass_flow_kg_s(), m0 = sc.vehicle.mass_kg;
+  double lo = 0.0, hi = 10.0;  // h(t) + 1 changes sign once in (0, 10] s
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (vertical_burn_altitude_m(v_e, m0, mdot, g, mid) > -1.0 ? lo : hi) = mid;
+  }
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kImpact);
+  EXPECT_TRUE(r.flight.ended_in_burn);
+  EXPECT_NEAR(altitude_m(s, r.flight.coast_end.x), -1.0, 1e-4);
+  EXPECT_NEAR(r.flight.coast_end.t, lo, 1e-4);
+  EXPECT_NEAR(sc.vehicle.mass_kg - r.flight.coast_end.x[6], mdot * lo, 1e-6);
 }
 
 // Woolley with 4x the reference area: drag brings it back below the launch
