@@ -102,6 +102,7 @@ int read_sweep(const SweepArgs& a, SweepSpec& sp, FileHead& head) {
       return exit_code::kOk;
     }
     check_sweep(sp);
+    if (!a.check) fly_nominal(&sp);  // every rank: each row's d_propellant_kg
     head = result_file_head(sp, record_inputs(sp, kVersion));
   } catch (const std::exception& e) {  // a ConfigError, or a file system's error about a path
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());

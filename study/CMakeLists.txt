@@ -3,7 +3,7 @@
 # stays optional: without it marsim-sweep runs on one machine).
 find_package(MPI QUIET COMPONENTS CXX)
 find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
-set(study_sources sweep_file.cc cases.cc ended_by.cc run_case.cc csv_file.cc engine.cc dispersion.cc inputs.cc)
+set(study_sources sweep_file.cc nominal.cc cases.cc ended_by.cc run_case.cc csv_file.cc engine.cc dispersion.cc inputs.cc)
 if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
   message(STATUS "marsim-sweep: MPI found (Boost.MPI): mpirun -np N marsim-sweep")
   list(APPEND study_sources mpi_sweep.cc)

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
+#include "sim/scenario/ini.h"
 #include "sim/scenario/scenario.h"
 
 namespace marsim::study {
@@ -69,17 +71,27 @@ std::vector<std::string> held(const SweepSpec& sp, std::vector<std::string> sets
 // heading = inclination: the launch azimuth (from north, clockwise) of the
 // plane of the case's target inclination through its launch site, on the
 // northbound branch: sin(az) = cos(i) / cos(phi), az in [-90, 90] deg,
-// written in [0, 360). An inclination the site cannot reach is a
-// ConfigError (the case's row says so).
+// written in [0, 360). An inclination the site cannot reach throws
+// Unreachable (the case's row says so: ended_by unreachable).
 std::vector<std::string> headed(const SweepSpec& sp, std::vector<std::string> sets) {
   if (!sp.heading_from_inclination) return sets;
-  const Scenario sc = load_scenario(sp.scenario_path, sets);
+  // Read as text, not through the scenario reader: a guided scenario's
+  // reader refuses an unreachable plane itself, and that is the row's reason.
+  Ini ini = Ini::parse_file(sp.scenario_path);
+  for (const auto& o : sets) ini.set(o);
   const std::string where = origin_of(sp, "heading") + ": [sweep] heading = inclination: ";
-  if (!sc.target.inclination_deg) throw ConfigError(where + "the case has no target.inclination_deg");
-  const double d = M_PI / 180.0, b = std::cos(*sc.target.inclination_deg * d) / std::cos(sc.launch.latitude_deg * d);
+  const IniValue* inc = ini.find("target", "inclination_deg");
+  const IniValue* lat = ini.find("launch", "latitude_deg");
+  if (!inc) throw ConfigError(where + "the case has no target.inclination_deg");
+  char *end_i = nullptr, *end_l = nullptr;
+  const double inc_deg = std::strtod(inc->text.c_str(), &end_i);
+  const double lat_deg = lat ? std::strtod(lat->text.c_str(), &end_l) : 0.0;
+  if (*end_i != '\0' || (lat && *end_l != '\0')) return sets;  // not numbers: the scenario reader says so
+  const double d = M_PI / 180.0, b = std::cos(inc_deg * d) / std::cos(lat_deg * d);
   if (!(std::abs(b) <= 1.0))
-    throw ConfigError(where + "inclination " + std::to_string(*sc.target.inclination_deg) +
-                      " deg cannot be reached from latitude " + std::to_string(sc.launch.latitude_deg) + " deg");
+    throw Unreachable(where + "inclination " + std::to_string(inc_deg) +
+                      " deg cannot be reached from latitude " + std::to_string(lat_deg) +
+                      " deg by a direct ascent (the plane must pass over the site: |latitude| <= i <= 180 - |latitude|)");
   double az_deg = std::asin(b) / d;
   if (az_deg < 0) az_deg += 360.0;
   char buf[48];
@@ -142,6 +154,8 @@ void check_sweep(const SweepSpec& sp) {
       std::vector<std::string> derived;
       try {
         derived = headed(sp, held(sp, sets));
+      } catch (const Unreachable&) {
+        continue;  // a row with its reason, not an error of the file
       } catch (const ConfigError& e) {
         throw ConfigError(a.origin + ": [axes] " + a.key + " = " + excerpt(v) + ": " +
                           named_by_lines(e.what(), override_lines(sp, nullptr)));

@@ -23,6 +23,12 @@ long num_points(const SweepSpec& sp);
 long num_cases(const SweepSpec& sp);
 Case case_at(const SweepSpec& sp, long index);
 
+// heading = inclination: the case's target inclination is below its launch
+// latitude, where no plane through the site has it (the row says so).
+struct Unreachable : ConfigError {
+  using ConfigError::ConfigError;
+};
+
 // The overrides case c flies with: [set], its axis values, method, tolerance.
 std::vector<std::string> case_sets(const SweepSpec& sp, const Case& c);
 

@@ -15,6 +15,7 @@
 #include "sim/model/reference_frames.h"
 #include "sim/scenario/scenario.h"
 #include "study/ended_by.h"
+#include "study/nominal.h"
 
 namespace marsim::study {
 namespace {
@@ -190,10 +191,11 @@ std::vector<std::string> case_fields(const SweepSpec& sp, const Case& c, const F
   return f;
 }
 
-// The flight's columns, apoapsis_km to wall_s (empty without a flight).
-void append_flight_fields(const Flown& flown, double error_m, std::vector<std::string>* f) {
+// The flight's columns, apoapsis_km to wall_s (empty without a flight);
+// d_propellant_kg against the sweep's nominal (empty without one).
+void append_flight_fields(const SweepSpec& sp, const Flown& flown, double error_m, std::vector<std::string>* f) {
   if (!(flown.run && flown.setup)) {
-    for (int i = 0; i < 27; ++i) f->push_back("");
+    for (int i = 0; i < 28; ++i) f->push_back("");
     return;
   }
   const FlightSetup& setup = *flown.setup;
@@ -204,11 +206,14 @@ void append_flight_fields(const Flown& flown, double error_m, std::vector<std::s
   const double R = setup.scenario.planet.radius_m;
   const Derived db = derive(fl.burnout.t, xb, setup.scenario.planet, nullptr);
   const double ascent_kg = ascent_propellant_kg(setup, fl);
+  const double total_kg = ascent_kg + fl.circularisation.propellant_kg;
+  const std::size_t d_at = f->size() + 8;  // d_propellant_kg's field
   for (double v : {std::abs(apo) == 1e9 ? NAN : apo, inclination_deg(xe), fl.burnout.t, fl.coast_end.t, ascent_kg,
-                   fl.circularisation.dv_m_s, fl.circularisation.propellant_kg,
-                   ascent_kg + fl.circularisation.propellant_kg, (norm3(xb[0], xb[1], xb[2]) - R) * 1e-3,
+                   fl.circularisation.dv_m_s, fl.circularisation.propellant_kg, total_kg,
+                   total_kg - sp.nominal_total_propellant_kg, (norm3(xb[0], xb[1], xb[2]) - R) * 1e-3,
                    norm3(xb[3], xb[4], xb[5]), db.flight_path_deg, xe[0], xe[1], xe[2], xe[3], xe[4], xe[5], xe[6]})
     f->push_back(g17(v));
+  if (std::isnan(sp.nominal_total_propellant_kg)) (*f)[d_at] = "";
   f->push_back(std::isnan(flown.solved) ? "" : g17(flown.solved));
   f->push_back(std::to_string(flown.simulations));
   for (long v : {fl.stats.steps, fl.stats.rejected, fl.stats.rhs_evals, fl.stats.event_steps})
@@ -219,16 +224,45 @@ void append_flight_fields(const Flown& flown, double error_m, std::vector<std::s
   f->push_back(g17(flown.run->wall_s));
 }
 
+constexpr const char* kSingular =
+    "singular: the launch velocity is vertical, where the gimbal-mode thrust angles (measured from the velocity's "
+    "vertical plane) are undefined: the flight is whatever the integrator's first steps make of it";
+
+// Why a row is not a result of the sweep, "" when it is (docs/sweeps.md,
+// the reason column): an end the scenario does not plan (its ended_by word),
+// or `singular`, a fixed gimbal-mode burn launched straight up.
+std::string reason_of(const Flown& fl, bool ok) {
+  if (!ok) return fl.ended_by;
+  const Scenario& sc = fl.setup->scenario;
+  if (sc.guidance.mode == GuidanceMode::kFixed && sc.burn.mode == ThrustMode::kGimbal && sc.launch.flight_path_deg == 90.0)
+    return "singular";
+  return "";
+}
+
 }  // namespace
+
+void fly_nominal(SweepSpec* sp) {
+  const long i = nominal_case(*sp);
+  if (i < 0) return;
+  SweepSpec plain = *sp;
+  plain.reference = false;  // the propellant does not depend on it
+  plain.nominal_total_propellant_kg = NAN;
+  AtmosphereCache atm;
+  const CaseRow row = run_case(plain, case_at(plain, i), nullptr, &atm);
+  if (!row.ok || !std::isfinite(row.total_propellant_kg))
+    throw ConfigError(origin_of(*sp, "nominal") + ": [sweep] nominal: the nominal (case " + std::to_string(i) +
+                      ") ended " + row.ended_by + ", not as its scenario plans: no row to measure d_propellant_kg against");
+  sp->nominal_total_propellant_kg = row.total_propellant_kg;
+}
 
 std::vector<std::string> csv_columns(const SweepSpec& sp) {
   std::vector<std::string> c{"case", "point"};
   for (const Axis& a : sp.axes) c.push_back(a.key);
   if (sp.samples > 0) c.push_back("sample");
   for (const Dispersion& d : sp.dispersions) c.push_back(d.key);
-  for (const char* n : {"method", "tolerance", "ended_by", "apoapsis_km", "inclination_deg", "t_burnout_s",
+  for (const char* n : {"method", "tolerance", "ended_by", "reason", "apoapsis_km", "inclination_deg", "t_burnout_s",
                         "t_end_s", "propellant_kg", "circularisation_dv_m_s", "circularisation_propellant_kg",
-                        "total_propellant_kg", "burnout_altitude_km", "burnout_speed_m_s", "burnout_fpa_deg",
+                        "total_propellant_kg", "d_propellant_kg", "burnout_altitude_km", "burnout_speed_m_s", "burnout_fpa_deg",
                         "r_end_x_m", "r_end_y_m", "r_end_z_m", "v_end_x_m_s", "v_end_y_m_s", "v_end_z_m_s",
                         "mass_end_kg", "solved_value", "simulations", "steps", "rejected", "evaluations",
                         "event_steps", "atm_sections", "error_vs_reference_m", "wall_s", "case_wall_s", "message"})
@@ -275,18 +309,31 @@ bool csv_split(const std::string& row, std::vector<std::string>* fields) {
 CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm) {
   const auto start = Clock::now();
   WallLimit limit(start, sp.case_wall_limit_s);
-  const std::vector<std::string> sets = case_sets(sp, c);
-  Flown fl = fly_case(sp, sets, &limit, atm);
+  std::vector<std::string> sets;
+  Flown fl;
+  try {
+    sets = case_sets(sp, c);
+    fl = fly_case(sp, sets, &limit, atm);
+  } catch (const Unreachable& e) {  // heading = inclination: no direct ascent reaches the plane
+    fl.ended_by = "unreachable";
+    fl.message = e.what();
+  }
   CaseRow row;
   row.index = c.index;
   row.ended_by = fl.ended_by;
   row.ok = fl.run && fl.setup && planned(*fl.setup, row.ended_by);
+  const std::string reason = reason_of(fl, row.ok);
+  if (reason == "singular") fl.message += (fl.message.empty() ? "" : "; ") + std::string(kSingular);
   const double error_m = error_vs_reference(sp, sets, refs, &fl);
   const double case_wall_s = std::chrono::duration<double>(Clock::now() - start).count();
 
   std::vector<std::string> f = case_fields(sp, c, fl);
-  append_flight_fields(fl, error_m, &f);
-  if (fl.run && fl.setup) row.wall_s = fl.run->wall_s;
+  f.push_back(reason);
+  append_flight_fields(sp, fl, error_m, &f);
+  if (fl.run && fl.setup) {
+    row.wall_s = fl.run->wall_s;
+    row.total_propellant_kg = ascent_propellant_kg(*fl.setup, fl.run->flight) + fl.run->flight.circularisation.propellant_kg;
+  }
   f.push_back(g17(case_wall_s));
   f.push_back(fl.message);
   for (std::size_t i = 0; i < f.size(); ++i) row.csv += (i ? "," : "") + csv_field(f[i]);

@@ -4,6 +4,7 @@
 // row. Never throws for a failing flight: the row says how it ended.
 #pragma once
 
+#include <cmath>
 #include <future>
 #include <map>
 #include <mutex>
@@ -27,6 +28,7 @@ struct CaseRow {
   std::string ended_by;
   std::string csv;       // the row, no newline
   double wall_s = 0;     // the flight's integration time
+  double total_propellant_kg = NAN;  // ascent and circularisation; NaN without a flight
 };
 
 // The float128 reference end state of each flight, computed once by
@@ -51,6 +53,11 @@ class ReferenceCache {
 // atm: the worker's atmosphere cache (sim/flight/atmosphere_cache.h; one a
 // thread), or null to fit each case's atmosphere afresh.
 CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm = nullptr);
+
+// Flies the sweep's nominal case (study/nominal.h) once and keeps its
+// total_propellant_kg for every row's d_propellant_kg; nothing without a
+// nominal. Throws ConfigError when the nominal does not end as planned.
+void fly_nominal(SweepSpec* sp);
 
 // CSV field quoting (RFC 4180): quoted when it holds a comma, quote or newline.
 std::string csv_field(const std::string& s);

@@ -12,6 +12,7 @@
 #include "sim/propagators/methods.h"
 #include "sim/scenario/scenario.h"
 #include "study/inputs.h"
+#include "study/nominal.h"
 
 namespace marsim::study {
 namespace {
@@ -291,12 +292,14 @@ void read_sweep_key(const Line& l, const std::string& name, SweepSpec* sp) {
   } else if (l.key == "reference_tolerance") {
     sp->reference_tolerance = number(l.value, l.where, "[sweep] reference_tolerance");
     if (!(sp->reference_tolerance > 0)) throw ConfigError(ctx + ": must be > 0");
+  } else if (l.key == "nominal") {
+    sp->has_nominal = true;  // resolved against the axes once they are read (study/nominal.h)
   } else if (l.key == "case_wall_limit_s") {
     sp->case_wall_limit_s = number(l.value, l.where, "[sweep] case_wall_limit_s");
     if (!(sp->case_wall_limit_s >= 0)) throw ConfigError(ctx + ": must be >= 0 (0: none)");
   } else {
     throw ConfigError(l.where + ": [sweep] " + excerpt(l.key) + ": unknown key (scenario, mode, solve_key, target_apoapsis_km, "
-                      "methods, tolerances, reference, reference_tolerance, case_wall_limit_s, hold, heading)");
+                      "methods, tolerances, reference, reference_tolerance, case_wall_limit_s, hold, heading, nominal)");
   }
   sp->origins[l.key] = l.where;
 }
@@ -352,6 +355,8 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& name) {
     read_axes(sections["axes"], &sp);
     read_dispersions(sections["dispersions"], &sp);
     read_from_scenario(&sp);
+    for (const Line& l : sections["sweep"])
+      if (l.key == "nominal") resolve_nominal(l.value, l.where, &sp);
   } catch (const ConfigError& e) {
     const std::string why = named_by_lines(e.what(), set_lines);
     if (why == e.what()) throw;
@@ -371,12 +376,25 @@ std::vector<std::string> thinned(const std::vector<std::string>& v, int n) {
   return out;
 }
 
+// The thinned values with `keep` (one of all, "" for none) put back in
+// its place: thinning never drops the nominal.
+std::vector<std::string> kept_with(std::vector<std::string> kept, const std::vector<std::string>& all,
+                                   const std::string& keep) {
+  if (keep.empty() || std::find(kept.begin(), kept.end(), keep) != kept.end()) return kept;
+  std::vector<std::string> out;
+  for (const std::string& v : all)
+    if (v == keep || std::find(kept.begin(), kept.end(), v) != kept.end()) out.push_back(v);
+  return out;
+}
+
 }  // namespace
 
 void thin(SweepSpec* sp, int n) {
   sp->thinned_to = n;
-  for (Axis& a : sp->axes) a.values = thinned(a.values, n);
-  sp->tolerances = thinned(sp->tolerances, n);
+  for (std::size_t k = 0; k < sp->axes.size(); ++k)
+    sp->axes[k].values = kept_with(thinned(sp->axes[k].values, n), sp->axes[k].values,
+                                   sp->has_nominal ? sp->nominal_values[k] : "");
+  sp->tolerances = kept_with(thinned(sp->tolerances, n), sp->tolerances, sp->has_nominal ? sp->nominal_tolerance : "");
   if (n > 0 && sp->samples > n) sp->samples = n;
 }
 

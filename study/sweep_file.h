@@ -4,6 +4,7 @@
 // the sweep file and line.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -53,6 +54,13 @@ struct SweepSpec {
   // northbound azimuth to its target.inclination_deg from its latitude,
   // sin(az) = cos(i) / cos(phi), az = asin(...) in [-90, 90] (as 0-360).
   bool heading_from_inclination = false;
+  // nominal = ... (study/nominal.h, docs/sweeps.md): the one case every
+  // row's d_propellant_kg is measured against: a value of every axis (the
+  // axis's own text), a method and a tolerance ("" when the sweep lists none).
+  bool has_nominal = false;
+  std::vector<std::string> nominal_values;
+  std::string nominal_method, nominal_tolerance;
+  double nominal_total_propellant_kg = NAN;  // fly_nominal: the nominal row's total_propellant_kg
   std::vector<std::string> sets;        // [set]: overrides of every case
   std::vector<std::string> set_origins; // file:line of each of sets
   std::vector<Axis> axes;               // [axes], in file order; first axis varies slowest

@@ -15,6 +15,7 @@
 #include "study/engine.h"
 #include "study/ended_by.h"
 #include "study/inputs.h"
+#include "study/nominal.h"
 #include "testing/text_files.h"
 
 using namespace marsim;
@@ -414,9 +415,11 @@ TEST(Cases, HeadingFromInclinationIsTheNorthboundAzimuth) {
   const SweepSpec hi = parse_sweep_string(head + "[set]\nlaunch.latitude_deg = 60\n[axes]\ntarget.inclination_deg = 60, 90\n", "hi");
   EXPECT_NEAR(set_value(case_sets(hi, case_at(hi, 0)), "launch.heading_deg"), 90.0, 1e-6);
   EXPECT_NEAR(set_value(case_sets(hi, case_at(hi, 1)), "launch.heading_deg"), 0.0, 1e-12);
-  // Below the latitude the plane cannot pass over the site: refused, naming the axis line.
-  EXPECT_THROW(check_sweep(parse_sweep_string(head + "[set]\nlaunch.latitude_deg = 60\n[axes]\ntarget.inclination_deg = 30\n", "lo")),
-               ConfigError);
+  // Below the latitude the plane cannot pass over the site: no error of
+  // the file, a row that says so (and flies nothing).
+  const SweepSpec lo = parse_sweep_string(head + "[set]\nlaunch.latitude_deg = 60\n[axes]\ntarget.inclination_deg = 30\n", "lo");
+  EXPECT_NO_THROW(check_sweep(lo));
+  EXPECT_THROW(case_sets(lo, case_at(lo, 0)), Unreachable);
   EXPECT_THROW(parse_sweep_string(head.substr(0, head.size() - 12) + "north\n", "bad"), ConfigError);
 }
 
@@ -476,8 +479,8 @@ TEST(Cases, ScenarioErrorsNameTheSweepFilesLineNotSet) {
       {"hold = propellant\n[set]\nvehicle.isp_s = -1\n", "e.sweep:5: [set]"},
       {"[set]\nvehicle = 1\n[axes]\nvehicle.thrust_N = *1, 2\n", "e.sweep:4: [set]"},
       {"mode = solve\nsolve_key = guidance.period_s\n[set]\nvehicle = 1\n", "e.sweep:6: [set]"},
-      {"heading = inclination\n[set]\nlaunch.latitude_deg = 60\n[axes]\ntarget.inclination_deg = 30\n",
-       "e.sweep:3: [sweep] heading"},
+      // (An inclination below the latitude is a row, not an error of the
+      // file: Inclination.AnUnreachableTargetIsARowWithItsReason.)
   };
   for (const auto& [text, where] : files) {
     try {
@@ -623,4 +626,85 @@ TEST(CsvSplit, ReadsWhatCsvFieldWrites) {
   EXPECT_FALSE(csv_split("a,\"b", &f));
   EXPECT_FALSE(csv_split("a,b\"c", &f));
   EXPECT_FALSE(csv_split("\"a\"b,c", &f));
+}
+
+// Issue 21: every row's d_propellant_kg is against the one nominal row, in
+// a two-axis grid too (it was measured against a different row for each
+// value of the second axis), and the nominal's own is 0.
+TEST(Nominal, OneNominalRowOnTheGridAndItsDPropellantIsZero) {
+  SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\nhold = propellant\n"
+                                    "nominal = scenario\nmethods = tsi, rkf78\n[axes]\n"
+                                    "vehicle.thrust_N = *0.75, 1\nvehicle.isp_s = *1, 1.25\n", "n.sweep");
+  const long nominal = nominal_case(sp);
+  // thrust 3560 (index 1) x isp 256 (index 0), method tsi (index 0): case (1 * 2 + 0) * 2 + 0.
+  ASSERT_EQ(nominal, 4);
+  const Case nc = case_at(sp, nominal);
+  EXPECT_EQ(nc.values, (std::vector<std::string>{"3560", "256"}));
+  EXPECT_EQ(nc.method, "tsi");
+  fly_nominal(&sp);
+  std::vector<std::map<std::string, std::string>> rows;
+  for (long i = 0; i < num_cases(sp); ++i)
+    rows.push_back(table(csv_header(sp) + "\n" + run_case(sp, case_at(sp, i), nullptr).csv + "\n")[0]);
+  EXPECT_EQ(rows[nominal].at("d_propellant_kg"), "0");
+  EXPECT_EQ(rows[nominal].at("reason"), "");
+  const double nominal_kg = std::stod(rows[nominal].at("total_propellant_kg"));
+  int nonzero = 0;
+  for (const auto& r : rows) {
+    EXPECT_NEAR(std::stod(r.at("d_propellant_kg")), std::stod(r.at("total_propellant_kg")) - nominal_kg, 1e-12);
+    nonzero += std::stod(r.at("d_propellant_kg")) != 0.0;
+  }
+  EXPECT_GE(nonzero, 6);  // the other thrust or Isp changes the propellant: only the nominal's TSI and RKF78 are 0 or near
+}
+
+TEST(Nominal, OffTheGridOrNotAnAxisIsAnErrorOfItsLineAndThinKeepsIt) {
+  const std::string head = "[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\n";
+  for (const std::string& bad : {std::string("nominal = scenario\n[axes]\nlaunch.flight_path_deg = 0:90:5\n"),
+                                 std::string("nominal = launch.heading_deg=90\n[axes]\nlaunch.flight_path_deg = 89, 90\n"),
+                                 std::string("nominal = method=rkf78\nmethods = tsi\n[axes]\nlaunch.flight_path_deg = 89\n")}) {
+    try {
+      parse_sweep_string(head + bad, "n.sweep");
+      FAIL() << "accepted: " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("n.sweep:3: [sweep] nominal"), std::string::npos) << e.what();
+    }
+  }
+  SweepSpec sp = parse_sweep_string(head + "nominal = scenario\n[axes]\nlaunch.flight_path_deg = 0, 5, 10, 89, 90\n", "n.sweep");
+  thin(&sp, 2);
+  EXPECT_EQ(sp.axes[0].values, (std::vector<std::string>{"0", "89", "90"}));
+  EXPECT_EQ(case_at(sp, nominal_case(sp)).values[0], "89");
+}
+
+// Issue 21: the inclination sweep flies its targets (it flew 47 deg for 0,
+// 86 for 40): every flight that reaches its apoapsis is within 0.5 deg of
+// its target inclination; a target it cannot reach is a row with a reason.
+TEST(Inclination, TheInclinationSweepFliesItsTargets) {
+  SweepSpec sp = parse_sweep_file(std::string(MARSIM_SOURCE_DIR) + "/study/sweeps/f2_inclination.sweep");
+  sp.methods = {"tsi"};
+  int reached = 0;
+  for (long i = 0; i < num_cases(sp); ++i) {
+    const Case c = case_at(sp, i);
+    const auto r = table(csv_header(sp) + "\n" + run_case(sp, c, nullptr).csv + "\n")[0];
+    SCOPED_TRACE("target " + c.values[0] + ": " + r.at("ended_by") + " " + r.at("message"));
+    if (r.at("ended_by") != "apoapsis") {
+      EXPECT_NE(r.at("reason"), "");  // a row with its reason, not a number
+      continue;
+    }
+    ++reached;
+    EXPECT_EQ(r.at("reason"), "");
+    EXPECT_NEAR(std::stod(r.at("inclination_deg")), std::stod(c.values[0]), 0.5);
+    EXPECT_NEAR(std::stod(r.at("apoapsis_km")), 390.0, 1e-3);  // the radial speed re-solved
+  }
+  EXPECT_GE(reached, 6);  // 0 to 75 deg: prograde of the pole the rotation helps enough
+}
+
+// A target below the latitude is a row with its reason, not a wrong number.
+TEST(Inclination, AnUnreachableTargetIsARowWithItsReason) {
+  SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_guided.ini\nheading = inclination\n"
+                                    "[set]\nlaunch.latitude_deg = 30\n[axes]\ntarget.inclination_deg = 10, 45\n", "i.sweep");
+  const auto r = table(csv_header(sp) + "\n" + run_case(sp, case_at(sp, 0), nullptr).csv + "\n")[0];
+  EXPECT_EQ(r.at("ended_by"), "unreachable");
+  EXPECT_EQ(r.at("reason"), "unreachable");
+  EXPECT_EQ(r.at("apoapsis_km"), "");
+  EXPECT_NE(r.at("message").find("latitude 30"), std::string::npos) << r.at("message");
+  EXPECT_NE(r.at("message").find("i.sweep:3: [sweep] heading"), std::string::npos) << r.at("message");
 }
