@@ -23,6 +23,31 @@ solo="$build/bin/marsim-solo"
   echo "the least-squares fit of the shipped Mars-GRAM 2010 Jezero table (the thesis used"
   echo "an older table at its own site), and the circularisation is in-plane, as the"
   echo "thesis's dV figures imply."
+  echo
+  echo "In the listings below, \`given\` is the scenario's \`[reported]\` section: the"
+  echo "thesis's *Computed* column (its own program's result) of table 7.2 or 7.3, not"
+  echo "the source's. Both, row by row, as the thesis's tables print them (*Given*:"
+  echo "the source, Woolley 2015 or Benito and Johnson 2016; *Computed*: the thesis's"
+  echo "program; rows marked input are the left half of the table, *Used* the thesis's):"
+  echo
+  echo "| table, row | source (*Given*) | thesis's program (*Computed*) | marsim (solved eps_T) |"
+  echo "|---|---|---|---|"
+  echo "| 7.2 Woolley, propellant mass [kg] | 202.2 | 202.07 | 202.0711 |"
+  echo "| 7.2 Woolley, burn-out angle [deg] | 6 | 5.344 | 9.0573 |"
+  echo "| 7.2 Woolley, circularisation dV [m/s] | 181 | 159.6 | 277.6107 |"
+  echo "| 7.2 Woolley, ascent time [s] | 1757 | 1796.27 | 1404.4361 |"
+  echo "| 7.2 Woolley, thrust elevation [deg] | - | -0.184 | -0.1460 |"
+  echo "| 7.2 Woolley, burn time [s] (input) | 142.6 | 142.5 (used) | 142.5 |"
+  echo "| 7.2 and 7.3, launch FPA [deg] (input) | 90 | 89 (used) | 89 (90 is singular under fixed gimbal thrust: docs/sweeps.md, reason) |"
+  echo "| 7.3 Benito, propellant mass [kg] | 213.85 | 213.85 | 193.0424 |"
+  echo "| 7.3 Benito, burn-out angle [deg] | - | 15.644 | 16.0516 |"
+  echo "| 7.3 Benito, circularisation dV [m/s] | 757.57 | 594.74 | 593.8757 |"
+  echo "| 7.3 Benito, ascent time [s] | 949.12 | 876.09 | 1073.5037 |"
+  echo "| 7.3 Benito, thrust elevation [deg] | - | -0.674 | -0.6646 |"
+  echo "| 7.3 Benito, thrust [kN] (input) | 6.1087 | 6.0187 (used) | 6.0187 |"
+  echo "| 7.3 Benito, launch altitude [km MOLA] (input) | -0.8 | -0.6 (used) | -0.6 |"
+  echo
+  echo "The marsim column is measured by the two solves below (TSI at 1e-12)."
   for case in "mars_woolley 390" "mars_benito 479.19"; do
     set -- $case
     echo
@@ -46,11 +71,91 @@ solo="$build/bin/marsim-solo"
   done
   echo '```'
   echo
-  echo "Neither reaches its target: the reported angles belong to the thesis's own"
-  echo "model and atmosphere, and a small change of eps_T moves the apoapsis far."
+  echo "Neither reaches its target: a small change of eps_T moves the apoapsis far"
+  echo "(0.038 deg costs Woolley 282 km), and the reported angles belong to the"
+  echo "thesis's own model (for Woolley, one without drag: below)."
   echo
-  echo "Benito's reported propellant (213.85 kg) does not follow from its inputs:"
-  echo "T/(g0 Isp) times the burn time is 193.04 kg, which is what the model burns."
+  echo "## Where the differences come from"
+  echo
+  echo "Each difference from the thesis flown as a variant that isolates one"
+  echo "suspected cause (every figure below is the listed command's output)."
+  echo
+  echo "**Woolley: drag.** The same solve without drag:"
+  echo
+  echo '```'
+  echo "\$ build/bin/marsim-solo scenarios/mars_woolley.ini --set vehicle.drag=off --solve eps_deg --target apoapsis_km=390"
+  "$solo" scenarios/mars_woolley.ini --set vehicle.drag=off --solve eps_deg --target apoapsis_km=390 |
+    grep -E "^solved|eps_T|burn-out FPA|circularisation dV|ascent time" | sed 's/wall [0-9.]* s/wall (varies)/'
+  echo '```'
+  echo
+  echo "Without drag the solved elevation is the thesis's to 0.001 deg (-0.1849"
+  echo "against -0.184), the burn-out FPA 5.254 deg against its 5.344 (9.057 with"
+  echo "drag) and the circularisation 152.7 m/s against its 159.6 (277.6 with drag):"
+  echo "the thesis's Woolley figures are those of a flight that met (almost) no"
+  echo "drag. Without it the differences from the thesis shrink from 3.71 to 0.09"
+  echo "deg of burn-out FPA and from 118.0 to 6.9 m/s of dV. Its ascent time is not"
+  echo "explained by it: 1964.5 s without drag against the thesis's 1796.27 (+168 s,"
+  echo "9 %); with drag 1404.4 s (-392 s). Unexplained."
+  echo
+  echo "**Woolley: the coast from the thesis's burn-out angle.** marsim's burn-out"
+  echo "point (142.5 s: 37.048 km, 2.19045 N, 76.34417 E, heading 39.851 deg) flown"
+  echo "as a launch with no burn, first at marsim's own ground speed and FPA (it"
+  echo "gives back the nominal coast: 1261.937 s, 277.6107 m/s), then at the"
+  echo "thesis's 5.344 deg with the speed solved for 390 km:"
+  echo
+  echo '```'
+  w="--set burn.duration_s=0 --set vehicle.mass_kg=65.3289 --set launch.latitude_deg=2.19045 --set launch.longitude_deg=76.34417 --set launch.altitude_km=37.04803 --set launch.heading_deg=39.85104"
+  echo "\$ build/bin/marsim-solo scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=9.05727"
+  "$solo" scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=9.05727 | grep -E "^  (apoapsis|ascent)"
+  echo "\$ build/bin/marsim-solo scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=5.344 --solve launch.ground_speed_m_s --target apoapsis_km=390"
+  "$solo" scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=5.344 \
+    --solve launch.ground_speed_m_s --target apoapsis_km=390 | grep -E "^solved|^  (burn-out|apoapsis|ascent)"
+  echo '```'
+  echo
+  echo "At the thesis's burn-out angle the circularisation is 154.9 m/s (the"
+  echo "thesis: 159.6): the dV follows from the burn-out angle, 4.7 m/s left. The"
+  echo "ascent would take 142.5 + 1770.3 = 1912.8 s, 116 s more than the thesis's"
+  echo "1796.27 s (its burn-out altitude and speed are not reported, so the rest is"
+  echo "unexplained)."
+  echo
+  echo "**Benito: the ascent time.** The burn-out FPA (16.05 against 15.644 deg)"
+  echo "and the dV (593.9 against 594.74 m/s) agree; the ascent time does not"
+  echo "(1073.5 against 876.09 s, +22 %). The coast from marsim's burn-out point"
+  echo "(99.362 s: 40.951 km, 2.03028 N, 89.75979 E, heading 352.672 deg) at the"
+  echo "thesis's 15.644 deg, the speed solved for 479.19 km:"
+  echo
+  echo '```'
+  b="--set burn.duration_s=0 --set vehicle.mass_kg=95.9176 --set launch.latitude_deg=2.03028 --set launch.longitude_deg=89.75979 --set launch.altitude_km=40.95073 --set launch.heading_deg=352.67246"
+  echo "\$ build/bin/marsim-solo scenarios/mars_benito.ini $b --set launch.ground_speed_m_s=3228.959 --set launch.flight_path_deg=15.644 --solve launch.ground_speed_m_s --target apoapsis_km=479.19"
+  "$solo" scenarios/mars_benito.ini $b --set launch.ground_speed_m_s=3228.959 --set launch.flight_path_deg=15.644 \
+    --solve launch.ground_speed_m_s --target apoapsis_km=479.19 | grep -E "^solved|^  (burn-out|apoapsis|ascent)"
+  echo '```'
+  echo
+  echo "The coast alone takes 990.9 s, more than the thesis's whole ascent of"
+  echo "876.09 s (its burn of 99.362 s leaves 776.7 s for the coast): the reported"
+  echo "time is not that of a coast to 479.19 km from a 15.6 deg burn-out near 41 km."
+  echo "Unexplained (perhaps measured to another event)."
+  echo
+  echo "**Benito: the source's inputs.** Table 7.3's *Given* thrust is 6.1087 kN"
+  echo "and launch altitude -0.8 km MOLA; the thesis used 6.0187 kN (the same digits"
+  echo "in another order) and -0.6 km:"
+  echo
+  echo '```'
+  echo "\$ build/bin/marsim-solo scenarios/mars_benito.ini --set vehicle.thrust_N=6108.7 --set launch.altitude_km=-0.8 --solve eps_deg --target apoapsis_km=479.19"
+  "$solo" scenarios/mars_benito.ini --set vehicle.thrust_N=6108.7 --set launch.altitude_km=-0.8 --solve eps_deg --target apoapsis_km=479.19 |
+    grep -E "^solved|propellant \[|burn-out FPA|circularisation dV|ascent time"
+  echo '```'
+  echo
+  echo "They move marsim away from the thesis's figures (FPA 13.67 deg, dV 471.4"
+  echo "m/s, 1196.3 s) and towards neither the source's dV (757.57 m/s) nor its time"
+  echo "(949.12 s)."
+  echo
+  echo "**Benito: the propellant.** 213.85 kg (both columns of table 7.3) does not"
+  echo "follow from the inputs: T/(g0 Isp) x burn time is 6018.7 / (9.80665 x"
+  echo "315.9) x 99.362 = 193.04 kg (195.93 kg at the source's 6108.7 N), which is"
+  echo "what the model burns. 213.85 kg in 99.362 s is 2.1522 kg/s: an Isp of 285.2 s"
+  echo "at 6018.7 N, or 6667 N at 315.9 s. Unexplained. Woolley's source figure"
+  echo "(202.2 kg) is its own burn time's: 3560 / (9.80665 x 256) x 142.6 = 202.21 kg."
   echo
   echo "## Closed-loop guidance"
   echo
