@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # The same small sweep run locally (two threads) and under mpirun with 2
 # and 3 ranks (rank 0 coordinates, the others fly) gives the same file,
-# timing columns aside.
+# timing columns aside; every rank flies the nominal itself, so each row's
+# d_propellant_kg is the same, and the nominal's (89 deg, tsi) is 0.
 source "$(dirname "$0")/lib.sh"
 sweep="$build/bin/marsim-sweep"
 cat > "$tmp/small.sweep" <<INI
 [sweep]
 scenario = $woolley
+nominal = scenario
 methods = tsi, rkf78
 [axes]
 launch.flight_path_deg = 86, 88, 89
@@ -29,5 +31,11 @@ for np in 2 3; do
   python3 "$here/tests/strip_timing.py" "$tmp/mpi$np.csv" > "$tmp/mpi$np.cmp"
   [ "$(wc -l < "$tmp/local.cmp")" -eq 7 ] || fail "expected a header and 6 rows"
   diff "$tmp/local.cmp" "$tmp/mpi$np.cmp" || fail "mpirun -np $np: the file differs from the local run's"
+  python3 - "$tmp/mpi$np.csv" <<'PY' || fail "mpirun -np $np: the nominal row's d_propellant_kg is not 0"
+import csv, sys
+rows = list(csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith("#")))
+nominal = [r for r in rows if r["launch.flight_path_deg"] == "89" and r["method"] == "tsi"]
+sys.exit(0 if len(nominal) == 1 and nominal[0]["d_propellant_kg"] == "0" and all(r["d_propellant_kg"] for r in rows) else 1)
+PY
 done
 pass
