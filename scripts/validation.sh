@@ -10,6 +10,14 @@ build="${BUILD_DIR:-$here/build}"
 "$here/scripts/setup.sh" "$build" >/dev/null
 cd "$here"
 solo="$build/bin/marsim-solo"
+# flown PATTERN ARG...: the marsim-solo command line, then the lines of its
+# output that PATTERN matches.
+flown() {
+  local pattern=$1
+  shift
+  echo "\$ build/bin/marsim-solo $*"
+  "$solo" "$@" | grep -E "$pattern"
+}
 {
   echo "# Validation against the MAV thesis (tables 7.2 and 7.3)"
   echo
@@ -83,9 +91,7 @@ solo="$build/bin/marsim-solo"
   echo "**Woolley: drag.** The same solve without drag:"
   echo
   echo '```'
-  echo "\$ build/bin/marsim-solo scenarios/mars_woolley.ini --set vehicle.drag=off --solve eps_deg --target apoapsis_km=390"
-  "$solo" scenarios/mars_woolley.ini --set vehicle.drag=off --solve eps_deg --target apoapsis_km=390 |
-    grep -E "^solved|eps_T|burn-out FPA|circularisation dV|ascent time" | sed 's/wall [0-9.]* s/wall (varies)/'
+  flown "^solved|eps_T|burn-out FPA|circularisation dV|ascent time" scenarios/mars_woolley.ini --set vehicle.drag=off --solve eps_deg --target apoapsis_km=390
   echo '```'
   echo
   echo "Without drag the solved elevation is the thesis's to 0.001 deg (-0.1849"
@@ -105,11 +111,8 @@ solo="$build/bin/marsim-solo"
   echo
   echo '```'
   w="--set burn.duration_s=0 --set vehicle.mass_kg=65.3289 --set launch.latitude_deg=2.19045 --set launch.longitude_deg=76.34417 --set launch.altitude_km=37.04803 --set launch.heading_deg=39.85104"
-  echo "\$ build/bin/marsim-solo scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=9.05727"
-  "$solo" scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=9.05727 | grep -E "^  (apoapsis|ascent)"
-  echo "\$ build/bin/marsim-solo scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=5.344 --solve launch.ground_speed_m_s --target apoapsis_km=390"
-  "$solo" scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=5.344 \
-    --solve launch.ground_speed_m_s --target apoapsis_km=390 | grep -E "^solved|^  (burn-out|apoapsis|ascent)"
+  flown "^  (apoapsis|ascent)" scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=9.05727
+  flown "^solved|^  (burn-out|apoapsis|ascent)" scenarios/mars_woolley.ini $w --set launch.ground_speed_m_s=3295.786 --set launch.flight_path_deg=5.344 --solve launch.ground_speed_m_s --target apoapsis_km=390
   echo '```'
   echo
   echo "At the thesis's burn-out angle the circularisation is 154.9 m/s (the"
@@ -126,9 +129,7 @@ solo="$build/bin/marsim-solo"
   echo
   echo '```'
   b="--set burn.duration_s=0 --set vehicle.mass_kg=95.9176 --set launch.latitude_deg=2.03028 --set launch.longitude_deg=89.75979 --set launch.altitude_km=40.95073 --set launch.heading_deg=352.67246"
-  echo "\$ build/bin/marsim-solo scenarios/mars_benito.ini $b --set launch.ground_speed_m_s=3228.959 --set launch.flight_path_deg=15.644 --solve launch.ground_speed_m_s --target apoapsis_km=479.19"
-  "$solo" scenarios/mars_benito.ini $b --set launch.ground_speed_m_s=3228.959 --set launch.flight_path_deg=15.644 \
-    --solve launch.ground_speed_m_s --target apoapsis_km=479.19 | grep -E "^solved|^  (burn-out|apoapsis|ascent)"
+  flown "^solved|^  (burn-out|apoapsis|ascent)" scenarios/mars_benito.ini $b --set launch.ground_speed_m_s=3228.959 --set launch.flight_path_deg=15.644 --solve launch.ground_speed_m_s --target apoapsis_km=479.19
   echo '```'
   echo
   echo "The coast alone takes 990.9 s, more than the thesis's whole ascent of"
@@ -141,9 +142,7 @@ solo="$build/bin/marsim-solo"
   echo "in another order) and -0.6 km:"
   echo
   echo '```'
-  echo "\$ build/bin/marsim-solo scenarios/mars_benito.ini --set vehicle.thrust_N=6108.7 --set launch.altitude_km=-0.8 --solve eps_deg --target apoapsis_km=479.19"
-  "$solo" scenarios/mars_benito.ini --set vehicle.thrust_N=6108.7 --set launch.altitude_km=-0.8 --solve eps_deg --target apoapsis_km=479.19 |
-    grep -E "^solved|propellant \[|burn-out FPA|circularisation dV|ascent time"
+  flown "^solved|propellant \[|burn-out FPA|circularisation dV|ascent time" scenarios/mars_benito.ini --set vehicle.thrust_N=6108.7 --set launch.altitude_km=-0.8 --solve eps_deg --target apoapsis_km=479.19
   echo '```'
   echo
   echo "They move marsim away from the thesis's figures (FPA 13.67 deg, dV 471.4"

@@ -11,12 +11,6 @@
 namespace marsim::study {
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
 // The same value: the same text, or numbers equal to 1e-9 (an axis of
 // factors writes 142.50000000000003 for 1 x 142.5).
 bool same_value(const std::string& a, const std::string& b) {

@@ -15,13 +15,14 @@
 #include "study/nominal.h"
 
 namespace marsim::study {
-namespace {
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string::npos) return "";
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
+
+namespace {
 
 std::vector<std::string> split_list(const std::string& text, const std::string& where) {
   std::vector<std::string> out;

@@ -70,6 +70,9 @@ struct SweepSpec {
   std::vector<Dispersion> dispersions;
 };
 
+// The text without its leading and trailing blanks (spaces, tabs, CR).
+std::string trim(const std::string& s);
+
 // Throws ConfigError naming file:line.
 SweepSpec parse_sweep_file(const std::string& path);
 SweepSpec parse_sweep_string(const std::string& text, const std::string& name);
