@@ -95,8 +95,8 @@ TEST(Ending, VerticalLaunchCutOffFallsBackToThePadAtTheBallisticTime) {
 
 // Thrust below the weight (500 N on 992 N): the vehicle sinks from the pad
 // under its burning engine and ends `impact` in the burn, 1 m down, when
-// h(t) of the formula above reaches -1 m (1.04 s), not at -10 km MOLA after
-// 104 s of burning underground, as it did before issue 21.
+// h(t) of the formula above reaches -1 m (1.05 s), not at -10 km MOLA after
+// about 100 s of burning underground (102.7 s on Mars), as before issue 21.
 TEST(Ending, ThrustBelowTheWeightSinksOneMetreAndEndsImpactInTheBurn) {
   const FlightSetup s = setup("mars_woolley.ini", vertical_launch_sets(500.0, 142.5));
   const RunResult r = run_flight(s);
