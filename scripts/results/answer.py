@@ -1,0 +1,127 @@
+"""The Answer: the thesis's research questions (seed thesis section 2.3:
+is TSI faster and more accurate than the Runge-Kutta-Fehlberg method it is
+compared with, RKF78, on an ascent; appendix F: how sensitive the ascent
+is to its inputs) answered in words made from the data."""
+import statistics
+
+from . import stats, wp
+from .table import fmt, num, planned, radius_m
+
+LAUNCHES = {"wp": "the thesis launch (Woolley MAV, lift-off from rest)",
+            "wp_60ms": "the launch at 60 m/s ground speed (Woolley MAV)", "wp_benito": "the Benito MAV (thesis launch)"}
+TRACK = 10.0  # an error 10 x over its floor is one that still follows the tolerance
+
+
+def accuracy(name, rows):
+    out = []
+    for m, label in (("tsi", "TSI"), ("rkf78", "RKF78")):
+        pts = sorted(((float(r["tolerance"]), num(r["error_vs_reference_m"]), radius_m(r)) for r in rows
+                      if r["method"] == m and planned(r) and num(r.get("error_vs_reference_m"))), reverse=True)
+        if not pts:
+            continue
+        t_min, e_min, rad = min(pts, key=lambda p: p[1])
+        track = [e / (t * rad) for t, e, rad in pts if rad and e > TRACK * e_min]
+        tighter = [e for t, e, _ in pts if t < t_min]
+        out.append("%s: the smallest error is %s m (%s of the orbit radius) at tolerance %g%s; where the error is still "
+                   "over 10 x that floor it is %s to %s times the tolerance times the radius." % (
+                       label, fmt(e_min, 2), fmt(e_min / rad, 2) if rad else "-", t_min,
+                       ("; the tighter tolerances (down to %g) do not lower it: a floor" % pts[-1][0]) if tighter else "",
+                       fmt(min(track), 2) if track else "-", fmt(max(track), 2) if track else "-"))
+    return ["- On %s: %s" % (LAUNCHES.get(name, name), " ".join(out))] if out else []
+
+
+def floors_word(wps):
+    """Why the floor: the thesis launch against the launch that is not from rest."""
+    def floor(name):
+        es = [num(r["error_vs_reference_m"]) for r in wps.get(name, []) if planned(r) and num(r.get("error_vs_reference_m"))]
+        return min(es) if es else None
+    a, b = floor("wp"), floor("wp_60ms")
+    if a is None or b is None:
+        return []
+    return ["- The floor: every method's smallest error on the thesis launch is %s m or more, on the launch at 60 m/s "
+            "it is %s m. The floor is the lift-off from rest, not the integrators: the thrust follows the air-relative "
+            "velocity, which vanishes about 1 ms before a launch from rest, a branch point of the solution that every "
+            "method steps towards (docs/tsi.md, Lift-off); the 60 m/s launch moves it about 6 s before launch." % (fmt(a, 2), fmt(b, 2))]
+
+
+def cost(name, comparisons, noise):
+    out = []
+    for other, c in sorted(comparisons.items()):
+        ms = c["time"]
+        if not ms:
+            out.append("against %s: %s" % (other, c["verdict"]))
+            continue
+        qs = [m[3] for m in ms]
+        out.append("against %s: %s (time ratio %s/TSI %s to %s over errors %s to %s m; in evaluations %s)" % (
+            other, c["verdict"], other, fmt(min(qs), 3), fmt(max(qs), 3), fmt(min(m[0] for m in ms), 2),
+            fmt(max(m[0] for m in ms), 2), c["verdict_evaluations"]))
+    return ["- On %s, TSI %s." % (LAUNCHES.get(name, name), "; ".join(out))] if out else []
+
+
+def steps_words(name, rows):
+    out = []
+    for m, label in (("tsi", "TSI"), ("rkf78", "RKF78")):
+        sel = sorted(((float(r["tolerance"]), r) for r in rows if r["method"] == m and planned(r)), key=lambda p: -p[0])
+        if not sel:
+            continue
+        (t0, a), (t1, b) = sel[0], sel[-1]
+        out.append("%s takes %s steps at tolerance %g and %s at %g (mean step %s s to %s s), %s to %s of them ending at "
+                   "an event, %s to %s rejected" % (
+                       label, a["steps"], t0, b["steps"], t1, fmt(num(a["t_end_s"]) / num(a["steps"]), 3),
+                       fmt(num(b["t_end_s"]) / num(b["steps"]), 3), min(int(r["event_steps"]) for _, r in sel),
+                       max(int(r["event_steps"]) for _, r in sel), min(int(r["rejected"]) for _, r in sel),
+                       max(int(r["rejected"]) for _, r in sel)))
+    return ["- On %s: %s." % (LAUNCHES.get(name, name), "; ".join(out))] if out else []
+
+
+def events_words(rows):
+    """What locating the events costs: evaluations a step of each method."""
+    out = []
+    for m, label in (("tsi", "TSI (tape sweeps)"), ("rkf78", "RKF78")):
+        per = [num(r["evaluations"]) / num(r["steps"]) for r in rows if r["method"] == m and planned(r) and num(r.get("steps"))]
+        if per:
+            out.append("%s %s to %s evaluations a step" % (label, fmt(min(per), 3), fmt(max(per), 3)))
+    return out
+
+
+def chapter(tables, wps, comps, sens, mcs, noise):
+    from . import mission
+    med, p90, groups = noise
+    out = ["## The answer", "",
+           "The thesis expects TSI to be faster and more accurate than the Runge-Kutta-Fehlberg method it is compared "
+           "with (RKF78) on an ascent, as it was on orbits and re-entries (seed thesis, section 2.3), and proposes "
+           "the sensitivity analysis of appendix F. Each question below is answered from the work-precision sweeps "
+           "(wp: the thesis launch; wp_60ms: a launch at 60 m/s; wp_benito: the Benito MAV) and the other sweeps.", "",
+           "### Accuracy: is TSI more accurate?", ""]
+    for name in ("wp", "wp_60ms", "wp_benito"):
+        out += accuracy(name, wps.get(name, []))
+    out += floors_word(wps) + ["", "### Cost: is TSI faster at the same error?", "",
+            "How much timings move: over %d groups of cases that did the same work (same method, steps and "
+            "evaluations), the slowest is %s over the fastest at the median and %s at the 90th percentile. A ratio "
+            "is therefore bounded by its cases' spreads (the CSV's wall_s_spread where it has one, else that median "
+            "%s for each of the two cases), and TSI is called faster only where the ratio's lower bound is over 1, "
+            "slower only where its upper bound is under 1. Ratios are read off each method's Pareto front at TSI's "
+            "front errors, only where both fronts reach and at least %g x above both floors." % (
+                groups, "%d %%" % round(100 * med), "%d %%" % round(100 * p90) if p90 is not None else "-",
+                "%d %%" % round(100 * med), wp.FLOOR_FACTOR), ""]
+    for name in ("wp", "wp_60ms", "wp_benito"):
+        out += cost(name, {k: v for k, v in comps.get(name, {}).items() if k == "RKF78"}, med)
+    others = sorted({k for c in comps.values() for k in c if k != "RKF78"})
+    out += ["", "Against the other methods (%s), the sections below give the same verdicts and tables." % ", ".join(others), "",
+            "### Step sizes: where do the steps go?", ""]
+    for name in ("wp", "wp_60ms", "wp_benito"):
+        out += steps_words(name, wps.get(name, []))
+    out += ["", "### Event handling: what do the events cost?", ""]
+    for name in ("wp", "wp_60ms", "wp_benito"):
+        e = events_words(wps.get(name, []))
+        if e:
+            out.append("- On %s, every event (burn-out, the atmosphere table's knots and section bounds) ends a step "
+                       "of both methods (the event steps above); %s. TSI's tape sweep and a Runge-Kutta evaluation "
+                       "are not the same work: the time is the common measure." % (LAUNCHES.get(name, name), "; ".join(e)))
+    out += ["", "### Sensitivities (appendix F)", ""] + mission.sensitivities(sens)
+    out += ["", "### Monte Carlo", ""] + mission.monte_carlo(mcs)
+    total = sum(len(t[0]) for t in tables.values())
+    bad = sum(1 for t in tables.values() for r in t[0] if not planned(r))
+    wall = sum(num(r.get("case_wall_s")) or 0.0 for t in tables.values() for r in t[0])
+    return out + ["", "%d cases in all, %d of them ended otherwise than planned (their rows say how); the cases' own "
+                  "wall time (case_wall_s) sums to %s s." % (total, bad, fmt(wall, 4)), ""]
