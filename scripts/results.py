@@ -11,7 +11,7 @@ statistics), and the figures (matplotlib PNGs) in CSVDIR/figures.
 --no-figures writes the text only (the same text: the figures' names do
 not depend on them being drawn). Every number in MD_PATH comes from the
 CSVs; the bootstrap has a fixed seed, so the same CSVs give the same
-bytes. Needs numpy and matplotlib (Debian's python3-numpy,
+bytes. Needs numpy, and matplotlib for the figures (Debian's python3-numpy,
 python3-matplotlib); the code is in scripts/results/.
 """
 import sys
@@ -30,9 +30,10 @@ def main():
     if unknown or len(paths) != 3:
         print("results.py: %s%s" % ("unknown option %s; " % sorted(unknown)[0] if unknown else "", USAGE), file=sys.stderr)
         sys.exit(2)
-    try:
-        import matplotlib  # noqa: F401  (checked here: a clear word instead of a trace)
+    try:  # checked here: a clear word instead of a trace
         import numpy  # noqa: F401
+        if "--no-figures" not in flags:
+            import matplotlib  # noqa: F401
     except ImportError as e:
         sys.exit("results.py: %s (apt-get install python3-numpy python3-matplotlib; run with /usr/bin/python3)" % e)
     from results import chapter, plot

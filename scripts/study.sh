@@ -4,7 +4,8 @@
 # the figures (OUTDIR/figures) and the Results chapter: docs/results.md, or
 # with --quick (3 values per axis and tolerance, one timing run) OUTDIR/
 # results.md, and checks that every table and figure is there and every
-# case has its row with how it ended.
+# case has its row with how it ended. It prints a line a sweep (its case
+# count and time) and, on a terminal, marsim-sweep's own progress.
 # --resume continues the CSVs already in OUTDIR (marsim-sweep --resume).
 #   scripts/study.sh [--quick] [--resume] OUTDIR
 set -euo pipefail
@@ -27,24 +28,43 @@ done
 [ -n "$out" ] || { echo "study.sh: no OUTDIR; $usage" >&2; exit 2; }
 sweep="$build/bin/marsim-sweep"
 [ -x "$sweep" ] || { echo "study.sh: no $sweep (build first)" >&2; exit 2; }
-command -v gnuplot > /dev/null || { echo "study.sh: gnuplot missing (apt-get install gnuplot-nox)" >&2; exit 2; }
+# results.py needs numpy and matplotlib: the first python3 that has them
+# (pyenv's may not; Debian's python3-numpy and python3-matplotlib).
+py=""
+for p in python3 /usr/bin/python3; do
+  if "$p" -c "import numpy, matplotlib" 2>/dev/null; then py="$p"; break; fi
+done
+[ -n "$py" ] || { echo "study.sh: no python3 with numpy and matplotlib (apt-get install python3-numpy python3-matplotlib)" >&2; exit 2; }
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 start=$(date +%s)
-for f in "$here"/study/sweeps/*.sweep; do
+sweeps=("$here"/study/sweeps/*.sweep)
+i=0
+for f in "${sweeps[@]}"; do
   name="$(basename "$f" .sweep)"
+  i=$((i + 1))
   args=()
   case "$name" in wp*) args+=(--timing serial) ;; esac
   # Quick: 3 values an axis, one timing run, and a case may take 2 s
   # (TSI of order 2 takes minutes: its row then says wall_limit).
   [ $quick = 1 ] && args+=(--thin 3 --repeats 1 --case-wall-limit 2)
-  "$sweep" "$f" -o "$out/$name.csv" --no-progress "${args[@]}" "${resume[@]}" 2> "$out/$name.log" ||
-    { cat "$out/$name.log" >&2; echo "study.sh: $name failed" >&2; exit 1; }
-  # Every case has its row, and every row says how its case ended.
   cases=$("$sweep" "$f" --list "${args[@]}" | awk '{print $3}')
+  echo "study.sh: [$i/${#sweeps[@]}] $name: $cases cases ..." >&2
+  t0=$(date +%s)
+  # On a terminal marsim-sweep shows its progress (and its log is kept to
+  # show a failure); elsewhere its stderr goes to the log only.
+  if [ -t 2 ]; then
+    "$sweep" "$f" -o "$out/$name.csv" "${args[@]}" "${resume[@]}" 2> >(tee "$out/$name.log" >&2) ||
+      { echo "study.sh: $name failed" >&2; exit 1; }
+  else
+    "$sweep" "$f" -o "$out/$name.csv" --no-progress "${args[@]}" "${resume[@]}" 2> "$out/$name.log" ||
+      { cat "$out/$name.log" >&2; echo "study.sh: $name failed" >&2; exit 1; }
+  fi
+  echo "study.sh: [$i/${#sweeps[@]}] $name: $cases cases in $(($(date +%s) - t0)) s" >&2
+  # Every case has its row, and every row says how its case ended.
   rows=$(($(grep -v '^#' "$out/$name.csv" | wc -l) - 1))  # '#' lines: the record of its inputs
   [ "$rows" -eq "$cases" ] || { echo "study.sh: $name: $rows rows for $cases cases" >&2; exit 1; }
-  python3 - "$out/$name.csv" <<'PY' || exit 1
+  "$py" - "$out/$name.csv" <<'PY' || exit 1
 import csv, sys
 rows = list(csv.DictReader(l for l in open(sys.argv[1], newline="") if not l.startswith("#")))
 bad = [r["case"] for r in rows if not r["ended_by"]]
@@ -54,17 +74,18 @@ if [r["case"] for r in rows] != [str(i) for i in range(len(rows))]:
     sys.exit("study.sh: %s: the rows are not cases 0..%d, once each" % (sys.argv[1], len(rows) - 1))
 PY
 done
-md="$here/docs/results.md"
-[ $quick = 1 ] && md="$out/results.md"
-python3 "$here/scripts/results.py" "$out" "$here/study/sweeps" "$md"
-# Every sweep has its section, every figure is a non-empty PNG.
-for f in "$here"/study/sweeps/*.sweep; do
+md="$here/docs/results.md" quick_flag=()
+[ $quick = 1 ] && md="$out/results.md" quick_flag=(--quick)
+echo "study.sh: the chapter and its figures (scripts/results.py) ..." >&2
+"$py" "$here/scripts/results.py" "${quick_flag[@]}" "$out" "$here/study/sweeps" "$md"
+# Every sweep has its figures, every figure is a non-empty PNG.
+for f in "${sweeps[@]}"; do
   name="$(basename "$f" .sweep)"
-  grep -q "${name}_propellant.png" "$md" || { echo "study.sh: $md lacks the $name section" >&2; exit 1; }
+  grep -q "figures/${name}_[a-z0-9_]*\.png" "$md" || { echo "study.sh: $md lacks the $name section" >&2; exit 1; }
 done
 for png in $(grep -o '([^)]*\.png)' "$md" | tr -d '()'); do
   p="$(dirname "$md")/$png"
   [ -s "$p" ] && [ "$(head -c 4 "$p" | tail -c 3)" = PNG ] || { echo "study.sh: figure $p missing or not a PNG" >&2; exit 1; }
 done
-echo "study.sh: $(ls "$here"/study/sweeps/*.sweep | wc -l) sweeps in $(($(date +%s) - start)) s; $md"
+echo "study.sh: ${#sweeps[@]} sweeps in $(($(date +%s) - start)) s; $md"
 rm -f "$out"/*.log  # each sweep's stderr, kept only to show a failure

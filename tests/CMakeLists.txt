@@ -77,10 +77,15 @@ if(Python3_FOUND)
   set_tests_properties(summary.schema PROPERTIES TIMEOUT 120)
 endif()
 
+# docs/results.md is what scripts/results.py makes of docs/results/*.csv,
+# byte for byte, and its quick form says it is one (docs/sweeps.md).
+add_test(NAME study.results_chapter COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_chapter.sh)
+set_tests_properties(study.results_chapter PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
+                     LABELS system)
+
 # The study in its quick form (3 values an axis): every table and figure is
 # made and every case has its row (scripts/study.sh --quick, docs/sweeps.md).
-find_program(GNUPLOT gnuplot)
-if(GNUPLOT AND Python3_EXECUTABLE)
+if(Python3_EXECUTABLE)
   add_test(NAME study.quick COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/study.sh --quick ${CMAKE_BINARY_DIR}/study_quick)
   set_tests_properties(study.quick PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 900)
 endif()

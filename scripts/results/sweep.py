@@ -17,9 +17,15 @@ TITLES = {
     "f2_inclination": "F.2 Target inclination", "f2_vehicle": "F.2 Thrust and specific impulse",
     "f2_glom": "F.2 Gross lift-off mass, propellant held", "f2_burn_time": "F.2 Burn time, coast to a common altitude",
 }
-FIGURE_NAMES = {"total_propellant_kg": "propellant", "evaluations": "evaluations", "steps": "steps", "wall_s": "time"}
+FIGURE_NAMES = {"total_propellant_kg": "propellant", "error_vs_reference_m": "error", "evaluations": "evaluations",
+                "steps": "steps", "wall_s": "time"}
 COLUMNS = ["ended_by", "apoapsis_km", "inclination_deg", "total_propellant_kg", "d_propellant_kg", "steps", "rejected",
-           "event_steps", "evaluations", "wall_s"]
+           "event_steps", "evaluations", "error_vs_reference_m", "wall_s"]
+
+
+def unit(key):
+    w = words(key)
+    return " " + w[w.index("[") + 1:w.index("]")] if "[" in w else ""
 
 
 def layout(rows, axes):
@@ -42,7 +48,8 @@ def table(rows, axes, noms):
         cells = [r[a] for a in axes] + [method_name(r["method"])] + ([r["tolerance"]] if tol else []) + [r["ended_by"]]
         cells += [r.get(c) or "-" for c in extra]
         cells += [fmt(num(r.get(c))) for c in ("apoapsis_km", "inclination_deg", "total_propellant_kg")] + [fmt(dp, 3)]
-        cells += [r.get(c) or "-" for c in ("steps", "rejected", "event_steps", "evaluations")] + [fmt(num(r.get("wall_s")), 2)]
+        cells += [r.get(c) or "-" for c in ("steps", "rejected", "event_steps", "evaluations")]
+        cells += [fmt(num(r.get("error_vs_reference_m")), 2), fmt(num(r.get("wall_s")), 2)]
         out.append("| " + " | ".join(cells) + " |")
     return out + [""]
 
@@ -61,7 +68,7 @@ def curves(rows, x, group, what):
             for g in groups:
                 sel = [r for r in rows if r["method"] == m and r["tolerance"] == t and (g is None or r[group] == g)]
                 lab = method_name(m) + (" tol %s" % t if len(tols) > 1 and x != "tolerance" else "") + \
-                    (", %s %s" % (words(group).split(" [")[0], g) if group else "")
+                    (", %s = %s%s" % (words(group).split(" [")[0], g, unit(group)) if group else "")
                 series.append((lab, [(num(r[x]), num(r[what])) for r in sel if planned(r)]))
                 for r in sel:
                     if not planned(r):
@@ -108,15 +115,19 @@ def slope(rows, x, axes, noms, what="total_propellant_kg"):
 def figures(name, rows, x, group, axes, figdir, mddir):
     """The propellant against the swept value; for the integrator's own
     settings (F.1 and the fit) the cost too: one figure a claim."""
-    out, drop_group = [], group and same_along(rows, axes, group) <= 1e-9
+    top = max((num(r["total_propellant_kg"]) or 0.0 for r in rows), default=0.0)
+    out, drop_group = [], group and same_along(rows, axes, group) <= 1e-7 * top
     if drop_group:
         out += ["%s changes the total propellant by at most %s kg at any %s: one curve is drawn." %
                 (words(group), fmt(same_along(rows, axes, group), 2), words(x).split(" [")[0]), ""]
         rows = [r for r in rows if r[group] == rows[0][group]]
         group = None
-    whats = [("total_propellant_kg", False)]
-    if name.startswith("f1_"):
-        whats.append(("evaluations", True))
+    setting = x.startswith(("integrator.", "atmosphere.")) or x == "tolerance" or \
+        (group or "").startswith(("integrator.", "atmosphere."))
+    has_error = any(num(r.get("error_vs_reference_m")) for r in rows)
+    # The integrator's own settings: accuracy and cost; a flight's inputs: the propellant.
+    whats = [("error_vs_reference_m", True), ("evaluations", True)] if setting and has_error else \
+        [("evaluations", True)] if setting else [("total_propellant_kg", False)]
     if "order" in x:
         whats += [("steps", True), ("wall_s", True)]
     logx = x == "tolerance" or x == "launch.ground_speed_m_s"

@@ -69,7 +69,7 @@ def matched(front_a, front_b):
     return out
 
 
-def verdict(ms, band):
+def verdict(ms, band, better="faster", worse="slower"):
     """Words from the ratios' spread bounds: "faster" only where the lower
     bound is above 1 at every matched error."""
     if not ms:
@@ -77,15 +77,15 @@ def verdict(ms, band):
     lows = [m[3] / (1 + band(m)) for m in ms]
     highs = [m[3] * (1 + band(m)) for m in ms]
     if min(lows) > 1:
-        return "TSI is faster at every matched error"
+        return "TSI is %s at every matched error" % better
     if max(highs) < 1:
-        return "TSI is slower at every matched error"
+        return "TSI is %s at every matched error" % worse
     if max(lows) > 1 and min(highs) < 1:
-        return "it depends on the error: TSI is faster at some errors and slower at others"
+        return "it depends on the error: TSI is %s at some errors and %s at others" % (better, worse)
     if max(lows) > 1:
-        return "TSI is faster at some errors; at the others the difference is within the timing spread"
+        return "TSI is %s at some errors; at the others the difference is within the timing spread" % better
     if min(highs) < 1:
-        return "TSI is slower at some errors; at the others the difference is within the timing spread"
+        return "TSI is %s at some errors; at the others the difference is within the timing spread" % worse
     return "no difference beyond the timing spread"
 
 

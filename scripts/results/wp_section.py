@@ -41,7 +41,7 @@ def compare(rows, base, other, noise):
     me = wp.matched(fe[base][0], fe[other][0])
     band = lambda m: wp.spread_of(m[4][0], noise) + max(wp.spread_of(m[4][1], noise), wp.spread_of(m[4][2], noise))
     return {"time": mt, "evaluations": me, "band": band,
-            "verdict": wp.verdict(mt, band), "verdict_evaluations": wp.verdict(me, lambda m: 0.0)}
+            "verdict": wp.verdict(mt, band), "verdict_evaluations": wp.verdict(me, lambda m: 0.0, "cheaper", "dearer")}
 
 
 def section(name, rows, figdir, mddir, noise):

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# docs/results.md is what scripts/results.py makes of the shipped CSVs
+# (docs/results/*.csv), byte for byte: the generator is deterministic (fixed
+# bootstrap seed, stable order, no dates) and the shipped chapter is not
+# edited by hand. Figures are skipped (--no-figures: the text is the same).
+# Then a quick-run chapter from a thinned copy says it is one and quotes no
+# percentile from fewer than 100 cases.
+source "$(dirname "$0")/preamble.sh"
+source "$here/tests/bin.sh"
+py="$(marsim_python)"
+mkdir -p "$tmp/results"
+cp "$here"/docs/results/*.csv "$tmp/results/"
+"$py" "$here/scripts/results.py" --no-figures "$tmp/results" "$here/study/sweeps" "$tmp/results.md" ||
+  fail "results.py failed on the shipped CSVs"
+diff -u "$here/docs/results.md" "$tmp/results.md" > "$tmp/diff" ||
+  { head -40 "$tmp/diff"; fail "docs/results.md is not what scripts/results.py makes of docs/results/*.csv (rerun it)"; }
+# The quick form: 3 Monte Carlo cases each (the header and the first rows).
+mkdir -p "$tmp/quick"
+for f in "$tmp"/results/*.csv; do
+  case "$(basename "$f")" in mc_*) grep -v '^#' "$f" | head -4 > "$tmp/quick/$(basename "$f")" ;; *) cp "$f" "$tmp/quick/" ;; esac
+done
+"$py" "$here/scripts/results.py" --quick --no-figures "$tmp/quick" "$here/study/sweeps" "$tmp/quick.md" ||
+  fail "results.py --quick failed"
+sed -n 3p "$tmp/quick.md" | grep -q '^\*\*A quick run\*\*' || fail "the quick chapter does not say at its top that it is a quick run"
+sec="$(sed -n '/^## Monte Carlo: guided/,/^## /p' "$tmp/quick.md")"
+grep -q "fewer than 100" <<< "$sec" || fail "the 3-case Monte Carlo does not say it is too small for percentiles"
+! grep -q "99 % point" <<< "$sec" || fail "the 3-case Monte Carlo quotes a 99 % point"
+! grep -q "^- mc_guided.*99 % point" "$tmp/quick.md" || fail "the answer quotes a 99 % point from 3 cases"
+echo "results chapter: docs/results.md reproduced; the quick form says so"
