@@ -17,11 +17,11 @@ diff -u "$here/docs/results.md" "$tmp/results.md" > "$tmp/diff" ||
 # The quick form: 3 Monte Carlo cases each (the header and the first rows).
 mkdir -p "$tmp/quick"
 for f in "$tmp"/results/*.csv; do
-  case "$(basename "$f")" in mc_*) grep -v '^#' "$f" | head -4 > "$tmp/quick/$(basename "$f")" ;; *) cp "$f" "$tmp/quick/" ;; esac
+  case "$(basename "$f")" in mc_*) awk '!/^#/ && n++ < 4' "$f" > "$tmp/quick/$(basename "$f")" ;; *) cp "$f" "$tmp/quick/" ;; esac
 done
 "$py" "$here/scripts/results.py" --quick --no-figures "$tmp/quick" "$here/study/sweeps" "$tmp/quick.md" ||
   fail "results.py --quick failed"
-sed -n 3p "$tmp/quick.md" | grep -q '^\*\*A quick run\*\*' || fail "the quick chapter does not say at its top that it is a quick run"
+grep -q "^\*\*A quick run\*\*" <<< "$(sed -n 3p "$tmp/quick.md")" || fail "the quick chapter does not say at its top that it is a quick run"
 sec="$(sed -n '/^## Monte Carlo: guided/,/^## /p' "$tmp/quick.md")"
 grep -q "fewer than 100" <<< "$sec" || fail "the 3-case Monte Carlo does not say it is too small for percentiles"
 ! grep -q "99 % point" <<< "$sec" || fail "the 3-case Monte Carlo quotes a 99 % point"
