@@ -49,7 +49,7 @@ for f in "${sweeps[@]}"; do
   # (TSI of order 2 takes minutes: its row then says wall_limit).
   [ $quick = 1 ] && args+=(--thin 3 --repeats 1 --case-wall-limit 2)
   cases=$("$sweep" "$f" --list "${args[@]}" | awk '{print $3}')
-  echo "study.sh: [$i/${#sweeps[@]}] $name: $cases cases ..." >&2
+  [ -t 2 ] && echo "study.sh: [$i/${#sweeps[@]}] $name: $cases cases ..." >&2
   t0=$(date +%s)
   # On a terminal marsim-sweep shows its progress (and its log is kept to
   # show a failure); elsewhere its stderr goes to the log only.

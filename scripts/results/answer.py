@@ -2,9 +2,7 @@
 is TSI faster and more accurate than the Runge-Kutta-Fehlberg method it is
 compared with, RKF78, on an ascent; appendix F: how sensitive the ascent
 is to its inputs) answered in words made from the data."""
-import statistics
-
-from . import stats, wp
+from . import wp
 from .table import fmt, num, planned, radius_m
 
 LAUNCHES = {"wp": "the thesis launch (Woolley MAV, lift-off from rest)",
@@ -97,12 +95,12 @@ def chapter(tables, wps, comps, sens, mcs, noise):
         out += accuracy(name, wps.get(name, []))
     out += floors_word(wps) + ["", "### Cost: is TSI faster at the same error?", "",
             "How much timings move: over %d groups of cases that did the same work (same method, steps and "
-            "evaluations), the slowest is %s over the fastest at the median and %s at the 90th percentile. A ratio "
+            "evaluations), the slowest is %s over the fastest at the median and %s. A ratio "
             "is therefore bounded by its cases' spreads (the CSV's wall_s_spread where it has one, else that median "
             "%s for each of the two cases), and TSI is called faster only where the ratio's lower bound is over 1, "
             "slower only where its upper bound is under 1. Ratios are read off each method's Pareto front at TSI's "
             "front errors, only where both fronts reach and at least %g x above both floors." % (
-                groups, "%d %%" % round(100 * med), "%d %%" % round(100 * p90) if p90 is not None else "-",
+                groups, "%d %%" % round(100 * med), "%d %% at the 90th percentile" % round(100 * p90) if p90 is not None else "(too few groups for a 90th percentile)",
                 "%d %%" % round(100 * med), wp.FLOOR_FACTOR), ""]
     for name in ("wp", "wp_60ms", "wp_benito"):
         out += cost(name, {k: v for k, v in comps.get(name, {}).items() if k == "RKF78"}, med)

@@ -3,7 +3,7 @@ import os
 import statistics
 
 from . import answer, mc, stats, sweep, wp_section
-from .table import fmt, num, planned, read_csv, sweep_names, words
+from .table import num, read_csv, sweep_names
 
 
 def timing_noise(tables):
@@ -19,7 +19,8 @@ def timing_noise(tables):
     spreads = sorted(max(v) / min(v) - 1 for v in groups.values() if len(v) > 1)
     if not spreads:
         return 0.0, None, 0
-    return statistics.median(spreads), stats.percentile(spreads, 90), len(spreads)
+    p90 = stats.percentile(spreads, 90) if len(spreads) >= stats.MIN_CASES else None
+    return statistics.median(spreads), p90, len(spreads)
 
 
 def header(quick):

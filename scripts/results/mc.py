@@ -98,12 +98,13 @@ def section(name, rows, cols, figdir, mddir):
     summary = {"name": name, "n": len(rows), "ok": len(ok), "q": q, "fixed": fixed,
                "wilson": stats.wilson(sum(1 for r in rows if planned(r)), len(rows)),
                "sd": float(np.std([num(r[q]) for r in ok], ddof=1)) if len(ok) > 2 else None}
-    if len(ok) < stats.MIN_CASES:
-        return out, summary
     v = [num(r[q]) for r in ok]
+    png = os.path.join(figdir, "%s_%s.png" % (name, q.split("_")[0] if fixed else "propellant"))
+    if len(ok) < stats.MIN_CASES:  # the bars alone: no percentile from so few
+        plot.histogram(png, "%s, %d successes" % (TITLES.get(name, name), len(v)), words(q), v, [])
+        return out + ["![%s histogram, no percentile marked](%s)" % (words(q), os.path.relpath(png, mddir)), ""], summary
     p50, p99 = stats.percentile(v, 50), stats.percentile(v, 99)
     summary.update(p50=p50, p99=p99, p99_ci=stats.percentile_ci(v, 99), p1=stats.percentile(v, 1))
-    png = os.path.join(figdir, "%s_%s.png" % (name, q.split("_")[0] if fixed else "propellant"))
     plot.histogram(png, "%s, %d successes" % (TITLES.get(name, name), len(v)), words(q),
                    v, [("median %s" % fmt(p50), p50), ("99 %% point %s" % fmt(p99), p99)] +
                    ([("1 %% point %s" % fmt(summary["p1"]), summary["p1"])] if fixed else []))

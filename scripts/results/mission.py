@@ -1,5 +1,6 @@
 """The Answer's mission side: the sensitivities of the sweeps (appendix F)
 and the Monte Carlo sets in words."""
+from . import stats
 from .table import fmt, words
 
 UNIT_WORD = {"km": "km", "deg": "deg", "m_s": "m/s", "kg": "kg", "s": "s", "N": "N"}
@@ -51,7 +52,7 @@ def monte_carlo(mcs):
                 words(k), fmt(r2, 3), fmt(ci[0], 3), fmt(ci[1], 3))
         out.append(text + ".")
     a, b = mcs.get("mc_fixed"), mcs.get("mc_fixed_no_density")
-    if a and b and a.get("sd") and b.get("sd"):
+    if a and b and a.get("sd") and b.get("sd") and min(a["ok"], b["ok"]) >= stats.MIN_CASES:
         out.append("- The density profile: the fixed-angle %s has a standard deviation of %s with it and %s without it "
                    "(the same draws of every other input, %s): the density profile changes its variance by %s %%." % (
                        words(a["q"]).split(" [")[0], fmt(a["sd"], 3), fmt(b["sd"], 3), unit_of(a["q"]),

@@ -3,8 +3,7 @@ the cost ratio at matched error where both methods reach it and above
 both floors, and a verdict that a stated timing dead band keeps stable."""
 import math
 
-from . import plot
-from .table import fmt, method_name, num, planned, words
+from .table import method_name, num, planned
 
 FLOOR_FACTOR = 2.0  # no ratio is quoted at an error under 2 x either method's smallest error
 
