@@ -10,14 +10,30 @@ LAUNCHES = {"wp": "the thesis launch (Woolley MAV, lift-off from rest)",
 TRACK = 10.0  # an error 10 x over its floor is one that still follows the tolerance
 
 
+ACCURACY_BAND = 2.0  # smallest errors within 2 x of each other: the same floor
+
+
+def accuracy_verdict(best):
+    """TSI's smallest error against RKF78's, with a factor-2 dead band."""
+    if "TSI" not in best or "RKF78" not in best:
+        return ""
+    q = best["RKF78"] / best["TSI"]
+    if q > ACCURACY_BAND:
+        return " So TSI is more accurate: its smallest error is %s x under RKF78's." % fmt(q, 2)
+    if q < 1 / ACCURACY_BAND:
+        return " So RKF78 is more accurate: its smallest error is %s x under TSI's." % fmt(1 / q, 2)
+    return " So neither is more accurate: their smallest errors are within a factor %g (%s x)." % (ACCURACY_BAND, fmt(q, 2))
+
+
 def accuracy(name, rows):
-    out = []
+    out, best = [], {}
     for m, label in (("tsi", "TSI"), ("rkf78", "RKF78")):
         pts = sorted(((float(r["tolerance"]), num(r["error_vs_reference_m"]), radius_m(r)) for r in rows
                       if r["method"] == m and planned(r) and num(r.get("error_vs_reference_m"))), reverse=True)
         if not pts:
             continue
         t_min, e_min, rad = min(pts, key=lambda p: p[1])
+        best[label] = e_min
         track = [e / (t * rad) for t, e, rad in pts if rad and e > TRACK * e_min]
         tighter = [e for t, e, _ in pts if t < t_min]
         out.append("%s: the smallest error is %s m (%s of the orbit radius) at tolerance %g%s; where the error is still "
@@ -25,7 +41,7 @@ def accuracy(name, rows):
                        label, fmt(e_min, 2), fmt(e_min / rad, 2) if rad else "-", t_min,
                        ("; the tighter tolerances (down to %g) do not lower it: a floor" % pts[-1][0]) if tighter else "",
                        fmt(min(track), 2) if track else "-", fmt(max(track), 2) if track else "-"))
-    return ["- On %s: %s" % (LAUNCHES.get(name, name), " ".join(out))] if out else []
+    return ["- On %s: %s%s" % (LAUNCHES.get(name, name), " ".join(out), accuracy_verdict(best))] if out else []
 
 
 def floors_word(wps):
@@ -105,7 +121,7 @@ def chapter(tables, wps, comps, sens, mcs, noise):
     for name in ("wp", "wp_60ms", "wp_benito"):
         out += cost(name, {k: v for k, v in comps.get(name, {}).items() if k == "RKF78"}, med)
     others = sorted({k for c in comps.values() for k in c if k != "RKF78"})
-    out += ["", "Against the other methods (%s), the sections below give the same verdicts and tables." % ", ".join(others), "",
+    out += ["", "Against the other curves (%s), the work-precision sections below give the same verdicts and tables." % ", ".join(others), "",
             "### Step sizes: where do the steps go?", ""]
     for name in ("wp", "wp_60ms", "wp_benito"):
         out += steps_words(name, wps.get(name, []))
