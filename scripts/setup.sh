@@ -28,11 +28,12 @@ build="${1:-$here/build}"
 packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
           libboost-program-options-dev iproute2 bc procps util-linux nlohmann-json3-dev libsodium-dev)
 if [ "$run_only" = 0 ]; then
-  # The tests and benchmarks; marsim-sweep over MPI (optional at build time), the thesis and workshop figures (scripts/plots.sh: gnuplot).
-  packages+=(libgtest-dev libbenchmark-dev libboost-mpi-dev openmpi-bin gnuplot-nox)
+  # The tests and benchmarks; marsim-sweep over MPI (optional at build time).
+  packages+=(libgtest-dev libbenchmark-dev libboost-mpi-dev openmpi-bin)
   # Python log reader (python/marsim_log.py); the live view's browser test (Chromium).
   packages+=(python3-numpy python3-jsonschema chromium)
-  # The study's Results chapter (scripts/results.py): its figures.
+  # The figures: the study's Results chapter (scripts/results.py) and the
+  # thesis and workshop figures (scripts/plots.sh, scripts/figures.py).
   packages+=(python3-matplotlib)
   # The Java message types and lcm-spy (java/, scripts/spy.sh).
   packages+=(liblcm-java libjchart2d-java default-jdk-headless)

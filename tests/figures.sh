@@ -2,7 +2,7 @@
 # scripts/plots.sh makes every figure of docs/figures.md: each a 900x600
 # PNG, and the Taylor-coefficient figure draws four chosen steps.
 source "$(dirname "$0")/lib.sh"
-command -v gnuplot > /dev/null || fail "gnuplot is missing (scripts/setup.sh installs gnuplot-nox)"
+python3 -c "import numpy, matplotlib" 2>/dev/null || /usr/bin/python3 -c "import numpy, matplotlib" 2>/dev/null || fail "no python3 with matplotlib (scripts/setup.sh installs python3-matplotlib)"
 # Under the sanitizers the benchmark's float128 references take minutes:
 # the work-precision figure is made in the normal build only.
 # Without the benchmarks built (-DMARSIM_BUILD_BENCHMARKS=OFF) plots.sh
