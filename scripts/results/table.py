@@ -97,6 +97,14 @@ def read_csv(path):
     for need in ("case", "method", "ended_by"):
         if need not in cols:
             raise SystemExit("results.py: %s: no column %s in the header" % (path, need))
+    for i, r in enumerate(rows):
+        if None in r.values() or None in r:
+            raise SystemExit("results.py: %s: data row %d (case %s): %d fields, the header has %d" %
+                             (path, i + 1, r.get("case"), len(cols) + len(r.get(None) or []) - list(r.values()).count(None),
+                              len(cols)))
+        if r.get("tolerance") and num(r["tolerance"]) is None:
+            raise SystemExit("results.py: %s: data row %d (case %s): tolerance '%s' is no number" %
+                             (path, i + 1, r["case"], r["tolerance"]))
     first = cols.index("sample") + 1 if "sample" in cols else cols.index("point") + 1 if "point" in cols else 1
     axes = [c for c in cols[first:cols.index("method")]]
     return rows, axes, cols
