@@ -3,7 +3,8 @@ and the Monte Carlo sets in words."""
 from . import stats
 from .table import fmt, words
 
-UNIT_WORD = {"km": "km", "deg": "deg", "m_s": "m/s", "kg": "kg", "s": "s", "N": "N"}
+# Quantities with a true zero, where 1 % of the nominal means something.
+RATIO_SCALE = ("vehicle.", "burn.duration_s")
 
 
 def unit_of(key):
@@ -20,8 +21,10 @@ def sensitivities(sens):
         if s["slope"] is None and not s["name"].startswith("f1_"):
             parts.append("no case on the grid flies the nominal, so no slope at it")
         if s["slope"] is not None:
-            parts.append("%s kg of total propellant a %s of %s at the nominal" % (
-                fmt(s["slope"], 3), unit_of(s["axis"]), words(s["axis"]).split(" [")[0]))
+            parts.append("%s kg of total propellant a %s of %s at the nominal%s" % (
+                fmt(s["slope"], 3), unit_of(s["axis"]), words(s["axis"]).split(" [")[0],
+                " (%s kg for 1 %% of its nominal %s)" % (fmt(s["slope"] * s["x0"] / 100, 3), fmt(s["x0"]))
+                if s.get("x0") and s["axis"].startswith(RATIO_SCALE) else ""))
         if s["range"]:
             parts.append("%s to %s kg over the planned cases" % (fmt(s["range"][0]), fmt(s["range"][1])))
         if s["failed"]:

@@ -108,8 +108,8 @@ def slope(rows, x, axes, noms, what="total_propellant_kg"):
         hi = [p for p in pts if x0 is not None and p[0] > x0]
         if y0 is not None and (lo or hi):
             a, b = (lo[-1] if lo else (x0, y0)), (hi[0] if hi else (x0, y0))
-            return (b[1] - a[1]) / (b[0] - a[0]), m
-    return None, None
+            return (b[1] - a[1]) / (b[0] - a[0]), m, x0
+    return None, None, None
 
 
 def figures(name, rows, x, group, axes, figdir, mddir):
@@ -160,7 +160,7 @@ def section(name, rows, axes, sweep_path, figdir, mddir):
     if gap is not None:
         out += ["The methods' total propellant differs by at most %s kg at any case." % fmt(gap, 2), ""]
     out += figures(name, rows, x, group, axes, figdir, mddir) + table(rows, axes, noms)
-    s, m = slope(rows, x, axes, noms) if x != "tolerance" and noms else (None, None)
+    s, m, x0 = slope(rows, x, axes, noms) if x != "tolerance" and noms else (None, None, None)
     ok = [num(r["total_propellant_kg"]) for r in rows if planned(r) and num(r.get("total_propellant_kg")) is not None]
-    return out, {"name": name, "axis": x, "slope": s, "method": m, "failed": len(bad), "cases": len(rows),
+    return out, {"name": name, "axis": x, "slope": s, "method": m, "x0": x0, "failed": len(bad), "cases": len(rows),
                  "range": (min(ok), max(ok)) if ok else None, "ended": ended_words(bad) if bad else ""}

@@ -3,7 +3,7 @@ the fronts, and TSI's cost ratio at matched error against each other curve."""
 import os
 
 from . import plot, wp
-from .table import ended_words, fmt, words
+from .table import ended_words, fmt, num, words
 
 TITLES = {
     "wp": "the thesis launch (lift-off from rest), the Woolley MAV",
@@ -30,6 +30,19 @@ def front_table(rows):
         best = min(front + dominated, key=lambda p: p[1]) if front else None
         out.append("| %s | %d | %d | %d | %s | %s |" % (lab, len(front) + len(dominated), len(front), len(dominated),
                                                         fmt(best[1], 3) if best else "-", fmt(best[0], 3) if best else "-"))
+    return out + [""]
+
+
+def case_table(rows):
+    """Every case: which points the fronts keep is read off here."""
+    front = {id(p[2]) for f, _ in wp.fronts(rows, "time").values() for p in f}
+    out = ["| curve | tolerance | ended_by | error [m] | time [s] | on the time front | evaluations | steps | rejected |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for r in sorted(rows, key=lambda r: (wp.curve_label(r), -float(r["tolerance"]))):
+        out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            wp.curve_label(r), r["tolerance"], r["ended_by"], fmt(num(r.get("error_vs_reference_m")), 3),
+            fmt(wp.time_of(r), 3), "yes" if id(r) in front else "no", r.get("evaluations") or "-", r.get("steps") or "-",
+            r.get("rejected") or "-"))
     return out + [""]
 
 
@@ -68,4 +81,4 @@ def section(name, rows, figdir, mddir, noise):
                                                           fmt(q / (1 + c["band"](m)), 3), fmt(q * (1 + c["band"](m)), 3))
                     for m in c["time"] for e, a, b, q, _ in [m]]
             out += [""]
-    return out, (base[0] if base else None), results
+    return out + ["Every case:", ""] + case_table(rows), (base[0] if base else None), results
