@@ -4,7 +4,8 @@
 # bootstrap seed, stable order, no dates) and the shipped chapter is not
 # edited by hand. Figures are skipped (--no-figures: the text is the same).
 # Then a quick-run chapter from a thinned copy says it is one and quotes no
-# percentile from fewer than 100 cases.
+# percentile from fewer than 100 cases; and CSVs with the columns the sweeps
+# are getting (tests/results_future_columns.py) are read.
 source "$(dirname "$0")/preamble.sh"
 source "$here/tests/bin.sh"
 py="$(marsim_python)"
@@ -26,4 +27,19 @@ sec="$(sed -n '/^## Monte Carlo: guided/,/^## /p' "$tmp/quick.md")"
 grep -q "fewer than 100" <<< "$sec" || fail "the 3-case Monte Carlo does not say it is too small for percentiles"
 ! grep -q "99 % point" <<< "$sec" || fail "the 3-case Monte Carlo quotes a 99 % point"
 ! grep -q "^- mc_guided.*99 % point" "$tmp/quick.md" || fail "the answer quotes a 99 % point from 3 cases"
+# The columns and words the sweeps are getting: read where present, any
+# ended_by that is not planned (or a row with a reason) counted as a failure.
+mkdir -p "$tmp/future"
+cp "$here"/docs/results/*.csv "$tmp/future/"
+"$py" "$here/tests/results_future_columns.py" "$tmp/future"
+"$py" "$here/scripts/results.py" --no-figures "$tmp/future" "$here/study/sweeps" "$tmp/future.md" ||
+  fail "results.py failed on CSVs with the new columns"
+grep -q "^- mc_guided: 800 of 1000 cases ended as planned" "$tmp/future.md" ||
+  fail "target_unreachable and propellant_exhausted rows are not counted as failures"
+grep -q "^24 cases; ended by: apoapsis 24. 1 did not end as planned" "$tmp/future.md" ||
+  fail "a row with a reason is not counted as a failure"
+# With 5 % spreads the bound is 10 %: the thesis launch's RKF78/TSI ratios
+# (0.72 to 0.84 in the shipped wp.csv) are then all under 1 beyond it.
+grep -q "^TSI against RKF78: TSI is slower at every matched error in time" "$tmp/future.md" ||
+  fail "the timing spread columns (wall_s_min, wall_s_spread) are not read"
 echo "results chapter: docs/results.md reproduced; the quick form says so"

@@ -84,7 +84,10 @@ def fmt(v, digits=4):
 
 
 def planned(r):
-    return r.get("ended_by") in PLANNED
+    """Ended as planned: an ended_by of PLANNED and no reason (a `reason`
+    column, where the CSV has one, names what went wrong: unconverged,
+    singular, ...)."""
+    return r.get("ended_by") in PLANNED and (r.get("reason") or "").strip().lower() in ("", "-", "none", "ok")
 
 
 def read_csv(path):
