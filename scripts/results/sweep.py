@@ -60,14 +60,14 @@ def curves(rows, x, group, what):
     methods = sorted({r["method"] for r in rows}, key=lambda m: (m != "tsi", m))
     if group and len(methods) > 1:
         methods = methods[:1]
-    tols = sorted({r["tolerance"] for r in rows}, key=float)
+    tols = [None] if x == "tolerance" else sorted({r["tolerance"] for r in rows}, key=float)
     groups = sorted({r[group] for r in rows}, key=lambda v: (num(v) is None, num(v) or 0, v)) if group else [None]
     series, failed = [], {}
     for m in methods:
         for t in tols:
             for g in groups:
-                sel = [r for r in rows if r["method"] == m and r["tolerance"] == t and (g is None or r[group] == g)]
-                lab = method_name(m) + (" tol %s" % t if len(tols) > 1 and x != "tolerance" else "") + \
+                sel = [r for r in rows if r["method"] == m and t in (None, r["tolerance"]) and (g is None or r[group] == g)]
+                lab = method_name(m) + (" tol %s" % t if len(tols) > 1 else "") + \
                     (", %s = %s%s" % (words(group).split(" [")[0], g, unit(group)) if group else "")
                 series.append((lab, [(num(r[x]), num(r[what])) for r in sel if planned(r)]))
                 for r in sel:

@@ -28,7 +28,7 @@ WORDS = {
     "target.inclination_deg": "target inclination [deg]",
     "integrator.order": "maximum TSI order",
     "integrator.prephase_s": "RKF initiator (pre-phase) length [s]",
-    "integrator.rk_knots": "RKF78 at the atmosphere fit's knots",
+    "integrator.rk_knots": "atmosphere-fit knots (RKF78)",
     "integrator.step_rule": "TSI step rule",
     "atmosphere.density_tol": "tolerance of the ln(density) fit",
     "atmosphere.density_seed": "density profile (seed)",
