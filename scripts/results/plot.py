@@ -22,6 +22,11 @@ def _pyplot():
 
 
 def _finish(plt, fig, ax, png, entries):
+    if len(ax.get_title()) > 70:  # a long title in a smaller font, not cut at the frame
+        ax.title.set_fontsize(8.5)
+    for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
+        if scale == "linear":  # the values themselves on the ticks, no "+2.089e2" offset
+            axis.get_major_formatter().set_useOffset(False)
     if entries > 8:
         ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5), ncol=1 + entries // 16)
     elif entries > 0:
