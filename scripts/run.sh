@@ -246,7 +246,11 @@ if [ -z "$url" ] && [ -z "$inner" ]; then
   launch=(setpriv --pdeathsig KILL -- "${ns[@]}" -- sh -c '"$@"; exit $?' marsim-ns "${marker[@]}" "$0" "${args[@]}")
   rc=0
   if [ -n "$view" ]; then  # serve the page out here, relayed from inside the namespace
-    source "$here/view/run_view.sh"; view_outer "$view_port" "${launch[@]}" || rc=$?
+    source "$here/view/run_view.sh"
+    # The page is held (view_finish) only once the results below are final
+    # and printed, whichever way this script exits.
+    trap 'view_finish || true' EXIT
+    view_outer "$view_port" "${launch[@]}" || rc=$?
   else
     "${launch[@]}" &
     ns_pid=$!

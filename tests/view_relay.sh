@@ -22,8 +22,10 @@ wait_final() {  # wait_final URL SECONDS
 # (1) Relayed from a namespace of the run's own, as run.sh --view does it.
 (
   source "$here/view/run_view.sh"
-  MARSIM_VIEW_HOLD=1 view_outer 0 "$runsh" "$woolley" --out "$tmp/run" \
-    > "$tmp/outer.out" 2> "$tmp/outer.err"
+  export MARSIM_VIEW_HOLD=1
+  exec > "$tmp/outer.out" 2> "$tmp/outer.err"
+  trap 'view_finish || true' EXIT  # as run.sh does: the page held after the run's results
+  view_outer 0 "$runsh" "$woolley" --out "$tmp/run"
 ) &
 outer=$!
 for i in $(seq 200); do grep -q "live view at" "$tmp/outer.err" 2>/dev/null && break; sleep 0.05; done

@@ -14,3 +14,8 @@ add_test(NAME view.hostile COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view_hostile.
 set_tests_properties(view.hostile PROPERTIES
   ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
   TIMEOUT 120 LABELS system)
+# run.sh --view with the view held: the results are final and printed while it serves.
+add_test(NAME view.result_while_held COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view_result.sh)
+set_tests_properties(view.result_while_held PROPERTIES
+  ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
+  TIMEOUT 120 LABELS system)

@@ -46,12 +46,13 @@ view_serve() {
 
 # view_outer PORT CMD...: (outside the namespace) serves the page here, fed
 # through a unix socket, and runs CMD, the namespaced run, which relays to it.
+# The viewer outlives CMD: the caller writes the run's results first (its
+# result lines, FAILED removed), then calls view_finish, which holds the page.
 view_outer() {
   local port="$1" rc=0; shift
   view_dir="$(mktemp -d /tmp/marsim-view.XXXXXX)"
   view_serve "$port" --from-socket "$view_dir/lcm.sock" || return 1
   MARSIM_VIEW_SOCKET="$view_dir/lcm.sock" "$@" || rc=$?
-  view_finish
   return $rc
 }
 
@@ -87,8 +88,9 @@ view_inner() {
   fi
 }
 
-# view_finish: after the run. On a terminal (or with MARSIM_VIEW_HOLD=1) the
-# page stays up until Ctrl-C or TERM; otherwise the viewer stops with the run.
+# view_finish: after the run and its results. On a terminal (or with
+# MARSIM_VIEW_HOLD=1) the page stays up until Ctrl-C or TERM; otherwise the
+# viewer stops with the run.
 view_finish() {
   if [ -n "$view_relay_pid" ]; then
     view_stop "$view_relay_pid"
