@@ -186,6 +186,16 @@ void Ini::reject_unused(const std::set<std::string>& known) const {
       }
 }
 
+void Ini::check_asked_within(const KeyTable& table) const {
+  for (const auto& [section, keys] : asked_)
+    for (const auto& key : keys) {
+      auto it = table.find(section);
+      if (it == table.end() || !it->second.count(key))
+        throw std::logic_error("internal: the reader asked for [" + section + "] " + key +
+                               ", which its key table lacks");
+    }
+}
+
 namespace {
 
 std::string lower(std::string s) {

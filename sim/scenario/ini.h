@@ -27,6 +27,11 @@ struct IniValue {
   bool used = false;
 };
 
+// Every key a reader accepts, by section: its whole vocabulary (the flight's
+// in scenario.h, the workshop's in workshop.h; docs/scenarios.md is checked
+// against them both ways by scenario_docs_test).
+using KeyTable = std::map<std::string, std::set<std::string>>;
+
 class Ini {
  public:
   // Throws ConfigError for a malformed line, a duplicate key, a control
@@ -49,6 +54,9 @@ class Ini {
   // Throws for a section not in `known` and for any key no getter asked
   // for, suggesting the asked-for key it is most like ("did you mean").
   void reject_unused(const std::set<std::string>& known) const;
+  // Throws std::logic_error for a key a getter asked for that `table`
+  // lacks: a reader that asks outside its own table is a bug, not bad input.
+  void check_asked_within(const KeyTable& table) const;
 
  private:
   std::string name_;

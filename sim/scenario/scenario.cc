@@ -361,9 +361,33 @@ void validate(Ini& ini, const Scenario& sc) {
 
 }  // namespace
 
+const KeyTable& flight_scenario_keys() {
+  static const KeyTable table{
+      {"scenario", {"name", "problem"}},
+      {"planet", {"mu_m3_s2", "radius_m", "omega_rad_s"}},
+      {"vehicle", {"thrust_N", "isp_s", "mass_kg", "dry_mass_kg", "stage_propellant_kg", "stage_dry_kg",
+                   "reference_area_m2", "drag"}},
+      {"launch", {"latitude_deg", "longitude_deg", "altitude_km", "ground_speed_m_s", "flight_path_deg", "heading_deg"}},
+      {"burn", {"duration_s", "mode", "eps_deg", "psi_deg", "pitch_deg", "azimuth_deg"}},
+      {"coast", {"until", "max_time_s"}},
+      {"target", {"apoapsis_km", "inclination_deg", "plane_change"}},
+      {"integrator", {"method", "tolerance", "order", "step_rule", "tsi_engine", "fixed_step_s", "rk_knots",
+                      "prephase_s", "max_steps", "max_wall_s"}},
+      {"atmosphere", {"enabled", "table", "model", "temperature_tol_K", "density_tol", "stride",
+                      "density_dispersion", "density_correlation_km", "density_seed"}},
+      {"guidance", {"mode", "period_s", "attitude_dynamics", "profile", "profile_mode", "target_altitude_km",
+                    "target_radial_speed_m_s", "target_horizontal_speed_m_s", "t_go_initial_s", "k_b_m_s3",
+                    "vertical_rise_s", "vertical_rise_speed_m_s", "pointing_error_pitch_deg",
+                    "pointing_error_azimuth_deg"}},
+      {"reported", {"source", "propellant_kg", "burnout_fpa_deg", "circularisation_dv_m_s", "ascent_time_s",
+                    "eps_deg", "psi_deg"}},
+  };
+  return table;
+}
+
 Scenario parse_scenario(Ini& ini, const std::string& path) {
-  static const std::set<std::string> known{"scenario", "planet", "vehicle", "launch", "burn", "coast",
-                                           "target", "integrator", "atmosphere", "reported", "guidance"};
+  std::set<std::string> known;
+  for (const auto& [section, keys] : flight_scenario_keys()) known.insert(section);
   Scenario sc;
   sc.path = path;
   SectionReader head(ini, "scenario");
@@ -386,6 +410,7 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   sc.reported = read_reported(ini);
   validate(ini, sc);
   ini.reject_unused(known);
+  ini.check_asked_within(flight_scenario_keys());
   return sc;
 }
 

@@ -119,6 +119,10 @@ struct Scenario {
   ReportedFigures reported;
 };
 
+// Every key of a flight scenario, by section: what parse_scenario asks for
+// (it refuses to ask outside it) and docs/scenarios.md documents.
+const KeyTable& flight_scenario_keys();
+
 // Reads, applies overrides ("section.key=value"), validates.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 Scenario parse_scenario(Ini& ini, const std::string& path);

@@ -67,6 +67,16 @@ void check_runnable(Ini& ini, const WorkshopProblem& p) {
 
 }  // namespace
 
+const KeyTable& workshop_scenario_keys() {
+  static const KeyTable table{
+      {"scenario", {"name", "problem"}},
+      {"integrator", {"method", "fixed_step_s", "tolerance"}},
+      {"decay", {"half_life", "n0", "t_end"}},
+      {"shm", {"omega_rad_s", "x0", "v0", "t_end_s"}},
+  };
+  return table;
+}
+
 WorkshopProblem parse_workshop(Ini& ini) {
   // lo < x <= hi.
   auto num = [&](const std::string& s, const std::string& k, double def, bool required, double lo, double hi) {
@@ -101,7 +111,10 @@ WorkshopProblem parse_workshop(Ini& ini) {
     p.t_end = num("shm", "t_end_s", 0, true, 0, 1e12);
   }
   check_runnable(ini, p);
-  ini.reject_unused({"scenario", "integrator", "decay", "shm"});
+  std::set<std::string> known;
+  for (const auto& [section, keys] : workshop_scenario_keys()) known.insert(section);
+  ini.reject_unused(known);
+  ini.check_asked_within(workshop_scenario_keys());
   return p;
 }
 

@@ -28,6 +28,9 @@ struct WorkshopProblem {
 // True when the scenario file is a workshop problem ([scenario] problem).
 bool is_workshop_scenario(Ini& ini);
 WorkshopProblem parse_workshop(Ini& ini);
+// Every key of a workshop scenario, by section: what parse_workshop asks
+// for (it refuses to ask outside it) and docs/scenarios.md documents.
+const KeyTable& workshop_scenario_keys();
 
 struct WorkshopRow {
   double t;
