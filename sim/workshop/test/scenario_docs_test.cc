@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "sim/scenario/scenario.h"
 #include "sim/workshop/workshop.h"
@@ -17,6 +18,14 @@
 
 namespace marsim {
 namespace {
+
+// A file's lines without their '\n'.
+std::vector<std::string> lines_in(const std::string& path) {
+  std::vector<std::string> out = test::lines_of(test::read_text(path));
+  for (auto& l : out)
+    if (!l.empty() && l.back() == '\n') l.pop_back();
+  return out;
+}
 
 struct DocKeys {
   KeyTable flight, workshop;
@@ -27,7 +36,7 @@ DocKeys documented_keys() {
   const std::regex section_heading(R"(^(##|###) `\[([a-z_]+)\]`)"), key_cell("`([A-Za-z0-9_]+)`");
   KeyTable* part = &d.flight;
   std::string section;
-  for (const std::string& line : test::lines_of(test::read_text(MARSIM_SOURCE_DIR "/docs/scenarios.md"))) {
+  for (const std::string& line : lines_in(MARSIM_SOURCE_DIR "/docs/scenarios.md")) {
     std::smatch m;
     if (line.rfind("## Workshop problems", 0) == 0) {
       part = &d.workshop;
@@ -76,7 +85,7 @@ TEST(ScenarioKeysDoc, EveryDocumentedWorkshopKeyIsAccepted) {
 // The doc reader finds tables at all (a heading format change would
 // otherwise make both directions vacuous for a section).
 TEST(ScenarioKeysDoc, TheDocumentHasEverySectionsTable) {
-  const DocKeys d = documented_keys();
+  DocKeys d = documented_keys();
   for (const auto& [section, keys] : flight_scenario_keys()) EXPECT_FALSE(d.flight[section].empty()) << section;
   for (const auto& [section, keys] : workshop_scenario_keys()) EXPECT_FALSE(d.workshop[section].empty()) << section;
 }
@@ -100,7 +109,7 @@ TEST(ScenarioComments, CiteDocsThatExist) {
   int cited = 0;
   for (const auto& entry : std::filesystem::directory_iterator(MARSIM_SOURCE_DIR "/scenarios")) {
     if (entry.path().extension() != ".ini") continue;
-    for (const std::string& line : test::lines_of(test::read_text(entry.path().string()))) {
+    for (const std::string& line : lines_in(entry.path().string())) {
       if (line.rfind("#", 0) != 0) continue;
       EXPECT_EQ(line.find("../"), std::string::npos) << entry.path() << ": " << line;
       for (std::sregex_iterator it(line.begin(), line.end(), cite), end; it != end; ++it) {
@@ -109,7 +118,7 @@ TEST(ScenarioComments, CiteDocsThatExist) {
         if ((*it)[3].matched) {
           const std::string heading = (*it)[3];
           bool found = false;
-          for (const std::string& l : test::lines_of(test::read_text(doc)))
+          for (const std::string& l : lines_in(doc))
             found = found || l == "## " + heading || l == "### " + heading;
           EXPECT_TRUE(found) << entry.path() << " cites " << (*it)[0] << ": no such heading";
         }
