@@ -22,7 +22,9 @@ import json, sys
 got = {l.split()[1]: l.split(None, 2)[2].strip() for l in open(sys.argv[1]) if l.startswith("summary ")}
 s = json.load(open(sys.argv[2]))
 want = {"burnout_t_s": s["burnout"]["t_s"], "burnout_mass_kg": s["burnout"]["mass_kg"],
-        "apoapsis_km": s["orbit_at_burnout"]["apoapsis_km"], "circularisation_dv_m_s": s["circularisation"]["dv_m_s"]}
+        "apoapsis_altitude_km": s["apoapsis"]["altitude_km"],
+        "burnout_osculating_apoapsis_km": s["orbit_at_burnout"]["apoapsis_km"],
+        "circularisation_dv_m_s": s["circularisation"]["dv_m_s"]}
 bad = [(k, got.get(k), v) for k, v in want.items() if k not in got or float(got[k]) != v]
 bad += [("coast_ended_by", got.get("coast_ended_by"), s["ended_by"])] \
     if got.get("coast_ended_by") != s["ended_by"] else []

@@ -3,13 +3,31 @@
 and for flights that end off plan; and what the schema cannot say: the end
 point's numbers are the trajectory's last row to the bit (shortest
 round-trip printing loses nothing), the exit code is 0 exactly when
-"planned", and the end point is named by ended_by.
+"planned", and the end point is named by ended_by. The workshop problems'
+summary (decay, shm with each method) against docs/workshop.schema.json.
+Every number of every summary has no more significant digits than the
+shortest form that reads back to the same double (Python's repr, as
+std::to_chars gives it).
 
   summary_schema.py MARSIM_SOLO SOURCE_DIR
 """
 import csv, json, os, subprocess, sys, tempfile
 
 import jsonschema
+
+def significant_digits(token):
+    mantissa = token.lstrip("-").split("e")[0].split("E")[0].replace(".", "")
+    return len(mantissa.strip("0")) or 1
+
+
+def longer_than_shortest(text):
+    """The numbers of a JSON text printed with more significant digits than
+    the shortest form that reads back to the same double."""
+    tokens = []
+    json.loads(text, parse_float=lambda t: tokens.append(t) or float(t))
+    return [f"{t} has more digits than {float(t)!r}" for t in tokens
+            if significant_digits(t) > significant_digits(repr(float(t)))]
+
 
 solo, src = sys.argv[1], sys.argv[2]
 schema = json.load(open(os.path.join(src, "docs", "summary.schema.json")))
@@ -40,6 +58,7 @@ with tempfile.TemporaryDirectory() as tmp:
             failures.append(f"{label}: exit {rc}")
             continue
         s = json.load(open(js))
+        failures += [f"{label}: {m}" for m in longer_than_shortest(open(js).read())]
         errors = sorted(validator.iter_errors(s), key=lambda e: e.path)
         for e in errors:
             failures.append(f"{label}: {list(e.path)}: {e.message}")
@@ -58,6 +77,26 @@ with tempfile.TemporaryDirectory() as tmp:
         if float(last[0]) != p["t_s"] or got != want:
             failures.append(f"{label}: the end point is not the trajectory's last row bit for bit: {got} vs {want}")
         print(f"ok {label}: ended_by {s['ended_by']}, planned {s['planned']}, exit {rc}")
+
+workshop_validator = jsonschema.Draft202012Validator(
+    json.load(open(os.path.join(src, "docs", "workshop.schema.json"))))
+with tempfile.TemporaryDirectory() as tmp:
+    for name in ("decay", "shm"):
+        for method in ("euler", "rk4", "tsi"):
+            label = f"{name} --integrator {method}"
+            js = os.path.join(tmp, "w.json")
+            rc = subprocess.run([solo, os.path.join(src, "scenarios", name + ".ini"), "--integrator", method,
+                                 "--no-wall-time", "--summary-json", js],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
+            if rc != 0:
+                failures.append(f"{label}: exit {rc}")
+                continue
+            text = open(js).read()
+            w = json.loads(text)
+            for e in sorted(workshop_validator.iter_errors(w), key=lambda e: e.path):
+                failures.append(f"{label}: {list(e.path)}: {e.message}")
+            failures += [f"{label}: {m}" for m in longer_than_shortest(text)]
+            print(f"ok {label}: {w['steps']} steps, max_error {w['max_error']}")
 
 for f in failures:
     print("FAIL", f)

@@ -4,16 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/model/reference_frames.h"
+#include "sim/scenario/json_text.h"
 #include "sim/propagators/rk_propagator.h"
 
 namespace marsim {
-
-std::string fmt17(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 namespace {
 
@@ -104,7 +98,7 @@ void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& 
                 {"rhs_evals", f.stats.rhs_evals},
                 {"event_steps", f.stats.event_steps},
                 {"wall_s", opt.wall_time ? number(run.wall_s) : Json(nullptr)}};
-  o << j.dump(2) << "\n";
+  o << json_text(j) << "\n";
 }
 
 }  // namespace marsim

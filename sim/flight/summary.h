@@ -25,6 +25,4 @@ double dropped_dry_kg(const FlightSetup& setup, const FlightResult<double>& f);
 // ended in the burn) less the dropped dry mass [kg].
 double ascent_propellant_kg(const FlightSetup& setup, const FlightResult<double>& f);
 
-std::string fmt17(double x);  // shortest round-trip form ("%.17g")
-
 }  // namespace marsim

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sim/flight/ending.h"
 #include "sim/flight/summary.h"
 #include "sim/model/reference_frames.h"
 
@@ -98,8 +99,9 @@ run_summary_t to_message(const FlightSetup& s, const RunResult& run, const std::
   m.coast_end_altitude_km = c.altitude_km;
   m.coast_ended_by = to_string(f.ended_by);
   m.planned = planned(s.scenario.coast, f.ended_by);
-  m.apoapsis_km = k.apoapsis_alt_km;
-  m.periapsis_km = k.periapsis_alt_km;
+  m.apoapsis_altitude_km = f.ended_by == EndedBy::kApoapsis ? c.altitude_km : std::nan("");
+  m.burnout_osculating_apoapsis_km = k.apoapsis_alt_km;
+  m.burnout_osculating_periapsis_km = k.periapsis_alt_km;
   m.ascent_propellant_kg = ascent_propellant_kg(s, f);
   m.circularisation_dv_m_s = f.circularised ? f.circularisation.dv_m_s : std::nan("");
   m.circularisation_propellant_kg = f.circularised ? f.circularisation.propellant_kg : std::nan("");

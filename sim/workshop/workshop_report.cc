@@ -1,41 +1,28 @@
 #include <cmath>
+#include <nlohmann/json.hpp>
 
+#include "sim/scenario/json_text.h"
 #include "sim/workshop/workshop.h"
 
 namespace marsim {
 namespace {
 
-// Shortest round trip ("%.17g"), null for a non-finite value (JSON).
-std::string json_number(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+using Json = nlohmann::ordered_json;
 
-// A JSON string: quotes, backslashes and control bytes escaped (the name
-// is UTF-8: the scenario reader refuses anything else).
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned char>(c));
-      o += b;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
+// A non-finite double is null; json_text prints the others in the shortest
+// form that reads back to them.
+Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+// The largest |numeric - analytic| of component i along the way.
+double largest_error(const std::vector<WorkshopRow>& rows, size_t i) {
+  double max_err = 0;
+  for (const auto& r : rows) max_err = std::max(max_err, std::abs(r.numeric[i] - r.analytic[i]));
+  return max_err;
 }
 
 double largest_error(const std::vector<WorkshopRow>& rows) {
   double max_err = 0;
-  for (const auto& r : rows)
-    for (size_t i = 0; i < r.numeric.size(); ++i) max_err = std::max(max_err, std::abs(r.numeric[i] - r.analytic[i]));
+  for (size_t i = 0; i < rows.front().numeric.size(); ++i) max_err = std::max(max_err, largest_error(rows, i));
   return max_err;
 }
 
@@ -60,15 +47,37 @@ void write_workshop_csv(std::FILE* f, const WorkshopProblem& p, const std::vecto
   }
 }
 
+// marsim.workshop.v2 (docs/summary.md, "The workshop summary"): every key
+// carries its unit; decay's time is in years (_yr), shm's in seconds (_s).
 void write_workshop_json(std::ostream& out, const WorkshopProblem& p, const std::vector<WorkshopRow>& rows) {
+  const bool decay = p.kind == "decay";
+  const std::string t_unit = decay ? "_yr" : "_s";
   const auto& last = rows.back();
-  out << "{\n  \"schema\": \"marsim.workshop.v1\",\n  \"scenario\": " << json_string(p.name) << ",\n  \"integrator\": \""
-      << p.method << "\",\n  \"steps\": " << rows.size() - 1 << ",\n  \"t_end\": " << json_number(last.t)
-      << ",\n  \"final\": [";
-  for (size_t i = 0; i < last.numeric.size(); ++i) out << (i ? ", " : "") << json_number(last.numeric[i]);
-  out << "],\n  \"analytic\": [";
-  for (size_t i = 0; i < last.analytic.size(); ++i) out << (i ? ", " : "") << json_number(last.analytic[i]);
-  out << "],\n  \"max_error\": " << json_number(largest_error(rows)) << "\n}\n";
+  Json j;
+  j["schema"] = "marsim.workshop.v2";
+  j["scenario"] = p.name;
+  j["problem"] = p.kind;
+  Json ig;
+  ig["method"] = p.method;
+  if (p.method == "tsi")
+    ig["tolerance"] = number(p.tolerance);
+  else
+    ig["fixed_step" + t_unit] = number(p.step_s);
+  j["integrator"] = ig;
+  j["steps"] = rows.size() - 1;
+  j["t_end" + t_unit] = number(last.t);
+  // The end point's components and their names with units.
+  const std::vector<std::string> names = decay ? std::vector<std::string>{"n"} : std::vector<std::string>{"x_m", "v_m_s"};
+  Json end, analytic, error;
+  for (size_t i = 0; i < names.size(); ++i) {
+    end[names[i]] = number(last.numeric[i]);
+    analytic[names[i]] = number(last.analytic[i]);
+    error[names[i]] = number(largest_error(rows, i));
+  }
+  j["end"] = end;
+  j["analytic_end"] = analytic;
+  j["max_error"] = error;
+  out << json_text(j) << "\n";
 }
 
 }  // namespace marsim

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -158,10 +159,17 @@ TEST(MarsimSolo, WorkshopExercisesAgainstTheirAnalyticSolutions) {
   const std::string tmp = ::testing::TempDir() + "marsim_ws_" + std::to_string(::getpid()) + ".json";
   auto max_error = [&](const std::string& scenario, const std::string& method) {
     EXPECT_EQ(run(kDir + "/" + scenario + " --integrator " + method + " --summary-json " + tmp), 0);
+    // The largest of the components' errors (marsim.workshop.v2: "max_error": {"n": ...}).
     const std::string j = read_text(tmp);
-    const auto at = j.find("\"max_error\": ");
+    const auto at = j.find("\"max_error\": {");
     EXPECT_NE(at, std::string::npos) << j;
-    return std::stod(j.substr(at + 13));
+    if (at == std::string::npos) return std::nan("");
+    const std::string body = j.substr(at + 14, j.find('}', at) - at - 14);
+    double largest = -1;
+    for (auto c = body.find(": "); c != std::string::npos; c = body.find(": ", c + 2))
+      largest = std::max(largest, std::stod(body.substr(c + 2)));
+    EXPECT_GE(largest, 0) << j;
+    return largest;
   };
   // Decay over 500 yr in 20-yr steps: Euler is off by percents, RK4 by 1e-6, TSI exact.
   EXPECT_GT(max_error("decay.ini", "euler"), 1e-2);
