@@ -64,7 +64,7 @@ void SectionReader::fail(const IniValue& v, const std::string& key, const std::s
 
 void SectionReader::bad(const std::string& key, const std::string& what) {
   if (IniValue* v = raw(key)) fail(*v, key, excerpt(v->text) + " " + what);
-  throw ConfigError(ini_.name() + ": [" + section_ + "] " + key + ": " + what);
+  throw ConfigError(ini_.where(section_) + ": [" + section_ + "] " + key + ": " + what);  // the header's line
 }
 
 double SectionReader::parse_number(const IniValue& v, const std::string& key, const std::string* text) const {
