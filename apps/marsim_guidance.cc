@@ -1,6 +1,8 @@
 // marsim-guidance: the guidance computer of a distributed run. Each frame it
 // reads the state from the tick and answers with the command for the frame
-// (fixed mode: the scenario's constant angles until the burn time).
+// (fixed mode: the scenario's constant angles until the burn time). A
+// target out of reach goes to the integrator in the command
+// (target_unreachable), which ends the flight as marsim-solo does.
 // --replay: fed by lcm-logplayer, it publishes on MARSIM_COMMAND_REPLAY
 // what it would have commanded, for comparison with the logged commands.
 #include <boost/program_options.hpp>
@@ -44,7 +46,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
     return 2;
   }
-  std::string failure;
   const auto& vm = o.vm;
   try {
     lockstep::UdpmNode node(o.node("guidance"));
@@ -55,9 +56,7 @@ int main(int argc, char** argv) {
       lockstep::answer_tick<guidance_command_t>(node, channel, sent, t, fresh, [&] {
         const State x{t.state.r_I[0], t.state.r_I[1], t.state.r_I[2], t.state.v_I[0],
                       t.state.v_I[1], t.state.v_I[2], t.state.mass_kg};
-        const FrameCommand c = gd->command(t.t_s, t.period_s, x);
-        if (!gd->failure().empty()) failure = gd->failure();
-        return net::to_message(t.run_id, t.frame, t.t_s, c);
+        return net::to_message(t.run_id, t.frame, t.t_s, gd->command(t.t_s, t.period_s, x));
       }, !replay);
     };
     if (replay) {
@@ -74,7 +73,7 @@ int main(int argc, char** argv) {
     }
     lockstep::ParticipantOptions po_;
     po_.timeout_s = timeout;
-    return lockstep::run_participant(node, po_, answer, [] { return true; }, [&] { return failure; });
+    return lockstep::run_participant(node, po_, answer);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
     return 1;

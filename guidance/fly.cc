@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
 #include "guidance/guidance.h"
 #include "sim/flight/atmosphere_cache.h"
@@ -25,11 +24,10 @@ RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<d
   frames_s = frame_period_s(sc, frames_s);
   if (frames_s <= 0) return run_flight(setup, observer, sink);
   Guidance g(sc);
-  return run_framed(setup, frames_s, [&](double t, double p, const State& x) {
-    const FrameCommand c = g.command(t, p, x);
-    if (!g.failure().empty()) throw std::runtime_error("guidance: " + g.failure());
-    return c;
-  }, observer, sink);
+  // A target out of reach comes in the command: the flight ends there,
+  // target_unreachable, as the distributed integrator ends it.
+  return run_framed(setup, frames_s, [&](double t, double p, const State& x) { return g.command(t, p, x); },
+                    observer, sink);
 }
 
 SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,

@@ -14,8 +14,8 @@ namespace marsim::guidance {
 // guidance period when the guidance must be polled or the vehicle stages),
 // else in one propagation per phase; each frame's Taylor steps and events
 // handed to `sink` when given (marsim-solo's trajectory.csv; the same
-// results to the bit). Throws std::runtime_error when the guidance finds
-// its target out of reach in flight.
+// results to the bit). A guidance that finds its target out of reach in
+// flight ends it there: ended_by target_unreachable, not planned.
 RunResult fly_scenario(const FlightSetup& setup, double frames_s = 0.0,
                        StepObserver<double>* observer = nullptr, const FrameSink* sink = nullptr);
 

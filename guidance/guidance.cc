@@ -111,6 +111,7 @@ FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
     failure_ = "the target is out of reach: time to go " + std::to_string(last_.t_go_s) +
                " s, propellant for " + std::to_string(t_prop) + " s (t = " + std::to_string(t_k) + " s)";
     c.thrust.engine_on = false;
+    c.target_unreachable = failure_;
     return c;
   }
   c.thrust.engine_on = last_.engine_on && t_k < sc_.burn.duration_s;

@@ -21,7 +21,8 @@ class Guidance {
   FrameCommand command(double t_k, double period_s, const State& x);
   const AscentMemory& memory() const { return memory_; }
   const AscentCommand& last_ascent() const { return last_; }
-  // Why the guidance gave up in flight (empty while it flies).
+  // Why the guidance gave up in flight (empty while it flies); the command
+  // of that poll carries it (FrameCommand::target_unreachable).
   const std::string& failure() const { return failure_; }
 
  private:

@@ -1,5 +1,6 @@
 // How a case ended, as one word for the sweep's `ended_by` column: the
-// flight's own ended_by (sim/flight/ending.h), or what the sweep adds:
+// flight's own ended_by (sim/flight/ending.h; target_unreachable when the
+// guidance gave its target up in flight), or what the sweep adds:
 // "wall_limit" (the case's wall-clock cap), "no_solution" (solve mode) and
 // "error" (an exception).
 #pragma once

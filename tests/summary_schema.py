@@ -25,6 +25,7 @@ cases += [
     ("mars_woolley", ["integrator.max_steps=50"]),                    # step cap in the burn
     ("mars_woolley", ["launch.flight_path_deg=60", "burn.eps_deg=10"]),  # stalled: velocity vertical
     ("mars_woolley", ["coast.max_time_s=300"]),                       # the escape guard
+    ("mars_guided", ["guidance.target_horizontal_speed_m_s=1e-12"]),  # the guidance gives the target up
     ("coast_only", ["launch.altitude_km=0", "launch.flight_path_deg=90", "planet.omega_rad_s=0",
                     "coast.until=impact"]),                           # a planned impact
 ]

@@ -144,20 +144,30 @@ TEST(GuidanceConfig, RejectsWhatCannotFly) {
 TEST(GuidanceConfig, UnreachableInFlightEndsWithAReason) {
   // Enough propellant on paper, not with a small engine against lunar
   // gravity: time to go outgrows the mass left, and the guidance says so.
+  // The flight ends there, at the start of the frame whose poll gave up,
+  // target_unreachable and not planned, with the guidance's reason.
   FlightSetup s = prepare_flight(load_scenario(kDir + "/lunar_ascent.ini", {"vehicle.dry_mass_kg=1400",
                                                                            "guidance.target_horizontal_speed_m_s=3500"}));
   Guidance g(s.scenario);
-  std::string why;
-  try {
-    run_framed(s, 2.0, [&](double t, double p, const State& x) {
-      const FrameCommand c = g.command(t, p, x);
-      if (!g.failure().empty()) throw std::runtime_error(g.failure());
-      return c;
-    });
-  } catch (const std::runtime_error& e) {
-    why = e.what();
-  }
-  EXPECT_NE(why.find("out of reach"), std::string::npos) << why;
+  std::vector<double> polls_s;
+  const RunResult r = run_framed(s, 2.0, [&](double t, double p, const State& x) {
+    polls_s.push_back(t);
+    return g.command(t, p, x);
+  });
+  EXPECT_EQ(r.flight.ended_by, EndedBy::kTargetUnreachable);
+  EXPECT_STREQ(to_string(r.flight.ended_by), "target_unreachable");
+  EXPECT_FALSE(planned(s.scenario.coast, r.flight.ended_by));
+  EXPECT_EQ(r.flight.end_detail, g.failure());
+  EXPECT_NE(r.flight.end_detail.find("out of reach"), std::string::npos) << r.flight.end_detail;
+  ASSERT_FALSE(polls_s.empty());
+  EXPECT_EQ(r.flight.coast_end.t, polls_s.back());  // the frame that gave up was not flown
+  EXPECT_EQ(std::fmod(polls_s.back(), 2.0), 0.0);
+  EXPECT_FALSE(r.flight.circularised);
+  // fly_scenario, marsim-solo's flight, ends it the same way, to the bit.
+  const RunResult f = fly_scenario(s);
+  EXPECT_EQ(f.flight.ended_by, EndedBy::kTargetUnreachable);
+  EXPECT_EQ(f.flight.coast_end.t, r.flight.coast_end.t);
+  EXPECT_EQ(f.flight.coast_end.x, r.flight.coast_end.x);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ const char* to_string(EndedBy e) {
     case EndedBy::kStalled: return "stalled";
     case EndedBy::kNonFinite: return "non_finite";
     case EndedBy::kIntegratorFailure: return "integrator_failure";
+    case EndedBy::kTargetUnreachable: return "target_unreachable";
   }
   return "?";
 }

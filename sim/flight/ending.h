@@ -17,6 +17,7 @@ enum class EndedBy {
   kStalled,            // 10,000 steps in a row shorter than 1e-8 s: the flight does not advance
   kNonFinite,          // a state component or derivative became inf or NaN
   kIntegratorFailure,  // the integrator gave up (step size underflow)
+  kTargetUnreachable,  // the guidance found its target out of reach in flight (FrameCommand)
 };
 
 const char* to_string(EndedBy e);

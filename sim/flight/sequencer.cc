@@ -224,6 +224,10 @@ template <class S>
 void FlightSequencer<S>::advance(double t_next, const FrameCommand& cmd, const atmosphere::Profile* atm,
                                  std::vector<TaylorStepRecord>* telemetry, std::vector<FlightEvent>* events) {
   if (ended()) return;
+  if (!cmd.target_unreachable.empty()) {  // the guidance gave up: the frame is not flown
+    end_off_plan(EndedBy::kTargetUnreachable, cmd.target_unreachable, events);
+    return;
+  }
   const auto wall0 = std::chrono::steady_clock::now();
   guard_->wall0 = wall0;
   guard_->wall_before_s = wall_s_;

@@ -24,6 +24,9 @@ namespace marsim {
 struct FrameCommand {
   ThrustCommand thrust;     // engine on at the frame start, direction, throttle
   double cutoff_t_s = -1;   // engine cut-off inside the frame; < 0: none
+  // Non-empty: the guidance found its target out of reach (why, in words);
+  // the flight ends target_unreachable at the frame's start, unflown.
+  std::string target_unreachable;
 };
 
 struct TaylorStepRecord {

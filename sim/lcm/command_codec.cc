@@ -16,6 +16,7 @@ guidance_command_t to_message(std::int64_t run_id, std::int64_t frame, double t_
   m.psi_rad = c.thrust.psi_rad;
   m.pitch_rad = c.thrust.pitch_rad;
   m.azimuth_rad = c.thrust.azimuth_rad;
+  m.target_unreachable = c.target_unreachable;
   return m;
 }
 
@@ -29,6 +30,7 @@ FrameCommand from_message(const guidance_command_t& m) {
   f.thrust.pitch_rad = m.pitch_rad;
   f.thrust.azimuth_rad = m.azimuth_rad;
   f.cutoff_t_s = m.cutoff_t_s;
+  f.target_unreachable = m.target_unreachable;
   return f;
 }
 

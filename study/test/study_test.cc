@@ -192,6 +192,33 @@ TEST(EndedBy, TheFlightsOwnEndAndWhetherItWasThePlan) {
   EXPECT_FALSE(planned(s, "wall_limit"));
   s.scenario.coast.until = CoastUntil::kImpact;
   EXPECT_TRUE(planned(s, "impact"));
+  for (CoastUntil u : {CoastUntil::kApoapsis, CoastUntil::kAltitude, CoastUntil::kTime, CoastUntil::kImpact}) {
+    s.scenario.coast.until = u;
+    EXPECT_FALSE(planned(s, "target_unreachable"));
+  }
+}
+
+// A guided case whose target is out of reach in flight (the lunar module
+// with a heavy dry mass and a target speed it cannot make) is a row ended
+// target_unreachable, counted as failed: not an "error", not a gap.
+TEST(RunLocal, AnUnreachableGuidanceTargetIsARowNotAnError) {
+  SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "lunar_ascent.ini\n[axes]\n"
+                                    "vehicle.dry_mass_kg = 1400\nguidance.target_horizontal_speed_m_s = 3500\n",
+                                    "t.sweep");
+  const std::string path = temp_path("unreachable.csv");
+  {
+    CsvFile out(path, csv_header(sp), false);
+    SweepOptions opt;
+    opt.workers = 1;
+    opt.progress = false;
+    const SweepTotals tot = run_local(sp, out, opt);
+    EXPECT_EQ(tot.run, 1);
+    EXPECT_EQ(tot.failed, 1);
+  }
+  const auto rows = table(read_text(path));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("ended_by"), "target_unreachable");
+  std::filesystem::remove(path);
 }
 
 // Engine off, no drag: the end state does not depend on the mass (the

@@ -32,6 +32,7 @@ TEST(CommandCodec, RoundTripsEveryField) {
     c.thrust.pitch_rad = 1.2345678901234567;
     c.thrust.azimuth_rad = -2.5;
     c.cutoff_t_s = 141.99999999999997;
+    if (mode == ThrustMode::kAttitude) c.target_unreachable = "the target is out of reach (t = 84 s)";
     const guidance_command_t m = through_bytes(to_message(7, 42, 84.0, c));
     EXPECT_EQ(m.run_id, 7);
     EXPECT_EQ(m.frame, 42);
@@ -45,6 +46,7 @@ TEST(CommandCodec, RoundTripsEveryField) {
     EXPECT_EQ(back.thrust.pitch_rad, c.thrust.pitch_rad);
     EXPECT_EQ(back.thrust.azimuth_rad, c.thrust.azimuth_rad);
     EXPECT_EQ(back.cutoff_t_s, c.cutoff_t_s);
+    EXPECT_EQ(back.target_unreachable, c.target_unreachable);
   }
 }
 
