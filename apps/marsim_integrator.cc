@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -66,6 +67,17 @@ std::vector<lockstep::Participant> participants(const std::vector<std::string>& 
   return all;
 }
 
+// Each accepted step of a frame: the clock's working() (which beats at most
+// every heartbeat period).
+class Working : public StepObserver<double> {
+ public:
+  explicit Working(const std::function<void()>& working) : working_(working) {}
+  void on_step(const double&, const State&) override { working_(); }
+
+ private:
+  const std::function<void()>& working_;
+};
+
 class Flight : public lockstep::ClockWork {
  public:
   Flight(const FlightSetup& setup, bool wall_time, Progress* progress)
@@ -77,7 +89,7 @@ class Flight : public lockstep::ClockWork {
     return net::to_message(sequencer_.t(), sequencer_.x(), sequencer_.setup(), sequencer_.phase());
   }
   void integrate(std::int64_t run_id, std::int64_t frame, double t_next_s, const lockstep::Answers& answers,
-                 lockstep::FrameOutput* out) override {
+                 lockstep::FrameOutput* out, const std::function<void()>& working) override {
     const guidance_command_t command = decoded<guidance_command_t>(answers.at(kGuidance));
     const atmosphere_model_t am = decoded<atmosphere_model_t>(answers.at(kAtmosphereServer));
     // No sections: no atmosphere (vacuum, or drag off). A profile like the
@@ -90,7 +102,11 @@ class Flight : public lockstep::ClockWork {
     }
     std::vector<TaylorStepRecord> steps;
     std::vector<FlightEvent> evs;
+    // Every accepted step tells the clock it works (its heartbeat, docs/lockstep.md).
+    Working beat(working);
+    sequencer_.set_observer(&beat);
     sequencer_.advance(t_next_s, net::from_message(command), atm_.get(), &steps, &evs);
+    sequencer_.set_observer(nullptr);
     for (std::size_t i = 0; i < steps.size(); ++i)
       out->telemetry.push_back(framed(net::to_message(steps[i]), run_id, frame, i));
     for (std::size_t i = 0; i < evs.size(); ++i) out->events.push_back(framed(net::to_message(evs[i]), run_id, frame, i));

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "lockstep/abort.h"
@@ -32,12 +34,34 @@ constexpr std::int64_t kLateFrames = 2;
 constexpr int kBurst = 16;
 constexpr double kBurstGap_s = 1e-3;
 
-void publish_paced(Node& node, const std::string& channel, const std::vector<Bytes>& msgs, int& sent) {
+// `beat`, the clock's heartbeat, between bursts: a frame of a million steps
+// takes a minute to send, and the participants hear no tick meanwhile.
+void publish_paced(Node& node, const std::string& channel, const std::vector<Bytes>& msgs, int& sent,
+                   const std::function<void()>& beat) {
   for (const auto& m : msgs) {
-    if (sent > 0 && sent % kBurst == 0) node.wait_until(now_s() + kBurstGap_s, [] { return false; });
+    if (sent > 0 && sent % kBurst == 0) {
+      node.wait_until(now_s() + kBurstGap_s, [] { return false; });
+      beat();
+    }
     node.publish_raw(channel, m.data(), m.size());
     ++sent;
   }
+}
+
+// The clock's sign of life while a frame's work runs: the frame's tick
+// again (the participants have answered it; a resent tick is idempotent,
+// docs/lockstep.md), at most every min(heartbeat_s, timeout_s / 4) of wall
+// time. Called from the work's step loop, so only a clock that makes
+// progress beats: one stuck inside a step falls silent and times out.
+std::function<void()> heartbeat(Node& node, const ClockOptions& opt, const frame_tick_t& tick) {
+  const double every_s = std::min(opt.heartbeat_s, opt.timeout_s / 4);
+  auto last = std::make_shared<double>(now_s());
+  return [&node, &tick, every_s, last] {
+    const double now = now_s();
+    if (now - *last < every_s) return;
+    *last = now;
+    node.publish(kTick, tick);
+  };
 }
 
 // What the clock has heard. Only answers to the frame it is waiting on are
@@ -188,12 +212,13 @@ int tick_until_answered(Node& node, const ClockOptions& opt, Inbox& in, const fr
   const double frame_start = now_s();
   for (const auto& p : *in.participants) in.last_heard.emplace(p.name, frame_start);
   in.next_frame(tick.frame);
+  const std::function<void()> beat = heartbeat(node, opt, tick);
   bool first = true;
   while (!in.answered(final)) {
     if (!first) {  // a resend: everything the logger may have missed
       int sent = 0;
-      publish_paced(node, opt.telemetry_channel, prev.telemetry, sent);
-      publish_paced(node, opt.event_channel, prev.events, sent);
+      publish_paced(node, opt.telemetry_channel, prev.telemetry, sent, beat);
+      publish_paced(node, opt.event_channel, prev.events, sent, beat);
     }
     if (final) node.publish_raw(opt.summary_channel, summary.data(), summary.size());
     node.publish(kTick, tick);
@@ -239,10 +264,11 @@ int run_clock(Node& node, const ClockOptions& opt, const std::vector<Participant
     if (final) break;
 
     FrameOutput out;
-    work.integrate(run_id, k, frame_time(k + 1, opt.period_s), in.answers, &out);
+    const std::function<void()> beat = heartbeat(node, opt, tick);
+    work.integrate(run_id, k, frame_time(k + 1, opt.period_s), in.answers, &out, beat);
     int sent = 0;
-    publish_paced(node, opt.telemetry_channel, out.telemetry, sent);
-    publish_paced(node, opt.event_channel, out.events, sent);
+    publish_paced(node, opt.telemetry_channel, out.telemetry, sent, beat);
+    publish_paced(node, opt.event_channel, out.events, sent, beat);
     prev = std::move(out);
   }
   if (report) {

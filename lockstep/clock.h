@@ -89,9 +89,12 @@ class ClockWork {
   // The current state (run id and frame are the clock's to set).
   virtual TickState state() const = 0;
   // Integrates frame `frame` of run `run_id`, [t_s(), t_next_s), under the
-  // frame's answers; appends what it publishes.
+  // frame's answers; appends what it publishes. While it works it calls
+  // working() as often as it likes (every step, say): the clock then tells
+  // the participants it is alive (its heartbeat, at most every
+  // ClockOptions::heartbeat_s), so a long frame is not taken for a lost clock.
   virtual void integrate(std::int64_t run_id, std::int64_t frame, double t_next_s, const Answers& answers,
-                         FrameOutput* out) = 0;
+                         FrameOutput* out, const std::function<void()>& working) = 0;
   // The run summary, encoded with run id `run_id`, once ended.
   virtual Bytes summary(std::int64_t run_id) const = 0;
 };
@@ -102,6 +105,11 @@ struct ClockOptions {
   double resend_s = 0.02;   // resend an unanswered tick after this long [s]
   double timeout_s = 5.0;   // abort when a participant is silent this long [s]
   double handshake_min_s = 10.0;  // the start-up waits max(timeout_s, this) [s]
+  // While a frame's work runs: resend the frame's tick (already answered)
+  // at most this often, as the clock's sign of life [s]; min(this,
+  // timeout_s / 4) is used, so a participant's timeout never runs out on a
+  // working clock.
+  double heartbeat_s = 0.5;
   // Where a frame's output and the summary go.
   std::string telemetry_channel = kTaylor;
   std::string event_channel = kEvent;

@@ -1,7 +1,8 @@
 // The lockstep protocol end to end in one process: a clock and two
 // participants (one answering with a message of its own, one only
 // acknowledging) on threads over the in-memory bus, under loss,
-// duplication, reordering, a late joiner, a silent participant, an abort,
+// duplication, reordering, a late joiner, a silent participant, a long
+// frame (the clock's heartbeat), an abort,
 // and forged or out-of-window packets (docs/lockstep.md). Each run takes
 // milliseconds; the timeouts are short.
 #include <gtest/gtest.h>
@@ -88,6 +89,31 @@ TEST(Clock, AbortsNamingASilentParticipantAfterItsTimeout) {
   ASSERT_FALSE(r.aborts.empty());
   EXPECT_EQ(r.aborts.front(), "integrator: no answer from acker for 0.2 s (frame 3, t = 6.000 s)");
   EXPECT_LT(now_s() - t0, 1.0);
+}
+
+// A frame whose work takes three participant timeouts: the clock's
+// heartbeat (the frame's tick again, every timeout / 4 at most) keeps the
+// participants waiting, and the run is whole. The same frame without the
+// heartbeat is a lost clock: the participants give up, naming it.
+TEST(Clock, ALongFrameIsNotALostClock) {
+  for (const bool beats : {true, false}) {
+    MemoryBus bus;
+    RunSetup s;
+    s.frames = 4;
+    s.clock.timeout_s = 0.4;
+    s.participant.timeout_s = 0.4;
+    s.long_frame = {1, 1.2, beats};
+    const RunResult r = run_protocol(bus, s);
+    if (beats) {
+      expect_whole(r, 4);
+      continue;
+    }
+    EXPECT_EQ(r.answerer_rc, exit_code::kExitLost);
+    EXPECT_EQ(r.acker_rc, exit_code::kExitLost);
+    EXPECT_EQ(r.clock_rc, exit_code::kExitAbort);
+    ASSERT_FALSE(r.aborts.empty());
+    EXPECT_NE(r.aborts.front().find("no tick from the integrator for 0.4 s"), std::string::npos) << r.aborts.front();
+  }
 }
 
 TEST(Clock, AbortsWhenAParticipantNeverJoins) {

@@ -27,9 +27,17 @@ namespace marsim::lockstep::test {
 inline const char* const kAnswerChannel = "TEST_ANSWER";
 inline constexpr std::int64_t kRunId = 42;
 
+// A frame whose work takes long: frame `frame` works for `work_s` of wall
+// time, telling the clock it works (working()) every 10 ms when `beats`.
+struct LongFrame {
+  std::int64_t frame = -1;  // none
+  double work_s = 0;
+  bool beats = true;
+};
+
 class CountingWork : public ClockWork {
  public:
-  explicit CountingWork(std::int64_t frames) : frames_(frames) {}
+  explicit CountingWork(std::int64_t frames, LongFrame long_frame = {}) : frames_(frames), long_(long_frame) {}
   bool ended() const override { return done_ >= frames_; }
   double t_s() const override { return static_cast<double>(done_) * 2.0; }
   TickState state() const override {
@@ -37,8 +45,15 @@ class CountingWork : public ClockWork {
     s.t_s = t_s();
     return s;
   }
-  void integrate(std::int64_t run_id, std::int64_t frame, double, const Answers& answers,
-                 FrameOutput* out) override {
+  void integrate(std::int64_t run_id, std::int64_t frame, double, const Answers& answers, FrameOutput* out,
+                 const std::function<void()>& working) override {
+    if (frame == long_.frame) {
+      const double until = now_s() + long_.work_s;
+      while (now_s() < until) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        if (long_.beats) working();
+      }
+    }
     frame_ack_t a;
     if (!decode_message(answers.at("answerer").data(), answers.at("answerer").size(), &a)) a.status = -1;
     statuses.push_back(a.status);
@@ -62,6 +77,7 @@ class CountingWork : public ClockWork {
     return encode_message(m);
   }
   std::int64_t frames_;
+  LongFrame long_;
   std::int64_t done_ = 0;
 };
 
@@ -73,6 +89,7 @@ struct RunSetup {
   std::function<bool(std::int64_t)> acker_answers = [](std::int64_t) { return true; };  // by frame
   std::function<std::string(std::int64_t)> answerer_failure = [](std::int64_t) { return std::string(); };
   std::optional<Key> key;
+  LongFrame long_frame;
   RunSetup() {
     clock.resend_s = 0.005;
     clock.timeout_s = 1.0;
@@ -145,7 +162,7 @@ inline RunResult run_protocol(MemoryBus& bus, const RunSetup& s,
   std::thread acker([&] { r.acker_rc = run_acker(bus, s); });
   std::thread clock([&] {
     MemoryNode node(bus, node_options("integrator", s.key));
-    CountingWork work(s.frames);
+    CountingWork work(s.frames, s.long_frame);
     const std::vector<Participant> ps{answering<frame_ack_t>("answerer", kAnswerChannel), acknowledging("acker")};
     r.clock_rc = run_clock(node, s.clock, ps, work, &r.report);
     r.statuses = work.statuses;
