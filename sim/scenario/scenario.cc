@@ -26,7 +26,7 @@ Planet read_planet(Ini& ini) {
   SectionReader rd(ini, "planet");
   Planet p;
   // Bounds: the Sun's mu is 1.3e20 m^3/s^2 and its radius 7e8 m.
-  p.mu_m3_s2 = rd.number("mu_m3_s2", p.mu_m3_s2, {0, 1e21, false, "must be in [0, 1e21] (0: no gravity)"});
+  p.mu_m3_s2 = rd.number("mu_m3_s2", p.mu_m3_s2, {0, 1e21, false, "0: no gravity"});
   p.radius_m = rd.number("radius_m", p.radius_m, {1e3, 1e9});
   p.omega_rad_s = rd.number("omega_rad_s", p.omega_rad_s, {-1e-2, 1e-2});
   return p;
@@ -48,8 +48,8 @@ void read_vehicle(Ini& ini, Scenario& sc) {
   auto& veh = sc.vehicle;
   // Bounds far beyond any engine (the F-1 gave 6.8e6 N; ion engines
   // reach 1e4 s), so that no product of them overflows.
-  veh.thrust_N = rd.required("thrust_N", {0, 1e10, true, "must be > 0 and at most 1e10"});
-  veh.isp_s = rd.required("isp_s", {0, 1e5, true, "must be > 0 and at most 1e5"});
+  veh.thrust_N = rd.required("thrust_N", {0, 1e10, true});
+  veh.isp_s = rd.required("isp_s", {0, 1e5, true});
   const auto stage_prop = stage_masses(rd, "stage_propellant_kg"), stage_dry = stage_masses(rd, "stage_dry_kg");
   if (stage_prop.size() != stage_dry.size()) rd.bad("stage_dry_kg", "must list as many stages as stage_propellant_kg");
   double stacked = 0;
@@ -60,13 +60,13 @@ void read_vehicle(Ini& ini, Scenario& sc) {
   if (!sc.stages.empty() && !rd.has("mass_kg")) {
     veh.mass_kg = stacked;
   } else {
-    veh.mass_kg = rd.required("mass_kg", {0, 1e10, true, "must be > 0 and at most 1e10"});
+    veh.mass_kg = rd.required("mass_kg", {0, 1e10, true});
     if (!sc.stages.empty() && std::abs(veh.mass_kg - stacked) > 1e-9 * stacked)
       rd.bad("mass_kg", "is not the sum of the stages' masses (" + std::to_string(stacked) + " kg)");
   }
   veh.dry_mass_kg = rd.number("dry_mass_kg", sc.stages.empty() ? 0.0 : sc.stages.back().dry_kg);
   if (veh.dry_mass_kg < 0 || veh.dry_mass_kg >= veh.mass_kg) rd.bad("dry_mass_kg", "must be >= 0 and below mass_kg");
-  veh.reference_area_m2 = rd.number("reference_area_m2", veh.reference_area_m2, {0, 1e4, false, "must be in [0, 1e4]"});
+  veh.reference_area_m2 = rd.number("reference_area_m2", veh.reference_area_m2, {0, 1e4});
   veh.drag = rd.flag("drag", true);
 }
 
@@ -87,7 +87,7 @@ LaunchSite read_launch(Ini& ini) {
 BurnSpec read_burn(Ini& ini) {
   SectionReader rd(ini, "burn");
   BurnSpec b;
-  b.duration_s = rd.required("duration_s", {0, 1e6, false, "must be >= 0"});
+  b.duration_s = rd.required("duration_s", {0, 1e6});
   b.mode = rd.choice("mode", ThrustMode::kGimbal, {{"gimbal", ThrustMode::kGimbal}, {"attitude", ThrustMode::kAttitude}});
   b.pitch_deg = rd.number("pitch_deg", 90.0, {-90, 90});
   b.azimuth_deg = rd.number("azimuth_deg", 90.0, {-360, 360});
@@ -141,7 +141,7 @@ CoastSpec read_coast(Ini& ini) {
 TargetSpec read_target(Ini& ini) {
   SectionReader rd(ini, "target");
   TargetSpec t;
-  t.apoapsis_km = rd.maybe("apoapsis_km", {0, 1e6, true, "must be above the surface (> 0 km MOLA)"});
+  t.apoapsis_km = rd.maybe("apoapsis_km", {0, 1e6, true, "above the surface, km MOLA"});
   t.inclination_deg = rd.maybe("inclination_deg", {0, 180});
   t.plane_change = rd.flag("plane_change", true);
   return t;
@@ -265,7 +265,7 @@ GuidanceSpec read_guidance(Ini& ini) {
     g.profile = read_profile(rd, g.profile_mode);
   }
   if (g.mode == GuidanceMode::kAscent) {
-    g.target_altitude_km = rd.required("target_altitude_km", {0, 1e5, true, "must be above the surface (> 0 km)"});
+    g.target_altitude_km = rd.required("target_altitude_km", {0, 1e5, true, "above the surface, km"});
     g.target_radial_speed_m_s = rd.required("target_radial_speed_m_s", {-1e4, 1e4});
     g.target_horizontal_speed_m_s = rd.required("target_horizontal_speed_m_s", {0, 1e5, true});
     g.t_go_initial_s = rd.number("t_go_initial_s", g.t_go_initial_s, {0, 1e6, true});
@@ -278,7 +278,7 @@ GuidanceSpec read_guidance(Ini& ini) {
   g.attitude_dynamics = rd.flag("attitude_dynamics", false);
   // At least 0.01 s: a poll of 1e-9 s made a flight of 1e11 frames (it
   // never ended); staged vehicles fly in frames of this period too.
-  g.period_s = rd.number("period_s", g.period_s, {0.01, 1e4, false, "must be in [0.01, 1e4] s"});
+  g.period_s = rd.number("period_s", g.period_s, {0.01, 1e4, false, "s between polls"});
   return g;
 }
 
@@ -332,10 +332,10 @@ void validate(Ini& ini, const Scenario& sc) {
   const bool attitude = sc.guidance.mode == GuidanceMode::kAscent || sc.burn.mode == ThrustMode::kAttitude ||
                         (sc.guidance.mode == GuidanceMode::kProfile && sc.guidance.profile_mode == ThrustMode::kAttitude);
   if (attitude)
-    launch.check(sc.launch.ground_speed_m_s, "ground_speed_m_s", {0, 1e5, false, "must be >= 0"});
+    launch.check(sc.launch.ground_speed_m_s, "ground_speed_m_s", {0, 1e5});
   else
     launch.check(sc.launch.ground_speed_m_s, "ground_speed_m_s",
-                 {0, 1e5, true, "must be > 0 (the trajectory frame needs a velocity direction)"});
+                 {0, 1e5, true, "gimbal angles need a velocity direction"});
   if (sc.guidance.mode == GuidanceMode::kAscent && sc.guidance.target_altitude_km <= sc.launch.altitude_km)
     SectionReader(ini, "guidance").bad("target_altitude_km", "must be above the launch altitude");
   if (sc.launch.altitude_km * 1e3 < -0.5 * sc.planet.radius_m)

@@ -1,5 +1,6 @@
 #include "sim/scenario/section_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -8,11 +9,29 @@
 namespace marsim {
 namespace {
 
+// A bound as the docs write it: 90, 0.01, 1e5, 1e10, 1e-18 (not 100000,
+// 1e+10 or 1e-18 with %g's exponent digits).
 std::string fmt(double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
+  std::string s = buf;
+  if (const auto e = s.find('e'); e != std::string::npos) {
+    std::string exp = s.substr(e + 1);
+    const bool neg = exp[0] == '-';
+    exp = exp.substr(exp[0] == '-' || exp[0] == '+' ? 1 : 0);
+    exp = exp.substr(std::min(exp.find_first_not_of('0'), exp.size() - 1));
+    return s.substr(0, e) + "e" + (neg ? "-" : "") + exp;
+  }
+  const auto digits = s.find_first_not_of("-0123456789");
+  const auto last = s.find_last_not_of('0');
+  if (digits == std::string::npos && last != std::string::npos && s.size() - last - 1 >= 4) {
+    const std::size_t lead = s[0] == '-' ? 1 : 0;  // the sign
+    std::string mant = s.substr(0, lead + 1);
+    if (last > lead) mant += "." + s.substr(lead + 1, last - lead);
+    return mant + "e" + std::to_string(s.size() - lead - 1);
+  }
+  return s;
 }
 
 std::string trim(const std::string& s) {
@@ -79,11 +98,13 @@ double SectionReader::parse_number(const IniValue& v, const std::string& key, co
   return x;
 }
 
+// The message states the range checked, always (a hand-written bound went
+// stale: ground_speed_m_s said "must be > 0" up to 1e5); `why` only adds.
 void SectionReader::check(double x, const std::string& key, const Range& r) {
   const bool ok = (r.strict_lo ? x > r.lo : x >= r.lo) && x <= r.hi;
   if (!ok)
-    bad(key, r.why ? r.why
-                   : "must be in " + std::string(r.strict_lo ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) + "]");
+    bad(key, "must be in " + std::string(r.strict_lo ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) + "]" +
+                 (r.why ? std::string(" (") + r.why + ")" : std::string()));
 }
 
 double SectionReader::required(const std::string& key, const Range& r) {

@@ -15,8 +15,8 @@
 
 namespace marsim {
 
-// lo <= x <= hi, or lo < x <= hi when strict_lo; `why` replaces the default
-// "must be in [lo, hi]" in the error.
+// lo <= x <= hi, or lo < x <= hi when strict_lo. The error says "must be
+// in [lo, hi]" (or "(lo, hi]"), then `why` in parentheses when given.
 struct Range {
   double lo = -HUGE_VAL, hi = HUGE_VAL;
   bool strict_lo = false;

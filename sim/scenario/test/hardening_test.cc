@@ -74,7 +74,7 @@ TEST(ScenarioHardening, FoundCasesAndImpossibleFlightsNameFileLineAndKey) {
       {"mars_woolley.ini", "thrust_N = 3560", "thrust_N = 1e-400", "[vehicle] thrust_N: '1e-400' is out of a double's range"},
       {"mars_woolley.ini", "thrust_N = 3560", "thrust N = 3560", "[vehicle] key 'thrust N' is not a name"},
       // Values that overflow.
-      {"mars_woolley.ini", "thrust_N = 3560", "thrust_N = 8.5e305", "[vehicle] thrust_N: 8.5e305 must be > 0 and at most 1e10"},
+      {"mars_woolley.ini", "thrust_N = 3560", "thrust_N = 8.5e305", "[vehicle] thrust_N: 8.5e305 must be in (0, 1e10]"},
       {"lunar_ascent.ini", "thrust_N = 15557.838", "thrust_N = 1e9", "[vehicle] thrust_N: 1e9 N on the 2150 kg left at burn-out is 465116 m/s^2, above 1e5"},
       // Propellant: Woolley's 142.5 s burn needs 202.07 kg.
       {"mars_woolley.ini", "duration_s = 142.5", "duration_s = 300", "[burn] duration_s: 300 s at 1.41804 kg/s burns 425.413 kg, the whole vehicle's 267.4 kg"},
@@ -91,7 +91,7 @@ TEST(ScenarioHardening, FoundCasesAndImpossibleFlightsNameFileLineAndKey) {
       {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = " + std::string(5000, 'a'), "[atmosphere] table: no such file: aaaa"},
       {"mars_woolley.ini", "table = ../data/mars-gram/MarsGRAMNominal.txt", "table = /", "[atmosphere] table: not a regular file: /"},
       // Found here: a guidance poll of 1e-9 s never ended.
-      {"mars_guided.ini", "period_s = 2", "period_s = 1e-9", "[guidance] period_s: 1e-9 must be in [0.01, 1e4] s"},
+      {"mars_guided.ini", "period_s = 2", "period_s = 1e-9", "[guidance] period_s: 1e-9 must be in [0.01, 1e4] (s between polls)"},
       // Found: the inclination error named no file or line (it came from the guidance).
       {"mars_guided.ini", "latitude_deg = 0", "latitude_deg = 60", "[target] inclination_deg: 45 deg cannot be reached from latitude 60 deg", "inclination_deg"},
   };

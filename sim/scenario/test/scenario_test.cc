@@ -68,8 +68,8 @@ TEST(Scenario, ShippedScenariosLoad) {
 
 TEST(Scenario, RejectsBadInputNamingFileLineAndKey) {
   const std::vector<Bad> cases = {
-      {"isp_s = 256", "isp_s = 0", 0, "[vehicle] isp_s: 0 must be > 0"},
-      {"mass_kg = 267.4", "mass_kg = -5", 0, "[vehicle] mass_kg: -5 must be > 0"},
+      {"isp_s = 256", "isp_s = 0", 0, "[vehicle] isp_s: 0 must be in (0, 1e5]"},
+      {"mass_kg = 267.4", "mass_kg = -5", 0, "[vehicle] mass_kg: -5 must be in (0, 1e10]"},
       {"latitude_deg = 0", "latitude_deg = 100", 0, "[launch] latitude_deg: 100 must be in [-90, 90]"},
       {"thrust_N = 3560", "thrust_N = 3.5.6", 0, "[vehicle] thrust_N: '3.5.6' is not a number"},
       {"thrust_N = 3560", "thrust_N = abc", 0, "[vehicle] thrust_N: 'abc' is not a number"},
@@ -86,7 +86,7 @@ TEST(Scenario, RejectsBadInputNamingFileLineAndKey) {
       {"", "\n[vehical]\nx = 1\n", 1, "[vehical]: unknown section"},
       {"heading_deg = 90", "heading_deg 90", 0, "expected 'key = value'"},
       {"table = ../data/mars-gram/MarsGRAMNominal.txt", "table = nowhere.txt", 0, "[atmosphere] table: no such file"},
-      {"apoapsis_km = 390", "apoapsis_km = -3", 0, "[target] apoapsis_km: -3 must be above the surface"},
+      {"apoapsis_km = 390", "apoapsis_km = -3", 0, "[target] apoapsis_km: -3 must be in (0, 1e6] (above the surface, km MOLA)"},
       {"tolerance = 1e-12", "tolerance = 1e-12\norder = 7.5", 1, "[integrator] order: must be 'auto' or a whole number"},
   };
   for (const auto& c : cases) {
@@ -98,6 +98,41 @@ TEST(Scenario, RejectsBadInputNamingFileLineAndKey) {
   }
 }
 
+// Every range an error states is the range checked: a value just past each
+// bound docs/model.md gives is refused with exactly that range. (Ground
+// speed said "must be > 0" for 1e7, whose real range is (0, 1e5].)
+TEST(Scenario, ErrorsStateTheRangeTheyCheck) {
+  struct Past {
+    const char* scenario;
+    std::string set;
+    const char* expect;
+  };
+  const std::vector<Past> cases = {
+      {"mars_woolley.ini", "launch.ground_speed_m_s=1e7", "[launch] ground_speed_m_s: 1e7 must be in (0, 1e5]"},
+      {"mars_woolley.ini", "launch.ground_speed_m_s=100000.001", "100000.001 must be in (0, 1e5]"},
+      {"mars_woolley.ini", "launch.ground_speed_m_s=0", "0 must be in (0, 1e5] (gimbal angles need a velocity direction)"},
+      {"mars_guided.ini", "launch.ground_speed_m_s=1e7", "[launch] ground_speed_m_s: 1e7 must be in [0, 1e5]"},
+      {"mars_guided.ini", "launch.ground_speed_m_s=-1", "-1 must be in [0, 1e5]"},
+      {"mars_woolley.ini", "burn.duration_s=2e6", "[burn] duration_s: 2e6 must be in [0, 1e6]"},
+      {"mars_woolley.ini", "burn.duration_s=-1", "[burn] duration_s: -1 must be in [0, 1e6]"},
+      {"mars_woolley.ini", "target.apoapsis_km=2e6", "[target] apoapsis_km: 2e6 must be in (0, 1e6]"},
+      {"mars_guided.ini", "guidance.target_altitude_km=2e5", "[guidance] target_altitude_km: 2e5 must be in (0, 1e5]"},
+      {"mars_guided.ini", "guidance.period_s=2e4", "[guidance] period_s: 2e4 must be in [0.01, 1e4]"},
+      {"mars_woolley.ini", "vehicle.thrust_N=2e10", "[vehicle] thrust_N: 2e10 must be in (0, 1e10]"},
+      {"mars_woolley.ini", "vehicle.isp_s=2e5", "[vehicle] isp_s: 2e5 must be in (0, 1e5]"},
+      {"mars_woolley.ini", "vehicle.reference_area_m2=2e4", "[vehicle] reference_area_m2: 2e4 must be in [0, 1e4]"},
+      {"mars_woolley.ini", "planet.mu_m3_s2=2e21", "[planet] mu_m3_s2: 2e21 must be in [0, 1e21] (0: no gravity)"},
+  };
+  for (const auto& c : cases) {
+    try {
+      load_scenario(kDir + "/" + c.scenario, {c.set});
+      ADD_FAILURE() << c.set << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << c.set << ": " << e.what();
+    }
+  }
+}
+
 TEST(Scenario, SetOverridesAndItsErrorsNameTheOption) {
   const Scenario s = load_scenario(kDir + "/mars_woolley.ini", {"burn.eps_deg=-0.5", "integrator.method=rkf78"});
   EXPECT_EQ(s.burn.eps_deg, -0.5);
@@ -106,7 +141,7 @@ TEST(Scenario, SetOverridesAndItsErrorsNameTheOption) {
     load_scenario(kDir + "/mars_woolley.ini", {"vehicle.isp_s=-1"});
     FAIL() << "accepted a negative Isp";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("--set vehicle.isp_s=-1: [vehicle] isp_s: -1 must be > 0"),
+    EXPECT_NE(std::string(e.what()).find("--set vehicle.isp_s=-1: [vehicle] isp_s: -1 must be in (0, 1e5]"),
               std::string::npos) << e.what();
   }
   EXPECT_THROW(load_scenario(kDir + "/mars_woolley.ini", {"vehicle.colour=red"}), ConfigError);
