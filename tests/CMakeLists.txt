@@ -7,11 +7,11 @@
 # build only.
 set(sanitized_system_tests distributed_matches_solo drop_messages kill_process malformed_messages
     forged_ticks authenticated_run output_integrity stopped_participant atmosphere_queries
-    launcher_killed replay)
+    launcher_killed replay range_messages)
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
           replay malformed_messages atmosphere_queries forged_ticks authenticated_run output_integrity
           launcher_killed stopped_participant netns_marker workshop_run log_check log_fuzz run_subset progress
-          run_options fifth_participant)
+          run_options fifth_participant endings range_messages)
   add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set(labels system)
   if(t IN_LIST sanitized_system_tests)
