@@ -198,6 +198,22 @@ TEST(EndedBy, TheFlightsOwnEndAndWhetherItWasThePlan) {
   }
 }
 
+// Runs sweep sp locally into a temporary CSV (removed): its totals and rows.
+std::vector<std::map<std::string, std::string>> sweep_rows(const SweepSpec& sp, const std::string& name, int workers,
+                                                           SweepTotals* tot) {
+  const std::string path = temp_path(name);
+  {
+    CsvFile out(path, csv_header(sp), false);
+    SweepOptions opt;
+    opt.workers = workers;
+    opt.progress = false;
+    *tot = run_local(sp, out, opt);
+  }
+  auto rows = table(read_text(path));
+  std::filesystem::remove(path);
+  return rows;
+}
+
 // A guided case whose target is out of reach in flight (the lunar module
 // with a heavy dry mass and a target speed it cannot make) is a row ended
 // target_unreachable, counted as failed: not an "error", not a gap.
@@ -205,37 +221,22 @@ TEST(RunLocal, AnUnreachableGuidanceTargetIsARowNotAnError) {
   SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "lunar_ascent.ini\n[axes]\n"
                                     "vehicle.dry_mass_kg = 1400\nguidance.target_horizontal_speed_m_s = 3500\n",
                                     "t.sweep");
-  const std::string path = temp_path("unreachable.csv");
-  {
-    CsvFile out(path, csv_header(sp), false);
-    SweepOptions opt;
-    opt.workers = 1;
-    opt.progress = false;
-    const SweepTotals tot = run_local(sp, out, opt);
-    EXPECT_EQ(tot.run, 1);
-    EXPECT_EQ(tot.failed, 1);
-  }
-  const auto rows = table(read_text(path));
+  SweepTotals tot;
+  const auto rows = sweep_rows(sp, "unreachable.csv", 1, &tot);
+  EXPECT_EQ(tot.run, 1);
+  EXPECT_EQ(tot.failed, 1);
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].at("ended_by"), "target_unreachable");
-  std::filesystem::remove(path);
 }
 
 // Engine off, no drag: the end state does not depend on the mass (the
 // equivalence principle), and the engine must not make it so.
 TEST(RunLocal, MassDoesNotChangeAVacuumCoast) {
   SweepSpec sp = coast_sweep("vehicle.mass_kg = 50, 100, 400\n");
-  const std::string path = temp_path("mass.csv");
-  {
-    CsvFile out(path, csv_header(sp), false);
-    SweepOptions opt;
-    opt.workers = 2;
-    opt.progress = false;
-    const SweepTotals tot = run_local(sp, out, opt);
-    EXPECT_EQ(tot.run, 3);
-    EXPECT_EQ(tot.failed, 0);
-  }
-  const auto rows = table(read_text(path));
+  SweepTotals tot;
+  const auto rows = sweep_rows(sp, "mass.csv", 2, &tot);
+  EXPECT_EQ(tot.run, 3);
+  EXPECT_EQ(tot.failed, 0);
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& r : rows) {
     EXPECT_EQ(r.at("ended_by"), "time");
@@ -243,7 +244,6 @@ TEST(RunLocal, MassDoesNotChangeAVacuumCoast) {
     EXPECT_EQ(r.at("v_end_z_m_s"), rows[0].at("v_end_z_m_s"));
     EXPECT_DOUBLE_EQ(std::stod(r.at("t_end_s")), 20.0);  // [coast] until = time_s=20
   }
-  std::filesystem::remove(path);
 }
 
 TEST(RunLocal, SameFileForOneAndTwoWorkersAndAfterResume) {
