@@ -107,8 +107,13 @@ class Flight : public lockstep::ClockWork {
     sequencer_.set_observer(&beat);
     sequencer_.advance(t_next_s, net::from_message(command), atm_.get(), &steps, &evs);
     sequencer_.set_observer(nullptr);
-    for (std::size_t i = 0; i < steps.size(); ++i)
+    // Encoding a million steps takes seconds too; each step's coefficients
+    // go once encoded (a frame of a million steps held both, 1.8 GB).
+    for (std::size_t i = 0; i < steps.size(); ++i) {
       out->telemetry.push_back(framed(net::to_message(steps[i]), run_id, frame, i));
+      std::vector<double>().swap(steps[i].coefficients);
+      working();
+    }
     for (std::size_t i = 0; i < evs.size(); ++i) out->events.push_back(framed(net::to_message(evs[i]), run_id, frame, i));
     progress_->frame(sequencer_.t(), sequencer_.x(), sequencer_.phase());
   }

@@ -145,8 +145,15 @@ int record_run(lockstep::Node& node, RunRecorder& rec, double timeout_s, std::in
         rec.flush_ready();
         if (!rec.io_error().empty()) return;
         if (t.is_final) final_frame = t.frame;
-        // Acknowledge frame k once frame k-1 is written.
-        if (!t.is_final && rec.frames().written() >= t.frame - 1) lockstep::send_ack(node, t.frame);
+        // Acknowledge frame k once frame k-1 is written. Until then each tick
+        // gets frame k-1's acknowledgement again (still true): the clock
+        // hears that the logger works, not an answer. A frame of a million
+        // Taylor steps takes minutes to arrive, and the clock took the
+        // silence for a lost logger (docs/lockstep.md, Endings).
+        if (!t.is_final && rec.frames().written() >= t.frame - 1)
+          lockstep::send_ack(node, t.frame);
+        else if (t.frame >= 1 && rec.frames().written() < t.frame - 1)
+          lockstep::send_ack(node, t.frame - 1);
       },
       [&]() {
         if (!rec.io_error().empty()) return false;
