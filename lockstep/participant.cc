@@ -72,7 +72,10 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
       send_ack(node, final_frame);
       final_seen = now_s();
     }
-    if (now_s() - last_tick > opt.timeout_s) {
+    // Once the final tick is acknowledged the run is over for us: a logger
+    // that took longer than the timeout to write a gigabyte gave up here,
+    // just after its acknowledgement, and so aborted a whole run.
+    if (final_seen < 0 && now_s() - last_tick > opt.timeout_s) {
       char why[120];
       std::snprintf(why, sizeof why, "no tick from the integrator for %.1f s", opt.timeout_s);
       publish_abort(node, why, "giving up");

@@ -116,6 +116,20 @@ TEST(Clock, ALongFrameIsNotALostClock) {
   }
 }
 
+// A participant whose last work before acknowledging the final tick (the
+// logger writing a gigabyte) outlasts its own timeout: it acknowledges,
+// lingers and exits 0. It gave up just after its acknowledgement, and
+// its abort ended the run.
+TEST(Clock, ALongFinalAcknowledgementIsNotALostClock) {
+  MemoryBus bus;
+  RunSetup s;
+  s.frames = 3;
+  s.participant.timeout_s = 0.3;
+  s.acker_final_work_s = 0.6;
+  const RunResult r = run_protocol(bus, s);
+  expect_whole(r, 3);
+}
+
 TEST(Clock, AbortsWhenAParticipantNeverJoins) {
   MemoryBus bus;
   RunSetup s;

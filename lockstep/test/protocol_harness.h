@@ -90,6 +90,7 @@ struct RunSetup {
   std::function<std::string(std::int64_t)> answerer_failure = [](std::int64_t) { return std::string(); };
   std::optional<Key> key;
   LongFrame long_frame;
+  double acker_final_work_s = 0.0;  // the acker works this long before acknowledging the final tick
   RunSetup() {
     clock.resend_s = 0.005;
     clock.timeout_s = 1.0;
@@ -142,9 +143,25 @@ inline int run_answerer(MemoryBus& bus, const RunSetup& s, long* out_of_window) 
 inline int run_acker(MemoryBus& bus, const RunSetup& s) {
   if (s.acker_start_delay_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s.acker_start_delay_s));
   MemoryNode node(bus, node_options("acker", s.key));
-  return run_participant(node, s.participant, [&](const frame_tick_t& t, bool) {
-    if (!t.is_final && s.acker_answers(t.frame)) send_ack(node, t.frame);
-  });
+  bool at_tick = false, worked = false;
+  return run_participant(
+      node, s.participant,
+      [&](const frame_tick_t& t, bool) {
+        at_tick = t.is_final;
+        if (!t.is_final && s.acker_answers(t.frame)) send_ack(node, t.frame);
+      },
+      // Like the logger: not ready when the final tick comes, then ready
+      // after writing its files, a long write hearing nothing meanwhile.
+      [&] {
+        if (s.acker_final_work_s <= 0 || worked) return true;
+        if (at_tick) {
+          at_tick = false;
+          return false;
+        }
+        std::this_thread::sleep_for(std::chrono::duration<double>(s.acker_final_work_s));
+        worked = true;
+        return true;
+      });
 }
 
 // Runs clock, answerer and acker to their ends; `during(bus)` runs on the
