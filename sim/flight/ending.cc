@@ -15,6 +15,7 @@ const char* to_string(EndedBy e) {
     case EndedBy::kNonFinite: return "non_finite";
     case EndedBy::kIntegratorFailure: return "integrator_failure";
     case EndedBy::kAboveTable: return "above_table";
+    case EndedBy::kTargetUnreachable: return "target_unreachable";
   }
   return "?";
 }

@@ -18,6 +18,7 @@ enum class EndedBy {
   kNonFinite,          // a state component or derivative became inf or NaN
   kIntegratorFailure,  // the integrator gave up (step size underflow)
   kAboveTable,         // rose above the atmosphere table's top under [atmosphere] above_table = error
+  kTargetUnreachable,  // the guidance found its target out of reach in flight (FrameCommand)
 };
 
 const char* to_string(EndedBy e);
