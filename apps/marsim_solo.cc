@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -209,12 +208,9 @@ int fly_recording(const SoloOptions& o, const FlightSetup& setup, RunResult* run
   output::OutputFile csv(o.trajectory_csv);
   TrajectoryCsv traj(csv.get(), setup.scenario.planet, setup.model.atmosphere, o.sample_s);
   traj.start(setup.x0);
-  // Runge-Kutta has no dense output: its rows are its step ends.
-  std::unique_ptr<TrajectoryStepRows> step_rows;
-  if (setup.scenario.integrator.method != "tsi") step_rows = std::make_unique<TrajectoryStepRows>(traj);
   const FrameSink sink = [&](double t, const State& x, const std::vector<TaylorStepRecord>& steps,
                              const std::vector<FlightEvent>& events) { traj.frame(t, x, steps, events); };
-  *run = guidance::fly_scenario(setup, o.frames_s, step_rows.get(), &sink);
+  *run = guidance::fly_scenario(setup, o.frames_s, nullptr, &sink);
   csv.commit();
   return -1;
 }

@@ -17,11 +17,15 @@ std::int64_t int32_at(const unsigned char* p) {
   return static_cast<std::int32_t>(u);
 }
 
+// LCM encodes a string as its int32 length (with the NUL), its bytes, a NUL.
+constexpr std::size_t kEmptyStringBytes = 4 + 1;
+
 // The layouts, from the types' own encodings: with every array empty the
 // count fields are the last bytes before the arrays' places.
 struct TaylorLayout {
-  std::size_t empty;  // bytes with n_coefficients = 0
-  TaylorLayout() : empty(encoded_size(taylor_step_t{})) {}
+  std::size_t empty;     // bytes with n_coefficients = 0 and kind ""
+  std::size_t count_at;  // n_coefficients: before the coefficients and the kind, the last field
+  TaylorLayout() : empty(encoded_size(taylor_step_t{})), count_at(empty - kEmptyStringBytes - 4) {}
 };
 
 struct AtmosphereLayout {
@@ -42,7 +46,7 @@ struct AtmosphereLayout {
 bool counts_fit(const taylor_step_t*, const unsigned char* data, std::size_t size) {
   static const TaylorLayout layout;
   if (size < layout.empty) return false;
-  const std::int64_t n = int32_at(data + layout.empty - 4);
+  const std::int64_t n = int32_at(data + layout.count_at);
   return n >= 0 && static_cast<std::size_t>(n) <= (size - layout.empty) / sizeof(double);
 }
 

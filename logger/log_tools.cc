@@ -35,13 +35,13 @@ bool read_log(const std::string& path, LogScan& scan) {
 
 }  // namespace
 
-// Per Taylor step: start, size, order and, for every order k, the largest
+// Per step: start, size, order and, for every order k, the largest
 // |c_ik| h^k over the state (relative to the variable's size): how fast the
-// series falls off.
+// series falls off; and the polynomials' kind (taylor, hermite5, hermite3).
 int taylor_sizes(const std::string& path) {
   LogScan scan;
   if (!read_log(path, scan)) return 2;
-  std::printf("t0_s,h_s,order,k,term\n");
+  std::printf("t0_s,h_s,order,k,term,kind\n");
   long malformed = 0;
   for (const ScannedEvent& e : scan.events) {
     if (e.channel != lockstep::kTaylor) continue;
@@ -57,7 +57,7 @@ int taylor_sizes(const std::string& path) {
         const double scale = std::max(1.0, std::abs(s.coefficients[v * p1]));
         m = std::max(m, std::abs(s.coefficients[v * p1 + k]) * std::pow(s.h_s, k) / scale);
       }
-      std::printf("%.9g,%.9g,%d,%d,%.6e\n", s.t0_s, s.h_s, s.order, k, m);
+      std::printf("%.9g,%.9g,%d,%d,%.6e,%s\n", s.t0_s, s.h_s, s.order, k, m, s.kind.c_str());
     }
   }
   if (malformed > 0)

@@ -3,7 +3,7 @@
     import marsim_log
     run = marsim_log.load("out/mars_woolley/run.lcmlog")
     run.states["t_s"], run.states["altitude_km"]     # one row per frame
-    run.taylor["t0_s"], run.taylor["coefficients"]   # one row per Taylor step
+    run.taylor["t0_s"], run.taylor["coefficients"]   # one row per step (Taylor or Hermite)
     t, x = run.dense(n=8)                            # the integrator's dense output
 
 The log format is LCM's public one: per event a sync word 0xEDA1DA01, the
@@ -299,10 +299,12 @@ class Run:
         self.missing_frames = int(states["frame"][-1]) + 1 - len(states) if len(states) else 0
 
     def dense(self, n=8):
-        """The trajectory from the Taylor telemetry: each step's polynomials at
+        """The trajectory from the step telemetry: each step's polynomials at
         n + 1 evenly spaced points of [0, h]. Returns (t [s], x) with x's
         columns as STATE_VARIABLES; each step's last point is the next step's
-        first (dense output, no gaps)."""
+        first (dense output, no gaps). Every method has it: a TSI step's
+        Taylor series, a Runge-Kutta step's Hermite interpolant (the kind
+        column of run.taylor; their accuracy in docs/trajectory.md)."""
         np = _numpy()
         rows = self.taylor
         ts, xs = [], []
@@ -368,7 +370,9 @@ def load(path, run_id=None):
       commands  frame, t_s, engine_on, cutoff_t_s, throttle, mode, eps_rad, psi_rad,
                 pitch_rad, azimuth_rad
       taylor    frame, index, t0_s, h_s, order, n_vars, coefficients (n_vars x (order+1),
-                variable-major, zero-padded to the largest order in the log)
+                variable-major, zero-padded to the largest order in the log), kind
+                ("taylor": a TSI step's series; "hermite5", "hermite3": a Runge-Kutta
+                step's interpolant; all in the same power basis)
     each sorted by frame (then index), as the logger wrote them.
 
     A capture of the bus (lcm-logger) reads the same: the start-up
@@ -404,12 +408,13 @@ def load(path, run_id=None):
         row["phase"], row["is_final"] = s.phase, is_final(t)
 
     width = max([len(s.coefficients) for s in steps] or [0])
+    kind_width = max([len(s.kind) for s in steps] or [1])
     taylor = np.zeros(len(steps), dtype=[("frame", "i8"), ("index", "i4"), ("t0_s", "f8"),
                                          ("h_s", "f8"), ("order", "i4"), ("n_vars", "i4"),
-                                         ("coefficients", "f8", (width,))])
+                                         ("coefficients", "f8", (width,)), ("kind", "U%d" % kind_width)])
     for i, s in enumerate(steps):
         taylor[i] = (s.frame, s.index, s.t0_s, s.h_s, s.order, s.n_vars,
-                     list(s.coefficients) + [0.0] * (width - len(s.coefficients)))
+                     list(s.coefficients) + [0.0] * (width - len(s.coefficients)), s.kind)
 
     kinds = max([len(e.kind) for e in evs] or [1])
     details = max([len(e.detail) for e in evs] or [1])

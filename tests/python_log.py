@@ -73,7 +73,7 @@ expect(exact, "%d event rows equal the log's %d events bit for bit" % (len(event
 expect(bool(run.states["is_final"][-1]) and not run.states["is_final"][:-1].any(), "only the last tick is final")
 
 # Taylor steps: the same per-order figures, formatted as marsim-log prints them.
-mine = ["t0_s,h_s,order,k,term"]
+mine = ["t0_s,h_s,order,k,term,kind"]
 for s in run.taylor:
     p1 = int(s["order"]) + 1
     c = s["coefficients"]
@@ -82,7 +82,7 @@ for s in run.taylor:
         for v in range(int(s["n_vars"])):
             scale = max(1.0, abs(c[v * p1]))
             m = max(m, abs(c[v * p1 + k]) * s["h_s"] ** k / scale)
-        mine.append("%.9g,%.9g,%d,%d,%.6e" % (s["t0_s"], s["h_s"], s["order"], k, m))
+        mine.append("%.9g,%.9g,%d,%d,%.6e,%s" % (s["t0_s"], s["h_s"], s["order"], k, m, s["kind"]))
 theirs = open(taylor_csv).read().splitlines()
 diff = next((i for i, (a, b) in enumerate(zip(mine, theirs)) if a != b), None)
 expect(len(mine) == len(theirs) > 1000 and diff is None,

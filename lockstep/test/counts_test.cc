@@ -33,9 +33,11 @@ TEST(CountsFit, TaylorStepsWithTheirCoefficientsPassAndInflatedCountsFail) {
   s.order = 2;
   s.n_coefficients = 21;
   s.coefficients.assign(21, 1.5);
+  s.kind = "hermite5";
   std::vector<unsigned char> b = encoded(s);
   EXPECT_TRUE(fits<taylor_step_t>(b));
-  const size_t at = b.size() - 21 * 8 - 4;  // n_coefficients, just before the array
+  // n_coefficients, just before the array and the kind (length, 8 bytes, NUL).
+  const size_t at = b.size() - (4 + 8 + 1) - 21 * 8 - 4;
   put_int32(b, at, 22);
   EXPECT_FALSE(fits<taylor_step_t>(b));
   put_int32(b, at, 0x7fffffff);

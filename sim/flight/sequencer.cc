@@ -85,8 +85,8 @@ struct FlightSequencer<S>::Guard {
   }
 };
 
-// Forwards every step to the observer; records Taylor steps and section
-// crossings when asked.
+// Forwards every step to the observer; records the step polynomials (Taylor
+// steps, Runge-Kutta's Hermite interpolants) and section crossings when asked.
 template <class S>
 class FlightSequencer<S>::Recorder : public StepObserver<S> {
  public:
@@ -96,6 +96,12 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   const FlightModel* model = nullptr;
   int* section = nullptr;  // atmosphere region at the last step end
   Guard* guard = nullptr;
+  // A TSI flight's Runge-Kutta pre-phase (the first 0.01 s from rest) sends
+  // no polynomials: its telemetry stays the Taylor steps' alone, as before.
+  bool in_prephase = false;
+  bool wants_polynomials() const override {
+    return !in_prephase && (telemetry || (forward && forward->wants_polynomials()));
+  }
   void on_step(const S& t, const StateT<S>& x) override {
     guard->accept(t, x);
     if (forward) forward->on_step(t, x);
@@ -114,13 +120,15 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
     guard->caps(t);
   }
 
-  void on_taylor_step(const S& t0, const S& h, int order, const std::array<const S*, kStateSize>& c) override {
-    if (forward) forward->on_taylor_step(t0, h, order, c);
+  void on_taylor_step(const S& t0, const S& h, int order, const std::array<const S*, kStateSize>& c,
+                      StepPolynomial kind) override {
+    if (forward) forward->on_taylor_step(t0, h, order, c, kind);
     if (!telemetry) return;
     TaylorStepRecord r;
     r.t0_s = static_cast<double>(t0);
     r.h_s = static_cast<double>(h);
     r.order = order;
+    r.kind = to_string(kind);
     r.coefficients.reserve(kStateSize * (order + 1));
     for (int i = 0; i < kStateSize; ++i)
       for (int j = 0; j <= order; ++j) r.coefficients.push_back(static_cast<double>(c[i][j]));
@@ -207,7 +215,9 @@ Stop<S> FlightSequencer<S>::propagate(const ThrustCommand& cmd, double t_end, co
   if (props_.prephase && cmd.engine_on && t_ < pre_end) {
     StopRequest pre = req;
     pre.t_end_s = std::min(t_end, pre_end);
+    if (rec) rec->in_prephase = true;
     auto s = props_.prephase->propagate(cmd, t_, x_, pre, rec);
+    if (rec) rec->in_prephase = false;
     t_ = s.t;
     x_ = s.x;
     if (s.reason != StopReason::kTime || t_ >= t_end) return s;

@@ -26,10 +26,13 @@ struct FrameCommand {
   double cutoff_t_s = -1;   // engine cut-off inside the frame; < 0: none
 };
 
+// A step's polynomials (taylor_step_t): the TSI's Taylor series or a
+// Runge-Kutta step's Hermite interpolant (kind: to_string(StepPolynomial)).
 struct TaylorStepRecord {
   double t0_s = 0, h_s = 0;
   int order = 0;
   std::vector<double> coefficients;  // variable-major, kStateSize x (order + 1)
+  std::string kind = "taylor";
 };
 
 struct FlightEvent {

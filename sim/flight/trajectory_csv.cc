@@ -23,7 +23,6 @@ void TrajectoryCsv::start(const State& x0) {
 void TrajectoryCsv::frame(double t_start_s, const State& x_start, const std::vector<TaylorStepRecord>& steps,
                           const std::vector<FlightEvent>& events) {
   std::vector<Row> rows;
-  rows.swap(pending_);
   if (steps.empty() && rows.empty() && t_start_s > 0) rows.push_back(Row{t_start_s, x_start, nullptr, ""});
   for (const TaylorStepRecord& s : steps) {
     const int n = s.order + 1;
@@ -57,8 +56,6 @@ void TrajectoryCsv::frame(double t_start_s, const State& x_start, const std::vec
     write(r);
   }
 }
-
-void TrajectoryCsv::step_end(double t_s, const State& x) { pending_.push_back(Row{t_s, x, nullptr, ""}); }
 
 void TrajectoryCsv::write(const Row& r) {
   const Derived d = derive(r.t_s, r.x, planet_, atm_);

@@ -1,6 +1,6 @@
 // trajectory.csv: one layout for marsim-solo and the distributed run's
 // logger (docs/trajectory.md). Rows are sampled from the integrator's dense
-// output (the Taylor step polynomials) every sample_s seconds of simulation
+// output (the step polynomials) every sample_s seconds of simulation
 // time, plus one row at every event (liftoff, section, staging, burnout,
 // apoapsis, ...). Both writers are fed the same frames (Taylor steps and
 // events), so the same flight gives the same bytes.
@@ -21,14 +21,12 @@ class TrajectoryCsv {
   TrajectoryCsv(std::FILE* f, const Planet& planet, const atmosphere::Profile* atm, double sample_s);
   // The header and the launch row.
   void start(const State& x0);
-  // One frame: its Taylor steps (in order) and its events. A frame without
-  // Taylor steps (a Runge-Kutta integrator has no dense output) gives a row
-  // for its start state `x_start` at t_start_s, then its events.
+  // One frame: its steps' polynomials (in order; Taylor series, or a
+  // Runge-Kutta step's Hermite interpolant) and its events. A frame without
+  // steps gives a row for its start state `x_start` at t_start_s, then its
+  // events.
   void frame(double t_start_s, const State& x_start, const std::vector<TaylorStepRecord>& steps,
              const std::vector<FlightEvent>& events);
-  // A step end without polynomials (Runge-Kutta in marsim-solo): one row,
-  // written with the frame it belongs to (call before that frame()).
-  void step_end(double t_s, const State& x);
 
  private:
   struct Row {
@@ -42,20 +40,8 @@ class TrajectoryCsv {
   const Planet& planet_;
   const atmosphere::Profile* atm_;
   double sample_s_;
-  std::vector<Row> pending_;  // step ends of the frame being flown
   long next_sample_ = 1;  // the next sample index: t = next_sample_ * sample_s
   const char* phase_ = "burn";
-};
-
-// A StepObserver that writes every step end (Runge-Kutta flights have no
-// dense output).
-class TrajectoryStepRows : public StepObserver<double> {
- public:
-  explicit TrajectoryStepRows(TrajectoryCsv& csv) : csv_(csv) {}
-  void on_step(const double& t, const State& x) override { csv_.step_end(t, x); }
-
- private:
-  TrajectoryCsv& csv_;
 };
 
 }  // namespace marsim

@@ -45,6 +45,7 @@ taylor_step_t to_message(const TaylorStepRecord& step) {
   m.n_vars = kStateSize;
   m.coefficients = step.coefficients;
   m.n_coefficients = static_cast<int32_t>(m.coefficients.size());
+  m.kind = step.kind;
   return m;
 }
 
@@ -64,6 +65,7 @@ TaylorStepRecord from_message(const taylor_step_t& m) {
   s.h_s = m.h_s;
   s.order = m.order;
   s.coefficients = m.coefficients;
+  s.kind = m.kind;
   return s;
 }
 

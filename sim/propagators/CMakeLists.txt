@@ -63,7 +63,7 @@ set_target_properties(marsim_tsi_kernels PROPERTIES EXPORT_NAME tsi_kernels)
 install(TARGETS marsim_tsi_kernels EXPORT marsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 marsim_library(marsim_propagators sim/propagators
-               SOURCES rk_propagator.cc make_propagator.cc compiled/flight_series.cc
+               SOURCES rk_propagator.cc rk_dense.cc make_propagator.cc compiled/flight_series.cc
                DEPENDS marsim_model marsim_taylor marsim_rk marsim_tsi_kernels Boost::headers ${QUADMATH_LIBRARY})
 
 # The generator's transcription checked bit for bit: the same kernels in
@@ -79,3 +79,4 @@ if(MARSIM_BUILD_TESTS)
   marsim_gtest(compiled_kernels_test test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact)
 endif()
 marsim_gtest(rk_knots_test test/rk_knots_test.cc DEPENDS marsim_flight)
+marsim_gtest(rk_dense_test test/rk_dense_test.cc DEPENDS marsim_flight)

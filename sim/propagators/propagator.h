@@ -114,6 +114,9 @@ struct IntegratorStats {
   long steps = 0;        // accepted steps
   long rejected = 0;     // rejected steps (step-size control)
   long rhs_evals = 0;    // right-hand-side evaluations (TSI: tape sweeps)
+  // Runge-Kutta: evaluations made only for the step polynomials (dense
+  // output, asked for by the observer), apart from the method's rhs_evals.
+  long dense_rhs_evals = 0;
   long event_steps = 0;  // steps shortened to end on an event or a knot
   // TSI: steps whose length the drag acceleration's or the Mach number's
   // own series set (not the state's step rule or max_step_s). A step an
@@ -122,11 +125,24 @@ struct IntegratorStats {
   long mach_limited_steps = 0;
   void add(const IntegratorStats& o) {
     steps += o.steps; rejected += o.rejected; rhs_evals += o.rhs_evals;
+    dense_rhs_evals += o.dense_rhs_evals;
     event_steps += o.event_steps;
     drag_limited_steps += o.drag_limited_steps;
     mach_limited_steps += o.mach_limited_steps;
   }
 };
+
+// Where a step's polynomials come from (taylor_step_t's kind): the Taylor
+// series, or a Hermite interpolant of a Runge-Kutta step's ends (rk_dense.h).
+enum class StepPolynomial { kTaylor, kHermite5, kHermite3 };
+inline const char* to_string(StepPolynomial k) {
+  switch (k) {
+    case StepPolynomial::kTaylor: return "taylor";
+    case StepPolynomial::kHermite5: return "hermite5";
+    case StepPolynomial::kHermite3: return "hermite3";
+  }
+  return "?";
+}
 
 template <class S>
 class StepObserver {
@@ -134,12 +150,14 @@ class StepObserver {
   virtual ~StepObserver() = default;
   // Called after every accepted step that ends at (t, x).
   virtual void on_step(const S& t, const StateT<S>& x) = 0;
-  // Taylor integrators: the step's polynomials, x_i(t0 + tau) = sum_j
-  // c[i][j] tau^j for tau in [0, h].
+  // The step's polynomials, x_i(t0 + tau) = sum_j c[i][j] tau^j for tau in
+  // [0, h], before its on_step: every Taylor step, and every Runge-Kutta
+  // step when wants_polynomials() (they cost it extra RHS evaluations).
   virtual void on_taylor_step(const S& t0, const S& h, int order,
-                              const std::array<const S*, kStateSize>& c) {
-    (void)t0; (void)h; (void)order; (void)c;
+                              const std::array<const S*, kStateSize>& c, StepPolynomial kind) {
+    (void)t0; (void)h; (void)order; (void)c; (void)kind;
   }
+  virtual bool wants_polynomials() const { return false; }
 };
 
 template <class S>

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sim/propagators/methods.h"
+#include "sim/propagators/rk_dense.h"
 #include "sim/rk/stepper.h"
 
 namespace marsim {
@@ -116,9 +117,11 @@ class RkPropagatorBase : public Propagator<double> {
         auto g = [&](const V7& y) { return sf.value(y, *e); };
         locate(f, g, t_start, x_start, t - t_start, t, x);
         ++stats_.event_steps;
+        publish_polynomials(cmd, t_start, x_start, t, x, observer);
         if (observer) observer->on_step(t, x);
         return {t, x, e->stop};
       }
+      publish_polynomials(cmd, t_start, x_start, t, x, observer);
       if (observer) observer->on_step(t, x);
     }
   }
@@ -136,6 +139,33 @@ class RkPropagatorBase : public Propagator<double> {
   double dt_ = 0.0;
 
  private:
+  // The step from (t0, x0) to (t1, x1) as its Hermite interpolant, to an
+  // observer that wants it (rk_dense.h). Its RHS evaluations are made at and
+  // between the step's integrated states, by their own counter
+  // (dense_rhs_evals): nothing here changes the integration.
+  void publish_polynomials(const ThrustCommand& cmd, double t0, const V7& x0, double t1, const V7& x1,
+                           StepObserver<double>* observer) {
+    if (!observer || !observer->wants_polynomials() || !(t1 > t0)) return;
+    Rhs g{&fm_, &cmd, &stats_.dense_rhs_evals};
+    const StepPolynomial kind = hermite_kind_for(name());
+    const double h = t1 - t0;
+    HermiteEnd a, b;
+    a.x = x0;
+    b.x = x1;
+    g(x0, a.dxdt, t0);
+    g(x1, b.dxdt, t1);
+    if (kind == StepPolynomial::kHermite5) {
+      const double d = difference_step_s(h);
+      a.d2xdt2 = second_derivative(g, t0, x0, a.dxdt, d);
+      b.d2xdt2 = second_derivative(g, t1, x1, b.dxdt, -d);
+    }
+    const std::vector<double> c = hermite_coefficients(kind, h, a, b);
+    const int p = hermite_order(kind);
+    std::array<const double*, kStateSize> rows;
+    for (int i = 0; i < kStateSize; ++i) rows[i] = c.data() + i * (p + 1);
+    observer->on_taylor_step(t0, h, p, rows, kind);
+  }
+
   // Illinois regula falsi on the step size from the step start: the
   // smallest step that ends on g's far side. g(x0) and g(x) differ in sign.
   // With slack_s > 0 (knots, not stops) a point within slack_s of the zero

@@ -209,7 +209,7 @@ class TsiPropagator : public Propagator<S> {
       if (observer) {
         std::array<const S*, kStateSize> c;
         for (int i = 0; i < kStateSize; ++i) c[i] = series_.var(i);
-        observer->on_taylor_step(t, h, order_, c);
+        observer->on_taylor_step(t, h, order_, c, StepPolynomial::kTaylor);
       }
       for (int i = 0; i < kStateSize; ++i) x[i] = taylor::eval_poly(series_.var(i), order_, h);
       t = to_end ? t_end : t + h;
