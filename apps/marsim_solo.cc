@@ -46,7 +46,7 @@ void write_json_file(const std::string& path, Write&& write) {
 }
 
 struct SoloOptions {
-  std::string scenario_path, integrator, summary_json, trajectory_csv, compare, solve, target;
+  std::string scenario_path, integrator, summary_json, trajectory_csv, reference_csv, compare, solve, target;
   double tol = 0, frames_s = 0, sample_s = 1.0;
   std::vector<std::string> sets;  // every override: --set, then --integrator and --tol
   bool check = false, reference = false, wall_time = true;
@@ -67,6 +67,7 @@ int parse_options(int argc, char** argv, SoloOptions& o) {
       ("sample-s", po::value(&o.sample_s), "trajectory.csv: a row every S seconds of the dense output, plus every event; 0: every step (default 1)")
       ("compare", po::value(&o.compare), "also run METHOD and compare the end states")
       ("reference", "also run the float128 TSI reference and print the relative errors")
+      ("reference-csv", po::value(&o.reference_csv), "also run the float128 TSI reference and write its trajectory CSV here (--sample-s applies)")
       ("solve", po::value(&o.solve), "solve for a variable: eps_deg, or any section.key of the scenario")
       ("target", po::value(&o.target), "target of --solve: apoapsis_km=<km>")
       ("no-wall-time", "write \"wall_s\": null so repeated runs compare byte for byte")
@@ -215,6 +216,19 @@ int fly_recording(const SoloOptions& o, const FlightSetup& setup, RunResult* run
   return -1;
 }
 
+// --reference-csv: the float128 reference's trajectory, in trajectory.csv's
+// layout, sampled from its Taylor steps (coefficients rounded to double).
+void write_reference_csv(const SoloOptions& o, const FlightSetup& setup) {
+  if (o.reference_csv.empty()) return;
+  output::OutputFile csv(o.reference_csv);
+  TrajectoryCsv traj(csv.get(), setup.scenario.planet, setup.model.atmosphere, o.sample_s);
+  traj.start(setup.x0);
+  const FrameSink sink = [&](double t, const State& x, const std::vector<TaylorStepRecord>& steps,
+                             const std::vector<FlightEvent>& events) { traj.frame(t, x, steps, events); };
+  run_reference(setup, 1e-28, &sink);
+  csv.commit();
+}
+
 // --compare: the same flight by another method, and the two end states.
 // Returns an exit code for an unknown method, or -1.
 int compare_if_asked(const SoloOptions& o, const FlightSetup& setup, const RunResult& run) {
@@ -247,6 +261,7 @@ int fly(SoloOptions& o, FlightSetup& setup) {
     }
     if (int rc = compare_if_asked(o, setup, run); rc >= 0) return rc;
     if (o.reference) print_reference_errors(run, run_reference(setup));
+    write_reference_csv(o, setup);
     if (planned(setup.scenario.coast, run.flight.ended_by)) return exit_code::kOk;
     std::fprintf(stderr, "marsim-solo: %s: the flight ended by %s, not as the scenario plans%s%s\n",
                  o.scenario_path.c_str(), to_string(run.flight.ended_by), run.flight.end_detail.empty() ? "" : ": ",

@@ -26,3 +26,8 @@ if(benchmark_FOUND)
   target_link_libraries(sweep_bench PRIVATE marsim_study benchmark::benchmark marsim_version)
   target_compile_definitions(sweep_bench PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")
 endif()
+
+# Each integrator's dense output against the float128 reference (docs/trajectory.md).
+add_executable(dense_accuracy dense_accuracy.cc)
+target_link_libraries(dense_accuracy PRIVATE marsim_guidance marsim_flight)
+target_compile_definitions(dense_accuracy PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")

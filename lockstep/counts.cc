@@ -47,7 +47,11 @@ bool counts_fit(const taylor_step_t*, const unsigned char* data, std::size_t siz
   static const TaylorLayout layout;
   if (size < layout.empty) return false;
   const std::int64_t n = int32_at(data + layout.count_at);
-  return n >= 0 && static_cast<std::size_t>(n) <= (size - layout.empty) / sizeof(double);
+  if (n < 0 || static_cast<std::size_t>(n) > (size - layout.empty) / sizeof(double)) return false;
+  // The kind after the coefficients: its length (with the NUL) within the bytes.
+  const std::size_t kind_at = layout.count_at + 4 + static_cast<std::size_t>(n) * sizeof(double);
+  const std::int64_t length = int32_at(data + kind_at);
+  return length >= 1 && static_cast<std::size_t>(length) <= size - kind_at - 4;
 }
 
 bool counts_fit(const atmosphere_model_t*, const unsigned char* data, std::size_t size) {

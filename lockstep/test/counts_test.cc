@@ -44,6 +44,12 @@ TEST(CountsFit, TaylorStepsWithTheirCoefficientsPassAndInflatedCountsFail) {
   EXPECT_FALSE(fits<taylor_step_t>(b));
   put_int32(b, at, -1);
   EXPECT_FALSE(fits<taylor_step_t>(b));
+  put_int32(b, at, 21);
+  EXPECT_TRUE(fits<taylor_step_t>(b));
+  put_int32(b, b.size() - 13, 0x7fffffff);  // the kind's length
+  EXPECT_FALSE(fits<taylor_step_t>(b));
+  put_int32(b, b.size() - 13, 10);  // one byte more than there is
+  EXPECT_FALSE(fits<taylor_step_t>(b));
   b.resize(10);
   EXPECT_FALSE(fits<taylor_step_t>(b));
 }

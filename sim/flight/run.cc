@@ -14,9 +14,12 @@ RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer, c
   return fs.result();
 }
 
-FlightResult<quad> run_reference(const FlightSetup& setup, double tolerance) {
+FlightResult<quad> run_reference(const FlightSetup& setup, double tolerance, const FrameSink* sink) {
   FlightSequencer<quad> fs(setup, reference_spec(tolerance));
-  fs.advance(HUGE_VAL, unframed_command(setup), nullptr, nullptr, nullptr);
+  std::vector<TaylorStepRecord> steps;
+  std::vector<FlightEvent> events;
+  fs.advance(HUGE_VAL, unframed_command(setup), nullptr, sink ? &steps : nullptr, sink ? &events : nullptr);
+  if (sink) (*sink)(0.0, setup.x0, steps, events);
   return fs.flight_result();
 }
 

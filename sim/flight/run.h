@@ -11,7 +11,9 @@ namespace marsim {
 RunResult run_flight(const FlightSetup& setup, StepObserver<double>* observer = nullptr,
                      const FrameSink* sink = nullptr);
 
-// TSI in quad precision (float128) at `tolerance`: the accuracy reference.
-FlightResult<quad> run_reference(const FlightSetup& setup, double tolerance = 1e-28);
+// TSI in quad precision (float128) at `tolerance`: the accuracy reference;
+// its Taylor steps (coefficients rounded to double) handed to `sink` when given.
+FlightResult<quad> run_reference(const FlightSetup& setup, double tolerance = 1e-28,
+                                 const FrameSink* sink = nullptr);
 
 }  // namespace marsim
