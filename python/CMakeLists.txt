@@ -26,3 +26,11 @@ add_test(NAME python.marsim_log COMMAND bash ${MARSIM_SOURCE_DIR}/tests/python_l
 set_tests_properties(python.marsim_log PROPERTIES
   ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
   TIMEOUT 120 LABELS system)
+
+# Run.dense() for every method: the step polynomials (Taylor, Hermite) meet
+# the step ends at the knots and the float128 reference between them
+# (tests/python_dense.py; the bounds are docs/trajectory.md's).
+add_test(NAME python.dense COMMAND bash ${MARSIM_SOURCE_DIR}/tests/python_dense.sh)
+set_tests_properties(python.dense PROPERTIES
+  ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
+  TIMEOUT 300 LABELS system)
