@@ -29,5 +29,5 @@ endif()
 
 # Each integrator's dense output against the float128 reference (docs/trajectory.md).
 add_executable(dense_accuracy dense_accuracy.cc)
-target_link_libraries(dense_accuracy PRIVATE marsim_guidance marsim_flight)
+target_link_libraries(dense_accuracy PRIVATE marsim_guidance marsim_flight marsim_version)
 target_compile_definitions(dense_accuracy PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}")

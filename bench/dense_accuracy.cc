@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "guidance/fly.h"
+#include "marsim/version.h"
 #include "sim/flight/sequencer.h"
 #include "sim/propagators/methods.h"
 
@@ -109,8 +110,22 @@ void measure(const FlightSetup& base, const std::string& method, const Reference
 
 int main(int argc, char** argv) {
   using namespace marsim;
+  if (answer_version(argc, argv, "dense_accuracy")) return 0;
+  constexpr const char* kUsage =
+      "usage: dense_accuracy [SCENARIO.ini]\n"
+      "  Every method's dense output (Taylor series, Runge-Kutta Hermite interpolants) against the\n"
+      "  float128 TSI reference, in 2 s frames (default: mars_woolley): the largest position error at\n"
+      "  the step ends, between them, and what the interpolant adds (docs/trajectory.md).\n"
+      "  --help, --version\n";
+  if (answer_help(argc, argv, kUsage)) return 0;
   const std::string path = argc > 1 ? argv[1] : std::string(MARSIM_SOURCE_DIR) + "/scenarios/mars_woolley.ini";
-  const FlightSetup setup = prepare_flight(load_scenario(path, {}));
+  FlightSetup setup;
+  try {
+    setup = prepare_flight(load_scenario(path, {}));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dense_accuracy: %s\n", e.what());
+    return 2;
+  }
   ReferenceSteps ref;
   FlightSequencer<quad> fs(setup, reference_spec(1e-28));
   fs.set_observer(&ref);

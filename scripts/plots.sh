@@ -48,7 +48,7 @@ say "Woolley through all processes, for its Taylor steps (scripts/run.sh)"
 # Four Taylor steps of that run, one gnuplot block each: the first step
 # after launch, mid-burn, just before burn-out (142.5 s) and mid-coast.
 awk -F, -v picks="0 70 140 900" '
-  NR == 1 { next }
+  NR == 1 || $6 != "taylor" { next }
   { if (n == 0 || $1 != last) { n++; t0[n] = $1; h[n] = $2; p[n] = $3; last = $1 } c[n, $4] = $5 }
   END {
     m = split(picks, want, " ")

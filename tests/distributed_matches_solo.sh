@@ -2,8 +2,9 @@
 # The Woolley ascent through all processes gives the summary of marsim-solo
 # flying the same frames, to the bit (burn-out and apoapsis states included),
 # and a log whose Taylor telemetry chains exactly onto the logged states.
-# Its trajectory.csv (sampled from the Taylor telemetry) is marsim-solo's
-# --frames 2 --trajectory-csv byte for byte; a row every second of
+# Its trajectory.csv (sampled from the step telemetry: Taylor series, or
+# RKF78's Hermite interpolants) is marsim-solo's --frames 2 --trajectory-csv
+# byte for byte; a row every second of
 # simulation time, and one per event.
 source "$(dirname "$0")/lib.sh"
 for method in tsi rkf78; do
@@ -20,14 +21,15 @@ for method in tsi rkf78; do
   t_end=$(tail -1 "$csv" | cut -d, -f1)
   events=$(awk -F, 'NR > 2 && $19 != "" { n++ } END { print n + 0 }' "$csv")
   [ "$events" -ge 3 ] || fail "$method: $events event rows"
-  if [ "$method" = tsi ]; then
-    cmp "$tmp/solo_$method.csv" "$csv" || fail "tsi: trajectory.csv differs from marsim-solo --frames 2 --trajectory-csv"
-    # The samples are t = 1, 2, ... s, each once, up to the end.
-    awk -F, -v end="$t_end" 'NR > 2 && $19 == "" { k++; if ($1 != k) bad = 1 } END { exit bad || k != int(end) - (int(end) == end) }' "$csv" ||
-      fail "tsi: the samples of trajectory.csv are not one a second up to $t_end s"
-  fi
+  # Both methods sample their step polynomials (RK: Hermite interpolants).
+  cmp "$tmp/solo_$method.csv" "$csv" || fail "$method: trajectory.csv differs from marsim-solo --frames 2 --trajectory-csv"
+  # The samples are t = 1, 2, ... s, each once, up to the end.
+  awk -F, -v end="$t_end" 'NR > 2 && $19 == "" { k++; if ($1 != k) bad = 1 } END { exit bad || k != int(end) - (int(end) == end) }' "$csv" ||
+    fail "$method: the samples of trajectory.csv are not one a second up to $t_end s"
 done
 grep -q "Taylor steps chained, largest relative mismatch 0.000e+00" "$tmp/check_tsi.txt" || { cat "$tmp/check_tsi.txt"; fail "dense output"; }
+# RKF78's Hermite steps chain to rounding (their ends are evaluated, not the integrated states).
+grep -Eq "dense output: [1-9][0-9]* Taylor steps chained" "$tmp/check_rkf78.txt" || { cat "$tmp/check_rkf78.txt"; fail "rkf78: no dense output"; }
 # Closed-loop guidance polled in the guidance process; a staged vehicle.
 for name in lunar_ascent staging_two; do
   "$runsh" "$here/scenarios/$name.ini" --out "$tmp/$name" > /dev/null 2> "$tmp/$name.err" || { cat "$tmp/$name.err"; fail "run.sh failed ($name)"; }

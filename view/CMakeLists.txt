@@ -3,7 +3,7 @@
 add_test(NAME view.browser COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view_browser.sh)
 set_tests_properties(view.browser PROPERTIES
   ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
-  TIMEOUT 150 LABELS system SKIP_RETURN_CODE 77)
+  TIMEOUT 360 LABELS system SKIP_RETURN_CODE 77)  # two runs watched: TSI, then RKF78
 # Without a browser: the relay out of a run's namespace and the log replay.
 add_test(NAME view.relay_and_replay COMMAND bash ${MARSIM_SOURCE_DIR}/tests/view_relay.sh)
 set_tests_properties(view.relay_and_replay PROPERTIES
