@@ -2,7 +2,8 @@
 # The live view in a real browser: headless Chromium loads the page of
 # scripts/run.sh --view, watches the Woolley ascent fly at 150x, and its
 # screenshot shows Mars and the trajectory (tests/view_browser.py); then the
-# same for the ascent by RKF78 (its path drawn from Hermite step polynomials).
+# same for the ascent by RKF78 at 75x (its path drawn from Hermite step
+# polynomials; slower, so that the growing path is seen on a loaded machine).
 # Skips (exit 77) only where Chromium is absent or cannot start at all.
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/bin.sh"
@@ -23,6 +24,6 @@ python3 "$here/tests/view_browser.py" "$chrome" "$(marsim_view)" "$tmp" "$shot" 
 # A Runge-Kutta run draws its path too, from its steps' Hermite interpolants.
 mkdir "$tmp/rkf78"
 python3 "$here/tests/view_browser.py" "$chrome" "$(marsim_view)" "$tmp/rkf78" "${shot%.png}_rkf78.png" -- \
-  "$runsh" "$woolley" --integrator rkf78 --out "$tmp/rkf78/run" --rate 150 --view ||
+  "$runsh" "$woolley" --integrator rkf78 --out "$tmp/rkf78/run" --rate 75 --view ||
   fail "the browser test failed for rkf78 (screenshot: ${shot%.png}_rkf78.png)"
 pass
