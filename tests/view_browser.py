@@ -146,6 +146,7 @@ try:
            % (s["steps"], s["ticks"], s["events"], count.get("MARSIM_TAYLOR"), count.get("MARSIM_TICK"),
               count.get("MARSIM_EVENT")))
     expect(s["drawnPoints"] == 9 * s["steps"], "drawn path: %d dense-output points (9 per step)" % s["drawnPoints"])
+    expect(len(s.get("kinds", [])) == 1, "the legend names the steps' one kind of polynomials: %s" % s.get("kinds"))
     phase = b.eval("document.getElementById('phase').textContent")
     # Every event is listed, the atmosphere sections folded into groups.
     events = b.eval("document.querySelectorAll('#eventlist li:not(.sections)').length")

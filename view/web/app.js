@@ -1,4 +1,4 @@
-// marsim view: Mars and the trajectory in 3D from the integrator's Taylor
+// marsim view: Mars and the trajectory in 3D from the integrator's step
 // telemetry (dense output: each step's polynomials at several points), with
 // live plots, the phase and the events. Data: server-sent events from
 // marsim-view (/events), each a JSON array of items (run, tick, step,
@@ -18,7 +18,7 @@ let run = null;
 // playback controls move (replays and finished runs: pause, scrub, speed).
 const play = { follow: true, playing: false, t: 0, speed: 20 };
 function newRun(id, source, mode) {
-  run = { id, source, mode: mode || 'live', R: 3396.0, steps: new Map(), ticks: [], commands: [], events: [],
+  run = { id, source, mode: mode || 'live', R: 3396.0, steps: new Map(), kinds: new Set(), ticks: [], commands: [], events: [],
           cutoffT: null, final: false, summary: null, abort: null, dirty: true, tEnd: 0 };
   play.follow = true; play.playing = false; play.t = 0;
   $('runid').textContent = id === null ? '' : `run ${id}`;
@@ -43,6 +43,7 @@ function handle(it) {
       break;
     case 'step':
       run.steps.set(it.frame * 100000 + it.index, it);
+      if (it.kind) run.kinds.add(it.kind);
       run.tEnd = Math.max(run.tEnd, it.t0 + it.h);
       break;
     case 'command': run.commands.push(it); break;
@@ -420,6 +421,11 @@ function tick(now) {
     const v = window.marsimView;
     v.ticks = run.ticks.length; v.steps = run.steps.size; v.events = run.events.length; v.final = run.final;
     v.points = [...run.steps.values()].reduce((a, s) => a + s.pts.length, 0);
+    // The legend names the steps' polynomials: Taylor series or Hermite interpolants.
+    const names = { taylor: 'Taylor', hermite5: 'quintic Hermite', hermite3: 'cubic Hermite' };
+    v.kinds = [...run.kinds].sort();
+    document.getElementById('denseKind').textContent =
+      (v.kinds.map((k) => names[k] || k).join(', ') || 'no') + ' dense output';
   }
   sun.position.copy(camera.position).add(new THREE.Vector3(2000, -3000, 6000));
   controls.update();
