@@ -144,7 +144,8 @@ TEST(LogScan, DecodeLoggedChecksCountsAndSize) {
   EXPECT_TRUE(decode_logged(with_mac, got));
   with_junk.data.push_back(0);
   EXPECT_FALSE(decode_logged(with_junk, got));
-  const std::size_t count_at = e.data.size() - 2 * sizeof(double) - 4;  // n_coefficients, before the array
+  // n_coefficients, before the array and the kind ("": its length and NUL, 5 bytes).
+  const std::size_t count_at = e.data.size() - 5 - 2 * sizeof(double) - 4;
   huge.data[count_at] = 0x7F;
   EXPECT_FALSE(decode_logged(huge, got));
 }
