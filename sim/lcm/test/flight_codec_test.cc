@@ -53,8 +53,10 @@ TEST(FlightMessages, TaylorStepRoundTripsItsCoefficients) {
   s.t0_s = 12.375;
   s.h_s = 0.1 / 7;
   s.order = 3;
+  s.kind = "hermite3";
   for (int i = 0; i < kStateSize * (s.order + 1); ++i) s.coefficients.push_back(1.0 / (i + 3) - 0.25);
   const TaylorStepRecord back = from_message(through_bytes(to_message(s)));
+  EXPECT_EQ(back.kind, "hermite3");
   EXPECT_EQ(back.t0_s, s.t0_s);
   EXPECT_EQ(back.h_s, s.h_s);
   EXPECT_EQ(back.order, s.order);
