@@ -17,11 +17,15 @@ std::int64_t int32_at(const unsigned char* p) {
   return static_cast<std::int32_t>(u);
 }
 
+// LCM encodes a string as its int32 length (with the NUL), its bytes, a NUL.
+constexpr std::size_t kEmptyStringBytes = 4 + 1;
+
 // The layouts, from the types' own encodings: with every array empty the
 // count fields are the last bytes before the arrays' places.
 struct TaylorLayout {
-  std::size_t empty;  // bytes with n_coefficients = 0
-  TaylorLayout() : empty(encoded_size(taylor_step_t{})) {}
+  std::size_t empty;     // bytes with n_coefficients = 0 and kind ""
+  std::size_t count_at;  // n_coefficients: before the coefficients and the kind, the last field
+  TaylorLayout() : empty(encoded_size(taylor_step_t{})), count_at(empty - kEmptyStringBytes - 4) {}
 };
 
 struct AtmosphereLayout {
@@ -42,8 +46,12 @@ struct AtmosphereLayout {
 bool counts_fit(const taylor_step_t*, const unsigned char* data, std::size_t size) {
   static const TaylorLayout layout;
   if (size < layout.empty) return false;
-  const std::int64_t n = int32_at(data + layout.empty - 4);
-  return n >= 0 && static_cast<std::size_t>(n) <= (size - layout.empty) / sizeof(double);
+  const std::int64_t n = int32_at(data + layout.count_at);
+  if (n < 0 || static_cast<std::size_t>(n) > (size - layout.empty) / sizeof(double)) return false;
+  // The kind after the coefficients: its length (with the NUL) within the bytes.
+  const std::size_t kind_at = layout.count_at + 4 + static_cast<std::size_t>(n) * sizeof(double);
+  const std::int64_t length = int32_at(data + kind_at);
+  return length >= 1 && static_cast<std::size_t>(length) <= size - kind_at - 4;
 }
 
 bool counts_fit(const atmosphere_model_t*, const unsigned char* data, std::size_t size) {

@@ -33,14 +33,22 @@ TEST(CountsFit, TaylorStepsWithTheirCoefficientsPassAndInflatedCountsFail) {
   s.order = 2;
   s.n_coefficients = 21;
   s.coefficients.assign(21, 1.5);
+  s.kind = "hermite5";
   std::vector<unsigned char> b = encoded(s);
   EXPECT_TRUE(fits<taylor_step_t>(b));
-  const size_t at = b.size() - 21 * 8 - 4;  // n_coefficients, just before the array
+  // n_coefficients, just before the array and the kind (length, 8 bytes, NUL).
+  const size_t at = b.size() - (4 + 8 + 1) - 21 * 8 - 4;
   put_int32(b, at, 22);
   EXPECT_FALSE(fits<taylor_step_t>(b));
   put_int32(b, at, 0x7fffffff);
   EXPECT_FALSE(fits<taylor_step_t>(b));
   put_int32(b, at, -1);
+  EXPECT_FALSE(fits<taylor_step_t>(b));
+  put_int32(b, at, 21);
+  EXPECT_TRUE(fits<taylor_step_t>(b));
+  put_int32(b, b.size() - 13, 0x7fffffff);  // the kind's length
+  EXPECT_FALSE(fits<taylor_step_t>(b));
+  put_int32(b, b.size() - 13, 10);  // one byte more than there is
   EXPECT_FALSE(fits<taylor_step_t>(b));
   b.resize(10);
   EXPECT_FALSE(fits<taylor_step_t>(b));

@@ -29,10 +29,13 @@ struct FrameCommand {
   std::string target_unreachable;
 };
 
+// A step's polynomials (taylor_step_t): the TSI's Taylor series or a
+// Runge-Kutta step's Hermite interpolant (kind: to_string(StepPolynomial)).
 struct TaylorStepRecord {
   double t0_s = 0, h_s = 0;
   int order = 0;
   std::vector<double> coefficients;  // variable-major, kStateSize x (order + 1)
+  std::string kind = "taylor";
 };
 
 struct FlightEvent {
