@@ -11,7 +11,7 @@ set(sanitized_system_tests distributed_matches_solo drop_messages kill_process m
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
           replay malformed_messages atmosphere_queries forged_ticks authenticated_run output_integrity
           launcher_killed stopped_participant netns_marker workshop_run log_check log_fuzz run_subset progress
-          run_options fifth_participant)
+          run_options fifth_participant multi_host)
   add_test(NAME system.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set(labels system)
   if(t IN_LIST sanitized_system_tests)
