@@ -203,9 +203,7 @@ int serve(int argc, char** argv) {
     lockstep::AnswerCache<atmosphere_model_t> sent;
     long ignored_queries = 0;
     answer_queries(node, model_at, &ignored_queries);
-    lockstep::ParticipantOptions po_;
-    po_.timeout_s = o.timeout_s;
-    const int rc = lockstep::run_participant(node, po_, [&](const frame_tick_t& t, bool fresh) {
+    const int rc = lockstep::run_participant(node, o.participant(), [&](const frame_tick_t& t, bool fresh) {
       lockstep::answer_tick<atmosphere_model_t>(node, lockstep::kAtmosphere, sent, t, fresh, [&] {
         atmosphere_model_t m = model_at(t.state.latitude_deg, t.state.longitude_deg);
         m.run_id = run_id;

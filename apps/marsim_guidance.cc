@@ -72,9 +72,7 @@ int main(int argc, char** argv) {
       while (!done && lockstep::now_s() - last < timeout) node.wait_until(lockstep::now_s() + 0.1, [&] { return done; });
       return done ? 0 : 3;
     }
-    lockstep::ParticipantOptions po_;
-    po_.timeout_s = timeout;
-    return lockstep::run_participant(node, po_, answer, [] { return true; }, [&] { return failure; });
+    return lockstep::run_participant(node, o.participant(), answer, [] { return true; }, [&] { return failure; });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
     return 1;

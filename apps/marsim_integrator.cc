@@ -161,6 +161,7 @@ int parse_options(int argc, char** argv, IntegratorOptions& io) {
   if (int rc = check_participant_names(io.extra_participants); rc >= 0) return rc;
   io.clock.resend_s = io.resend_ms * 1e-3;
   io.clock.timeout_s = io.process.timeout_s;
+  io.clock.handshake_min_s = io.process.join_timeout_s;
   return -1;
 }
 

@@ -132,10 +132,9 @@ void subscribe_run_messages(lockstep::Node& node, RunRecorder& rec) {
 
 // Takes part in the run until its end, acknowledging frame k only once
 // frame k-1 is written; returns the exit code.
-int record_run(lockstep::Node& node, RunRecorder& rec, double timeout_s, std::int64_t run_id) {
+int record_run(lockstep::Node& node, RunRecorder& rec, const lockstep::ParticipantOptions& popt,
+               std::int64_t run_id) {
   std::int64_t final_frame = -1;
-  lockstep::ParticipantOptions popt;
-  popt.timeout_s = timeout_s;
   const int rc = lockstep::run_participant(
       node, popt,
       [&](const frame_tick_t& t, bool) {
@@ -179,7 +178,7 @@ int main(int argc, char** argv) {
     lockstep::UdpmNode node(lo.process.node("logger"));
     RunRecorder rec(node, lo.out_dir, setup, lo.sample_s);
     subscribe_run_messages(node, rec);
-    return record_run(node, rec, lo.process.timeout_s, lo.process.run_id);
+    return record_run(node, rec, lo.process.participant(), lo.process.run_id);
   } catch (const output::OutputError& e) {
     std::fprintf(stderr, "marsim-logger: %s\n", e.what());
     return exit_code::kIo;

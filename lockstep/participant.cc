@@ -1,5 +1,6 @@
 #include "lockstep/participant.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "lockstep/abort.h"
@@ -27,6 +28,7 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
   const std::string& me = node.options().name;
   std::int64_t newest = -1;
   double last_tick = now_s();
+  bool heard = false;  // a tick of the run (handshake or frame) arrived
   double final_seen = -1;
   std::string abort_reason;
   std::int64_t final_frame = -1;
@@ -36,6 +38,7 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
   node.subscribe<frame_tick_t>(kTick, [&](const frame_tick_t& t, const lcm::ReceiveBuffer&) {
     if (t.frame == -1) {  // the handshake
       last_tick = now_s();
+      heard = true;
       send_ack(node, -1);
       return;
     }
@@ -46,6 +49,7 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
       return;
     }
     last_tick = now_s();
+    heard = true;
     const bool fresh = t.frame > newest;
     if (fresh) newest = t.frame;
     on_tick(t, fresh);
@@ -72,9 +76,10 @@ int participant_loop(Node& node, const ParticipantOptions& opt,
       send_ack(node, final_frame);
       final_seen = now_s();
     }
-    if (now_s() - last_tick > opt.timeout_s) {
+    const double limit = heard ? opt.timeout_s : std::max(opt.timeout_s, opt.join_timeout_s);
+    if (now_s() - last_tick > limit) {
       char why[120];
-      std::snprintf(why, sizeof why, "no tick from the integrator for %.1f s", opt.timeout_s);
+      std::snprintf(why, sizeof why, "no tick from the integrator for %.1f s", limit);
       publish_abort(node, why, "giving up");
       return exit_code::kExitLost;
     }

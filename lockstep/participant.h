@@ -30,6 +30,9 @@ inline bool tick_in_window(std::int64_t frame, std::int64_t newest) {
 struct ParticipantOptions {
   double timeout_s = 5.0;  // give up when no tick arrives for this long
   double linger_s = 0.5;   // after the final tick, keep answering resends this long
+  // Before the first tick of the run (the handshake's included) the wait is
+  // max(timeout_s, this): the integrator may start later, on another host.
+  double join_timeout_s = 10.0;
 };
 
 // Runs the participant's loop: on_tick(tick, fresh) for every tick of the

@@ -16,6 +16,8 @@ int parse_process_options(int argc, char** argv, const std::string& program,
       "key", po::value(&o.key_file),
       "authenticate every message with the 32-byte key in this file (mode 0600; raw or 64 hex digits)")(
       "timeout", po::value(&o.timeout_s), "silence [s] after which the run is given up")(
+      "join-timeout", po::value(&o.join_timeout_s),
+      "at start-up, wait this long [s] (at least --timeout) for the other processes, e.g. on other hosts")(
       "drop-rate", po::value(&o.drop_rate), "test only: drop this fraction of received messages")(
       "seed", po::value(&o.seed), "seed of the drop-rate generator");
   if (needs_scenario)
@@ -37,6 +39,10 @@ int parse_process_options(int argc, char** argv, const std::string& program,
   }
   if (!(o.timeout_s > 0)) {
     std::fprintf(stderr, "%s: --timeout must be > 0\n", program.c_str());
+    return 2;
+  }
+  if (!(o.join_timeout_s > 0)) {
+    std::fprintf(stderr, "%s: --join-timeout must be > 0\n", program.c_str());
     return 2;
   }
   if (o.vm.count("key")) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lockstep/node.h"
+#include "lockstep/participant.h"
 
 namespace marsim::lockstep {
 
@@ -19,6 +20,7 @@ struct ProcessOptions {
   std::int64_t run_id = 1;
   std::string url;
   double timeout_s = 5.0;
+  double join_timeout_s = 10.0;  // --join-timeout: the start-up's wait for the others [s]
   double drop_rate = 0.0;
   std::uint64_t seed = 1;
   std::string key_file;     // --key: empty, none
@@ -26,6 +28,12 @@ struct ProcessOptions {
   boost::program_options::variables_map vm;
 
   NodeOptions node(const std::string& name) const { return {name, run_id, url, drop_rate, seed, key}; }
+  ParticipantOptions participant() const {
+    ParticipantOptions p;
+    p.timeout_s = timeout_s;
+    p.join_timeout_s = join_timeout_s;
+    return p;
+  }
 };
 
 // Adds the shared options to `extra` and parses. Returns -1 to go on, else

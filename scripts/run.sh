@@ -7,6 +7,7 @@
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
 #                  [--period S] [--drop-rate P] [--view] [--view-port P]
 #                  [--key FILE|generate] [--sample-s S] [--only P,P...]
+#                  [--join-timeout S]
 #
 # Setup (scripts/setup.sh: packages, configure, build) runs only when a file
 # of the source tree is newer than the last setup that succeeded for this
@@ -16,6 +17,9 @@
 # --only logger,atmosphere,guidance,integrator starts those processes only,
 # on --lcm-url (required): the others run elsewhere, e.g. on another machine
 # with the same scenario, --set, --run-id and URL (docs/tools.md).
+# --join-timeout S: at start-up every process waits up to S seconds
+# (default 10, at least --timeout) for the others, e.g. the run.sh of the
+# other hosts, started by hand (docs/lockstep.md, "Across hosts").
 #
 # trajectory.csv holds a row every S seconds of simulation time (default 1;
 # 0: every integrator step) from the Taylor telemetry, plus every event, in
@@ -34,7 +38,7 @@
 # run.lcmlog, trajectory.csv and summary.json of a whole run, or a FAILED
 # file saying why not (and the .part files of what was written).
 # The numbers: --rate R >= 0 (a multiple of real time; 0: as fast as
-# possible), --period S > 0, --timeout S > 0, --drop-rate P in [0, 1) (tests
+# possible), --period S > 0, --timeout S > 0, --join-timeout S > 0, --drop-rate P in [0, 1) (tests
 # only), --sample-s S >= 0, --view-port P in 0..65535 (0: any free port),
 # --run-id N in 0..2^63-1; a bad one is refused (exit 2) before anything runs.
 # A fixed-step method (rk4, euler) is checked as marsim-solo checks it: the
@@ -89,7 +93,7 @@ setup_if_stale() {
   mv -f "$stamp.new" "$stamp"
 }
 scenario="$here/scenarios/mars_woolley.ini"
-out="" url="" rate=0 run_id="" timeout=5 drop=0 period=2 key=""
+out="" url="" rate=0 run_id="" timeout=5 join_timeout=10 drop=0 period=2 key=""
 sample_s=1 only="" view="" view_port=8767  # --view: the live view in the browser (view/run_view.sh, docs/view.md)
 sets=()
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then scenario="$1"; shift; fi
@@ -104,6 +108,7 @@ while [ $# -gt 0 ]; do
     --run-id) run_id="$2"; shift 2 ;;
     --set) sets+=(--set "$2"); shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
+    --join-timeout) join_timeout="$2"; shift 2 ;;
     --drop-rate) drop="$2"; shift 2 ;;
     --view) view=1; shift ;;
     --view-port) view=1; view_port="$2"; shift 2 ;;
@@ -120,6 +125,7 @@ done
 check_number run.sh --rate "$rate" "[0, inf)"
 check_number run.sh --period "$period" "(0, inf)"
 check_number run.sh --timeout "$timeout" "(0, inf)"
+check_number run.sh --join-timeout "$join_timeout" "(0, inf)"
 check_number run.sh --drop-rate "$drop" "[0, 1)"
 check_number run.sh --sample-s "$sample_s" "[0, inf)"
 check_integer run.sh --view-port "$view_port" 0 65535  # 0: a free one
@@ -241,7 +247,7 @@ if [ -z "$url" ] && [ -z "$inner" ]; then
   # the inner run.sh) dies; unshare kills that one when it dies, and dies
   # with this script (its parent-death signal).
   args=("$scenario" --out "$out" --rate "$rate" --period "$period" --run-id "$run_id" --timeout "$timeout"
-        --drop-rate "$drop" --sample-s "$sample_s" ${key:+--key "$key"} "${sets[@]+"${sets[@]}"}")
+        --join-timeout "$join_timeout" --drop-rate "$drop" --sample-s "$sample_s" ${key:+--key "$key"} "${sets[@]+"${sets[@]}"}")
   # (--mount-proc: a /proc of the namespace's own PIDs, which run.sh reads.)
   ns=(unshare -n -p -f --kill-child --mount-proc)
   [ "$(id -u)" -eq 0 ] || ns=(unshare -r -n -p -f --kill-child --mount-proc)
@@ -292,7 +298,7 @@ if [ -n "$inner" ]; then
 fi
 export LCM_DEFAULT_URL="$url"
 
-common=(--run-id "$run_id" --lcm-url "$url" --timeout "$timeout" --drop-rate "$drop" ${key:+--key "$key"})
+common=(--run-id "$run_id" --lcm-url "$url" --timeout "$timeout" --join-timeout "$join_timeout" --drop-rate "$drop" ${key:+--key "$key"})
 pids=()          # the run's processes, children of this script
 prefixers=()     # their stderr prefixers
 extra_pids=()    # the view's, not children of this script
@@ -305,7 +311,7 @@ prefix() {  # prefix NAME: stderr lines as "[NAME] line", noting who was lost
   while IFS= read -r line; do
     printf '[%s] %s\n' "$1" "$line" >&2
     case "$line" in
-      *"no answer from "*) line="${line#*no answer from }"; printf '%s\n' "${line%% *}" >&7 ;;
+      *"no answer from "*) line="${line#*no answer from }"; line="${line%% *}"; printf '%s\n' "${line%,}" >&7 ;;
       *"no tick from the integrator"*) printf 'integrator\n' >&7 ;;
     esac
   done

@@ -33,9 +33,7 @@ int main(int argc, char** argv) {
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-echo", extra, false, o); rc >= 0) return rc;
   try {
     lockstep::UdpmNode node(o.node(name));
-    lockstep::ParticipantOptions popt;
-    popt.timeout_s = o.timeout_s;
-    return lockstep::run_participant(node, popt, [&](const frame_tick_t& t, bool) {
+    return lockstep::run_participant(node, o.participant(), [&](const frame_tick_t& t, bool) {
       if (!t.is_final && t.frame < silent_from) lockstep::send_ack(node, t.frame);
     });
   } catch (const std::exception& e) {

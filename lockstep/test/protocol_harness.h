@@ -79,6 +79,7 @@ struct RunSetup {
     clock.handshake_min_s = 1.0;
     participant.timeout_s = 1.5;
     participant.linger_s = 0.05;
+    participant.join_timeout_s = 0.0;  // the start-up waits the timeout alone (participant_test: the join)
   }
 };
 
