@@ -6,7 +6,9 @@
 # of 10 ms (scenarios/coast_only.ini, 5 s), as bench/lockstep.sh, so the
 # figure is the loop's, not the physics'. Each case runs REPEAT times
 # (default 3; median); the first row is all processes on one host
-# (run.sh's private namespace, no router) for reference.
+# (run.sh's private namespace, no router) for reference; the last column,
+# for the loss-free cases, is LCM's own round trip between two such hosts
+# (bench/lcm_rtt.cc), the floor of a frame (a tick out, answers back).
 #   bench/multi_host.sh [REPEAT]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -44,17 +46,29 @@ three_hosts() {  # three_hosts DELAY_MS LOSS: one split run; prints its frames p
   fps_of "$tmp/h1.err"
 }
 
+rtt_ms() {  # rtt_ms DELAY_MS: the median LCM round trip between two hosts [ms] (marsim-lcm-rtt, 200 pings)
+  local pong us
+  hosts_up 2 "$1" 0
+  on_host 2 env LCM_DEFAULT_URL="$multi_host_url" "$build/bin/marsim-lcm-rtt" pong & pong=$!
+  sleep 0.2
+  us=$(on_host 1 env LCM_DEFAULT_URL="$multi_host_url" "$build/bin/marsim-lcm-rtt" ping 200 | sed -n 's/^lcm_round_trip_us: \([0-9.]*\).*/\1/p')
+  wait "$pong" || true
+  hosts_down
+  awk -v us="$us" 'BEGIN { printf "%.2f\n", us / 1000 }'
+}
+
 "$here/scripts/run.sh" "$scenario" "${opts[@]}" --out "$tmp/one" > /dev/null 2> "$tmp/one.err"
 frames=$(sed -n 's/.*frames \([0-9]*\), .*/\1/p' "$tmp/one.err")
 echo "multi_host: $frames frames of 10 ms (coast_only, 5 s), median of $repeat runs each; loss per receiving host"
-printf '%-28s %10s %12s\n' case frames/s "ms/frame"
-row() { printf '%-28s %10.1f %12.2f\n' "$1" "$2" "$(awk -v f="$2" 'BEGIN { print 1000 / f }')"; }
+printf '%-28s %10s %12s %18s\n' case frames/s "ms/frame" "LCM round trip ms"
+row() { printf '%-28s %10.1f %12.2f %18s\n' "$1" "$2" "$(awk -v f="$2" 'BEGIN { print 1000 / f }')" "$3"; }
 one=$(for i in $(seq "$repeat"); do
   "$here/scripts/run.sh" "$scenario" "${opts[@]}" --out "$tmp/one" > /dev/null 2> "$tmp/one.err"; fps_of "$tmp/one.err"
 done | median)
-row "one host (no router)" "$one"
+row "one host (no router)" "$one" "-"
 for d_loss in "0 0" "1 0" "2 0" "5 0" "10 0" "0 0.02" "0 0.05" "5 0.02" "5 0.05"; do
   read -r d loss <<< "$d_loss"
   fps=$(for i in $(seq "$repeat"); do three_hosts "$d" "$loss"; done | median)
-  row "3 hosts, ${d} ms, loss $(awk -v l="$loss" 'BEGIN { print l * 100 }') %" "$fps"
+  rtt="-"; [ "$loss" != 0 ] || rtt=$(rtt_ms "$d")
+  row "3 hosts, ${d} ms, loss $(awk -v l="$loss" 'BEGIN { print l * 100 }') %" "$fps" "$rtt"
 done

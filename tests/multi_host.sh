@@ -7,7 +7,9 @@
 # summary.json, trajectory.csv and run.lcmlog, the same bytes as one run.sh
 # on one host with the same key; the other hosts write no result. The
 # router lost datagrams, and every frame took at least the two one-way
-# delays of its tick and its answers.
+# delays of its tick and its answers. The integrator's host starts 5 s
+# after the others, longer than --timeout 3: the others wait for it
+# (--join-timeout 30), as run.sh typed by hand on real hosts must.
 source "$(dirname "$0")/lib.sh"
 source "$here/tests/hosts.sh"
 trap 'hosts_down; rm -rf "$tmp" "$hosts_dir"' EXIT
@@ -19,11 +21,12 @@ key="$tmp/run.key"
 
 hosts_up 3 "$delay_ms" 0.02
 half() {  # half K PROCESSES: host K's run.sh, in the background
-  on_host "$1" "$runsh" "$scenario" --lcm-url "$multi_host_url" --key "$key" --only "$2" --timeout 10 \
+  on_host "$1" "$runsh" "$scenario" --lcm-url "$multi_host_url" --key "$key" --only "$2" --timeout 3 --join-timeout 30 \
     --out "$tmp/h$1" > "$tmp/h$1.out" 2> "$tmp/h$1.err" &
 }
 half 3 logger; p3=$!
 half 2 guidance; p2=$!
+sleep 5
 half 1 integrator,atmosphere; p1=$!
 for k in 1 2 3; do
   p="p$k"
@@ -45,4 +48,5 @@ read -r forwarded dropped < <(sed -n 's/^relay: forwarded \([0-9]*\), dropped \(
 read -r frames wall_s < <(sed -n 's/.*frames \([0-9]*\), \([0-9.]*\) s wall.*/\1 \2/p' "$tmp/h1.err")
 awk -v f="${frames:-0}" -v s="${wall_s:-0}" -v d="$delay_ms" 'BEGIN { exit !(f > 100 && s >= f * 2 * d / 1000) }' ||
   fail "$frames frames in $wall_s s: faster than two ${delay_ms} ms hops a frame"
+echo "three hosts: $frames frames in $wall_s s; the router forwarded $forwarded datagrams and lost $dropped"
 pass
