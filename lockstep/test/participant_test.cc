@@ -4,6 +4,7 @@
 // handshake's included) has arrived, a silence of the timeout ends it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 #include <utility>
@@ -23,26 +24,22 @@ std::pair<int, double> lone_participant(MemoryBus& bus, const ParticipantOptions
   return {rc, now_s() - t0};
 }
 
-TEST(Participant, WaitsTheJoinTimeoutForAnIntegratorThatHasNotStarted) {
+// A lone participant gives up after max(timeout, join timeout), not before.
+void expect_gives_up_after(double timeout_s, double join_timeout_s) {
   MemoryBus bus;
   ParticipantOptions opt;
-  opt.timeout_s = 0.1;
-  opt.join_timeout_s = 0.6;
+  opt.timeout_s = timeout_s;
+  opt.join_timeout_s = join_timeout_s;
   const auto [rc, ran_s] = lone_participant(bus, opt);
   EXPECT_EQ(rc, exit_code::kExitLost);
-  EXPECT_GE(ran_s, 0.6);
-  EXPECT_LT(ran_s, 3.0);
+  const double wait_s = std::max(timeout_s, join_timeout_s);
+  EXPECT_GE(ran_s, wait_s);
+  EXPECT_LT(ran_s, wait_s + 2.5);
 }
 
-TEST(Participant, WaitsTheTimeoutWhenItIsTheLonger) {
-  MemoryBus bus;
-  ParticipantOptions opt;
-  opt.timeout_s = 0.5;
-  opt.join_timeout_s = 0.05;
-  const auto [rc, ran_s] = lone_participant(bus, opt);
-  EXPECT_EQ(rc, exit_code::kExitLost);
-  EXPECT_GE(ran_s, 0.5);
-}
+TEST(Participant, WaitsTheJoinTimeoutForAnIntegratorThatHasNotStarted) { expect_gives_up_after(0.1, 0.6); }
+
+TEST(Participant, WaitsTheTimeoutWhenItIsTheLonger) { expect_gives_up_after(0.5, 0.05); }
 
 TEST(Participant, AfterTheHandshakeTheTimeoutAloneEndsASilence) {
   MemoryBus bus;
