@@ -48,7 +48,7 @@ AscentCommand after_cutoff(AscentMemory& mem, double t) {
     c.direction = mem.last_direction;
     if (mem.cutoff_t_s > t) {
       c.phase = mem.phase;
-      c.cutoff_t_s = mem.cutoff_t_s;
+      c.cutoff_t_s = std::isfinite(mem.cutoff_t_s) ? mem.cutoff_t_s : -1;
       return c;
     }
     mem.phase = AscentPhase::kCoast;
@@ -152,9 +152,9 @@ AscentCommand ascent_poll(const AscentConfig& cfg, const AscentTarget& tg, Ascen
   if (t_go < cfg.cutoff_window_s) {
     // Cut-off inside this poll; the attitude is held.
     mem.phase = AscentPhase::kCutoff;
-    mem.cutoff_t_s = t + t_go;
+    mem.cutoff_t_s = cfg.law_cutoff ? t + t_go : HUGE_VAL;
     c.phase = mem.phase;
-    c.cutoff_t_s = t + t_go;
+    c.cutoff_t_s = cfg.law_cutoff ? t + t_go : -1;
     c.direction = mem.last_direction;
     return c;
   }

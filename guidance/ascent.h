@@ -25,6 +25,9 @@ struct AscentConfig {
   double t_go_initial_s = 370;
   double position_control_off_s = 10;  // t_go below: B = 0
   double cutoff_window_s = 4;          // t_go below: cut-off at t + t_go
+  // false: in the window the attitude is held and the engine left on; the
+  // cut-off is someone else's (the apoapsis cut-off, guidance/cutoff.h).
+  bool law_cutoff = true;
   int iterations = 2;                  // of the t_go / v_go pair per poll
 };
 
@@ -36,7 +39,7 @@ struct AscentMemory {
   AscentPhase phase = AscentPhase::kVerticalRise;
   double t_go_s = 0;
   Vec3<double> last_direction{0, 0, 0};  // inertial unit thrust direction
-  double cutoff_t_s = -1;                // once commanded
+  double cutoff_t_s = -1;                // once commanded (+inf: held, law_cutoff off)
   bool started = false;
 };
 

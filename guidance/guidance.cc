@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "guidance/cutoff.h"
 #include "sim/model/reference_frames.h"
 
 namespace marsim::guidance {
@@ -49,6 +50,7 @@ Guidance::Guidance(const Scenario& sc) : sc_(sc) {
   config_.t_go_initial_s = g.t_go_initial_s;
   config_.vertical_rise_s = g.vertical_rise_s;
   config_.vertical_rise_speed_m_s = g.vertical_rise_speed_m_s;
+  config_.law_cutoff = !g.cutoff_apoapsis_km.has_value();
   target_.radius_m = sc.planet.radius_m + g.target_altitude_km * 1e3;
   target_.radial_speed_m_s = g.target_radial_speed_m_s;
   target_.horizontal_speed_m_s = g.target_horizontal_speed_m_s;
@@ -103,11 +105,13 @@ FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
   // (|v_go| >= v_e), or, in the last poll before the propellant runs out,
   // more burn to go than the cut-off window allows. (Mid-burn t_go
   // estimates run a little long and shrink as the target nears.)
+  // (With the apoapsis cut-off the law's time to go only steers: the
+  // propellant running out first ends the burn, and the flight says so.)
   const double t_prop = (x[6] - sc_.vehicle.dry_mass_kg) / mdot;
   if (!std::isfinite(last_.t_go_s) ||
       (last_.phase != AscentPhase::kVerticalRise && last_.engine_on &&
        (last_.t_go_s >= 0.5 * x[6] / mdot ||
-        (t_prop < period_s && last_.t_go_s > t_prop + config_.cutoff_window_s)))) {
+        (config_.law_cutoff && t_prop < period_s && last_.t_go_s > t_prop + config_.cutoff_window_s)))) {
     failure_ = "the target is out of reach: time to go " + std::to_string(last_.t_go_s) +
                " s, propellant for " + std::to_string(t_prop) + " s (t = " + std::to_string(t_k) + " s)";
     c.thrust.engine_on = false;
@@ -123,7 +127,45 @@ FrameCommand Guidance::command(double t_k, double period_s, const State& x) {
   c.cutoff_t_s = last_.cutoff_t_s;
   if (c.thrust.engine_on && sc_.burn.duration_s < t_k + period_s)
     c.cutoff_t_s = c.cutoff_t_s >= 0 ? std::min(c.cutoff_t_s, sc_.burn.duration_s) : sc_.burn.duration_s;
+  if (g.cutoff_apoapsis_km && last_.phase != AscentPhase::kVerticalRise) cut_off_on_apoapsis(t_k, period_s, x, c);
   return c;
+}
+
+// The apoapsis cut-off: the time in the coming period at which the
+// osculating apoapsis reaches the target, from a vacuum flight of the
+// period under this command plus the acceleration the last period's
+// prediction missed (drag, mostly); the engine off at once when the target
+// is already passed. Only flown when the target may fall in this period or
+// the next (the law's time to go within three periods, or the apoapsis
+// growing that fast).
+void Guidance::cut_off_on_apoapsis(double t_k, double period_s, const State& x, FrameCommand& c) {
+  const double r_target = sc_.planet.radius_m + *sc_.guidance.cutoff_apoapsis_km * 1e3;
+  CutoffModel m;
+  m.vacuum.planet = sc_.planet;
+  m.vacuum.vehicle = sc_.vehicle;
+  m.dry_mass_kg = sc_.vehicle.dry_mass_kg;
+  constexpr double kStep_s = 0.1;  // RK4 over 2 s: the apoapsis to metres (guidance_test)
+  const double mu = sc_.planet.mu_m3_s2;
+  const double ra = apoapsis_radius_m(x, mu);
+  const LastPoll last = poll_;
+  poll_ = {true, t_k, x, c.thrust};
+  if (!c.thrust.engine_on) return;
+  if (ra >= r_target) {
+    c.thrust.engine_on = false;
+    return;
+  }
+  const double ra_last = last.valid ? apoapsis_radius_m(last.x, mu) : ra;
+  if (!(last_.t_go_s < 3 * period_s || ra + 3 * (ra - ra_last) >= r_target)) return;
+  if (last.valid && last.thrust.engine_on && t_k > last.t_s) {
+    m.cmd = last.thrust;
+    const double dt = t_k - last.t_s;
+    const State pred = predict_state(m, last.t_s, last.x, dt, kStep_s);
+    m.extra_I = Vec3<double>{x[3] - pred[3], x[4] - pred[4], x[5] - pred[5]} / dt;
+  }
+  m.cmd = c.thrust;
+  const double horizon = c.cutoff_t_s >= 0 ? std::min(period_s, c.cutoff_t_s - t_k) : period_s;
+  const double t_cut = predict_apoapsis_cutoff_s(m, t_k, x, horizon, r_target, kStep_s);
+  if (t_cut >= 0) c.cutoff_t_s = t_cut;
 }
 
 }  // namespace marsim::guidance

@@ -31,6 +31,15 @@ class Guidance {
   AscentMemory memory_;
   AscentCommand last_;
   std::string failure_;
+  // The apoapsis cut-off ([guidance] cutoff_apoapsis_km): the last poll's
+  // time, state and command (what the drag estimate compares against).
+  struct LastPoll {
+    bool valid = false;
+    double t_s = 0;
+    State x{};
+    ThrustCommand thrust;
+  } poll_;
+  void cut_off_on_apoapsis(double t_k, double period_s, const State& x, FrameCommand& c);
 };
 
 // The target plane's normal for a launch site and inclination (the plane

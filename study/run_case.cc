@@ -142,7 +142,7 @@ Flown fly_case(const SweepSpec& sp, const std::vector<std::string>& sets, WallLi
       solve_and_remake(sp, sets, limit, atm, &fl);
     } else {
       fl.run = guidance::fly_scenario(*fl.setup, 0.0, limit->get());
-      fl.ended_by = to_string(fl.run->flight.ended_by);
+      fl.ended_by = guided_ended_by(*fl.setup, *fl.run);
     }
   } catch (const WallLimitExceeded& e) {
     fl.ended_by = "wall_limit";

@@ -274,6 +274,7 @@ GuidanceSpec read_guidance(Ini& ini) {
     g.vertical_rise_speed_m_s = rd.number("vertical_rise_speed_m_s", g.vertical_rise_speed_m_s, {0, 1e4});
     g.pointing_error_pitch_deg = rd.number("pointing_error_pitch_deg", 0.0, {-10, 10});
     g.pointing_error_azimuth_deg = rd.number("pointing_error_azimuth_deg", 0.0, {-10, 10});
+    g.cutoff_apoapsis_km = rd.maybe("cutoff_apoapsis_km", {0, 1e6, true, "must be above the surface (> 0 km)"});
   }
   g.attitude_dynamics = rd.flag("attitude_dynamics", false);
   // At least 0.01 s: a poll of 1e-9 s made a flight of 1e11 frames (it

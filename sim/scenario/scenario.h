@@ -94,6 +94,10 @@ struct GuidanceSpec {
   // Carlo dispersions) [deg].
   double pointing_error_pitch_deg = 0.0;
   double pointing_error_azimuth_deg = 0.0;
+  // kAscent: cut the engine when the osculating apoapsis reaches this
+  // altitude over the reference radius [km] (guidance/cutoff.h), not when
+  // the law's time to go runs out; unset: the law's cut-off.
+  std::optional<double> cutoff_apoapsis_km;
 };
 
 // Figures a publication reports for this case, to print beside ours.
