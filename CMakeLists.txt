@@ -99,6 +99,9 @@ add_subdirectory(lockstep)
 add_subdirectory(atmosphere)
 add_subdirectory(sim)
 add_subdirectory(guidance)
+# The timing protocol (bench/timing: no model, no dependencies): the
+# benchmarks and marsim-sweep --timing interleaved share it.
+add_subdirectory(bench/timing)
 add_subdirectory(study)
 add_subdirectory(logger)
 add_subdirectory(apps)

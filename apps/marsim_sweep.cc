@@ -40,7 +40,7 @@ bool under_mpirun() {
 struct SweepArgs {
   std::string sweep_path, out_path, timing;
   SweepOptions opt;
-  int repeats = 3, thin_to = 0;
+  int repeats = 3, rounds = 9, thin_to = 0;
   double wall_limit_s = -1;
   bool list = false, check = false, strict = false;
 };
@@ -55,8 +55,11 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
       ("out,o", po::value(&a.out_path), "result CSV (default: the sweep file's name with .csv, here)")
       ("workers", po::value(&a.opt.workers), "threads (default: every core)")
       ("resume", "continue the CSV: run only the cases it does not hold")
-      ("timing", po::value(&a.timing), "serial: one case at a time, best of --repeats (for timing columns)")
-      ("repeats", po::value(&a.repeats), "--timing serial: runs of each case (default 3)")
+      ("timing", po::value(&a.timing), "interleaved: every flight timed round-robin over the cases, --rounds a "
+                                        "repeat, --repeats repeats (columns cpu_s_min, cpu_s_spread); serial: one "
+                                        "case at a time, best of --repeats runs")
+      ("repeats", po::value(&a.repeats), "--timing: runs of each case (serial) or repeats of the rounds (default 3)")
+      ("rounds", po::value(&a.rounds), "--timing interleaved: rounds a repeat, the minimum kept (default 9)")
       ("case-wall-limit", po::value(&a.wall_limit_s), "seconds a case may take (overrides [sweep] case_wall_limit_s; 0: none)")
       ("thin", po::value(&a.thin_to), "keep N values of every axis and of the tolerances (a quick look)")
       ("no-progress", "no progress line on stderr")
@@ -69,8 +72,12 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
   try {
     po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
     po::notify(vm);
-    if (!a.timing.empty() && a.timing != "serial") throw po::error("--timing: '" + a.timing + "' is not 'serial'");
+    if (!a.timing.empty() && a.timing != "serial" && a.timing != "interleaved")
+      throw po::error("--timing: '" + a.timing + "' is neither 'interleaved' nor 'serial'");
     if (a.repeats < 1) throw po::error("--repeats must be at least 1");
+    if (a.rounds < 1) throw po::error("--rounds must be at least 1");
+    if (a.timing == "interleaved" && vm.count("resume"))
+      throw po::error("--timing interleaved times the cases against each other in one run: no --resume");
     if (a.opt.workers < 0) throw po::error("--workers must be at least 1 (0: every core)");
   } catch (const po::error& e) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
@@ -83,6 +90,9 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
   a.opt.resume = vm.count("resume") > 0;
   a.opt.progress = vm.count("no-progress") == 0;
   if (a.timing == "serial") a.opt.timing_repeats = a.repeats;
+  a.opt.interleaved = a.timing == "interleaved";
+  a.opt.timing_rounds = a.rounds;
+  a.opt.interleaved_repeats = a.repeats;
   if (a.out_path.empty()) a.out_path = std::filesystem::path(a.sweep_path).stem().string() + ".csv";
   a.list = vm.count("list") > 0;
   a.check = vm.count("check") > 0;
@@ -95,6 +105,7 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
 int read_sweep(const SweepArgs& a, SweepSpec& sp, FileHead& head) {
   try {
     sp = parse_sweep_file(a.sweep_path);
+    sp.timing_columns = a.opt.interleaved;
     if (a.thin_to > 0) thin(&sp, a.thin_to);
     if (a.wall_limit_s >= 0) sp.case_wall_limit_s = a.wall_limit_s;
     if (a.list) {
@@ -117,6 +128,10 @@ int run_sweep(const SweepArgs& a, const SweepSpec& sp, const FileHead& head) {
     SweepTotals tot;
 #ifdef MARSIM_HAVE_MPI
     if (under_mpirun()) {
+      if (a.opt.interleaved) {
+        std::fprintf(stderr, "marsim-sweep: --timing interleaved runs on one machine, not under mpirun\n");
+        return exit_code::kBadInput;
+      }
       const int rc = run_mpi(sp, a.out_path, head, a.opt, &tot);
       if (rc >= 0) return rc;  // a worker rank
     } else

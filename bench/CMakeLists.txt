@@ -1,5 +1,5 @@
-# The benchmarks' timing protocol (a library the study can share).
-add_subdirectory(timing)
+# The benchmarks' timing protocol, bench/timing, is added by the top
+# CMakeLists.txt before study/, which links it too.
 
 # TSI against the Runge-Kutta methods (docs/tsi.md). Its header prints the
 # flags both sides were built with: for a fair comparison give the whole

@@ -6,6 +6,9 @@
 #include <unistd.h>
 #include <vector>
 
+#include "bench/timing/timing_protocol.h"
+#include "guidance/fly.h"
+
 namespace marsim::study {
 
 std::atomic<bool> g_stop_requested{false};
@@ -129,7 +132,73 @@ CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs,
   return best;
 }
 
+std::vector<FlightTiming> time_interleaved(const std::vector<std::function<void()>>& flights, int rounds,
+                                           int repeats) {
+  std::vector<timing::Configuration> configs;
+  for (std::size_t i = 0; i < flights.size(); ++i) configs.push_back({std::to_string(i), flights[i]});
+  timing::ProtocolOptions po;
+  po.rounds = rounds;
+  po.repeats = repeats;
+  const timing::ProtocolResult res = timing::run_protocol(configs, po);
+  std::vector<FlightTiming> out;
+  for (const auto& c : res.configs) out.push_back({c.best_s(), c.spread(), c.round_s});
+  return out;
+}
+
+namespace {
+
+std::string timing_field(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+// --timing interleaved: every case flown once, in order, for its row; then
+// the flights of the cases that ended as planned timed together
+// (time_interleaved); then the rows written with their timing columns
+// (empty for a case not timed). A stop before the timing writes the rows
+// flown so far without timing figures.
+SweepTotals run_interleaved(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt) {
+  SweepTotals tot;
+  tot.cases = num_cases(sp);
+  tot.resumed = out.rows_present();
+  ReferenceCache refs;
+  AtmosphereCache atm;
+  std::vector<CaseRow> rows;
+  std::vector<std::optional<FlightSetup>> setups;
+  Progress progress(tot.cases, tot.resumed, opt.progress);
+  for (long i = tot.resumed; i < tot.cases && !g_stop_requested.load(); ++i) {
+    setups.emplace_back();
+    rows.push_back(run_case(sp, case_at(sp, i), &refs, &atm, &setups.back()));
+    if (!rows.back().ok) setups.back().reset();
+    progress.update(i + 1, 0);
+  }
+  std::vector<std::function<void()>> flights;
+  std::vector<long> timed;  // rows[k] of each flight
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (setups[k]) {
+      flights.push_back([&s = *setups[k]] { guidance::fly_scenario(s); });
+      timed.push_back(static_cast<long>(k));
+    }
+  std::vector<FlightTiming> t;
+  if (!g_stop_requested.load()) t = time_interleaved(flights, opt.timing_rounds, opt.interleaved_repeats);
+  std::vector<std::string> extra(rows.size(), ",,");
+  for (std::size_t j = 0; j < t.size(); ++j)
+    extra[timed[j]] = "," + timing_field(t[j].min_s) + "," + timing_field(t[j].spread);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    out.write_row(rows[k].csv + extra[k]);
+    if (!rows[k].ok) ++tot.failed;
+  }
+  progress.update(tot.resumed + static_cast<long>(rows.size()), tot.failed, true);
+  tot.run = static_cast<long>(rows.size());
+  tot.interrupted = tot.resumed + tot.run < tot.cases;
+  return tot;
+}
+
+}  // namespace
+
 SweepTotals run_local(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt) {
+  if (opt.interleaved) return run_interleaved(sp, out, opt);
   SweepTotals tot;
   tot.cases = num_cases(sp);
   tot.resumed = out.rows_present();

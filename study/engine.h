@@ -7,9 +7,11 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "study/csv_file.h"
 #include "study/inputs.h"
@@ -50,6 +52,13 @@ struct SweepOptions {
   int workers = 0;       // 0: every core
   bool resume = false;
   int timing_repeats = 0;  // > 0: --timing serial, one worker, best of this many
+  // --timing interleaved: one worker; every case flown once for its row,
+  // then every flight timed by bench/timing's protocol, round-robin over
+  // the cases: `timing_rounds` rounds a repeat, `interleaved_repeats`
+  // repeats (the rows get cpu_s_min and cpu_s_spread; sp.timing_columns).
+  bool interleaved = false;
+  int timing_rounds = 9;
+  int interleaved_repeats = 3;
   bool progress = true;
 };
 
@@ -64,6 +73,18 @@ extern std::atomic<bool> g_stop_requested;
 
 // Runs cases [first, end) of sp on a thread pool, writing rows to out.
 SweepTotals run_local(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt);
+
+// The flights' timings by the interleaved protocol (bench/timing): each
+// flight warmed, batched to >= 5 ms of thread CPU time, then timed in
+// rounds over all flights in turn; per flight the minimum over every round
+// of every repeat [s a flight] and the spread of the repeats' minima
+// (max/min - 1), and every round's figure.
+struct FlightTiming {
+  double min_s = 0, spread = 0;
+  std::vector<double> round_s;
+};
+std::vector<FlightTiming> time_interleaved(const std::vector<std::function<void()>>& flights, int rounds,
+                                           int repeats);
 
 // The best (least wall_s) of `repeats` runs of a case: --timing serial.
 CaseRow run_case_timed(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm, int repeats);

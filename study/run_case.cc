@@ -233,10 +233,14 @@ std::vector<std::string> csv_columns(const SweepSpec& sp) {
                         "mass_end_kg", "solved_value", "simulations", "steps", "rejected", "evaluations",
                         "event_steps", "atm_sections", "error_vs_reference_m", "wall_s", "case_wall_s", "message"})
     c.push_back(n);
+  if (sp.timing_columns)
+    for (const char* n : {"cpu_s_min", "cpu_s_spread"}) c.push_back(n);
   return c;
 }
 
-bool is_timing_column(const std::string& name) { return name == "wall_s" || name == "case_wall_s"; }
+bool is_timing_column(const std::string& name) {
+  return name == "wall_s" || name == "case_wall_s" || name == "cpu_s_min" || name == "cpu_s_spread";
+}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
@@ -272,7 +276,8 @@ bool csv_split(const std::string& row, std::vector<std::string>* fields) {
   return !quoted;
 }
 
-CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm) {
+CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm,
+                 std::optional<FlightSetup>* flown) {
   const auto start = Clock::now();
   WallLimit limit(start, sp.case_wall_limit_s);
   const std::vector<std::string> sets = case_sets(sp, c);
@@ -290,6 +295,7 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, Atmos
   f.push_back(g17(case_wall_s));
   f.push_back(fl.message);
   for (std::size_t i = 0; i < f.size(); ++i) row.csv += (i ? "," : "") + csv_field(f[i]);
+  if (flown) *flown = fl.run ? std::move(fl.setup) : std::nullopt;
   return row;
 }
 

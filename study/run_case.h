@@ -7,10 +7,12 @@
 #include <future>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/flight/atmosphere_cache.h"
+#include "sim/flight/setup.h"
 #include "sim/model/flight_model.h"
 #include "study/cases.h"
 
@@ -50,7 +52,11 @@ class ReferenceCache {
 
 // atm: the worker's atmosphere cache (sim/flight/atmosphere_cache.h; one a
 // thread), or null to fit each case's atmosphere afresh.
-CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm = nullptr);
+// flown: when given, the setup the row's flight flew (solve mode: at the
+// solved value), for timing that flight again (--timing interleaved);
+// empty when the case has no flight.
+CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm = nullptr,
+                 std::optional<FlightSetup>* flown = nullptr);
 
 // CSV field quoting (RFC 4180): quoted when it holds a comma, quote or newline.
 std::string csv_field(const std::string& s);

@@ -60,6 +60,9 @@ struct SweepSpec {
   long samples = 0;
   std::uint64_t seed = 1;
   std::vector<Dispersion> dispersions;
+  // --timing interleaved (not of the file): the rows end with the columns
+  // cpu_s_min and cpu_s_spread (study/engine.h, run_interleaved).
+  bool timing_columns = false;
 };
 
 // Throws ConfigError naming file:line.

@@ -75,7 +75,9 @@ ProtocolResult run_protocol(const std::vector<Configuration>& configs, const Pro
     for (int round = 0; round < opt.rounds; ++round)
       for (size_t i = 0; i < configs.size(); ++i) {
         const long runs = res.configs[i].batch_runs;
-        best[i] = std::min(best[i], batch_s(configs[i], runs, opt) / static_cast<double>(runs));
+        const double per_run_s = batch_s(configs[i], runs, opt) / static_cast<double>(runs);
+        res.configs[i].round_s.push_back(per_run_s);
+        best[i] = std::min(best[i], per_run_s);
       }
     for (size_t i = 0; i < configs.size(); ++i) res.configs[i].repeat_min_s.push_back(best[i]);
   }

@@ -46,6 +46,7 @@ struct ConfigurationTiming {
   std::string name;
   long batch_runs = 0;                  // runs a timed batch
   std::vector<double> repeat_min_s;     // per repeat: min over rounds of the time a run [s]
+  std::vector<double> round_s;          // every round's time a run, repeat by repeat [s]
   double best_s() const;                // the minimum over repeats [s a run]
   double spread() const;                // max/min - 1 of repeat_min_s
 };
