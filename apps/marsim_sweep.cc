@@ -76,8 +76,6 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
       throw po::error("--timing: '" + a.timing + "' is neither 'interleaved' nor 'serial'");
     if (a.repeats < 1) throw po::error("--repeats must be at least 1");
     if (a.rounds < 1) throw po::error("--rounds must be at least 1");
-    if (a.timing == "interleaved" && vm.count("resume"))
-      throw po::error("--timing interleaved times the cases against each other in one run: no --resume");
     if (a.opt.workers < 0) throw po::error("--workers must be at least 1 (0: every core)");
   } catch (const po::error& e) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());

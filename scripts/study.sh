@@ -34,7 +34,7 @@ start=$(date +%s)
 for f in "$here"/study/sweeps/*.sweep; do
   name="$(basename "$f" .sweep)"
   args=()
-  case "$name" in wp*) args+=(--timing serial) ;; esac
+  case "$name" in wp*) args+=(--timing interleaved) ;; esac
   # Quick: 3 values an axis, one timing run, and a case may take 2 s
   # (TSI of order 2 takes minutes: its row then says wall_limit).
   [ $quick = 1 ] && args+=(--thin 3 --repeats 1 --case-wall-limit 2)

@@ -157,7 +157,8 @@ std::string timing_field(double v) {
 // the flights of the cases that ended as planned timed together
 // (time_interleaved); then the rows written with their timing columns
 // (empty for a case not timed). A stop before the timing writes the rows
-// flown so far without timing figures.
+// flown so far without timing figures. A resumed run times the cases it
+// runs among themselves (the kept rows keep the figures of their run).
 SweepTotals run_interleaved(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt) {
   SweepTotals tot;
   tot.cases = num_cases(sp);
