@@ -147,12 +147,6 @@ std::vector<FlightTiming> time_interleaved(const std::vector<std::function<void(
 
 namespace {
 
-std::string timing_field(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
 // --timing interleaved: every case flown once, in order, for its row; then
 // the flights of the cases that ended as planned timed together
 // (time_interleaved); then the rows written with their timing columns
@@ -184,8 +178,11 @@ SweepTotals run_interleaved(const SweepSpec& sp, CsvFile& out, const SweepOption
   std::vector<FlightTiming> t;
   if (!g_stop_requested.load()) t = time_interleaved(flights, opt.timing_rounds, opt.interleaved_repeats);
   std::vector<std::string> extra(rows.size(), ",,");
-  for (std::size_t j = 0; j < t.size(); ++j)
-    extra[timed[j]] = "," + timing_field(t[j].min_s) + "," + timing_field(t[j].spread);
+  for (std::size_t j = 0; j < t.size(); ++j) {
+    char fields[64];  // cpu_s_min, cpu_s_spread
+    std::snprintf(fields, sizeof fields, ",%.6g,%.6g", t[j].min_s, t[j].spread);
+    extra[timed[j]] = fields;
+  }
   for (std::size_t k = 0; k < rows.size(); ++k) {
     out.write_row(rows[k].csv + extra[k]);
     if (!rows[k].ok) ++tot.failed;
