@@ -143,7 +143,7 @@ Flown fly_case(const SweepSpec& sp, const std::vector<std::string>& sets, WallLi
       solve_and_remake(sp, sets, limit, atm, &fl);
     } else {
       fl.run = guidance::fly_scenario(*fl.setup, 0.0, limit->get());
-      fl.ended_by = to_string(fl.run->flight.ended_by);
+      fl.ended_by = guided_ended_by(*fl.setup, *fl.run);
     }
   } catch (const WallLimitExceeded& e) {
     fl.ended_by = "wall_limit";
@@ -267,10 +267,14 @@ std::vector<std::string> csv_columns(const SweepSpec& sp) {
                         "mass_end_kg", "solved_value", "simulations", "steps", "rejected", "evaluations",
                         "event_steps", "atm_sections", "error_vs_reference_m", "wall_s", "case_wall_s", "message"})
     c.push_back(n);
+  if (sp.timing_columns)
+    for (const char* n : {"cpu_s_min", "cpu_s_spread"}) c.push_back(n);
   return c;
 }
 
-bool is_timing_column(const std::string& name) { return name == "wall_s" || name == "case_wall_s"; }
+bool is_timing_column(const std::string& name) {
+  return name == "wall_s" || name == "case_wall_s" || name == "cpu_s_min" || name == "cpu_s_spread";
+}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
@@ -306,7 +310,8 @@ bool csv_split(const std::string& row, std::vector<std::string>* fields) {
   return !quoted;
 }
 
-CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm) {
+CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, AtmosphereCache* atm,
+                 std::optional<FlightSetup>* flown) {
   const auto start = Clock::now();
   WallLimit limit(start, sp.case_wall_limit_s);
   std::vector<std::string> sets;
@@ -337,6 +342,7 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, Atmos
   f.push_back(g17(case_wall_s));
   f.push_back(fl.message);
   for (std::size_t i = 0; i < f.size(); ++i) row.csv += (i ? "," : "") + csv_field(f[i]);
+  if (flown) *flown = fl.run ? std::move(fl.setup) : std::nullopt;
   return row;
 }
 
