@@ -41,5 +41,5 @@ grep -q "^24 cases; ended by: apoapsis 24. 1 did not end as planned" "$tmp/futur
 # With 5 % spreads the bound is 10 %: the thesis launch's RKF78/TSI ratios
 # (0.72 to 0.84 in the shipped wp.csv) are then all under 1 beyond it.
 grep -q "^TSI against RKF78: TSI is slower at every matched error in time" "$tmp/future.md" ||
-  fail "the timing spread columns (wall_s_min, wall_s_spread) are not read"
+  fail "the timing spread columns (cpu_s_min, cpu_s_spread) are not read"
 echo "results chapter: docs/results.md reproduced; the quick form says so"

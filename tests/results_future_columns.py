@@ -1,5 +1,5 @@
 """Rewrites copies of the shipped sweep CSVs (in DIR) with the columns and
-words the sweeps are getting (docs/sweeps.md): wall_s_min and wall_s_spread
+words the sweeps are getting (docs/sweeps.md): cpu_s_min and cpu_s_spread
 in wp.csv, the failure words target_unreachable and propellant_exhausted
 in a fifth of mc_guided.csv, a nominal marker and a reason column in
 f1_altitude.csv. tests/results_chapter.sh checks that results.py counts
@@ -19,8 +19,8 @@ def rewrite(name, fn, extra):
         w.writeheader()
         w.writerows(rows)
 def wp(i, r):
-    r["wall_s_min"] = r["wall_s"]
-    r["wall_s_spread"] = str(0.05 * float(r["wall_s"]))
+    r["cpu_s_min"] = r["wall_s"]
+    r["cpu_s_spread"] = "0.05"  # relative: max/min - 1 (docs/sweeps.md)
 def mc(i, r):
     if i % 10 == 0:
         r["ended_by"] = "target_unreachable"
@@ -29,6 +29,6 @@ def mc(i, r):
 def alt(i, r):
     r["nominal"] = "1" if i in (0, 1) else "0"
     r["reason"] = "unconverged" if i == 5 else ""
-rewrite("wp.csv", wp, ["wall_s_min", "wall_s_spread"])
+rewrite("wp.csv", wp, ["cpu_s_min", "cpu_s_spread"])
 rewrite("mc_guided.csv", mc, [])
 rewrite("f1_altitude.csv", alt, ["nominal", "reason"])

@@ -112,7 +112,7 @@ def chapter(tables, wps, comps, sens, mcs, noise):
     out += floors_word(wps) + ["", "### Cost: is TSI faster at the same error?", "",
             "How much timings move: over %d groups of cases that did the same work (same method, steps and "
             "evaluations), the slowest is %s over the fastest at the median and %s. A ratio "
-            "is therefore bounded by its cases' spreads (the CSV's wall_s_spread where it has one, else that median "
+            "is therefore bounded by its cases' spreads (the CSV's cpu_s_spread where it has one, else that median "
             "%s for each of the two cases), and TSI is called faster only where the ratio's lower bound is over 1, "
             "slower only where its upper bound is under 1. Ratios are read off each method's Pareto front at TSI's "
             "front errors, only where both fronts reach and at least %g x above both floors." % (

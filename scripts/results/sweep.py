@@ -39,14 +39,14 @@ def layout(rows, axes):
 
 
 def table(rows, axes, noms):
-    extra = [c for c in ("reason",) if rows and c in rows[0]]
+    extra = [c for c in ("reason", "cpu_s_min") if rows and c in rows[0]]
     tol = len({r["tolerance"] for r in rows}) > 1
     hdr = axes + ["method"] + (["tolerance"] if tol else []) + COLUMNS[:1] + extra + COLUMNS[1:]
     out = ["| " + " | ".join(words(h) if h in axes else h for h in hdr) + " |", "|" + "---|" * len(hdr)]
     for r in rows:
         dp = nominal.d_propellant(r, noms) if planned(r) else None
         cells = [r[a] for a in axes] + [method_name(r["method"])] + ([r["tolerance"]] if tol else []) + [r["ended_by"]]
-        cells += [r.get(c) or "-" for c in extra]
+        cells += [fmt(num(r.get(c)), 3) if c == "cpu_s_min" else r.get(c) or "-" for c in extra]
         cells += [fmt(num(r.get(c))) for c in ("apoapsis_km", "inclination_deg", "total_propellant_kg")] + [fmt(dp, 3)]
         cells += [r.get(c) or "-" for c in ("steps", "rejected", "event_steps", "evaluations")]
         cells += [fmt(num(r.get("error_vs_reference_m")), 2), fmt(num(r.get("wall_s")), 2)]

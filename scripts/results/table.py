@@ -44,7 +44,8 @@ WORDS = {
     "burnout_fpa_deg": "burn-out flight-path angle [deg]",
     "evaluations": "function evaluations (TSI: tape sweeps)",
     "steps": "integration steps",
-    "wall_s": "CPU time of one flight [s]",
+    "wall_s": "integration time of one flight, wall clock [s]",
+    "cpu_s_min": "thread CPU time of one flight, least of the interleaved rounds [s]",
     "error_vs_reference_m": "position error at the coast end against the float128 reference [m]",
 }
 METHODS = {"tsi": "TSI", "rkf45": "RKF45", "rkf56": "RKF56", "rkf78": "RKF78", "dopri87": "DOPRI8(7)"}

@@ -15,14 +15,15 @@ def curve_label(r):
 
 def time_of(r):
     """A case's time: the minimum of its timing rounds where the CSV has it."""
-    return num(r.get("wall_s_min")) if num(r.get("wall_s_min")) is not None else num(r.get("wall_s"))
+    return num(r.get("cpu_s_min")) if num(r.get("cpu_s_min")) is not None else num(r.get("wall_s"))
 
 
 def spread_of(r, default):
-    """The case's relative timing spread: (its spread)/(its minimum) where the
-    CSV has a spread column, else the default measured from the study."""
-    t, s = time_of(r), num(r.get("wall_s_spread"))
-    return s / t if s is not None and t else default
+    """The case's relative timing spread: the CSV's cpu_s_spread (max/min - 1
+    of its repeats' minima, docs/sweeps.md) where it has one, else the
+    default measured from the study."""
+    s = num(r.get("cpu_s_spread"))
+    return s if s is not None else default
 
 
 def points(rows, label, cost):

@@ -380,7 +380,7 @@ const KeyTable& flight_scenario_keys() {
       {"guidance", {"mode", "period_s", "attitude_dynamics", "profile", "profile_mode", "target_altitude_km",
                     "target_radial_speed_m_s", "target_horizontal_speed_m_s", "t_go_initial_s", "k_b_m_s3",
                     "vertical_rise_s", "vertical_rise_speed_m_s", "pointing_error_pitch_deg",
-                    "pointing_error_azimuth_deg"}},
+                    "pointing_error_azimuth_deg", "cutoff_apoapsis_km"}},
       {"reported", {"source", "propellant_kg", "burnout_fpa_deg", "circularisation_dv_m_s", "ascent_time_s",
                     "eps_deg", "psi_deg"}},
   };
