@@ -66,7 +66,7 @@ Guidance::Guidance(const Scenario& sc) : sc_(sc) {
   const double v_needed = std::max(0.0, std::hypot(target_.horizontal_speed_m_s, target_.radial_speed_m_s) -
                                             std::sqrt(x0[3] * x0[3] + x0[4] * x0[4] + x0[5] * x0[5]));
   if (dv_max < v_needed)
-    throw ConfigError("[guidance] target: the vehicle's propellant gives at most " +
+    throw TargetOutOfReach("[guidance] target: the vehicle's propellant gives at most " +
                       std::to_string(dv_max) + " m/s, the target needs at least " +
                       std::to_string(v_needed) + " m/s");
 }

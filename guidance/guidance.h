@@ -13,6 +13,13 @@ namespace marsim::guidance {
 // The constant-angle command of the thesis.
 FrameCommand fixed_command(const Scenario& sc, double t_k, double period_s);
 
+// A target the vehicle cannot reach at all (its whole propellant gives less
+// speed than the target needs): a scenario error to a single run, the
+// case's reason (unreachable) to a sweep.
+struct TargetOutOfReach : ConfigError {
+  using ConfigError::ConfigError;
+};
+
 class Guidance {
  public:
   // Throws ConfigError for a configuration that cannot fly (a target below

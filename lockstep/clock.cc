@@ -180,7 +180,9 @@ int handshake(Node& node, const ClockOptions& opt, ClockWork& work, Inbox& in) {
       std::string missing;
       for (const auto& p : *in.participants)
         if (!in.ready.count(p.name)) missing += (missing.empty() ? "" : ", ") + p.name;
-      return abort_run(node, "start-up: no answer from " + missing + " within " + std::to_string(limit) + " s");
+      char within[48];
+      std::snprintf(within, sizeof within, " within %.1f s", limit);
+      return abort_run(node, "start-up: no answer from " + missing + within);
     }
   }
   return 0;

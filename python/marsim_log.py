@@ -424,12 +424,13 @@ def load(path, run_id=None):
     for i, e in enumerate(evs):
         events_[i] = (e.frame, e.index, e.t_s, e.kind, e.detail, e.r_I, e.v_I, e.mass_kg)
 
+    reasons = max([len(c.target_unreachable) for c in cmds] or [1])
     commands = np.zeros(len(cmds), dtype=[("frame", "i8"), ("t_s", "f8"), ("engine_on", "?"),
                                           ("cutoff_t_s", "f8"), ("throttle", "f8"), ("mode", "i1"),
                                           ("eps_rad", "f8"), ("psi_rad", "f8"), ("pitch_rad", "f8"),
-                                          ("azimuth_rad", "f8")])
+                                          ("azimuth_rad", "f8"), ("target_unreachable", "U%d" % reasons)])
     for i, c in enumerate(cmds):
         commands[i] = (c.frame, c.t_s, c.engine_on, c.cutoff_t_s, c.throttle, c.mode, c.eps_rad,
-                       c.psi_rad, c.pitch_rad, c.azimuth_rad)
+                       c.psi_rad, c.pitch_rad, c.azimuth_rad, c.target_unreachable)
 
     return Run(_flat(states), _flat(events_), _flat(commands), _flat(taylor), summary, run_id, channels, cut)

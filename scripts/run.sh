@@ -192,6 +192,7 @@ if [ -z "$inner" ]; then
     echo "run.sh: cannot write $out/FAILED" >&2
   if [ "$key" = generate ]; then  # a fresh key for this run, readable by us only
     key="$out/run.key"
+    rm -f "$key"  # umask applies to a new file only: a left-over one keeps its mode
     (umask 077 && head -c 32 /dev/urandom > "$key") || { echo "run.sh: cannot write $key" >&2; exit 5; }
     # Handed to the processes as this file's name (never the key itself on a command line).
     [ -z "$url" ] || echo "run.sh: every message on $url authenticated with a fresh key, $key (mode 0600; marsim-log check --key it)" >&2

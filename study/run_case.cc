@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "guidance/fly.h"
+#include "guidance/guidance.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
 #include "sim/flight/summary.h"
@@ -147,6 +148,10 @@ Flown fly_case(const SweepSpec& sp, const std::vector<std::string>& sets, WallLi
     }
   } catch (const WallLimitExceeded& e) {
     fl.ended_by = "wall_limit";
+    fl.message = e.what();
+    fl.run.reset();
+  } catch (const guidance::TargetOutOfReach& e) {  // the case's inputs put the target beyond the vehicle
+    fl.ended_by = "unreachable";
     fl.message = e.what();
     fl.run.reset();
   } catch (const std::exception& e) {

@@ -140,7 +140,7 @@ TEST(Clock, AbortsWhenAParticipantNeverJoins) {
   const RunResult r = run_protocol(bus, s);
   EXPECT_EQ(r.clock_rc, exit_code::kExitAbort);
   ASSERT_FALSE(r.aborts.empty());
-  EXPECT_EQ(r.aborts.front(), "integrator: start-up: no answer from acker within 0.200000 s");
+  EXPECT_EQ(r.aborts.front(), "integrator: start-up: no answer from acker within 0.2 s");
   EXPECT_TRUE(r.statuses.empty());
 }
 

@@ -5,8 +5,8 @@ import math
 import os
 
 # How a case may end as planned (docs/sweeps.md): any other ended_by word
-# (impact, max_time, wall_limit, target_unreachable, propellant_exhausted,
-# ...) is a case that did not end as planned, never a success.
+# (impact, max_time, wall_limit, above_table, target_unreachable,
+# propellant_exhausted, ...) is a case that did not end as planned, never a success.
 PLANNED = ("apoapsis", "altitude", "time")
 
 # Every quantity in words with its unit. A key not listed here is named

@@ -42,7 +42,7 @@ function handle(it) {
       if (it.phase >= 1 && run.cutoffT === null) run.cutoffT = it.t;  // refined by the cut-off event
       break;
     case 'step':
-      run.steps.set(it.frame * 100000 + it.index, it);
+      run.steps.set(`${it.frame}:${it.index}`, it);  // a frame may hold a million steps
       if (it.kind) run.kinds.add(it.kind);
       run.tEnd = Math.max(run.tEnd, it.t0 + it.h);
       break;
