@@ -34,12 +34,16 @@ cp "$here"/docs/results/*.csv "$tmp/future/"
 "$py" "$here/tests/results_future_columns.py" "$tmp/future"
 "$py" "$here/scripts/results.py" --no-figures "$tmp/future" "$here/study/sweeps" "$tmp/future.md" ||
   fail "results.py failed on CSVs with the new columns"
-grep -q "^- mc_guided: 800 of 1000 cases ended as planned" "$tmp/future.md" ||
-  fail "target_unreachable and propellant_exhausted rows are not counted as failures"
+# A fifth of mc_guided's rows were given the failure words (rows 0 and 1 of every 10).
+n=$(grep -vc '^#' "$here/docs/results/mc_guided.csv"); n=$((n - 1))
+ok=$((n - 2 * (n / 10) - (n % 10 > 0) - (n % 10 > 1)))
+grep -q "^- mc_guided: $ok of $n cases ended as planned" "$tmp/future.md" ||
+  fail "target_unreachable and propellant_exhausted rows are not counted as failures ($ok of $n expected)"
 grep -q "^24 cases; ended by: apoapsis 24. 1 did not end as planned" "$tmp/future.md" ||
   fail "a row with a reason is not counted as a failure"
-# With 5 % spreads the bound is 10 %: the thesis launch's RKF78/TSI ratios
-# (0.72 to 0.84 in the shipped wp.csv) are then all under 1 beyond it.
-grep -q "^TSI against RKF78: TSI is slower at every matched error in time" "$tmp/future.md" ||
+# TSI's cpu_s_min a tenth of its wall_s, 5 % spreads (a 10 % bound): the
+# thesis launch's RKF78/TSI ratios (under 1.3 by wall_s in any shipped
+# wp.csv) are then all over 1 beyond the bound.
+grep -q "^TSI against RKF78: TSI is faster at every matched error in time" "$tmp/future.md" ||
   fail "the timing spread columns (cpu_s_min, cpu_s_spread) are not read"
 echo "results chapter: docs/results.md reproduced; the quick form says so"
