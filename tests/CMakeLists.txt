@@ -84,6 +84,12 @@ add_test(NAME study.results_chapter COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/res
 set_tests_properties(study.results_chapter PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
                      LABELS system)
 
+# The shipped CSVs are the current binary's: 30 of their rows, over ten
+# sweeps, flown again give the same digits (tests/results_refly.sh).
+add_test(NAME study.results_refly COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_refly.sh)
+set_tests_properties(study.results_refly PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
+                     LABELS system)
+
 # The study in its quick form (3 values an axis): every table and figure is
 # made and every case has its row (scripts/study.sh --quick, docs/sweeps.md).
 if(Python3_EXECUTABLE)
