@@ -31,11 +31,14 @@ grep -q "fewer than 100" <<< "$sec" || fail "the 3-case Monte Carlo does not say
 # ended_by that is not planned (or a row with a reason) counted as a failure.
 mkdir -p "$tmp/future"
 cp "$here"/docs/results/*.csv "$tmp/future/"
+for f in "$tmp"/future/mc_*.csv; do  # 300 Monte Carlo rows a set are enough to count (and quick)
+  awk '/^#/ || n++ < 301' "$f" > "$f.thin" && mv "$f.thin" "$f"
+done
 "$py" "$here/tests/results_future_columns.py" "$tmp/future"
 "$py" "$here/scripts/results.py" --no-figures "$tmp/future" "$here/study/sweeps" "$tmp/future.md" ||
   fail "results.py failed on CSVs with the new columns"
 # A fifth of mc_guided's rows were given the failure words (rows 0 and 1 of every 10).
-n=$(grep -vc '^#' "$here/docs/results/mc_guided.csv"); n=$((n - 1))
+n=$(grep -vc '^#' "$tmp/future/mc_guided.csv"); n=$((n - 1))
 ok=$((n - 2 * (n / 10) - (n % 10 > 0) - (n % 10 > 1)))
 grep -q "^- mc_guided: $ok of $n cases ended as planned" "$tmp/future.md" ||
   fail "target_unreachable and propellant_exhausted rows are not counted as failures ($ok of $n expected)"

@@ -1,6 +1,7 @@
 """Statistics through numpy: percentiles, bootstrap 95 % intervals (fixed
 seed: the chapter is the same every time it is made), Wilson intervals,
 correlations. No percentile is quoted from fewer than MIN_CASES cases."""
+import functools
 import math
 
 import numpy as np
@@ -15,9 +16,13 @@ def percentile(xs, q):
     return float(np.percentile(np.asarray(xs, dtype=float), q))
 
 
+@functools.lru_cache(maxsize=4)
 def resamples(n, count=RESAMPLES):
-    """count bootstrap draws (with replacement) of n indices, the same each run."""
-    return np.random.default_rng(SEED).integers(0, n, size=(count, n))
+    """count bootstrap draws (with replacement) of n indices, the same each run
+    (so made once for each n: read-only)."""
+    idx = np.random.default_rng(SEED).integers(0, n, size=(count, n))
+    idx.setflags(write=False)
+    return idx
 
 
 def percentile_ci(xs, q):

@@ -15,9 +15,14 @@ set(MARSIM_TSI_ISA "" CACHE STRING
 # Under UBSan's checks as well a kernel file took 63 s of CPU (ASan alone
 # 29 s, neither 13 s; kernels_2.cc, orders 1-20): the generated code is
 # double arithmetic on arrays with no integer arithmetic for UBSan to check,
-# so the sanitizer build compiles it under AddressSanitizer only.
+# so the sanitizer build compiled it under AddressSanitizer only; it now
+# compiles it under neither (13 s a file instead of 29 s, about 2 CPU-minutes
+# of CI's 20): the kernels index fixed-size coefficient arrays by constants
+# the generator writes, and they are held bit for bit to series.h's exact
+# arithmetic and to the interpreter (compiled_kernels_test, normal tree).
+# Everything that calls them, and all hand-written code, stays instrumented.
 if(MARSIM_SANITIZE)
-  set(marsim_default_kernel_flags "-O1 -g0 -fno-sanitize=undefined")
+  set(marsim_default_kernel_flags "-O1 -g0 -fno-sanitize=address,undefined")
 else()
   set(marsim_default_kernel_flags "-O2 -g0")
 endif()
