@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/rk/stepper.h"
+
 namespace marsim::guidance {
 
 double apoapsis_radius_m(const State& x, double mu) {
@@ -25,19 +27,14 @@ State derivative(const CutoffModel& m, double t, const State& x) {
   return d;
 }
 
-State axpy(const State& x, double a, const State& d) {
-  State y = x;
-  for (int i = 0; i < kStateSize; ++i) y[i] += a * d[i];
-  return y;
-}
+using Rk4 = rk::Stepper<kStateSize>;
 
-State rk4_step(const CutoffModel& m, double t, const State& x, double h) {
-  const State k1 = derivative(m, t, x);
-  const State k2 = derivative(m, t + 0.5 * h, axpy(x, 0.5 * h, k1));
-  const State k3 = derivative(m, t + 0.5 * h, axpy(x, 0.5 * h, k2));
-  const State k4 = derivative(m, t + h, axpy(x, h, k3));
-  State y = x;
-  for (int i = 0; i < kStateSize; ++i) y[i] += h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+// One classic RK4 step (sim/rk's stepper with the rk4 tableau) of the
+// prediction model.
+State rk4_step(Rk4& stepper, const CutoffModel& m, double t, const State& x, double h) {
+  auto f = [&](const State& y, State& dydt, double ty) { dydt = derivative(m, ty, y); };
+  State y;
+  stepper.step(f, t, x, h, y, nullptr);
   return y;
 }
 
@@ -45,8 +42,9 @@ State rk4_step(const CutoffModel& m, double t, const State& x, double h) {
 
 State predict_state(const CutoffModel& m, double t, const State& x, double dt, double h) {
   const int n = std::max(1, static_cast<int>(std::ceil(dt / h)));
+  Rk4 stepper(rk::rk4());
   State y = x;
-  for (int k = 0; k < n; ++k) y = rk4_step(m, t + k * dt / n, y, dt / n);
+  for (int k = 0; k < n; ++k) y = rk4_step(stepper, m, t + k * dt / n, y, dt / n);
   return y;
 }
 
@@ -58,16 +56,17 @@ double predict_apoapsis_cutoff_s(const CutoffModel& m, double t, const State& x,
   if (mdot > 0) horizon = std::min(horizon, (x[6] - m.dry_mass_kg) / mdot);  // the propellant's end
   const int n = std::max(1, static_cast<int>(std::ceil(horizon / h)));
   const double step = horizon / n;
+  Rk4 stepper(rk::rk4());
   State y = x;
   for (int k = 0; k < n; ++k) {
     const double t0 = t + k * step;
-    const State y1 = rk4_step(m, t0, y, step);
+    const State y1 = rk4_step(stepper, m, t0, y, step);
     if (apoapsis_radius_m(y1, mu) >= r_target) {
       // Inside this step: bisect on the length of one RK4 step from its start.
       double lo = 0, hi = step;
       while (hi - lo > 1e-6) {
         const double mid = 0.5 * (lo + hi);
-        (apoapsis_radius_m(rk4_step(m, t0, y, mid), mu) >= r_target ? hi : lo) = mid;
+        (apoapsis_radius_m(rk4_step(stepper, m, t0, y, mid), mu) >= r_target ? hi : lo) = mid;
       }
       return t0 + hi;
     }

@@ -105,6 +105,7 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   const FlightModel* model = nullptr;
   int* section = nullptr;  // atmosphere region at the last step end
   TableCoverage* coverage = nullptr;  // null: no table
+  StateT<S> last_x{};  // the last step end (a crossing's start, for its drag)
   const std::string* stop_above_table = nullptr;  // above_table = error: the tables' names
   Guard* guard = nullptr;
   // A TSI flight's Runge-Kutta pre-phase (the first 0.01 s from rest) sends
@@ -135,7 +136,12 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   // The step end against the table's top; above it under above_table =
   // error, the flight ends here.
   void above_table(double t_s, const StateT<S>& x) {
-    coverage->observe(t_s, altitude_m(x, *model), drag_m_s2(x, *model));
+    // The drag (one more RHS evaluation) only for a step with a part above
+    // the top: below it the flight is in the table and nothing is summed.
+    const double h = altitude_m(x, *model);
+    if (coverage->crossing_up(h)) coverage->set_start_drag(drag_m_s2(last_x, *model));
+    coverage->observe(t_s, h, coverage->needs_drag(h) ? drag_m_s2(x, *model) : 0.0);
+    last_x = x;
     if (stop_above_table && coverage->exceeded()) {
       char b[200];
       std::snprintf(b, sizeof b,
@@ -311,10 +317,14 @@ void FlightSequencer<S>::record_into(Recorder& rec, std::vector<TaylorStepRecord
   // every frame's profile and every process (solo, the integrator) measures
   // the same.
   const atmosphere::Profile* table = setup_.model.vehicle.drag ? setup_.model.atmosphere : nullptr;
-  if (table && !coverage_.has_table())
-    coverage_.start(table->top_m(), static_cast<double>(t_), altitude_m(x_, model_), drag_m_s2(x_, model_));
+  if (table && !coverage_.has_table()) {
+    const double h0 = altitude_m(x_, model_);
+    coverage_.start(table->top_m(), static_cast<double>(t_), h0);
+    if (h0 > table->top_m()) coverage_.set_start_drag(drag_m_s2(x_, model_));  // launched above the table
+  }
   if (table) {
     rec.coverage = &coverage_;
+    rec.last_x = x_;  // this frame's first step starts here
     if (setup_.scenario.atmosphere.above_table_is_error) rec.stop_above_table = &tables_;
   }
 }

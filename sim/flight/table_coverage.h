@@ -30,10 +30,17 @@ struct TableCoverage {
   double drag_dv_above_m_s = 0.0;  // speed lost to drag above the top [m/s], trapezoid over step ends
 
   // The flight starts at (t_s, h_m) under a table whose top is top_m, with
-  // drag acceleration drag_m_s2 [m/s^2].
+  // drag acceleration drag_m_s2 [m/s^2] (read only when it starts above).
   void start(double top_m, double t_s, double h_m, double drag_m_s2 = 0.0);
-  // The next step end; a no-op before start() (no table).
+  // The next step end; a no-op before start() (no table). The drag is
+  // read only where needs_drag(h_m) says so (0 may be passed elsewhere).
   void observe(double t_s, double h_m, double drag_m_s2 = 0.0);
+  // Whether the step ending at altitude h_m has a part above the top, so
+  // observe() needs its end's drag; and, on a crossing from below, the drag
+  // at its start too (set_start_drag, before observe).
+  bool needs_drag(double h_m) const { return has_table() && (h_m > table_top_m || last_h_m_ > table_top_m); }
+  bool crossing_up(double h_m) const { return has_table() && h_m > table_top_m && !(last_h_m_ > table_top_m); }
+  void set_start_drag(double drag_m_s2) { last_drag_m_s2_ = drag_m_s2; }
 
   bool has_table() const { return !std::isnan(table_top_m); }
   // Whether some of the flight was above the table's top.
