@@ -25,7 +25,7 @@ _MAX_CHANNEL = 256   # LCM's limit on a channel name [bytes]
 _MAC_BYTES = 32      # a keyed run's log has each message's MAC after it (docs/lockstep.md)
 _PIECE = 1 << 20     # bytes read at a time where the file's size is not known
 
-# Channels (lcmtypes/node.h) and their message types.
+# Channels (lockstep/channels.h) and their message types.
 CHANNELS = {
     "MARSIM_TICK": marsim.frame_tick_t,
     "MARSIM_COMMAND": marsim.guidance_command_t,
