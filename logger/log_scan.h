@@ -5,12 +5,25 @@
 // (int64), channel length (int32), data length (int32), channel, data; all
 // big-endian. The numbers count up from 0, one per event.
 //
-// Every log tool reads through this, not lcm::LogFile: liblcm 1.3.1's
-// reader searches byte by byte for the next sync word (on /dev/zero it
-// reads forever) and allocates an event's data by its length field before
-// reading it (a flipped bit asks for 2 GB). Here the scan stops at the first
-// event header that is not one, and no length is believed before the bytes
-// it claims are read: memory grows with the file's bytes only.
+// Every C++ log read goes through this, not lcm::LogFile (which the
+// recorder, apps/run_recorder.cc, still uses to write). liblcm 1.3.1's
+// reader, lcm_eventlog_read_next_event in lcm/eventlog.c (tag v1.3.1 of
+// github.com/lcm-proj/lcm), searches byte by byte for the next sync word,
+// callocs an event's data by its length field as `datalen + 1` (an int:
+// 0x7FFFFFFF wraps), never checks that calloc, and drops a whole event
+// when the 4 bytes after it are not a sync word. Measured with a 10-line
+// reader (readNextEvent until NULL) on three 38-byte events:
+//   junk after the last event   2 events read, "Invalid header after log data"
+//   last data length 0x7FFFFFFF  SIGSEGV (calloc fails, fread into NULL)
+//   last data length 0x7FFFFFF0 under ulimit -v 500000: SIGSEGV (same)
+//   /dev/zero                    no answer (killed by timeout 5 s)
+// A header pre-scan that bounds the lengths by the file's size before
+// LogFile reads would stop the crashes, but not the dropped event (the
+// last whole event before any break is lost), and the file could change
+// between the two passes: so the scan reads the events itself. Here it
+// stops at the first event header that is not one, and no length is
+// believed before the bytes it claims are read: memory grows with the
+// file's bytes only. docs/exit-codes.md, "marsim-log".
 #pragma once
 
 #include <cstdint>
