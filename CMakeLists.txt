@@ -97,6 +97,7 @@ install(FILES ${marsim_version_dir}/marsim/version.h DESTINATION ${CMAKE_INSTALL
 add_subdirectory(lcmtypes)
 add_subdirectory(lockstep)
 add_subdirectory(sim/constants)  # below the atmosphere and the model
+add_subdirectory(sim/text)  # numbers and JSON as text, below every writer
 add_subdirectory(atmosphere)
 add_subdirectory(sim)
 add_subdirectory(guidance)

@@ -1,7 +1,7 @@
 # The executables: each a thin shell of argument parsing and wiring.
 add_executable(marsim-solo marsim_solo.cc output_file.cc)
 target_link_libraries(marsim-solo PRIVATE marsim_guidance marsim_workshop marsim_flight marsim_propagators
-                      marsim_model marsim_atmosphere Boost::program_options)
+                      marsim_model marsim_atmosphere marsim_text Boost::program_options)
 
 add_executable(marsim-integrator marsim_integrator.cc progress.cc)
 target_link_libraries(marsim-integrator PRIVATE marsim_flight_lcm marsim_atmosphere_lcm marsim_lockstep marsim_flight marsim_model)

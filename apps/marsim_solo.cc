@@ -24,6 +24,7 @@
 #include "sim/flight/console.h"
 #include "sim/flight/summary.h"
 #include "sim/flight/trajectory_csv.h"
+#include "sim/text/number_text.h"
 #include "sim/workshop/workshop.h"
 
 namespace po = boost::program_options;
@@ -89,9 +90,7 @@ int parse_options(int argc, char** argv, SoloOptions& o) {
   }
   if (!o.integrator.empty()) o.sets.push_back("integrator.method=" + o.integrator);
   if (vm.count("tol")) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", o.tol);
-    o.sets.push_back(std::string("integrator.tolerance=") + buf);
+    o.sets.push_back("integrator.tolerance=" + significant_text(o.tol, 17));
   }
   o.check = vm.count("check") > 0;
   o.reference = vm.count("reference") > 0;
@@ -175,9 +174,7 @@ int solve_if_asked(SoloOptions& o, FlightSetup& setup) {
         guidance::solve_key_for_apoapsis(o.scenario_path, o.sets, o.solve, km, guidance::SolveOptions{trace});
     std::printf("solved: %s = %.12g reaches apoapsis %.6f km MOLA (target %g km) with %d simulations\n",
                 o.solve.c_str(), sol.value, sol.apoapsis_km, km, sol.simulations);
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.17g", sol.value);
-    o.sets.push_back(o.solve + "=" + buf);
+    o.sets.push_back(o.solve + "=" + significant_text(sol.value, 17));
     setup = prepare_flight(load_scenario(o.scenario_path, o.sets));
     return -1;
   }

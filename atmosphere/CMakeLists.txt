@@ -1,7 +1,8 @@
 # The atmosphere: Mars-GRAM tables, piecewise-polynomial fits, the stand-in
 # spline, grids of columns. Pure: no LCM, no flight.
 marsim_library(marsim_atmosphere atmosphere SOURCES table.cc standin.cc fit.cc grid.cc report.cc dispersion.cc
-               DEPENDS marsim_constants Eigen3::Eigen)
+               DEPENDS marsim_constants marsim_text Eigen3::Eigen)
+target_link_libraries(marsim_atmosphere PRIVATE nlohmann_json::nlohmann_json)  # report.cc only
 if(MARSIM_BUILD_TESTS)
   add_subdirectory(test)
 endif()

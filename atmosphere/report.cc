@@ -1,15 +1,12 @@
 #include "atmosphere/report.h"
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "sim/text/json_text.h"
 
 namespace marsim::atmosphere {
 namespace {
-
-std::string g17(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
 
 void table(std::ostream& o, const char* title, const char* unit, const std::vector<FitSection>& f) {
   char line[200];
@@ -26,19 +23,14 @@ void table(std::ostream& o, const char* title, const char* unit, const std::vect
   }
 }
 
-void json_sections(std::ostream& o, const std::vector<FitSection>& f) {
-  o << "[\n";
-  for (size_t i = 0; i < f.size(); ++i) {
-    const auto& s = f[i];
-    o << "    {\"h_lo_km\": " << g17(s.h_lo_km) << ", \"h_hi_km\": " << g17(s.h_hi_km)
-      << ", \"order\": " << s.degree << ", \"points\": " << s.points
-      << ", \"std_dev\": " << g17(s.std_dev) << ", \"max_diff\": " << g17(s.max_deviation)
-      << ", \"mid_m\": " << g17(s.poly.mid_m) << ", \"half_m\": " << g17(s.poly.half_m)
-      << ", \"coefficients\": [";
-    for (size_t k = 0; k < s.poly.c.size(); ++k) o << (k ? ", " : "") << g17(s.poly.c[k]);
-    o << "]}" << (i + 1 < f.size() ? ",\n" : "\n");
-  }
-  o << "  ]";
+// The sections of one fit as JSON objects.
+nlohmann::ordered_json json_sections(const std::vector<FitSection>& f) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const auto& s : f)
+    a.push_back({{"h_lo_km", s.h_lo_km}, {"h_hi_km", s.h_hi_km}, {"order", s.degree}, {"points", s.points},
+                 {"std_dev", s.std_dev}, {"max_diff", s.max_deviation}, {"mid_m", s.poly.mid_m},
+                 {"half_m", s.poly.half_m}, {"coefficients", s.poly.c}});
+  return a;
 }
 
 }  // namespace
@@ -57,19 +49,20 @@ void print_report(std::ostream& o, const std::string& name, const FitReport& r) 
 
 void write_report_json(std::ostream& o, const std::string& name, const FitReport& r,
                        const FitOptions& opt) {
-  o << "{\n  \"schema\": \"marsim.atmosphere_fit.v1\",\n  \"table\": \"" << name << "\",\n";
-  o << "  \"criteria\": {\"temperature\": {\"max_order\": " << opt.temperature.max_degree
-    << ", \"max_diff_K\": " << g17(opt.temperature.max_deviation)
-    << ", \"max_std_dev_K\": " << g17(opt.temperature.max_std_dev)
-    << "}, \"ln_density\": {\"max_order\": " << opt.ln_density.max_degree
-    << ", \"max_diff\": " << g17(opt.ln_density.max_deviation)
-    << ", \"max_std_dev\": " << g17(opt.ln_density.max_std_dev) << "}},\n";
-  o << "  \"temperature_sections\": ";
-  json_sections(o, r.temperature);
-  o << ",\n  \"ln_density_sections\": ";
-  json_sections(o, r.ln_density);
-  o << ",\n  \"max_rel_density_error\": " << g17(r.max_rel_density_error)
-    << ",\n  \"max_temperature_error_K\": " << g17(r.max_temperature_error_K) << "\n}\n";
+  nlohmann::ordered_json j;
+  j["schema"] = "marsim.atmosphere_fit.v1";
+  j["table"] = name;
+  j["criteria"] = {{"temperature", {{"max_order", opt.temperature.max_degree},
+                                    {"max_diff_K", opt.temperature.max_deviation},
+                                    {"max_std_dev_K", opt.temperature.max_std_dev}}},
+                   {"ln_density", {{"max_order", opt.ln_density.max_degree},
+                                   {"max_diff", opt.ln_density.max_deviation},
+                                   {"max_std_dev", opt.ln_density.max_std_dev}}}};
+  j["temperature_sections"] = json_sections(r.temperature);
+  j["ln_density_sections"] = json_sections(r.ln_density);
+  j["max_rel_density_error"] = r.max_rel_density_error;
+  j["max_temperature_error_K"] = r.max_temperature_error_K;
+  o << json_text(j) << "\n";
 }
 
 }  // namespace marsim::atmosphere

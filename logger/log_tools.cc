@@ -15,6 +15,7 @@
 #include "marsim/guidance_command_t.hpp"
 #include "marsim/run_summary_t.hpp"
 #include "marsim/taylor_step_t.hpp"
+#include "sim/text/number_text.h"
 
 namespace marsim::logger {
 namespace {
@@ -57,7 +58,8 @@ int taylor_sizes(const std::string& path) {
         const double scale = std::max(1.0, std::abs(s.coefficients[v * p1]));
         m = std::max(m, std::abs(s.coefficients[v * p1 + k]) * std::pow(s.h_s, k) / scale);
       }
-      std::printf("%.9g,%.9g,%d,%d,%.6e,%s\n", s.t0_s, s.h_s, s.order, k, m, s.kind.c_str());
+      std::printf("%s,%s,%d,%d,%s,%s\n", significant_text(s.t0_s, 9).c_str(), significant_text(s.h_s, 9).c_str(),
+                  s.order, k, significant_text(m, 6, std::chars_format::scientific).c_str(), s.kind.c_str());
     }
   }
   if (malformed > 0)

@@ -10,7 +10,7 @@ if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
 endif()
 marsim_library(marsim_study study SOURCES ${study_sources}
                DEPENDS marsim_guidance marsim_flight marsim_scenario marsim_propagators marsim_model
-                       marsim_atmosphere marsim_timing)
+                       marsim_atmosphere marsim_text marsim_timing)
 # The result file records the instruction set the Taylor kernels are built
 # for (study/inputs.h): rows flown by another build are refused by --resume.
 target_compile_definitions(marsim_study PRIVATE MARSIM_SWEEP_TSI_ISA="${MARSIM_TSI_ISA}"

@@ -11,6 +11,7 @@
 
 #include "atmosphere/table.h"
 #include "sim/scenario/scenario.h"
+#include "sim/text/number_text.h"
 
 #ifndef MARSIM_SWEEP_TSI_ISA
 #define MARSIM_SWEEP_TSI_ISA ""
@@ -99,8 +100,8 @@ std::string build_isa() {
 }
 
 std::vector<Input> record_inputs(const SweepSpec& sp, const std::string& marsim_version) {
-  char options[96];
-  std::snprintf(options, sizeof options, "thin=%d,case_wall_limit_s=%.17g", sp.thinned_to, sp.case_wall_limit_s);
+  const std::string options =
+      "thin=" + std::to_string(sp.thinned_to) + ",case_wall_limit_s=" + significant_text(sp.case_wall_limit_s, 17);
   std::vector<Input> inputs{{"marsim", marsim_version, ""}, {"isa", build_isa(), ""}, {"options", options, ""}};
   inputs.push_back({"sweep", hex64(sp.text_fnv1a), printable(sp.path)});
   inputs.push_back({"scenario", file_hash(sp.scenario_path, "scenario"), printable(sp.scenario_path)});

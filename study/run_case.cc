@@ -15,6 +15,7 @@
 #include "sim/flight/summary.h"
 #include "sim/model/reference_frames.h"
 #include "sim/scenario/scenario.h"
+#include "sim/text/number_text.h"
 #include "study/ended_by.h"
 #include "study/nominal.h"
 
@@ -47,16 +48,6 @@ class WallLimit : public StepObserver<double> {
   Clock::time_point start_;
   double limit_s_;
 };
-
-std::string g17(double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  char b[40];
-  for (int digits = 15; digits <= 17; ++digits) {  // the shortest that reads back the same
-    std::snprintf(b, sizeof b, "%.*g", digits, v);
-    if (std::strtod(b, nullptr) == v) break;
-  }
-  return b;
-}
 
 double norm3(double a, double b, double c) { return std::sqrt(a * a + b * b + c * c); }
 
@@ -120,7 +111,7 @@ void solve_and_remake(const SweepSpec& sp, const std::vector<std::string>& sets,
       fl->setup->burn_command.eps_rad = fl->solved * kDegToRad;
     } else {
       auto s2 = sets;
-      s2.push_back(sp.solve_key + "=" + g17(fl->solved));
+      s2.push_back(sp.solve_key + "=" + round_trip_text(fl->solved));
       fl->setup = prepare_flight(load_scenario(sp.scenario_path, s2), atm);
     }
     fl->ended_by = to_string(fl->run->flight.ended_by);
@@ -173,7 +164,7 @@ double error_vs_reference(const SweepSpec& sp, const std::vector<std::string>& s
   std::string key;
   for (const auto& o : sets)
     if (o.rfind("integrator.", 0) != 0) key += o + "\n";
-  if (!std::isnan(fl->solved)) key += sp.solve_key + "=" + g17(fl->solved);
+  if (!std::isnan(fl->solved)) key += sp.solve_key + "=" + round_trip_text(fl->solved);
   const ReferenceCache::End ref = refs ? refs->get(key, compute) : compute();
   if (!ref.ok) {
     fl->message += (fl->message.empty() ? "" : "; ") + ref.error;
@@ -191,7 +182,7 @@ std::vector<std::string> case_fields(const SweepSpec& sp, const Case& c, const F
   if (sp.samples > 0) f.push_back(std::to_string(c.sample));
   for (const auto& v : c.draws) f.push_back(v);
   f.push_back(c.method.empty() && fl.setup ? fl.setup->scenario.integrator.method : c.method);
-  f.push_back(c.tolerance.empty() && fl.setup ? g17(fl.setup->scenario.integrator.tolerance) : c.tolerance);
+  f.push_back(c.tolerance.empty() && fl.setup ? round_trip_text(fl.setup->scenario.integrator.tolerance) : c.tolerance);
   f.push_back(fl.ended_by);
   return f;
 }
@@ -217,16 +208,16 @@ void append_flight_fields(const SweepSpec& sp, const Flown& flown, double error_
                    fl.circularisation.dv_m_s, fl.circularisation.propellant_kg, total_kg,
                    total_kg - sp.nominal_total_propellant_kg, (norm3(xb[0], xb[1], xb[2]) - R) * 1e-3,
                    norm3(xb[3], xb[4], xb[5]), db.flight_path_deg, xe[0], xe[1], xe[2], xe[3], xe[4], xe[5], xe[6]})
-    f->push_back(g17(v));
+    f->push_back(round_trip_text(v));
   if (std::isnan(sp.nominal_total_propellant_kg)) (*f)[d_at] = "";
-  f->push_back(std::isnan(flown.solved) ? "" : g17(flown.solved));
+  f->push_back(std::isnan(flown.solved) ? "" : round_trip_text(flown.solved));
   f->push_back(std::to_string(flown.simulations));
   for (long v : {fl.stats.steps, fl.stats.rejected, fl.stats.rhs_evals, fl.stats.event_steps})
     f->push_back(std::to_string(v));
   // The fitted atmosphere's sections at the launch site (0: vacuum).
   f->push_back(std::to_string(setup.atmosphere ? setup.atmosphere->num_sections() : 0));
-  f->push_back(std::isnan(error_m) ? "" : g17(error_m));
-  f->push_back(g17(flown.run->wall_s));
+  f->push_back(std::isnan(error_m) ? "" : round_trip_text(error_m));
+  f->push_back(round_trip_text(flown.run->wall_s));
 }
 
 constexpr const char* kSingular =
@@ -344,7 +335,7 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, Atmos
     row.wall_s = fl.run->wall_s;
     row.total_propellant_kg = ascent_propellant_kg(*fl.setup, fl.run->flight) + fl.run->flight.circularisation.propellant_kg;
   }
-  f.push_back(g17(case_wall_s));
+  f.push_back(round_trip_text(case_wall_s));
   f.push_back(fl.message);
   for (std::size_t i = 0; i < f.size(); ++i) row.csv += (i ? "," : "") + csv_field(f[i]);
   if (flown) *flown = fl.run ? std::move(fl.setup) : std::nullopt;

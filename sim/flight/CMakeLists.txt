@@ -2,7 +2,7 @@
 # staging, coast, circularisation in frames), runs by method, summary,
 # targeting.
 marsim_library(marsim_flight sim/flight SOURCES setup.cc atmosphere_cache.cc ending.cc sequencer.cc run.cc trajectory_csv.cc summary.cc solve.cc console.cc table_coverage.cc
-               DEPENDS marsim_scenario marsim_propagators marsim_model marsim_taylor marsim_atmosphere ${QUADMATH_LIBRARY})
+               DEPENDS marsim_scenario marsim_text marsim_propagators marsim_model marsim_taylor marsim_atmosphere ${QUADMATH_LIBRARY})
 target_link_libraries(marsim_flight PRIVATE nlohmann_json::nlohmann_json)  # summary.cc only
 marsim_gtest(flight_test test/flight_test.cc DEPENDS marsim_flight)
 marsim_gtest(sequencer_test test/sequencer_test.cc DEPENDS marsim_flight)

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/model/reference_frames.h"
-#include "sim/scenario/json_text.h"
+#include "sim/text/json_text.h"
 #include "sim/propagators/rk_propagator.h"
 
 namespace marsim {

@@ -6,6 +6,7 @@
 
 #include "sim/model/reference_frames.h"
 #include "sim/taylor/series.h"
+#include "sim/text/number_text.h"
 
 namespace marsim {
 
@@ -59,11 +60,14 @@ void TrajectoryCsv::frame(double t_start_s, const State& x_start, const std::vec
 
 void TrajectoryCsv::write(const Row& r) {
   const Derived d = derive(r.t_s, r.x, planet_, atm_);
-  std::fprintf(f_, "%.17g", r.t_s);
-  for (double v : r.x) std::fprintf(f_, ",%.17g", v);
-  std::fprintf(f_, ",%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%s,%s\n", d.altitude_km,
-               d.latitude_deg, d.longitude_deg, d.ground_speed_m_s, d.inertial_speed_m_s, d.flight_path_deg,
-               d.heading_deg, d.mach, d.dynamic_pressure_Pa, r.phase, r.event.c_str());
+  // The state to 17 significant digits (it reads back), the derived columns to 12 (sim/text).
+  std::string line = significant_text(r.t_s, 17);
+  for (double v : r.x) line += "," + significant_text(v, 17);
+  for (double v : {d.altitude_km, d.latitude_deg, d.longitude_deg, d.ground_speed_m_s, d.inertial_speed_m_s,
+                   d.flight_path_deg, d.heading_deg, d.mach, d.dynamic_pressure_Pa})
+    line += "," + significant_text(v, 12);
+  line += std::string(",") + r.phase + "," + r.event + "\n";
+  std::fputs(line.c_str(), f_);
 }
 
 }  // namespace marsim

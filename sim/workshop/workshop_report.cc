@@ -1,7 +1,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "sim/scenario/json_text.h"
+#include "sim/text/json_text.h"
+#include "sim/text/number_text.h"
 #include "sim/workshop/workshop.h"
 
 namespace marsim {
@@ -40,10 +41,10 @@ void print_workshop(const WorkshopProblem& p, const std::vector<WorkshopRow>& ro
 void write_workshop_csv(std::FILE* f, const WorkshopProblem& p, const std::vector<WorkshopRow>& rows) {
   std::fprintf(f, p.kind == "decay" ? "t,n,n_analytic\n" : "t,x,v,x_analytic,v_analytic\n");
   for (const auto& r : rows) {
-    std::fprintf(f, "%.17g", r.t);
-    for (double v : r.numeric) std::fprintf(f, ",%.17g", v);
-    for (double v : r.analytic) std::fprintf(f, ",%.17g", v);
-    std::fprintf(f, "\n");
+    std::string line = significant_text(r.t, 17);  // sim/text: %.17g's digits
+    for (double v : r.numeric) line += "," + significant_text(v, 17);
+    for (double v : r.analytic) line += "," + significant_text(v, 17);
+    std::fputs((line + "\n").c_str(), f);
   }
 }
 

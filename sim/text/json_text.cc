@@ -1,8 +1,9 @@
-#include "sim/scenario/json_text.h"
+#include "sim/text/json_text.h"
 
-#include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
+
+#include "sim/text/number_text.h"
 
 namespace marsim {
 namespace {
@@ -36,12 +37,11 @@ void write(std::string& out, const nlohmann::ordered_json& j, int indent) {
 
 std::string shortest_number(double x) {
   if (!std::isfinite(x)) return "null";
-  char buf[64];
   // The fewest characters, which for a large whole number is its fixed
   // form with digits past the shortest; then scientific has fewer digits.
-  std::string s(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+  std::string s = shortest_text(x);
   if (s.find_first_of(".e") == std::string::npos) {
-    const std::string sci(buf, std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific).ptr);
+    const std::string sci = shortest_text(x, std::chars_format::scientific);
     const std::string mantissa = sci.substr(0, sci.find('e'));
     const size_t sci_digits = mantissa.size() - (mantissa.find('.') == std::string::npos ? 0 : 1) - (x < 0 ? 1 : 0);
     const size_t fixed_digits = s.find_last_not_of('0') + 1 - (x < 0 ? 1 : 0);

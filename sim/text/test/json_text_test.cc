@@ -1,7 +1,7 @@
 // json_text: nlohmann's layout, numbers in the shortest form that reads
 // back to the same double (checked by strtod and by one digit fewer not
 // reading back), whole numbers with ".0", non-finite as null.
-#include "sim/scenario/json_text.h"
+#include "sim/text/json_text.h"
 
 #include <gtest/gtest.h>
 
