@@ -1,4 +1,5 @@
 # The executables: each a thin shell of argument parsing and wiring.
+add_subdirectory(options)  # the tools' command line
 add_executable(marsim-solo marsim_solo.cc output_file.cc)
 target_link_libraries(marsim-solo PRIVATE marsim_guidance marsim_workshop marsim_flight marsim_propagators
                       marsim_model marsim_atmosphere marsim_text Boost::program_options)
@@ -12,14 +13,14 @@ target_link_libraries(marsim-guidance PRIVATE marsim_guidance marsim_flight_lcm 
 
 add_executable(marsim-atmosphere marsim_atmosphere.cc atmosphere_serve.cc)
 target_link_libraries(marsim-atmosphere PRIVATE marsim_flight marsim_atmosphere_lcm marsim_atmosphere marsim_constants marsim_model
-                      marsim_lockstep marsim_lcmtypes)
+                      marsim_lockstep marsim_lcmtypes marsim_tool_options)
 
 add_executable(marsim-logger marsim_logger.cc run_recorder.cc output_file.cc)
 target_link_libraries(marsim-logger PRIVATE marsim_logger marsim_atmosphere_lcm marsim_flight_lcm marsim_flight
                       marsim_lockstep marsim_lcmtypes)
 
 add_executable(marsim-log marsim_log.cc)
-target_link_libraries(marsim-log PRIVATE marsim_logger)
+target_link_libraries(marsim-log PRIVATE marsim_logger marsim_tool_options)
 
 add_executable(marsim-sweep marsim_sweep.cc)
 target_link_libraries(marsim-sweep PRIVATE marsim_study Boost::program_options)

@@ -7,10 +7,13 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "atmosphere/lcm/atmosphere_codec.h"
 #include "atmosphere/parse_number.h"
 #include "lockstep/udpm_node.h"
+#include "apps/options/tool_options.h"
 #include "lockstep/participant.h"
 #include "lockstep/process_options.h"
 #include "marsim/atmosphere_query_t.hpp"
@@ -19,51 +22,43 @@
 
 using namespace marsim;
 
+bool strict_number(const std::string& program, const std::string& name, const std::string& text, double& out,
+                   double lo, double hi, bool open_lo, const char* unit);
+
 // marsim-atmosphere ask: one point query to a running server over LCM.
 int ask(int argc, char** argv) {
+  namespace po = boost::program_options;
+  const std::string program = "marsim-atmosphere ask";
   double h = NAN, lat = 0, lon = 0, wait_s = 3;
-  std::string url;
+  std::string url, key_file;
+  std::vector<std::string> rest;
+  po::options_description opts;
+  opts.add_options()("height-km", po::value<std::string>())("lat", po::value<std::string>())(
+      "lon", po::value<std::string>())("wait", po::value<std::string>())("lcm-url", po::value(&url))(
+      "key", po::value(&key_file))("args", po::value(&rest));
+  po::positional_options_description pos;
+  pos.add("args", -1);
+  po::variables_map vm;
+  if (tools::parse_tool_options(argc, argv, 1, program, opts, pos, vm) >= 0) return 2;
+  if (!rest.empty()) {
+    std::fprintf(stderr, "%s: unknown argument %s\n", program.c_str(), atmosphere::printable(rest.front()).c_str());
+    return 2;
+  }
+  // Every number strictly (atmosphere/parse_number.h): atof read "abc" as 0.
+  auto number = [&](const char* name, double& out, double lo, double hi, bool open_lo, const char* unit) {
+    return !vm.count(name) || strict_number(program, name, vm[name].as<std::string>(), out, lo, hi, open_lo, unit);
+  };
+  if (!number("height-km", h, -1e6, 1e6, false, " km") || !number("lat", lat, -90, 90, false, "") ||
+      !number("lon", lon, -360, 360, false, "") || !number("wait", wait_s, 0, 3600, true, " s"))
+    return 2;
   std::optional<lockstep::Key> key;
-  for (int i = 1; i < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a != "--height-km" && a != "--lat" && a != "--lon" && a != "--wait" && a != "--lcm-url" && a != "--key") {
-      std::fprintf(stderr, "marsim-atmosphere ask: unknown argument %s\n", atmosphere::printable(a).c_str());
+  if (vm.count("key")) {
+    try {
+      key = lockstep::load_key(key_file);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: --key: %s\n", program.c_str(), e.what());
       return 2;
     }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "marsim-atmosphere ask: %s needs a value\n", a.c_str());
-      return 2;
-    }
-    if (a == "--lcm-url") { url = argv[i + 1]; continue; }
-    if (a == "--key") {
-      try {
-        key = lockstep::load_key(argv[i + 1]);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "marsim-atmosphere ask: --key: %s\n", e.what());
-        return 2;
-      }
-      continue;
-    }
-    // Every number strictly (atmosphere/parse_number.h): atof read "abc" as 0.
-    double v = 0;
-    const atmosphere::NumberError e = atmosphere::parse_number(argv[i + 1], v);
-    if (e != atmosphere::NumberError::kNone) {
-      std::fprintf(stderr, "marsim-atmosphere ask: %s: %s\n", a.c_str(),
-                   atmosphere::number_error_text(e, argv[i + 1]).c_str());
-      return 2;
-    }
-    const bool in_range = a == "--lat" ? std::abs(v) <= 90 : a == "--lon" ? std::abs(v) <= 360
-                        : a == "--wait" ? v > 0 && v <= 3600 : std::abs(v) <= 1e6;
-    if (!in_range) {
-      std::fprintf(stderr, "marsim-atmosphere ask: %s: %s is outside %s\n", a.c_str(),
-                   atmosphere::printable(argv[i + 1]).c_str(),
-                   a == "--lat" ? "[-90, 90]" : a == "--lon" ? "[-360, 360]" : a == "--wait" ? "(0, 3600] s" : "[-1e6, 1e6] km");
-      return 2;
-    }
-    if (a == "--height-km") h = v;
-    else if (a == "--lat") lat = v;
-    else if (a == "--lon") lon = v;
-    else wait_s = v;
   }
   if (std::isnan(h)) {
     std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL] "

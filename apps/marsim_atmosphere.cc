@@ -7,7 +7,9 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
+#include "apps/options/tool_options.h"
 #include "marsim/version.h"
 #include "atmosphere/fit.h"
 #include "atmosphere/grid.h"
@@ -17,6 +19,9 @@
 #include "sim/constants/constants.h"
 
 using namespace marsim::atmosphere;
+
+bool strict_number(const std::string& program, const std::string& name, const std::string& text, double& out,
+                   double lo, double hi, bool open_lo, const char* unit);
 
 namespace {
 
@@ -49,53 +54,36 @@ struct Options {
   FitOptions fit;
 };
 
-// The number after option argv[i] into out, strictly (atmosphere/parse_number.h)
-// within [lo, hi] (or (lo, hi]); exits with code 2 on anything else.
-void number_value(int argc, char** argv, int& i, double& out, double lo = -HUGE_VAL, double hi = HUGE_VAL,
-                  bool open_lo = false) {
-  const std::string a = argv[i];
-  if (i + 1 >= argc) {
-    std::fprintf(stderr, "marsim-atmosphere: %s needs a number\n", a.c_str());
-    std::exit(2);
-  }
-  const NumberError e = parse_number(argv[i + 1], out);
-  if (e != NumberError::kNone) {
-    std::fprintf(stderr, "marsim-atmosphere: %s: %s\n", a.c_str(), number_error_text(e, argv[i + 1]).c_str());
-    std::exit(2);
-  }
-  if (out < lo || out > hi || (open_lo && out == lo)) {
-    std::fprintf(stderr, "marsim-atmosphere: %s: %s is outside %c%g, %g]\n", a.c_str(),
-                 printable(argv[i + 1]).c_str(), open_lo ? '(' : '[', lo, hi);
-    std::exit(2);
-  }
-  ++i;
-}
-
-// The arguments after the mode (argv[1]); false on one it does not know.
+// The arguments after the mode (argv[1]) through Boost.Program_options;
+// false (said) on one it does not know or a bad number.
 bool parse_options(int argc, char** argv, Options& o) {
+  namespace po = boost::program_options;
   const std::string mode = argv[1];
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--json" && i + 1 < argc) o.json = argv[++i];
-    else if (a == "--table" && i + 1 < argc) o.table = argv[++i];
-    else if (a == "--height-km") number_value(argc, argv, i, o.height_km, -1e6, 1e6);
-    else if (a == "--lat") number_value(argc, argv, i, o.lat_deg, -90, 90);
-    else if (a == "--lon") number_value(argc, argv, i, o.lon_deg, -360, 360);
-    // The scenario's ranges for [atmosphere] temperature_tol_K and density_tol.
-    else if (a == "--t-tol") {
-      number_value(argc, argv, i, o.fit.temperature.max_deviation, 0, 1e3, true);
-      o.fit.temperature.max_std_dev = o.fit.temperature.max_deviation / 10;
-    } else if (a == "--rho-tol") {
-      number_value(argc, argv, i, o.fit.ln_density.max_deviation, 0, 10, true);
-      o.fit.ln_density.max_std_dev = o.fit.ln_density.max_deviation / 10;
-    } else if (mode == "fit" && a[0] != '-') {
-      if (o.table.empty()) o.table = a;
-      o.tables.push_back(a);
-    } else {
-      std::fprintf(stderr, "marsim-atmosphere: unknown argument %s\n", printable(a).c_str());
-      return false;
-    }
+  po::options_description opts;
+  std::vector<std::string> rest;
+  opts.add_options()("json", po::value(&o.json))("table", po::value(&o.table))("height-km", po::value<std::string>())(
+      "lat", po::value<std::string>())("lon", po::value<std::string>())("t-tol", po::value<std::string>())(
+      "rho-tol", po::value<std::string>())("args", po::value(&rest));
+  po::positional_options_description pos;
+  pos.add("args", -1);
+  po::variables_map vm;
+  if (marsim::tools::parse_tool_options(argc, argv, 2, "marsim-atmosphere", opts, pos, vm) >= 0) return false;
+  if (mode != "fit" && !rest.empty()) {
+    std::fprintf(stderr, "marsim-atmosphere: unknown argument %s\n", printable(rest.front()).c_str());
+    return false;
   }
+  if (o.table.empty() && !rest.empty()) o.table = rest.front();
+  o.tables = rest;
+  auto number = [&](const char* name, double& out, double lo, double hi, bool open_lo = false) {
+    return !vm.count(name) || strict_number("marsim-atmosphere", name, vm[name].as<std::string>(), out, lo, hi, open_lo, "");
+  };
+  // --t-tol and --rho-tol: the scenario's ranges for [atmosphere] temperature_tol_K and density_tol.
+  if (!number("height-km", o.height_km, -1e6, 1e6) || !number("lat", o.lat_deg, -90, 90) ||
+      !number("lon", o.lon_deg, -360, 360) || !number("t-tol", o.fit.temperature.max_deviation, 0, 1e3, true) ||
+      !number("rho-tol", o.fit.ln_density.max_deviation, 0, 10, true))
+    return false;
+  if (vm.count("t-tol")) o.fit.temperature.max_std_dev = o.fit.temperature.max_deviation / 10;
+  if (vm.count("rho-tol")) o.fit.ln_density.max_std_dev = o.fit.ln_density.max_deviation / 10;
   return true;
 }
 
@@ -150,6 +138,24 @@ int run_query(const Options& o, const std::vector<Column>& columns) {
 
 }  // namespace
 
+// A number option's text into out, strictly (atmosphere/parse_number.h)
+// within [lo, hi] (or (lo, hi]); false (said, as "PROGRAM: --NAME: ...",
+// the range followed by `unit`) on anything else. ask uses it too.
+bool strict_number(const std::string& program, const std::string& name, const std::string& text, double& out,
+                   double lo, double hi, bool open_lo, const char* unit) {
+  const NumberError e = parse_number(text, out);
+  if (e != NumberError::kNone) {
+    std::fprintf(stderr, "%s: --%s: %s\n", program.c_str(), name.c_str(), number_error_text(e, text).c_str());
+    return false;
+  }
+  if (out < lo || out > hi || (open_lo && out == lo)) {
+    std::fprintf(stderr, "%s: --%s: %s is outside %c%g, %g]%s\n", program.c_str(), name.c_str(),
+                 printable(text).c_str(), open_lo ? '(' : '[', lo, hi, unit);
+    return false;
+  }
+  return true;
+}
+
 int serve(int argc, char** argv);
 int ask(int argc, char** argv);
 
@@ -161,7 +167,7 @@ int main(int argc, char** argv) {
   if (mode == "serve") return serve(argc - 1, argv + 1);
   if (mode == "ask") return ask(argc - 1, argv + 1);
   Options o;
-  if (!parse_options(argc, argv, o)) return usage();
+  if (!parse_options(argc, argv, o)) return 2;
   if (o.table.empty()) return usage();
   try {
     if (o.tables.empty()) o.tables.push_back(o.table);

@@ -10,13 +10,15 @@
 //   marsim-log compare-replay RUN.lcmlog [--lcm-url URL] [--timeout S]
 //       listens for a replaying guidance computer's MARSIM_COMMAND_REPLAY and
 //       compares each command with the logged one of the same frame.
+#include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
+#include <vector>
 
 #include "logger/log_tools.h"
 #include "marsim/version.h"
+#include "apps/options/tool_options.h"
 
 using namespace marsim;
 
@@ -35,6 +37,36 @@ constexpr const char* kUsage =
     "                  the logged commands, frame by frame\n"
     "  --help, --version\n";
 
+// The options after MODE RUN.lcmlog through Boost.Program_options, each
+// mode its own; -1 to go on, else the exit code (2, said).
+int parse_mode_options(int argc, char** argv, const std::string& mode, std::string& key_file, std::string& url,
+                       double& timeout_s) {
+  namespace po = boost::program_options;
+  po::options_description opts;
+  std::vector<std::string> rest;
+  opts.add_options()("args", po::value(&rest));
+  if (mode == "check") opts.add_options()("key", po::value(&key_file));
+  if (mode == "compare-replay") opts.add_options()("lcm-url", po::value(&url))("timeout", po::value(&timeout_s));
+  po::positional_options_description pos;
+  pos.add("args", -1);
+  po::variables_map vm;
+  const std::string program = "marsim-log " + mode;
+  if (int rc = tools::parse_tool_options(argc, argv, 3, program, opts, pos, vm); rc >= 0) return rc;
+  if (!rest.empty()) {
+    std::fprintf(stderr, "%s: unknown argument %s (one log a run)\n", program.c_str(), rest.front().c_str());
+    return 2;
+  }
+  if (vm.count("key") && key_file.empty()) {
+    std::fprintf(stderr, "%s: --key needs a file\n", program.c_str());
+    return 2;
+  }
+  if (!(timeout_s > 0) || !std::isfinite(timeout_s)) {
+    std::fprintf(stderr, "%s: --timeout must be a finite number > 0 [s]\n", program.c_str());
+    return 2;
+  }
+  return -1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,27 +77,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string mode = argv[1], path = argv[2];
-  if (mode == "check") {
-    std::string key_file;
-    for (int i = 3; i < argc; i += 2) {
-      if (std::strcmp(argv[i], "--key") != 0 || i + 1 >= argc || !*argv[i + 1]) {
-        std::fprintf(stderr, "marsim-log: check: unknown or incomplete argument %s (--key FILE)\n", argv[i]);
-        return 2;
-      }
-      key_file = argv[i + 1];
-    }
-    return logger::check_log(path, key_file);
+  if (mode != "check" && mode != "taylor" && mode != "compare-replay") {
+    std::fprintf(stderr, "marsim-log: unknown mode %s (check, taylor, compare-replay; --help)\n", mode.c_str());
+    return 2;
   }
+  std::string key_file, url;
+  double timeout_s = 10;
+  if (int rc = parse_mode_options(argc, argv, mode, key_file, url, timeout_s); rc >= 0) return rc;
+  if (mode == "check") return logger::check_log(path, key_file);
   if (mode == "taylor") return logger::taylor_sizes(path);
-  if (mode == "compare-replay") {
-    std::string url;
-    double timeout = 10;
-    for (int i = 3; i + 1 < argc; i += 2) {
-      if (!std::strcmp(argv[i], "--lcm-url")) url = argv[i + 1];
-      else if (!std::strcmp(argv[i], "--timeout")) timeout = std::atof(argv[i + 1]);
-    }
-    return logger::compare_replay(path, url, timeout);
-  }
-  std::fprintf(stderr, "marsim-log: unknown mode %s (check, taylor, compare-replay; --help)\n", mode.c_str());
-  return 2;
+  return logger::compare_replay(path, url, timeout_s);
 }

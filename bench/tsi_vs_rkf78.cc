@@ -27,14 +27,17 @@
 // error, the fastest of every Runge-Kutta variant above.
 //
 //   bench/tsi_vs_rkf78 [SCENARIO ...] [--quick]
+#include <boost/program_options.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "apps/options/tool_options.h"
 #include "marsim/version.h"
 #include "sim/flight/run.h"
 #include "sim/flight/setup.h"
@@ -282,12 +285,23 @@ Headline headline(const Flight& main, const Flight& coast, int repeats) {
   return h;
 }
 
+// [--quick] [SCENARIO.ini ...] through Boost.Program_options (apps/options);
+// bad (said, naming it) on an option it does not know or a file it cannot open.
 std::vector<std::string> scenario_paths(int argc, char** argv, bool& quick, bool& bad) {
+  namespace po = boost::program_options;
   std::vector<std::string> paths;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (argv[i][0] == '-') bad = true;
-    else paths.push_back(argv[i]);
+  po::options_description opts;
+  opts.add_options()("quick", po::bool_switch(&quick))("scenario", po::value(&paths));
+  po::positional_options_description pos;
+  pos.add("scenario", -1);
+  po::variables_map vm;
+  bad = marsim::tools::parse_tool_options(argc, argv, 1, "tsi_vs_rkf78", opts, pos, vm) >= 0;
+  for (const std::string& p : paths) {
+    if (bad) break;
+    if (!std::ifstream(p)) {
+      std::fprintf(stderr, "tsi_vs_rkf78: cannot open scenario file %s\n", p.c_str());
+      bad = true;
+    }
   }
   if (paths.empty())
     for (const char* s : {"mars_woolley.ini", "mars_benito.ini"})
@@ -351,7 +365,7 @@ int main(int argc, char** argv) {
   bool quick = false, bad = false;
   const std::vector<std::string> paths = scenario_paths(argc, argv, quick, bad);
   if (bad) {
-    std::fprintf(stderr, "tsi_vs_rkf78: unknown option\n%s", kUsage);
+    std::fputs(kUsage, stderr);
     return 2;
   }
   const Options opt = options_for(quick);
