@@ -20,7 +20,8 @@
 // A header pre-scan that bounds the lengths by the file's size before
 // LogFile reads would stop the crashes, but not the dropped event (the
 // last whole event before any break is lost), and the file could change
-// between the two passes: so the scan reads the events itself. Here it
+// between the two passes: so the scan reads the events itself (the first
+// case is a test, LogScan.KeepsTheLastWholeEventThatLcmLogFileDrops). It
 // stops at the first event header that is not one, and no length is
 // believed before the bytes it claims are read: memory grows with the
 // file's bytes only. docs/exit-codes.md, "marsim-log".

@@ -150,5 +150,28 @@ TEST(LogScan, DecodeLoggedChecksCountsAndSize) {
   EXPECT_FALSE(decode_logged(huge, got));
 }
 
+// Why the scan is not lcm::LogFile (log_scan.h): on the same log with 8
+// junk bytes after its three whole events, liblcm 1.3.1's reader returns
+// two (it drops an event whose next 4 bytes are not a sync word), the scan
+// all three and where the 8 bytes (too few for a header) start. Should
+// liblcm stop dropping it, this fails: then see whether LogFile behind a
+// length pre-scan would do.
+TEST(LogScan, KeepsTheLastWholeEventThatLcmLogFileDrops) {
+  std::vector<char> b = bytes(write_log("tail"));
+  const long whole = static_cast<long>(b.size());
+  b.insert(b.end(), {'g', 'a', 'r', 'b', 'a', 'g', 'e', '!'});
+  put(temp_path("tail2"), b);
+  lcm::LogFile log(temp_path("tail2"), "r");
+  ASSERT_TRUE(log.good());
+  int read_by_lcm = 0;
+  testing::internal::CaptureStderr();  // liblcm says "Invalid header after log data"
+  while (log.readNextEvent() != nullptr) ++read_by_lcm;
+  testing::internal::GetCapturedStderr();
+  EXPECT_EQ(read_by_lcm, 2);
+  const LogScan s = scan_log(temp_path("tail2"));
+  EXPECT_EQ(s.events.size(), 3u);
+  EXPECT_EQ(s.problem, "truncated: an event header cut at byte " + std::to_string(whole) + " (8 bytes left)");
+}
+
 }  // namespace
 }  // namespace marsim::logger
