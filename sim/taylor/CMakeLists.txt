@@ -1,4 +1,45 @@
-# The Taylor engine: recording a right-hand side as a tape, the recurrences,
-# step control. Generic: knows no model.
+# The Taylor engine: recording a right-hand side as a tape, the table of
+# its operations and their recurrences, step control, and the emitter that
+# writes a tape as a compiled kernel. Generic: knows no model.
 marsim_library(marsim_taylor sim/taylor INTERFACE)
-marsim_gtest(recurrences_test test/recurrences_test.cc DEPENDS marsim_taylor)
+
+# marsim_kernels(TARGET GENERATOR DIR FILES [ARGS...]): the kernels a
+# generator (an executable that records its tapes and writes them with
+# compiled/emit.h: GENERATOR DIR FILES ARGS...) writes into DIR, built as
+# the static library TARGET; their sources in TARGET_sources.
+function(marsim_kernels target generator dir files)
+  set(sources ${dir}/kernels.cc)
+  math(EXPR last "${files} - 1")
+  foreach(i RANGE ${last})
+    list(APPEND sources ${dir}/kernels_${i}.cc)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${sources}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
+    COMMAND ${generator} ${dir} ${files} ${ARGN}
+    DEPENDS ${generator}
+    COMMENT "Generating the compiled Taylor kernels of ${generator} ${ARGN}"
+    VERBATIM)
+  add_library(${target} STATIC ${sources})
+  target_link_libraries(${target} PRIVATE marsim_taylor Boost::headers)
+  set(${target}_sources ${sources} PARENT_SCOPE)
+endfunction()
+
+# The table of operations' own kernels: every operation's case
+# (test/op_cases.h) generated fast and exact, for recurrences_test. Small
+# (one kernel of 40 nodes); the exact build without optimisation, as the
+# flight's.
+if(MARSIM_BUILD_TESTS)
+  add_executable(gen_op_kernels test/gen_op_kernels.cc)
+  target_link_libraries(gen_op_kernels PRIVATE marsim_taylor)
+  # Not a tool of build/bin (tests/help_version.sh checks those).
+  set_target_properties(gen_op_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  marsim_kernels(marsim_op_kernels gen_op_kernels ${CMAKE_CURRENT_BINARY_DIR}/op_kernels 1)
+  marsim_kernels(marsim_op_kernels_exact gen_op_kernels ${CMAKE_CURRENT_BINARY_DIR}/op_kernels_exact 1 --exact)
+  set(op_exact_flags -O0)
+  if(MARSIM_SANITIZE)
+    list(APPEND op_exact_flags -fno-sanitize=undefined)
+  endif()
+  set_source_files_properties(${marsim_op_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "${op_exact_flags}")
+endif()
+marsim_gtest(recurrences_test test/recurrences_test.cc DEPENDS marsim_taylor marsim_op_kernels marsim_op_kernels_exact)

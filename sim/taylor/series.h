@@ -102,6 +102,23 @@ inline S sin_from_cos(const S* f, const S* c, int k) {
 
 }  // namespace detail
 
+// The elementary functions of the table's order-0 forms, for any scalar
+// (std:: for double, found by argument-dependent lookup for float128).
+namespace fn {
+template <class S>
+S sqrt(const S& x) { using std::sqrt; return S(sqrt(x)); }
+template <class S>
+S pow(const S& x, const S& alpha) { using std::pow; return S(pow(x, alpha)); }
+template <class S>
+S exp(const S& x) { using std::exp; return S(exp(x)); }
+template <class S>
+S log(const S& x) { using std::log; return S(log(x)); }
+template <class S>
+S sin(const S& x) { using std::sin; return S(sin(x)); }
+template <class S>
+S cos(const S& x) { using std::cos; return S(cos(x)); }
+}  // namespace fn
+
 template <class S>
 class Series {
  public:
@@ -120,7 +137,7 @@ class Series {
     const auto& nodes = tape->nodes();
     for (int i = tape->num_vars(); i < tape->size(); ++i) {
       const auto& nd = nodes[i];
-      if (nd.op == Op::kTime || nd.op == Op::kConst || nd.op == Op::kParam) {
+      if (is_leaf(nd.op)) {  // kVar nodes are the first num_vars
         leaves_.push_back(i);
         continue;
       }
@@ -158,13 +175,13 @@ class Series {
         w[0] = nd.op == Op::kParam ? params[nd.a] : nd.c;
       }
     }
-    for (const Instr& in : prog0_) run(in, base, 0);
+    for (const Instr& in : prog0_) run0(in, base);
     for (int k = 0; k < order;) {
       for (int v = 0; v < nv; ++v)
         base[static_cast<size_t>(v) * stride_ + k + 1] =
             base[static_cast<size_t>(tape_->deriv(v)) * stride_ + k] / S(k + 1);
       ++k;
-      for (const Instr& in : progk_) run(in, base, k);
+      for (const Instr& in : progk_) runk(in, base, k);
     }
   }
 
@@ -175,43 +192,36 @@ class Series {
     S c;
   };
 
-  static void run(const Instr& in, S* base, int k) {
-    using std::cos;
-    using std::exp;
-    using std::log;
-    using std::pow;
-    using std::sin;
-    using std::sqrt;
-    S* w = base + in.w;
-    const S* f = base + in.a;
-    const S* g = base + in.b;
+  // Coefficient 0 of a node, and coefficient k >= 1: the table's order0 and
+  // exact forms (ops.h), in the names the table uses.
+  static void run0(const Instr& in, S* base) {
+    namespace d = detail;
+    S* W = base + in.w;
+    [[maybe_unused]] const S* F = base + in.a;
+    [[maybe_unused]] const S* G = base + in.b;
+    [[maybe_unused]] const S& C = in.c;
     switch (in.op) {
-      case Op::kVar:
-      case Op::kTime:
-      case Op::kConst:
-      case Op::kParam:
-        break;
-      case Op::kAdd: w[k] = f[k] + g[k]; break;
-      case Op::kSub: w[k] = f[k] - g[k]; break;
-      case Op::kMul: w[k] = detail::mul(f, g, k); break;
-      case Op::kDiv: w[k] = detail::div(f, g, w, k); break;
-      case Op::kAddC: w[k] = k == 0 ? f[0] + in.c : f[k]; break;
-      case Op::kCSub: w[k] = k == 0 ? in.c - f[0] : -f[k]; break;
-      case Op::kMulC: w[k] = in.c * f[k]; break;
-      case Op::kCDiv: w[k] = detail::cdiv(in.c, f, w, k); break;
-      case Op::kSqr: w[k] = detail::sqr(f, k); break;
-      case Op::kSqrt: w[k] = k == 0 ? S(sqrt(f[0])) : detail::sqrt(f, w, k); break;
-      case Op::kPow: w[k] = k == 0 ? S(pow(f[0], in.c)) : detail::pow(f, w, in.c, k); break;
-      case Op::kExp: w[k] = k == 0 ? S(exp(f[0])) : detail::exp(f, w, k); break;
-      case Op::kLog: w[k] = k == 0 ? S(log(f[0])) : detail::log(f, w, k); break;
-      case Op::kSin: w[k] = k == 0 ? S(sin(f[0])) : detail::sin_from_cos(f, g, k); break;
-      case Op::kCos: w[k] = k == 0 ? S(cos(f[0])) : -detail::sin_from_cos(f, g, k); break;
-      case Op::kAddP: w[k] = k == 0 ? f[0] + g[0] : f[k]; break;
-      case Op::kSubP: w[k] = k == 0 ? f[0] - g[0] : f[k]; break;
-      case Op::kPSub: w[k] = k == 0 ? g[0] - f[0] : -f[k]; break;
-      case Op::kMulP: w[k] = f[k] * g[0]; break;
-      case Op::kDivP: w[k] = f[k] / g[0]; break;
-      case Op::kPDiv: w[k] = detail::cdiv(g[0], f, w, k); break;
+#define MARSIM_TAYLOR_RUN0(name, arity, order0, exact, fast, reciprocal) \
+  case Op::name:                                                         \
+    if (arity > 0) W[0] = order0;                                        \
+    break;
+      MARSIM_TAYLOR_OPS(MARSIM_TAYLOR_RUN0)
+#undef MARSIM_TAYLOR_RUN0
+    }
+  }
+  static void runk(const Instr& in, S* base, int K) {
+    namespace d = detail;
+    S* W = base + in.w;
+    [[maybe_unused]] const S* F = base + in.a;
+    [[maybe_unused]] const S* G = base + in.b;
+    [[maybe_unused]] const S& C = in.c;
+    switch (in.op) {
+#define MARSIM_TAYLOR_RUNK(name, arity, order0, exact, fast, reciprocal) \
+  case Op::name:                                                         \
+    if (arity > 0) W[K] = exact;                                         \
+    break;
+      MARSIM_TAYLOR_OPS(MARSIM_TAYLOR_RUNK)
+#undef MARSIM_TAYLOR_RUNK
     }
   }
 

@@ -10,6 +10,7 @@
 // (hash-consing), so the tape is as small as the model allows.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
@@ -18,36 +19,11 @@
 #include <type_traits>
 #include <vector>
 
+#include "sim/taylor/ops.h"
+
 namespace marsim::taylor {
 
-enum class Op : std::uint8_t {
-  kVar,    // state variable number `a`
-  kTime,   // the independent variable t
-  kConst,  // constant c
-  kAdd,    // a + b
-  kSub,    // a - b
-  kMul,    // a * b
-  kDiv,    // a / b
-  kAddC,   // a + c
-  kCSub,   // c - a
-  kMulC,   // c * a
-  kCDiv,   // c / a
-  kSqr,    // a * a
-  kSqrt,   // sqrt(a)
-  kPow,    // a ^ c (c not an integer 0, 1, 2)
-  kExp,    // exp(a)
-  kLog,    // log(a)
-  kSin,    // sin(a); its partner cos(a) is node b
-  kCos,    // cos(a); its partner sin(a) is node b
-  kParam,  // parameter number a: a constant whose value is set per step
-  kAddP,   // a + b, b a constant series (parameter or function of them)
-  kSubP,   // a - b, b a constant series
-  kPSub,   // b - a, b a constant series
-  kMulP,   // a * b, b a constant series
-  kDivP,   // a / b, b a constant series
-  kPDiv,   // b / a, b a constant series
-};
-
+// A node: an operation (Op, a row of ops.h) on nodes a and b, with constant c.
 template <class S>
 struct Node {
   Op op;

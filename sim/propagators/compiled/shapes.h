@@ -9,6 +9,8 @@
 // for the (8, 10) sections the shipped fits use nearly everywhere.
 #pragma once
 
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sim/propagators/tsi_propagator.h"
@@ -19,6 +21,37 @@ struct FlightShape {
   bool with_drag = false;
   TapeShape tape;
 };
+
+// A flight shape as the opaque id its kernel carries (Kernel::shape): one
+// bit each for drag, engine, attitude mode, turning and 1/r, the degrees
+// in a byte each.
+inline std::uint64_t shape_id(const FlightShape& fs) {
+  const TapeShape& s = fs.tape;
+  return std::uint64_t(fs.with_drag) | std::uint64_t(s.engine_on) << 1 |
+         std::uint64_t(s.mode == ThrustMode::kAttitude) << 2 | std::uint64_t(s.turning) << 3 |
+         std::uint64_t(s.uses_inv_r) << 4 | std::uint64_t(s.temperature_degree & 0xff) << 8 |
+         std::uint64_t(s.density_degree & 0xff) << 16;
+}
+inline FlightShape flight_shape(std::uint64_t id) {
+  FlightShape fs;
+  fs.with_drag = id & 1;
+  fs.tape.engine_on = id >> 1 & 1;
+  fs.tape.mode = id >> 2 & 1 ? ThrustMode::kAttitude : ThrustMode::kGimbal;
+  fs.tape.turning = id >> 3 & 1;
+  fs.tape.uses_inv_r = id >> 4 & 1;
+  fs.tape.temperature_degree = static_cast<int>(id >> 8 & 0xff);
+  fs.tape.density_degree = static_cast<int>(id >> 16 & 0xff);
+  return fs;
+}
+// The shape in words, for the generated code's comments.
+inline std::string describe(const FlightShape& fs) {
+  const TapeShape& s = fs.tape;
+  auto b = [](bool v) { return std::string(v ? "1" : "0"); };
+  return "drag " + b(fs.with_drag) + ", engine " + b(s.engine_on) + ", attitude " +
+         b(s.mode == ThrustMode::kAttitude) + ", turning " + b(s.turning) + ", degrees " +
+         std::to_string(s.temperature_degree) + "/" + std::to_string(s.density_degree) + ", inv_r " +
+         b(s.uses_inv_r);
+}
 
 // Degree pairs kernels exist for (besides 0, 0 below and above the table).
 inline constexpr int kPaddedDegrees[][2] = {{3, 3}, {8, 10}, {12, 12}};

@@ -1,5 +1,6 @@
-// The interface of the generated Taylor kernels (sim/propagators/gen writes
-// them at build time from the flight model's own tapes).
+// The interface of the generated Taylor kernels (emit.h writes them, at
+// build time, from the tapes a generator records: for the flight model,
+// sim/propagators/compiled/gen_kernels.cc).
 //
 // A kernel runs the recurrences of one tape, node by node in tape order,
 // as straight-line code: one function per order K (a template argument, so
@@ -7,6 +8,8 @@
 // a fixed-stride coefficient array, parameters and constants plain doubles
 // read from arrays. Its signature is the tape's structure (signature.h); it
 // applies to any tape of that structure, whatever the constants' values.
+// What the tape models is the generator's: a kernel carries only an opaque
+// id of the shape it was recorded for, which the generator's side defines.
 #pragma once
 
 #include <cstdint>
@@ -30,9 +33,10 @@ struct Kernel {
   int num_nodes;
   int num_params;
   int num_inv;
-  // The (padded) shape the kernel was generated for, for tests and reports.
-  bool with_drag, engine_on, attitude, turning, uses_inv_r;
-  int temperature_degree, density_degree;
+  // The shape the kernel was generated for, as its generator numbers
+  // shapes (for the flight: sim/propagators/compiled/shapes.h), for tests
+  // and reports.
+  std::uint64_t shape;
   Sweep0 sweep0;
   SweepK sweep[kMaxOrder + 1];  // [0] unused
 };

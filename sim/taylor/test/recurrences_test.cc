@@ -3,11 +3,19 @@
 // coefficients of f(t) are f's Maclaurin coefficients.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <utility>
+#include <vector>
 
+#include "sim/taylor/compiled/fast_ops.h"
+#include "sim/taylor/compiled/kernel.h"
+#include "sim/taylor/compiled/signature.h"
+#include "sim/taylor/ops.h"
 #include "sim/taylor/series.h"
 #include "sim/taylor/tape.h"
+#include "sim/taylor/test/op_cases.h"
 
 namespace marsim::taylor {
 namespace {
@@ -26,11 +34,8 @@ std::vector<double> series_of(const std::function<E(const E&)>& f, double t0 = 0
   return std::vector<double>(s.coeffs(node), s.coeffs(node) + kOrder + 1);
 }
 
-double binom(double alpha, int k) {  // generalised binomial coefficient
-  double c = 1;
-  for (int j = 0; j < k; ++j) c *= (alpha - j) / (j + 1);
-  return c;
-}
+using test::binom;
+using test::fact;
 
 void expect_series(const std::vector<double>& got, const std::function<double(int)>& want,
                    double tol = 1e-14) {
@@ -39,8 +44,6 @@ void expect_series(const std::vector<double>& got, const std::function<double(in
     EXPECT_NEAR(got[k], w, tol * std::max(1.0, std::abs(w))) << "order " << k;
   }
 }
-
-double fact(int k) { return std::tgamma(k + 1.0); }
 
 TEST(Recurrences, Exp) {
   expect_series(series_of([](const E& t) { return exp(t); }), [](int k) { return 1 / fact(k); });
@@ -145,6 +148,129 @@ TEST(Series, StateVariablesFollowTheirDerivatives) {
     const double ek = (k % 2 ? -1.0 : 1.0) / fact(k);
     EXPECT_NEAR(s.var(0)[k], ek, 1e-15);
     EXPECT_NEAR(s.var(1)[k], k == 0 ? 0.0 : -ek, 1e-15);
+  }
+}
+
+
+// The table of operations (ops.h), every row with a recurrence in its
+// three forms: the interpreter's (series.h), the fast form compiled from
+// the table (compiled/fast_ops.h), and the generated kernels of the cases'
+// tape (gen_op_kernels, fast and exact, by the same emitter as the
+// flight's), each against the case's closed form, and against each other.
+
+using test::op_cases;
+using test::OpCase;
+constexpr int kTableOrder = compiled::kMaxOrder;
+
+// A case's coefficients 0..kTableOrder in `form`, to 1e-14 relative.
+void expect_case(const OpCase& c, const double* got, const char* form) {
+  for (int k = 0; k <= kTableOrder; ++k) {
+    const double w = c.want(k);
+    EXPECT_NEAR(got[k], w, 1e-14 * std::abs(w) + 1e-300)
+        << op_info(c.op).name << " (" << c.what << ") " << form << " order " << k;
+  }
+}
+
+TEST(OpTable, EveryOperationWithARecurrenceHasACaseOfItsOwn) {
+  const auto tape = test::record_op_cases();
+  std::vector<int> cases(kNumOps, 0);
+  const auto all = op_cases();
+  for (size_t i = 0; i < all.size(); ++i) {
+    const auto& nd = tape->nodes()[tape->output(static_cast<int>(i))];
+    EXPECT_EQ(nd.op, all[i].op) << all[i].what << " records " << op_info(nd.op).name;
+    ++cases[static_cast<int>(all[i].op)];
+    // The arity is what the node uses: operands a, b are nodes before it.
+    const int arity = op_info(nd.op).arity;
+    EXPECT_EQ(nd.a >= 0 && nd.a < tape->output(static_cast<int>(i)), arity >= 1) << all[i].what;
+    EXPECT_EQ(nd.b >= 0, arity >= 2) << all[i].what;
+  }
+  for (int op = 0; op < kNumOps; ++op)
+    EXPECT_EQ(cases[op], is_leaf(Op(op)) ? 0 : 1) << kOps[op].name;
+}
+
+TEST(OpTable, TheInterpreterGivesEveryCaseItsClosedForm) {
+  const auto tape = test::record_op_cases();
+  Series<double> s(tape.get(), kTableOrder);
+  s.compute(0.0, nullptr, kTableOrder);
+  const auto all = op_cases();
+  for (size_t i = 0; i < all.size(); ++i) expect_case(all[i], s.coeffs(tape->output(static_cast<int>(i))), "interpreter");
+}
+
+// The fast form of node n's row, orders 1..kTableOrder, from the
+// interpreter's rows of its operands and its own order 0.
+template <int... K>
+std::vector<double> fast_row(const Tape<double>& tape, const Series<double>& s, int n,
+                             std::integer_sequence<int, K...>) {
+  const auto& nd = tape.nodes()[n];
+  std::vector<double> w(compiled::kStride, 0.0);
+  w[0] = s.coeffs(n)[0];
+  const double* f = nd.a >= 0 ? s.coeffs(nd.a) : nullptr;
+  const double* g = nd.b >= 0 ? s.coeffs(nd.b) : nullptr;
+  const double r = compiled::fast_reciprocal(nd.op, w.data(), f, g);
+  ((w[K + 1] = compiled::fast_coefficient<K + 1>(nd.op, w.data(), f, g, nd.c, r)), ...);
+  return w;
+}
+
+TEST(OpTable, TheFastFormsGiveEveryCaseItsClosedFormAndTheInterpretersToRounding) {
+  const auto tape = test::record_op_cases();
+  Series<double> s(tape.get(), kTableOrder);
+  s.compute(0.0, nullptr, kTableOrder);
+  const auto all = op_cases();
+  for (size_t i = 0; i < all.size(); ++i) {
+    const int n = tape->output(static_cast<int>(i));
+    const auto w = fast_row(*tape, s, n, std::make_integer_sequence<int, kTableOrder>{});
+    expect_case(all[i], w.data(), "fast form");
+    for (int k = 0; k <= kTableOrder; ++k)
+      EXPECT_NEAR(w[k], s.coeffs(n)[k], 1e-14 * std::abs(s.coeffs(n)[k]) + 1e-300)
+          << all[i].what << " order " << k;
+  }
+}
+
+}  // namespace
+namespace compiled::op_cases_fast {
+int num_kernels();
+const Kernel& kernel(int i);
+}  // namespace compiled::op_cases_fast
+namespace compiled::op_cases_exact {
+int num_kernels();
+const Kernel& kernel(int i);
+}  // namespace compiled::op_cases_exact
+namespace {
+
+// Every row of the cases' tape by a generated kernel, orders 0..kTableOrder.
+std::vector<double> run_kernel(const compiled::Kernel& k, const Tape<double>& tape) {
+  std::vector<double> rows(static_cast<size_t>(tape.size()) * compiled::kStride, 0.0), kc, inv(k.num_inv + 1);
+  for (const auto& nd : tape.nodes()) kc.push_back(nd.c);
+  const auto c = reinterpret_cast<compiled::Rows>(rows.data());
+  k.sweep0(c, kc.data(), tape.params().data(), inv.data(), 0.0);
+  for (int order = 1; order <= kTableOrder; ++order) k.sweep[order](c, kc.data(), inv.data());
+  return rows;
+}
+
+TEST(OpTable, TheGeneratedKernelsGiveEveryCaseItsClosedFormTheExactOneBitForBitTheInterpreters) {
+  const auto tape = test::record_op_cases();
+  ASSERT_EQ(compiled::op_cases_fast::num_kernels(), 1);
+  ASSERT_EQ(compiled::op_cases_exact::num_kernels(), 1);
+  const compiled::Kernel& fast = compiled::op_cases_fast::kernel(0);
+  const compiled::Kernel& exact = compiled::op_cases_exact::kernel(0);
+  ASSERT_EQ(fast.signature, compiled::tape_signature(*tape));
+  ASSERT_EQ(exact.signature, fast.signature);
+  ASSERT_EQ(fast.num_nodes, tape->size());
+  const auto fr = run_kernel(fast, *tape), er = run_kernel(exact, *tape);
+  Series<double> s(tape.get(), kTableOrder);
+  s.compute(0.0, nullptr, kTableOrder);
+  const auto all = op_cases();
+  for (size_t i = 0; i < all.size(); ++i) {
+    const int n = tape->output(static_cast<int>(i));
+    const double* f = &fr[static_cast<size_t>(n) * compiled::kStride];
+    const double* e = &er[static_cast<size_t>(n) * compiled::kStride];
+    expect_case(all[i], f, "fast kernel");
+    expect_case(all[i], e, "exact kernel");
+    for (int k = 0; k <= kTableOrder; ++k) {
+      EXPECT_EQ(e[k], s.coeffs(n)[k]) << all[i].what << " order " << k;
+      EXPECT_NEAR(f[k], s.coeffs(n)[k], 1e-14 * std::abs(s.coeffs(n)[k]) + 1e-300)
+          << all[i].what << " order " << k;
+    }
   }
 }
 

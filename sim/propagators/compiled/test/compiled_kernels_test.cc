@@ -1,4 +1,4 @@
-// The generated Taylor kernels (sim/propagators/gen) against the interpreter
+// The generated Taylor kernels (gen_kernels.cc) against the interpreter
 // (series.h) they were generated from: every coefficient of every node, for
 // every kernel, orders 1 to 30, to 1e-14 relative; the degree padding; and
 // flights that use them.
@@ -28,16 +28,8 @@ const FlightSetup& woolley() {
   return s;
 }
 
-TapeShape shape_of(const Kernel& k) {
-  TapeShape s;
-  s.engine_on = k.engine_on;
-  s.mode = k.attitude ? ThrustMode::kAttitude : ThrustMode::kGimbal;
-  s.turning = k.turning;
-  s.uses_inv_r = k.uses_inv_r;
-  s.temperature_degree = k.temperature_degree;
-  s.density_degree = k.density_degree;
-  return s;
-}
+TapeShape shape_of(const Kernel& k) { return taylor::compiled::flight_shape(k.shape).tape; }
+bool with_drag(const Kernel& k) { return taylor::compiled::flight_shape(k.shape).with_drag; }
 
 // A region of the Woolley atmosphere with the shape's degrees: a real
 // section's coefficients, cut or extended by small terms.
@@ -197,7 +189,7 @@ class RoundingErrors {
         return (err + ru * mag) / k;
       }
       default:
-        ADD_FAILURE() << "no error bound for operation " << static_cast<int>(nd.op);
+        ADD_FAILURE() << "no error bound for operation " << taylor::op_info(nd.op).name;
         return 0;
     }
   }
@@ -244,7 +236,7 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
   for (int i = 0; i < taylor::compiled::num_kernels(); ++i) {
     const Kernel& k = taylor::compiled::kernel(i);
     FlightModel fm = setup.model;
-    if (!k.with_drag) fm.vehicle.drag = false;
+    if (!with_drag(k)) fm.vehicle.drag = false;
     const TapeShape shape = shape_of(k);
     const auto reg = region_for(shape, *setup.model.atmosphere);
     auto tape = record_flight_tape<double>(fm, shape);
@@ -270,7 +262,7 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
         std::string first;
         const int bad = count_mismatches(cs.row(n), ref.coeffs(n), scale[n], order, &first);
         EXPECT_EQ(bad, 0) << "kernel " << i << " order " << order << " node " << n << " op "
-                          << static_cast<int>(ktape.nodes()[n].op) << ": " << first;
+                          << taylor::op_info(ktape.nodes()[n].op).name << ": " << first;
         compared += order + 1;
         // How tight the allowance is: would an error of 1e-12 relative pass?
         for (int kk = 0; kk <= order; ++kk) {
@@ -306,7 +298,7 @@ TEST(CompiledKernels, ExactKernelsEqualTheInterpreter) {
       if (ex::kernel(j).signature == k.signature) e = &ex::kernel(j);
     ASSERT_NE(e, nullptr) << "kernel " << i;
     FlightModel fm = setup.model;
-    if (!k.with_drag) fm.vehicle.drag = false;
+    if (!with_drag(k)) fm.vehicle.drag = false;
     const TapeShape shape = shape_of(k);
     const auto reg = region_for(shape, *setup.model.atmosphere);
     auto tape = record_flight_tape<double>(fm, shape);
