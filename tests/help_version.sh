@@ -14,7 +14,7 @@ installed=("$prefix"/bin/*)
 [ ${#installed[@]} -ge 6 ] || fail "only ${#installed[@]} installed executables"
 # Not tools, not checked: the unit tests (Google Test programs, run by ctest;
 # --help is Google Test's) and gen_kernels, the build step that writes the
-# compiled Taylor kernels (sim/propagators/gen; --version is its usage, exit 2).
+# compiled Taylor kernels (sim/propagators/compiled; --version is its usage, exit 2).
 not_tool() { case "$1" in *_test|gen_kernels) return 0 ;; esac; return 1; }
 tools=()
 for t in "$build"/bin/* "${installed[@]}" "$here/view/marsim-view" "$here"/scripts/*.sh "$here"/scripts/*.py; do

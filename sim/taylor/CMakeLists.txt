@@ -22,13 +22,22 @@ function(marsim_kernels target generator dir files)
     VERBATIM)
   add_library(${target} STATIC ${sources})
   target_link_libraries(${target} PRIVATE marsim_taylor Boost::headers)
+  # Exact kernels (for the tests) without optimisation: quick to build, and
+  # IEEE double arithmetic is the same at any level; outside UBSan's checks
+  # under the sanitizers. A caller may set other options after this.
+  if("--exact" IN_LIST ARGN)
+    set(exact_flags -O0)
+    if(MARSIM_SANITIZE)
+      list(APPEND exact_flags -fno-sanitize=undefined)
+    endif()
+    set_source_files_properties(${sources} PROPERTIES COMPILE_OPTIONS "${exact_flags}")
+  endif()
   set(${target}_sources ${sources} PARENT_SCOPE)
 endfunction()
 
 # The table of operations' own kernels: every operation's case
 # (test/op_cases.h) generated fast and exact, for recurrences_test. Small
-# (one kernel of 40 nodes); the exact build without optimisation, as the
-# flight's.
+# (one kernel of some 40 nodes).
 if(MARSIM_BUILD_TESTS)
   add_executable(gen_op_kernels test/gen_op_kernels.cc)
   target_link_libraries(gen_op_kernels PRIVATE marsim_taylor)
@@ -36,10 +45,5 @@ if(MARSIM_BUILD_TESTS)
   set_target_properties(gen_op_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   marsim_kernels(marsim_op_kernels gen_op_kernels ${CMAKE_CURRENT_BINARY_DIR}/op_kernels 1)
   marsim_kernels(marsim_op_kernels_exact gen_op_kernels ${CMAKE_CURRENT_BINARY_DIR}/op_kernels_exact 1 --exact)
-  set(op_exact_flags -O0)
-  if(MARSIM_SANITIZE)
-    list(APPEND op_exact_flags -fno-sanitize=undefined)
-  endif()
-  set_source_files_properties(${marsim_op_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "${op_exact_flags}")
 endif()
 marsim_gtest(recurrences_test test/recurrences_test.cc DEPENDS marsim_taylor marsim_op_kernels marsim_op_kernels_exact)

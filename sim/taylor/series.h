@@ -175,13 +175,13 @@ class Series {
         w[0] = nd.op == Op::kParam ? params[nd.a] : nd.c;
       }
     }
-    for (const Instr& in : prog0_) run0(in, base);
+    for (const Instr& in : prog0_) run<true>(in, base, 0);
     for (int k = 0; k < order;) {
       for (int v = 0; v < nv; ++v)
         base[static_cast<size_t>(v) * stride_ + k + 1] =
             base[static_cast<size_t>(tape_->deriv(v)) * stride_ + k] / S(k + 1);
       ++k;
-      for (const Instr& in : progk_) runk(in, base, k);
+      for (const Instr& in : progk_) run<false>(in, base, k);
     }
   }
 
@@ -192,36 +192,25 @@ class Series {
     S c;
   };
 
-  // Coefficient 0 of a node, and coefficient k >= 1: the table's order0 and
-  // exact forms (ops.h), in the names the table uses.
-  static void run0(const Instr& in, S* base) {
+  // Coefficient K of a node: for K = 0 (Zero) the table's order0 form, for
+  // K >= 1 its exact form (ops.h), in the names the table uses.
+  template <bool Zero>
+  static void run(const Instr& in, S* base, [[maybe_unused]] int K) {
     namespace d = detail;
     S* W = base + in.w;
     [[maybe_unused]] const S* F = base + in.a;
     [[maybe_unused]] const S* G = base + in.b;
     [[maybe_unused]] const S& C = in.c;
     switch (in.op) {
-#define MARSIM_TAYLOR_RUN0(name, arity, order0, exact, fast, reciprocal) \
-  case Op::name:                                                         \
-    if (arity > 0) W[0] = order0;                                        \
+#define MARSIM_TAYLOR_RUN(name, arity, order0, exact, fast, reciprocal) \
+  case Op::name:                                                        \
+    if constexpr (arity > 0) {                                          \
+      if constexpr (Zero) W[0] = order0;                                \
+      else W[K] = exact;                                                \
+    }                                                                   \
     break;
-      MARSIM_TAYLOR_OPS(MARSIM_TAYLOR_RUN0)
-#undef MARSIM_TAYLOR_RUN0
-    }
-  }
-  static void runk(const Instr& in, S* base, int K) {
-    namespace d = detail;
-    S* W = base + in.w;
-    [[maybe_unused]] const S* F = base + in.a;
-    [[maybe_unused]] const S* G = base + in.b;
-    [[maybe_unused]] const S& C = in.c;
-    switch (in.op) {
-#define MARSIM_TAYLOR_RUNK(name, arity, order0, exact, fast, reciprocal) \
-  case Op::name:                                                         \
-    if (arity > 0) W[K] = exact;                                         \
-    break;
-      MARSIM_TAYLOR_OPS(MARSIM_TAYLOR_RUNK)
-#undef MARSIM_TAYLOR_RUNK
+      MARSIM_TAYLOR_OPS(MARSIM_TAYLOR_RUN)
+#undef MARSIM_TAYLOR_RUN
     }
   }
 

@@ -49,13 +49,8 @@ install(TARGETS marsim_tsi_kernels EXPORT marsimTargets ARCHIVE DESTINATION ${CM
 
 # The generator's transcription checked bit for bit: the same kernels in
 # series.h's exact arithmetic, for compiled_kernels_test only
-# (sim/propagators/CMakeLists.txt). Built without
-# optimisation (quick; IEEE double arithmetic is the same at any level).
+# (sim/propagators/CMakeLists.txt), built without optimisation
+# (marsim_kernels).
 if(MARSIM_BUILD_TESTS)
   marsim_kernels(marsim_kernels_exact gen_kernels ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels_exact 2 --exact)
-  set(exact_flags -O0)
-  if(MARSIM_SANITIZE)
-    list(APPEND exact_flags -fno-sanitize=undefined)
-  endif()
-  set_source_files_properties(${marsim_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "${exact_flags}")
 endif()

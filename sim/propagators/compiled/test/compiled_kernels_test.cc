@@ -5,13 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/flight/setup.h"
 #include "sim/flight/run.h"
 #include "sim/propagators/compiled/flight_series.h"
 #include "sim/propagators/compiled/shapes.h"
 #include "sim/propagators/tsi_propagator.h"
+#include "sim/taylor/ops.h"
 
 namespace marsim {
 namespace {
@@ -222,6 +225,29 @@ int count_mismatches(const double* got, const double* want, const std::vector<do
   return bad;
 }
 
+// A kernel's case: the Woolley model (drag off for a vacuum kernel), the
+// tape of the kernel's shape with the parameters of a region and a command
+// of that shape, and a state in that region.
+struct KernelCase {
+  FlightModel fm;
+  TapeShape shape;
+  std::unique_ptr<Tape<double>> tape;
+  State x;
+  KernelCase(const FlightSetup& setup, const Kernel& k) : fm(setup.model), shape(shape_of(k)) {
+    if (!with_drag(k)) fm.vehicle.drag = false;
+    const auto reg = region_for(shape, *setup.model.atmosphere);
+    tape = record_flight_tape<double>(fm, shape);
+    std::vector<double> values;
+    append_param_values<double>(values, reg, drag_coeffs(fm.drag, 2),
+                                thrust_coeffs(fm.vehicle, command_for(shape)));
+    EXPECT_EQ(static_cast<int>(values.size()), tape->num_params());
+    for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
+    x = state_for(reg, fm);
+  }
+  // cs bound to this case's tape, to the highest order.
+  bool bind(CompiledSeries* cs) const { return cs->reset(fm, shape, *tape, taylor::compiled::kMaxOrder); }
+};
+
 TEST(CompiledKernels, GeneratedForEveryShape) {
   // The generator's shapes, deduplicated by structure: there are kernels.
   EXPECT_GE(taylor::compiled::num_kernels(), 20);
@@ -235,20 +261,10 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
   long compared = 0, nonzero = 0, loose = 0, by_bound = 0;
   for (int i = 0; i < taylor::compiled::num_kernels(); ++i) {
     const Kernel& k = taylor::compiled::kernel(i);
-    FlightModel fm = setup.model;
-    if (!with_drag(k)) fm.vehicle.drag = false;
-    const TapeShape shape = shape_of(k);
-    const auto reg = region_for(shape, *setup.model.atmosphere);
-    auto tape = record_flight_tape<double>(fm, shape);
-    std::vector<double> values;
-    append_param_values<double>(values, reg, drag_coeffs(fm.drag, 2),
-                                thrust_coeffs(fm.vehicle, command_for(shape)));
-    ASSERT_EQ(static_cast<int>(values.size()), tape->num_params());
-    for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
-    const State x = state_for(reg, fm);
-
+    const KernelCase kcase(setup, k);
+    const State& x = kcase.x;
     CompiledSeries cs;
-    ASSERT_TRUE(cs.reset(fm, shape, *tape, taylor::compiled::kMaxOrder)) << "kernel " << i;
+    ASSERT_TRUE(kcase.bind(&cs)) << "kernel " << i;
     EXPECT_EQ(&cs.kernel(), &k) << "kernel " << i;
     // The interpreter on the kernel's own tape, so every node compares.
     Tape<double> ktape = cs.kernel_tape();
@@ -297,18 +313,10 @@ TEST(CompiledKernels, ExactKernelsEqualTheInterpreter) {
     for (int j = 0; j < ex::num_kernels(); ++j)
       if (ex::kernel(j).signature == k.signature) e = &ex::kernel(j);
     ASSERT_NE(e, nullptr) << "kernel " << i;
-    FlightModel fm = setup.model;
-    if (!with_drag(k)) fm.vehicle.drag = false;
-    const TapeShape shape = shape_of(k);
-    const auto reg = region_for(shape, *setup.model.atmosphere);
-    auto tape = record_flight_tape<double>(fm, shape);
-    std::vector<double> values;
-    append_param_values<double>(values, reg, drag_coeffs(fm.drag, 2),
-                                thrust_coeffs(fm.vehicle, command_for(shape)));
-    for (int p = 0; p < tape->num_params(); ++p) tape->set_param(p, values[p]);
-    const State x = state_for(reg, fm);
+    const KernelCase kcase(setup, k);
+    const State& x = kcase.x;
     CompiledSeries cs;
-    ASSERT_TRUE(cs.reset(fm, shape, *tape, taylor::compiled::kMaxOrder));
+    ASSERT_TRUE(kcase.bind(&cs)) << "kernel " << i;
     Tape<double> ktape = cs.kernel_tape();
     for (int order = 1; order <= taylor::compiled::kMaxOrder; ++order) {
       cs.compute_with(*e, 55.0, x.data(), order);
@@ -330,6 +338,35 @@ TEST(CompiledKernels, ExactKernelsEqualTheInterpreter) {
   std::printf("exact kernels: %ld coefficients compared, %ld bit for bit the interpreter's\n", compared,
               identical);
   EXPECT_GT(compared, 100000);
+}
+
+// The kernels' shape ids (kernel.h's opaque number) are the flight's: every
+// generated shape survives the round trip, and every kernel's id names a
+// shape whose tape has the kernel's signature.
+TEST(CompiledKernels, ShapeIdsRoundTripAndNameTheKernelsTapes) {
+  using taylor::compiled::flight_shape;
+  using taylor::compiled::shape_id;
+  for (const auto& fs : taylor::compiled::generated_shapes()) {
+    const auto back = flight_shape(shape_id(fs));
+    EXPECT_EQ(back.with_drag, fs.with_drag);
+    EXPECT_FALSE(back.tape < fs.tape || fs.tape < back.tape) << taylor::compiled::describe(fs);
+  }
+  const FlightSetup& setup = woolley();
+  std::vector<int> ops(taylor::kNumOps, 0);
+  for (int i = 0; i < taylor::compiled::num_kernels(); ++i) {
+    const Kernel& k = taylor::compiled::kernel(i);
+    const KernelCase kcase(setup, k);
+    CompiledSeries cs;
+    ASSERT_TRUE(kcase.bind(&cs)) << "kernel " << i;
+    EXPECT_EQ(cs.kernel().shape, k.shape) << "kernel " << i;
+    for (const auto& nd : cs.kernel_tape().nodes()) ++ops[static_cast<int>(nd.op)];
+  }
+  // Which rows of the table the flight's kernels run (each row's closed
+  // forms are recurrences_test's; here the flight's tapes).
+  std::printf("operations in the flight kernels' tapes:");
+  for (int op = 0; op < taylor::kNumOps; ++op) std::printf(" %s %d", taylor::kOps[op].name, ops[op]);
+  std::printf("\n");
+  EXPECT_GT(ops[static_cast<int>(taylor::Op::kDiv)], 0);
 }
 
 // The shape of the burn (gimbal mode) in region reg.
