@@ -31,7 +31,7 @@ struct TsiOptions {
   int order = 0;  // 0: from the tolerance
   taylor::StepRule rule = taylor::StepRule::kJorbaZou;
   double max_step_s = HUGE_VAL;
-  // double: generated kernels where one applies (sim/taylor/compiled), else
+  // double: generated kernels where one applies (compiled/), else
   // the interpreter; other scalars always interpret.
   taylor::Engine engine = taylor::Engine::kCompiled;
 };

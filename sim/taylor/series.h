@@ -2,7 +2,8 @@
 //
 // With x(t0 + tau) = sum_k X(k) tau^k, the state coefficients follow from
 // X(k+1) = F(k) / (k+1), F the right-hand side node; each node's coefficient
-// of order k comes from the recurrence of its operation (thesis eqs.
+// of order k comes from the recurrence of its operation (its row of ops.h,
+// whose order0 and exact forms call the helpers below; thesis eqs.
 // 5.88-5.94, Jorba and Zou 2005), which needs only orders <= k of its
 // arguments and orders < k of itself. So one sweep over the tape per order
 // gives all coefficients: no hand-derived auxiliary functions.

@@ -1,5 +1,5 @@
 // The Taylor coefficients of the flight model's tape, by the compiled
-// kernels (generated at build time, sim/propagators/gen) where one applies, else
+// kernels (generated at build time by gen_kernels.cc) where one applies, else
 // by the interpreter (series.h). TsiPropagator uses FlightSeries<S> where it
 // used Series<S>: the same calls, plus what the kernel choice needs.
 #pragma once

@@ -1,5 +1,7 @@
 // The recurrences generated kernels call, with the order K a template
-// argument. Exact forms are series.h's own (detail::), bit for bit; the fast
+// argument: the helpers of the fast forms in the table of operations
+// (ops.h says which operation calls which). Exact forms are series.h's own
+// (detail::), bit for bit; the fast
 // forms differ only in rounding: a quotient's divisor is inverted once per
 // step (order 0) instead of divided by at every order, 1/K is a constant,
 // and the sums of products run a vector register's width of terms at a
