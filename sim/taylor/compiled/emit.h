@@ -128,7 +128,7 @@ inline void write_if_changed(const std::string& path, const std::string& text) {
   }
   std::ofstream out(path);
   out << text;
-  if (!out) throw std::runtime_error("gen_kernels: cannot write " + path);
+  if (!out) throw std::runtime_error("cannot write the kernel file " + path);
 }
 
 // Kernel number g: its sweeps in namespace g<g> and its Kernel entry.
