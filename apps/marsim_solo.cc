@@ -18,7 +18,9 @@
 #include "guidance/guidance.h"
 #include "sim/flight/sequencer.h"
 #include "sim/model/reference_frames.h"
+#include "sim/propagators/methods.h"
 #include "sim/propagators/rk_propagator.h"
+#include "sim/scenario/scenario.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
 #include "sim/flight/console.h"
@@ -34,6 +36,7 @@ namespace {
 constexpr int kExitConfig = exit_code::kBadInput;
 constexpr int kExitFailure = exit_code::kFailure;
 constexpr int kExitIo = exit_code::kIo;
+const std::string kIntegratorHelp = method_names("|");  // tsi|rkf45|...
 
 // The summary JSON, written whole under a temporary name, then renamed.
 template <class Write>
@@ -59,7 +62,7 @@ int parse_options(int argc, char** argv, SoloOptions& o) {
       ("help,h", "this help")
       ("version", "print the version")
       ("scenario", po::value(&o.scenario_path), "scenario file (INI)")
-      ("integrator", po::value(&o.integrator), "tsi|rkf45|rkf56|rkf78|dopri87|rk4|euler")
+      ("integrator", po::value(&o.integrator), kIntegratorHelp.c_str())
       ("tol", po::value(&o.tol), "tolerance (overrides [integrator] tolerance)")
       ("set", po::value(&o.sets)->composing(), "override a key: section.key=value (repeatable)")
       ("summary-json", po::value(&o.summary_json), "write the summary JSON here")
@@ -171,14 +174,14 @@ int solve_if_asked(SoloOptions& o, FlightSetup& setup) {
       return kExitConfig;
     }
     const double km = std::stod(o.target.substr(o.target.find('=') + 1));
-    const SolveResult sol =
-        guidance::solve_key_for_apoapsis(o.scenario_path, o.sets, o.solve, km, guidance::SolveOptions{trace});
+    const ScenarioText text = ScenarioText::read(o.scenario_path).with(o.sets);  // read once for every trial
+    const SolveResult sol = guidance::solve_key_for_apoapsis(text, o.solve, km, guidance::SolveOptions{trace});
     std::printf("solved: %s = %.12g reaches apoapsis %.6f km MOLA (target %g km) with %d simulations\n",
                 o.solve.c_str(), sol.value, sol.apoapsis_km, km, sol.simulations);
     char buf[48];
     std::snprintf(buf, sizeof buf, "%.17g", sol.value);
     o.sets.push_back(o.solve + "=" + buf);
-    setup = prepare_flight(load_scenario(o.scenario_path, o.sets));
+    setup = prepare_flight(text.load({o.sets.back()}));
     return -1;
   }
   if (o.target.rfind("apoapsis_km=", 0) != 0) {

@@ -30,25 +30,20 @@ RunResult fly_scenario(const FlightSetup& setup, double frames_s, StepObserver<d
                     observer, sink);
 }
 
-SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,
-                                   const std::string& section_key, double target_km,
+SolveResult solve_key_for_apoapsis(const ScenarioText& scenario, const std::string& section_key, double target_km,
                                    const SolveOptions& options) {
   const std::string section = section_key.substr(0, section_key.find('.'));
   const std::string key = section_key.substr(section_key.find('.') + 1);
-  Ini ini = Ini::parse_file(scenario_path);
-  for (const auto& o : sets) ini.set(o);
-  const IniValue* v = ini.find(section, key);
+  const IniValue* v = scenario.value(section, key);
   if (!v) throw ConfigError(options.asked_by + " " + section_key + ": the scenario has no such key");
   const double x0 = std::stod(v->text);
   AtmosphereCache own;  // the trials share the atmosphere unless they vary it
   AtmosphereCache* atm = options.atmosphere ? options.atmosphere : &own;
-  const FlightSetup base = prepare_flight(load_scenario(scenario_path, sets), atm);
-  auto fly = [&](double x) {
+  const FlightSetup base = prepare_flight(scenario.load(), atm);
+  auto fly = [&](double x) {  // a trial: the key set in memory, no file read
     char buf[48];
     std::snprintf(buf, sizeof buf, "%.17g", x);
-    auto s2 = sets;
-    s2.push_back(section_key + "=" + buf);
-    return fly_scenario(prepare_flight(load_scenario(scenario_path, s2), atm), 0.0, options.observer);
+    return fly_scenario(prepare_flight(scenario.load({section_key + "=" + buf}), atm), 0.0, options.observer);
   };
   return solve_for_apoapsis(fly, [&](const RunResult& r) { return apoapsis_km(base, r); }, x0,
                             std::max(1e-3, std::abs(x0) * 1e-3), -HUGE_VAL, HUGE_VAL, target_km, options.trace);

@@ -7,6 +7,7 @@
 #include "sim/flight/atmosphere_cache.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
+#include "sim/scenario/scenario.h"
 
 namespace marsim::guidance {
 
@@ -29,10 +30,10 @@ struct SolveOptions {
 
 // Solves for any number of a scenario ("section.key", e.g. a guidance
 // target) that makes the flight reach an apoapsis of target_km: each trial
-// flies the scenario file with `sets` and the key set, as fly_scenario
-// does. Throws ConfigError when the scenario has no such key.
-SolveResult solve_key_for_apoapsis(const std::string& scenario_path, const std::vector<std::string>& sets,
-                                   const std::string& section_key, double target_km,
+// flies `scenario` (a file read once, its overrides applied) with the key
+// set in memory, as fly_scenario does. Throws ConfigError when the
+// scenario has no such key.
+SolveResult solve_key_for_apoapsis(const ScenarioText& scenario, const std::string& section_key, double target_km,
                                    const SolveOptions& options = {});
 
 }  // namespace marsim::guidance

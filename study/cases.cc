@@ -61,7 +61,7 @@ std::vector<std::string> held(const SweepSpec& sp, std::vector<std::string> sets
   if (!sp.hold_propellant) return sets;
   auto provisional = sets;
   provisional.push_back("burn.duration_s=1e-3");
-  const double mdot_kg_s = load_scenario(sp.scenario_path, provisional).vehicle.mass_flow_kg_s();
+  const double mdot_kg_s = sp.scenario.load(provisional).vehicle.mass_flow_kg_s();
   char b[48];
   std::snprintf(b, sizeof b, "burn.duration_s=%.17g", sp.held_propellant_kg / mdot_kg_s);
   sets.push_back(b);
@@ -77,11 +77,10 @@ std::vector<std::string> headed(const SweepSpec& sp, std::vector<std::string> se
   if (!sp.heading_from_inclination) return sets;
   // Read as text, not through the scenario reader: a guided scenario's
   // reader refuses an unreachable plane itself, and that is the row's reason.
-  Ini ini = Ini::parse_file(sp.scenario_path);
-  for (const auto& o : sets) ini.set(o);
+  const ScenarioText text = sp.scenario.with(sets);
   const std::string where = origin_of(sp, "heading") + ": [sweep] heading = inclination: ";
-  const IniValue* inc = ini.find("target", "inclination_deg");
-  const IniValue* lat = ini.find("launch", "latitude_deg");
+  const IniValue* inc = text.value("target", "inclination_deg");
+  const IniValue* lat = text.value("launch", "latitude_deg");
   if (!inc) throw ConfigError(where + "the case has no target.inclination_deg");
   char *end_i = nullptr, *end_l = nullptr;
   const double inc_deg = std::strtod(inc->text.c_str(), &end_i);
@@ -136,7 +135,7 @@ std::vector<std::pair<std::string, std::string>> override_lines(const SweepSpec&
 void load_checked(const SweepSpec& sp, const std::vector<std::string>& sets, const std::string& where,
                   const std::string& what, const Case* c = nullptr) {
   try {
-    load_scenario(sp.scenario_path, sets);
+    sp.scenario.load(sets);
   } catch (const ConfigError& e) {
     const std::string why = named_by_lines(e.what(), override_lines(sp, c));
     throw ConfigError(why != e.what() ? why : where + ": " + what + ": " + why);

@@ -45,13 +45,13 @@ std::string printable(std::string s) {
 // The tables the cases read: the scenario's with [set], and those of an
 // axis of atmosphere.table.
 std::vector<std::string> atmosphere_tables(const SweepSpec& sp) {
-  std::vector<std::string> tables = load_scenario(sp.scenario_path, sp.sets).atmosphere.tables;
+  std::vector<std::string> tables = sp.scenario.load(sp.sets).atmosphere.tables;
   for (const Axis& a : sp.axes) {
     if (a.key != "atmosphere.table") continue;
     for (const std::string& v : a.values) {
       auto sets = sp.sets;
       sets.push_back(a.key + "=" + v);
-      for (const std::string& t : load_scenario(sp.scenario_path, sets).atmosphere.tables)
+      for (const std::string& t : sp.scenario.load(sets).atmosphere.tables)
         if (std::find(tables.begin(), tables.end(), t) == tables.end()) tables.push_back(t);
     }
   }
@@ -103,7 +103,8 @@ std::vector<Input> record_inputs(const SweepSpec& sp, const std::string& marsim_
   std::snprintf(options, sizeof options, "thin=%d,case_wall_limit_s=%.17g", sp.thinned_to, sp.case_wall_limit_s);
   std::vector<Input> inputs{{"marsim", marsim_version, ""}, {"isa", build_isa(), ""}, {"options", options, ""}};
   inputs.push_back({"sweep", hex64(sp.text_fnv1a), printable(sp.path)});
-  inputs.push_back({"scenario", file_hash(sp.scenario_path, "scenario"), printable(sp.scenario_path)});
+  // The bytes the sweep read its scenario from (once), not the file read again.
+  inputs.push_back({"scenario", hex64(fnv1a64(sp.scenario.bytes())), printable(sp.scenario_path)});
   std::vector<std::string> namelists;
   for (const std::string& t : atmosphere_tables(sp)) {
     inputs.push_back({"atmosphere_table", file_hash(t, "atmosphere table"), printable(t)});

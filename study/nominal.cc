@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sim/scenario/ini.h"
+#include "sim/scenario/scenario.h"
 
 namespace marsim::study {
 namespace {
@@ -26,9 +27,8 @@ std::string nominal_text(const SweepSpec& sp, const std::map<std::string, std::s
                          const std::string& ctx) {
   if (const auto it = named.find(key); it != named.end()) return it->second;
   const std::string ini_key = key == "method" ? "integrator.method" : key == "tolerance" ? "integrator.tolerance" : key;
-  Ini ini = Ini::parse_file(sp.scenario_path);
-  for (const auto& o : sp.sets) ini.set(o);
-  const IniValue* v = ini.find(ini_key.substr(0, ini_key.find('.')), ini_key.substr(ini_key.find('.') + 1));
+  const ScenarioText text = sp.scenario.with(sp.sets);
+  const IniValue* v = text.value(ini_key.substr(0, ini_key.find('.')), ini_key.substr(ini_key.find('.') + 1));
   if (!v)
     throw ConfigError(ctx + "the scenario " + sp.scenario_path + " does not set " + ini_key + ": name it (" + key +
                       "=value)");

@@ -68,8 +68,8 @@ double target_km(const SweepSpec& sp, const FlightSetup& s) {
 
 // Re-solves the case's solve_key for the target apoapsis, every trial
 // under the wall-clock limit. burn.eps_deg is set in the prepared flight;
-// any other key re-reads the scenario with the key set.
-SolveResult solve_case(const SweepSpec& sp, const std::vector<std::string>& sets, const FlightSetup& base,
+// any other key is set in the case's scenario text, in memory.
+SolveResult solve_case(const SweepSpec& sp, const ScenarioText& text, const FlightSetup& base,
                        WallLimit* limit, AtmosphereCache* atm) {
   const double km = target_km(sp, base);
   if (sp.solve_key == "burn.eps_deg")
@@ -80,7 +80,7 @@ SolveResult solve_case(const SweepSpec& sp, const std::vector<std::string>& sets
   o.observer = limit->get();
   o.atmosphere = atm;
   o.asked_by = sp.path + ": [sweep] solve_key";
-  return guidance::solve_key_for_apoapsis(sp.scenario_path, sets, sp.solve_key, km, o);
+  return guidance::solve_key_for_apoapsis(text, sp.solve_key, km, o);
 }
 
 ReferenceCache::End reference_end(const FlightSetup& s, double tol) {
@@ -108,10 +108,10 @@ struct Flown {
 // mode = solve: re-solves the case and re-makes its setup with the solved
 // value. A solve without solution ends the case "no_solution"; the wall
 // limit and scenario errors go on to fly_case.
-void solve_and_remake(const SweepSpec& sp, const std::vector<std::string>& sets, WallLimit* limit,
-                      AtmosphereCache* atm, Flown* fl) {
+void solve_and_remake(const SweepSpec& sp, const ScenarioText& text, WallLimit* limit, AtmosphereCache* atm,
+                      Flown* fl) {
   try {
-    SolveResult sol = solve_case(sp, sets, *fl->setup, limit, atm);
+    SolveResult sol = solve_case(sp, text, *fl->setup, limit, atm);
     fl->solved = sol.value;
     fl->simulations = sol.simulations;
     fl->run = std::move(sol.run);
@@ -119,9 +119,7 @@ void solve_and_remake(const SweepSpec& sp, const std::vector<std::string>& sets,
       fl->setup->scenario.burn.eps_deg = fl->solved;
       fl->setup->burn_command.eps_rad = fl->solved * kDegToRad;
     } else {
-      auto s2 = sets;
-      s2.push_back(sp.solve_key + "=" + g17(fl->solved));
-      fl->setup = prepare_flight(load_scenario(sp.scenario_path, s2), atm);
+      fl->setup = prepare_flight(text.load({sp.solve_key + "=" + g17(fl->solved)}), atm);
     }
     fl->ended_by = to_string(fl->run->flight.ended_by);
   } catch (const WallLimitExceeded&) {
@@ -139,9 +137,10 @@ void solve_and_remake(const SweepSpec& sp, const std::vector<std::string>& sets,
 Flown fly_case(const SweepSpec& sp, const std::vector<std::string>& sets, WallLimit* limit, AtmosphereCache* atm) {
   Flown fl;
   try {
-    fl.setup = prepare_flight(load_scenario(sp.scenario_path, sets), atm);
+    const ScenarioText text = sp.scenario.with(sets);  // the case, made in memory
+    fl.setup = prepare_flight(text.load(), atm);
     if (sp.mode == SweepMode::kSolve) {
-      solve_and_remake(sp, sets, limit, atm, &fl);
+      solve_and_remake(sp, text, limit, atm, &fl);
     } else {
       fl.run = guidance::fly_scenario(*fl.setup, 0.0, limit->get());
       fl.ended_by = guided_ended_by(*fl.setup, *fl.run);

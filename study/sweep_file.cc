@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "sim/propagators/methods.h"
@@ -57,9 +57,8 @@ struct Line {
 
 // The scenario's own value of `key` (with the sweep's [set]).
 double scenario_value(const SweepSpec& sp, const std::string& key, const std::string& where, const std::string& why) {
-  Ini ini = Ini::parse_file(sp.scenario_path);
-  for (const auto& o : sp.sets) ini.set(o);
-  const IniValue* v = ini.find(key.substr(0, key.find('.')), key.substr(key.find('.') + 1));
+  const ScenarioText text = sp.scenario.with(sp.sets);
+  const IniValue* v = text.value(key.substr(0, key.find('.')), key.substr(key.find('.') + 1));
   if (!v) throw ConfigError(where + ": " + key + ": " + why + " need the key in the scenario " + sp.scenario_path);
   return number(v->text, v->origin, key);
 }
@@ -174,46 +173,31 @@ std::string named_by_lines(std::string why, const std::vector<std::pair<std::str
 }
 
 SweepSpec parse_sweep_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(excerpt(path) + ": cannot open sweep file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_sweep_string(ss.str(), path);
+  const std::optional<std::string> text = read_file_bytes(path);
+  if (!text) throw ConfigError(excerpt(path) + ": cannot open sweep file");
+  return parse_sweep_string(*text, path);
 }
 
 namespace {
 
 using Sections = std::map<std::string, std::vector<Line>>;
 
+// The file through the scenarios' INI reader (sim/scenario/ini.h), its keys
+// scenario keys ("section.key") and each section given once; every key's
+// line in file order.
 Sections read_sections(const std::string& text, const std::string& name, SweepSpec* sp) {
+  const Ini ini = Ini::parse_string(text, name, IniSyntax{true, false});
   Sections sections;
-  std::stringstream ss(text);
-  std::string raw, section;
-  int lineno = 0;
-  while (std::getline(ss, raw)) {
-    ++lineno;
-    const std::string where = name + ":" + std::to_string(lineno);
-    const auto hash = raw.find_first_of("#;");
-    const std::string s = trim(hash == std::string::npos ? raw : raw.substr(0, hash));
-    if (s.empty()) continue;
-    if (s.front() == '[') {
-      if (s.back() != ']') throw ConfigError(where + ": malformed section header '" + excerpt(s) + "'");
-      section = trim(s.substr(1, s.size() - 2));
-      if (section != "sweep" && section != "axes" && section != "set" && section != "dispersions")
-        throw ConfigError(where + ": unknown section [" + excerpt(section) + "] (sweep, set, axes, dispersions)");
-      if (sections.count(section)) throw ConfigError(where + ": duplicate section [" + section + "]");
-      sections[section];
-      sp->origins["[" + section + "]"] = where;
-      continue;
+  for (const std::string& section : ini.sections()) {
+    if (section != "sweep" && section != "axes" && section != "set" && section != "dispersions")
+      throw ConfigError(ini.where(section) + ": unknown section [" + excerpt(section) + "] (sweep, set, axes, dispersions)");
+    sp->origins["[" + section + "]"] = ini.where(section);
+    auto& lines = sections[section];
+    for (const std::string& key : ini.keys(section)) {
+      const IniValue& v = *ini.peek(section, key);
+      if (v.text.empty()) throw ConfigError(v.origin + ": [" + section + "] " + key + ": empty value");
+      lines.push_back(Line{key, v.text, v.origin});
     }
-    const auto eq = s.find('=');
-    if (eq == std::string::npos) throw ConfigError(where + ": expected 'key = value', found '" + excerpt(s) + "'");
-    if (section.empty()) throw ConfigError(where + ": key outside any [section]");
-    Line l{trim(s.substr(0, eq)), trim(s.substr(eq + 1)), where};
-    if (l.key.empty() || l.value.empty()) throw ConfigError(where + ": empty key or value");
-    for (const Line& o : sections[section])
-      if (o.key == l.key) throw ConfigError(where + ": [" + section + "] " + excerpt(l.key) + ": duplicate key (first at " + o.where + ")");
-    sections[section].push_back(l);
   }
   if (!sections.count("sweep")) throw ConfigError(name + ": no [sweep] section");
   return sections;
@@ -256,6 +240,12 @@ void read_scenario_key(const Line& l, const std::string& name, SweepSpec* sp) {
   if (ec) throw ConfigError(ctx + "cannot use " + excerpt(sp->scenario_path) + ": " + ec.message());
   if (!exists) throw ConfigError(ctx + "no such scenario file " + excerpt(sp->scenario_path));
   if (std::filesystem::is_directory(p, ec)) throw ConfigError(ctx + excerpt(sp->scenario_path) + " is a folder, not a scenario file");
+  // The one reading of the scenario file: every case is made from it.
+  try {
+    sp->scenario = ScenarioText::read(sp->scenario_path);
+  } catch (const ConfigError& e) {
+    throw ConfigError(ctx + e.what());
+  }
 }
 
 void read_sweep_key(const Line& l, const std::string& name, SweepSpec* sp) {
@@ -330,7 +320,7 @@ void read_from_scenario(SweepSpec* sp) {
       std::none_of(sp->axes.begin(), sp->axes.end(), [&](const Axis& a) { return a.key == sp->solve_key; }))
     scenario_value(*sp, sp->solve_key, origin_of(*sp, "solve_key"), "[sweep] solve_key: a solve starts from its value and would");
   if (sp->hold_propellant) {
-    const Scenario base = load_scenario(sp->scenario_path, sp->sets);
+    const Scenario base = sp->scenario.load(sp->sets);
     sp->held_propellant_kg = base.burn.duration_s * base.vehicle.mass_flow_kg_s();
   }
 }

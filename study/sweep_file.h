@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/scenario/ini.h"
+#include "sim/scenario/scenario.h"
 #include "study/dispersion.h"
 
 namespace marsim::study {
@@ -38,6 +39,7 @@ struct SweepSpec {
   // section's header ("[sweep]", "[dispersions]"): what errors name.
   std::map<std::string, std::string> origins;
   std::string scenario_path;  // resolved against the sweep file's folder
+  ScenarioText scenario;      // the scenario file, read once: every case is made from it
   SweepMode mode = SweepMode::kFixed;
   std::string solve_key = "burn.eps_deg";  // solve: the input re-solved
   double target_apoapsis_km = 0;           // solve: 0 = the scenario's [target]

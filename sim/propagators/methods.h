@@ -10,11 +10,15 @@ struct MethodInfo {
   const char* name;
   bool runge_kutta;  // an explicit Runge-Kutta method (sim/rk, or Odeint's RKF78)
   bool fixed_step;   // steps by [integrator] fixed_step_s, no error control
+  // A Runge-Kutta method's dense output between its step ends
+  // (sim/propagators/rk_dense.h): a cubic Hermite, or a quintic one for the
+  // pairs of order 5(6) and above; 0 for TSI (its own Taylor polynomial).
+  int hermite_degree;
 };
 
 inline constexpr MethodInfo kMethods[] = {
-    {"tsi", false, false},   {"rkf45", true, false}, {"rkf56", true, false}, {"rkf78", true, false},
-    {"dopri87", true, false}, {"rk4", true, true},    {"euler", true, true},
+    {"tsi", false, false, 0},    {"rkf45", true, false, 3}, {"rkf56", true, false, 5}, {"rkf78", true, false, 5},
+    {"dopri87", true, false, 5}, {"rk4", true, true, 3},    {"euler", true, true, 3},
 };
 
 // The method of that name, or nullptr.

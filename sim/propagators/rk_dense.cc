@@ -1,5 +1,7 @@
 #include "sim/propagators/rk_dense.h"
 
+#include "sim/propagators/methods.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -15,8 +17,9 @@ int hermite_order(StepPolynomial kind) {
 }
 
 StepPolynomial hermite_kind_for(const std::string& method) {
-  if (method == "rkf56" || method == "rkf78" || method == "dopri87") return StepPolynomial::kHermite5;
-  if (method == "rkf45" || method == "rk4" || method == "euler") return StepPolynomial::kHermite3;
+  const MethodInfo* m = find_method(method);
+  if (m && m->runge_kutta && m->hermite_degree == 5) return StepPolynomial::kHermite5;
+  if (m && m->runge_kutta && m->hermite_degree == 3) return StepPolynomial::kHermite3;
   throw std::invalid_argument("hermite_kind_for: '" + method + "' is not a Runge-Kutta method");
 }
 

@@ -378,13 +378,13 @@ bool is_fixed_step_method(const std::string& m) {
 std::unique_ptr<Propagator<double>> make_rk_propagator(const std::string& method,
                                                        const FlightModel& fm,
                                                        const RkOptions& opt) {
-  if (method == "rkf78") return std::make_unique<OdeintRkf78>(fm, opt);
-  if (method == "euler") return std::make_unique<GenericRk>(fm, opt, rk::euler());
-  if (method == "rk4") return std::make_unique<GenericRk>(fm, opt, rk::rk4());
-  if (method == "rkf45") return std::make_unique<GenericRk>(fm, opt, rk::rkf45());
-  if (method == "rkf56") return std::make_unique<GenericRk>(fm, opt, rk::rkf56());
-  if (method == "dopri87") return std::make_unique<GenericRk>(fm, opt, rk::dopri87());
-  throw std::invalid_argument("unknown Runge-Kutta method '" + method + "'");
+  if (!is_rk_method(method))
+    throw std::invalid_argument("unknown Runge-Kutta method '" + method + "' (the methods: " + method_names() + ")");
+  if (method == "rkf78") return std::make_unique<OdeintRkf78>(fm, opt);  // Odeint's stepper, not a tableau of sim/rk
+  // The tableaux of sim/rk, each known by its own name.
+  for (const rk::Tableau* t : {&rk::euler(), &rk::rk4(), &rk::rkf45(), &rk::rkf56(), &rk::dopri87()})
+    if (t->name == method) return std::make_unique<GenericRk>(fm, opt, *t);
+  throw std::logic_error("internal: the Runge-Kutta method '" + method + "' of methods.h has no tableau in sim/rk");
 }
 
 }  // namespace marsim

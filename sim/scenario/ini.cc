@@ -53,13 +53,17 @@ std::string bad_bytes(const std::string& line) {
   return "";
 }
 
-// Section and key names: letters, digits and _, at most 64 of them.
-bool is_name(const std::string& s) {
-  if (s.empty() || s.size() > 64) return false;
+// Section and key names: letters, digits and _, at most 64 of them; with
+// dotted keys a key may also hold '.' (two names and the dot: 129).
+bool is_name(const std::string& s, bool dotted = false) {
+  if (s.empty() || s.size() > (dotted ? 129u : 64u)) return false;
   for (unsigned char c : s)
-    if (!std::isalnum(c) && c != '_') return false;
+    if (!std::isalnum(c) && c != '_' && !(dotted && c == '.')) return false;
   return true;
 }
+
+const char* kNameRule = " is not a name (letters, digits and _, at most 64)";
+const char* kDottedNameRule = " is not a name (letters, digits, _ and ., at most 129)";
 
 }  // namespace
 
@@ -76,15 +80,21 @@ std::string excerpt(const std::string& text) {
 
 std::string in_quotes(const std::string& text) { return "'" + excerpt(text) + "'"; }
 
-Ini Ini::parse_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open scenario file");
+std::optional<std::string> read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_string(ss.str(), path);
+  return ss.str();
 }
 
-Ini Ini::parse_string(const std::string& text, const std::string& name) {
+Ini Ini::parse_file(const std::string& path) {
+  const std::optional<std::string> text = read_file_bytes(path);
+  if (!text) throw ConfigError(path + ": cannot open scenario file");
+  return parse_string(*text, path);
+}
+
+Ini Ini::parse_string(const std::string& text, const std::string& name, const IniSyntax& syntax) {
   Ini ini;
   ini.name_ = name;
   std::stringstream ss(text);
@@ -102,10 +112,10 @@ Ini Ini::parse_string(const std::string& text, const std::string& name) {
       if (s.back() != ']') throw ConfigError(where + ": malformed section header " + in_quotes(s));
       section = trim(s.substr(1, s.size() - 2));
       if (section.empty()) throw ConfigError(where + ": empty section name");
-      if (!is_name(section))
-        throw ConfigError(where + ": section name " + in_quotes(section) + " is not a name (letters, digits and _, at most 64)");
-      ini.data_[section];
-      ini.section_origin_.emplace(section, where);
+      if (!is_name(section)) throw ConfigError(where + ": section name " + in_quotes(section) + kNameRule);
+      if (!syntax.repeated_sections && ini.data_.count(section))
+        throw ConfigError(where + ": duplicate section [" + section + "] (first at " + ini.where(section) + ")");
+      ini.put(section, "", {}, where);
       continue;
     }
     const auto eq = s.find('=');
@@ -115,14 +125,22 @@ Ini Ini::parse_string(const std::string& text, const std::string& name) {
     const std::string key = trim(s.substr(0, eq));
     const std::string value = trim(s.substr(eq + 1));
     if (key.empty()) throw ConfigError(where + ": empty key");
-    if (!is_name(key)) throw ConfigError(where + ": [" + section + "] key " + in_quotes(key) + " is not a name (letters, digits and _, at most 64)");
-    auto& sec = ini.data_[section];
-    if (sec.count(key))
-      throw ConfigError(where + ": [" + section + "] " + key + ": duplicate key (first at " +
-                        sec[key].origin + ")");
-    sec[key] = IniValue{value, where, false};
+    if (!is_name(key, syntax.dotted_keys))
+      throw ConfigError(where + ": [" + section + "] key " + in_quotes(key) + (syntax.dotted_keys ? kDottedNameRule : kNameRule));
+    const IniValue* first = ini.peek(section, key);
+    if (first)
+      throw ConfigError(where + ": [" + section + "] " + key + ": duplicate key (first at " + first->origin + ")");
+    ini.put(section, key, IniValue{value, where, false}, where);
   }
   return ini;
+}
+
+void Ini::put(const std::string& section, const std::string& key, IniValue value, const std::string& section_origin) {
+  if (section_origin_.emplace(section, section_origin).second) section_order_.push_back(section);
+  auto& sec = data_[section];
+  if (key.empty()) return;  // a section's header
+  if (!sec.count(key)) key_order_[section].push_back(key);
+  sec[key] = std::move(value);
 }
 
 void Ini::set(const std::string& assignment) {
@@ -137,8 +155,19 @@ void Ini::set(const std::string& assignment) {
   const std::string value = trim(assignment.substr(eq + 1));
   if (!is_name(section) || !is_name(key))
     throw ConfigError(origin + ": expected section.key=value (names of letters, digits and _, at most 64)");
-  data_[section][key] = IniValue{value, origin, false};
-  section_origin_.emplace(section, origin);
+  put(section, key, IniValue{value, origin, false}, origin);
+}
+
+const IniValue* Ini::peek(const std::string& section, const std::string& key) const {
+  auto it = data_.find(section);
+  if (it == data_.end()) return nullptr;
+  auto jt = it->second.find(key);
+  return jt == it->second.end() ? nullptr : &jt->second;
+}
+
+std::vector<std::string> Ini::keys(const std::string& section) const {
+  auto it = key_order_.find(section);
+  return it == key_order_.end() ? std::vector<std::string>{} : it->second;
 }
 
 bool Ini::has(const std::string& section, const std::string& key) const {

@@ -416,10 +416,39 @@ Scenario parse_scenario(Ini& ini, const std::string& path) {
   return sc;
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  Ini ini = Ini::parse_file(path);
+ScenarioText ScenarioText::read(const std::string& path) {
+  std::optional<std::string> text = read_file_bytes(path);
+  if (!text) throw ConfigError(path + ": cannot open scenario file");
+  ScenarioText t;
+  t.path_ = path;
+  t.bytes_ = std::make_shared<const std::string>(std::move(*text));
+  t.ini_ = std::make_shared<const Ini>(Ini::parse_string(*t.bytes_, path));
+  return t;
+}
+
+ScenarioText ScenarioText::with(const std::vector<std::string>& overrides) const {
+  if (!ini_) throw std::logic_error("ScenarioText::with: no scenario read");
+  if (overrides.empty()) return *this;
+  Ini ini = *ini_;
   for (const auto& o : overrides) ini.set(o);
-  return parse_scenario(ini, path);
+  ScenarioText t = *this;
+  t.ini_ = std::make_shared<const Ini>(std::move(ini));
+  return t;
+}
+
+Scenario ScenarioText::load(const std::vector<std::string>& overrides) const {
+  if (!ini_) throw std::logic_error("ScenarioText::load: no scenario read");
+  Ini ini = *ini_;
+  for (const auto& o : overrides) ini.set(o);
+  return parse_scenario(ini, path_);
+}
+
+const IniValue* ScenarioText::value(const std::string& section, const std::string& key) const {
+  return ini_ ? ini_->peek(section, key) : nullptr;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  return ScenarioText::read(path).load(overrides);
 }
 
 }  // namespace marsim

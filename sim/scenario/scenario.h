@@ -3,6 +3,7 @@
 // names the file, line and key (ConfigError, exit code 2 in the tools).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -130,6 +131,31 @@ struct Scenario {
 // Every key of a flight scenario, by section: what parse_scenario asks for
 // (it refuses to ask outside it) and docs/scenarios.md documents.
 const KeyTable& flight_scenario_keys();
+
+// A scenario file read once: its text parsed into keys (not validated),
+// from which scenarios are made with overrides applied in memory (a sweep's
+// cases, a solve's trials) without reading the file again.
+class ScenarioText {
+ public:
+  ScenarioText() = default;  // holds no scenario: load() throws std::logic_error
+  // Reads and parses the file; throws ConfigError as Ini::parse_file does.
+  static ScenarioText read(const std::string& path);
+  const std::string& path() const { return path_; }
+  // The file's bytes as read.
+  const std::string& bytes() const { return *bytes_; }
+  // This text with `overrides` ("section.key=value", as --set) applied
+  // after those it holds; throws ConfigError for a malformed one.
+  ScenarioText with(const std::vector<std::string>& overrides) const;
+  // The validated scenario, with `overrides` applied after those it holds.
+  Scenario load(const std::vector<std::string>& overrides = {}) const;
+  // A key's text as the overrides leave it (not validated), or nullptr.
+  const IniValue* value(const std::string& section, const std::string& key) const;
+
+ private:
+  std::string path_;
+  std::shared_ptr<const std::string> bytes_;
+  std::shared_ptr<const Ini> ini_;  // never asked: a copy is parsed
+};
 
 // Reads, applies overrides ("section.key=value"), validates.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});

@@ -319,6 +319,68 @@ TEST(SweepFile, ASolveKeyTheScenarioLacksNamesTheSweepFileLine) {
                ConfigError);
 }
 
+// The scenario is read once, with the sweep file: its cases (hold and
+// heading derived, the solve's every trial) are made in memory, so they fly
+// the same with the file gone.
+TEST(RunCase, CasesAndSolveTrialsAreMadeWithoutReadingTheScenarioAgain) {
+  const std::string copy = temp_path("once.ini");
+  std::filesystem::copy_file(kScenarios + "mars_woolley.ini", copy, std::filesystem::copy_options::overwrite_existing);
+  const std::string head = "[sweep]\nscenario = " + copy + "\n";
+  const std::vector<std::string> sweeps{
+      head + "mode = solve\nsolve_key = burn.duration_s\ntarget_apoapsis_km = 300\n",
+      head + "hold = propellant\nheading = inclination\n[set]\ntarget.inclination_deg = 30\n[axes]\nvehicle.thrust_N = *0.9, 1.1\n"};
+  std::vector<SweepSpec> specs;
+  std::vector<std::string> rows_with_file;
+  for (const std::string& text : sweeps) {
+    specs.push_back(parse_sweep_string(text, "once.sweep"));
+    for (long i = 0; i < num_cases(specs.back()); ++i) rows_with_file.push_back(run_case(specs.back(), case_at(specs.back(), i), nullptr).csv);
+  }
+  std::filesystem::remove(copy);
+  std::size_t k = 0;
+  for (const SweepSpec& sp : specs) {
+    EXPECT_NO_THROW(check_sweep(sp));
+    for (long i = 0; i < num_cases(sp); ++i, ++k) {
+      const CaseRow row = run_case(sp, case_at(sp, i), nullptr);
+      const auto rows = table(csv_header(sp) + "\n" + row.csv + "\n");
+      EXPECT_NE(rows[0].at("ended_by"), "error") << row.csv;  // (thrust 0.9 with the held propellant impacts)
+      EXPECT_EQ(without_timing(row.csv, sp), without_timing(rows_with_file.at(k), sp));
+    }
+  }
+  const auto solved = table(csv_header(specs[0]) + "\n" + run_case(specs[0], case_at(specs[0], 0), nullptr).csv + "\n");
+  EXPECT_NEAR(std::stod(solved[0].at("apoapsis_km")), 300.0, 1e-3);
+  EXPECT_GT(std::stoi(solved[0].at("simulations")), 2);
+}
+
+// The sweep file goes through the scenarios' INI reader: its errors name the
+// file and line, the new ones (bytes, names, a repeated section, a scenario
+// file that does not parse) too.
+TEST(SweepFile, TheIniReadersErrorsNameTheSweepFileLine) {
+  const std::string head = "[sweep]\nscenario = " + kScenarios + "coast_only.ini\n";
+  const std::string bad_scenario = temp_path("bad.ini");
+  std::ofstream(bad_scenario) << "[vehicle]\nthrust_N 5\n";
+  const std::vector<std::pair<std::string, std::string>> files{
+      {head + "[axes]\nlaunch.heading_deg = 0, \x01\n", "b.sweep:4: a control byte 0x01"},
+      {head + "[axes]\nlaunch heading = 0\n", "b.sweep:4: [axes] key 'launch heading' is not a name"},
+      {head + "[set]\nlaunch.heading_deg = 1\n[set]\n", "b.sweep:5: duplicate section [set] (first at b.sweep:3)"},
+      {head + "[axes]\nlaunch.heading_deg = \n", "b.sweep:4: [axes] launch.heading_deg: empty value"},
+      {head + "[sweep]\n", "b.sweep:3: duplicate section [sweep] (first at b.sweep:1)"},
+      {head + "[grid]\n", "b.sweep:3: unknown section [grid] (sweep, set, axes, dispersions)"},
+      {head + "[axes]\nlaunch.heading_deg = 1\nlaunch.heading_deg = 2\n",
+       "b.sweep:5: [axes] launch.heading_deg: duplicate key (first at b.sweep:4)"},
+      {"[sweep]\nscenario = " + bad_scenario + "\n", "b.sweep:2: [sweep] scenario: " + bad_scenario + ":2: expected 'key = value'"},
+      {"[axes]\nlaunch.heading_deg = 1\n", "b.sweep: no [sweep] section"},
+  };
+  for (const auto& [text, expect] : files) {
+    try {
+      parse_sweep_string(text, "b.sweep");
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(bad_scenario);
+}
+
 TEST(RunCase, ACaseOverItsWallLimitIsARowWithItsReason) {
   SweepSpec sp = parse_sweep_string("[sweep]\nscenario = " + kScenarios + "mars_woolley.ini\n"
                                     "case_wall_limit_s = 1e-9\n", "w.sweep");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/flight/setup.h"
+#include "sim/propagators/methods.h"
 #include "sim/propagators/rk_dense.h"
 #include "sim/propagators/rk_propagator.h"
 
@@ -141,7 +142,9 @@ TEST(HermiteDense, FlightStepsMeetTheirEndsAndLeaveTheIntegrationAlone) {
                                                      {"launch.ground_speed_m_s=60", "launch.flight_path_deg=75"}));
   StopRequest stop;
   stop.t_end_s = 60.0;
-  for (const char* method : {"rkf45", "rkf56", "rkf78", "dopri87", "rk4", "euler"}) {
+  for (const MethodInfo& m : kMethods) {
+    if (!m.runge_kutta) continue;
+    const char* method = m.name;
     RkOptions o;
     o.tolerance = 1e-10;
     Steps with, without;
@@ -171,6 +174,29 @@ TEST(HermiteDense, FlightStepsMeetTheirEndsAndLeaveTheIntegrationAlone) {
       prev = with.x[k];
     }
   }
+}
+
+// The one list of methods (methods.h) makes every Runge-Kutta method under
+// its own name (the tableau's, or Odeint's RKF78), each with a dense kind,
+// and refuses TSI and a name not on it.
+TEST(Methods, EveryRungeKuttaMethodIsMadeUnderItsNameAndOthersAreRefused) {
+  const FlightSetup s = prepare_flight(load_scenario(std::string(MARSIM_SOURCE_DIR) + "/scenarios/mars_woolley.ini"));
+  int made = 0;
+  for (const MethodInfo& m : kMethods) {
+    EXPECT_EQ(find_method(m.name), &m);
+    EXPECT_EQ(is_rk_method(m.name), m.runge_kutta) << m.name;
+    if (!m.runge_kutta) {
+      EXPECT_THROW(make_rk_propagator(m.name, s.model, RkOptions{}), std::invalid_argument) << m.name;
+      EXPECT_THROW(hermite_kind_for(m.name), std::invalid_argument) << m.name;
+      continue;
+    }
+    EXPECT_EQ(make_rk_propagator(m.name, s.model, RkOptions{})->name(), m.name);
+    EXPECT_EQ(hermite_order(hermite_kind_for(m.name)), m.hermite_degree) << m.name;
+    ++made;
+  }
+  EXPECT_EQ(made, 6);  // rkf45, rkf56, rkf78, dopri87, rk4, euler
+  EXPECT_THROW(make_rk_propagator("rkf99", s.model, RkOptions{}), std::invalid_argument);
+  EXPECT_EQ(method_names("|"), "tsi|rkf45|rkf56|rkf78|dopri87|rk4|euler");
 }
 
 }  // namespace

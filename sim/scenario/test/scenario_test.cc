@@ -149,6 +149,63 @@ TEST(Scenario, SetOverridesAndItsErrorsNameTheOption) {
   EXPECT_THROW(load_scenario(kDir + "/mars_woolley.ini", {"nodot=1"}), ConfigError);
 }
 
+// A file read once gives, with overrides in memory, the scenario the file
+// read with them gives; the text it was read from is not changed by them,
+// and the file is not read again (it is gone when the scenarios are made).
+TEST(ScenarioText, OverridesInMemoryGiveWhatTheFileReadWithThemGives) {
+  int line = 0;
+  const std::string path = variant("", "\n", &line);
+  const ScenarioText text = ScenarioText::read(path);
+  EXPECT_EQ(text.bytes(), read_text(path));
+  const Scenario direct = load_scenario(path, {"burn.eps_deg=-0.5"});
+  std::remove(path.c_str());
+  const ScenarioText set = text.with({"burn.eps_deg=-0.5"});
+  EXPECT_EQ(set.load().burn.eps_deg, -0.5);
+  EXPECT_EQ(text.load({"burn.eps_deg=-0.5"}).burn.eps_deg, direct.burn.eps_deg);
+  EXPECT_EQ(set.load({"burn.eps_deg=0.25"}).burn.eps_deg, 0.25);  // the later override wins, as with --set
+  EXPECT_NE(text.load().burn.eps_deg, -0.5);                      // the text read is unchanged
+  EXPECT_EQ(set.value("burn", "eps_deg")->text, "-0.5");
+  EXPECT_EQ(set.value("burn", "eps_deg")->origin, "--set burn.eps_deg=-0.5");
+  EXPECT_EQ(text.value("burn", "no_such_key"), nullptr);
+  try {
+    text.load({"vehicle.isp_dgr=1"});
+    FAIL() << "accepted an unknown key";
+  } catch (const ConfigError& e) {  // the key table still refuses it, naming the override
+    EXPECT_NE(std::string(e.what()).find("--set vehicle.isp_dgr=1: [vehicle] isp_dgr: unknown key"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(text.with({"nodot=1"}), ConfigError);
+  EXPECT_THROW(ScenarioText().load(), std::logic_error);
+  EXPECT_THROW(ScenarioText::read(path), ConfigError);  // removed above
+}
+
+// What a sweep file needs of the reader: dotted keys, each section once,
+// the order of sections and keys as written; the scenarios' rules stay.
+TEST(Ini, SweepSyntaxDottedKeysUniqueSectionsAndFileOrder) {
+  const IniSyntax sweep{true, false};
+  const Ini ini = Ini::parse_string("[sweep]\nb = 1\na = 2\n[axes]\nz.k = 1\nlaunch.x = 2\n", "s.sweep", sweep);
+  EXPECT_EQ(ini.sections(), (std::vector<std::string>{"sweep", "axes"}));
+  EXPECT_EQ(ini.keys("sweep"), (std::vector<std::string>{"b", "a"}));
+  EXPECT_EQ(ini.keys("axes"), (std::vector<std::string>{"z.k", "launch.x"}));
+  EXPECT_EQ(ini.peek("axes", "launch.x")->origin, "s.sweep:6");
+  auto error = [](const std::string& text, const IniSyntax& syntax) {
+    try {
+      Ini::parse_string(text, "s.sweep", syntax);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("[a]\nx = 1\n[a]\ny = 2\n", sweep), "s.sweep:3: duplicate section [a] (first at s.sweep:1)");
+  EXPECT_EQ(error("[a]\nx = 1\n[a]\ny = 2\n", IniSyntax{}), "");  // a scenario may repeat a header
+  EXPECT_NE(error("[a]\nx.y = 1\n", IniSyntax{}).find("s.sweep:2: [a] key 'x.y' is not a name"), std::string::npos);
+  EXPECT_NE(error("[a]\nx y = 1\n", sweep).find("s.sweep:2: [a] key 'x y' is not a name (letters, digits, _ and ."),
+            std::string::npos);
+  EXPECT_NE(error("[a]\nx.y = 1\nx.y = 2\n", sweep).find("s.sweep:3: [a] x.y: duplicate key (first at s.sweep:2)"),
+            std::string::npos);
+  EXPECT_NE(error("[a]\nx = \x01\n", sweep).find("s.sweep:2: a control byte 0x01"), std::string::npos);
+}
+
 int run(const std::string& args) {
   const int rc = std::system((std::string(MARSIM_SOLO) + " " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
