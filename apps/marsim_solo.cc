@@ -20,7 +20,6 @@
 #include "sim/model/reference_frames.h"
 #include "sim/propagators/methods.h"
 #include "sim/propagators/rk_propagator.h"
-#include "sim/scenario/scenario.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
 #include "sim/flight/console.h"
