@@ -49,7 +49,7 @@ void BM_PlainLoop(benchmark::State& state) {
     AtmosphereCache atm;
     AtmosphereCache* cache = state.range(0) ? &atm : nullptr;
     for (long i = 0; i < n; ++i) {
-      const FlightSetup s = prepare_flight(load_scenario(sp.scenario_path, case_sets(sp, case_at(sp, i))), cache);
+      const FlightSetup s = prepare_flight(sp.scenario.load(case_sets(sp, case_at(sp, i))), cache);
       benchmark::DoNotOptimize(guidance::fly_scenario(s));
     }
   }

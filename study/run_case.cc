@@ -137,10 +137,9 @@ void solve_and_remake(const SweepSpec& sp, const ScenarioText& text, WallLimit* 
 Flown fly_case(const SweepSpec& sp, const std::vector<std::string>& sets, WallLimit* limit, AtmosphereCache* atm) {
   Flown fl;
   try {
-    const ScenarioText text = sp.scenario.with(sets);  // the case, made in memory
-    fl.setup = prepare_flight(text.load(), atm);
+    fl.setup = prepare_flight(sp.scenario.load(sets), atm);  // the case, made in memory
     if (sp.mode == SweepMode::kSolve) {
-      solve_and_remake(sp, text, limit, atm, &fl);
+      solve_and_remake(sp, sp.scenario.with(sets), limit, atm, &fl);
     } else {
       fl.run = guidance::fly_scenario(*fl.setup, 0.0, limit->get());
       fl.ended_by = guided_ended_by(*fl.setup, *fl.run);
