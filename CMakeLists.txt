@@ -49,6 +49,7 @@ find_package(LCM REQUIRED)
 find_package(Sodium REQUIRED)  # libsodium-dev: message authentication (lockstep/auth.h)
 include(GNUInstallDirs)
 include(MarsimLayers)
+include(MarsimPrebuiltKernels)  # -DMARSIM_KERNELS_PREBUILT: another tree's compiled Taylor kernels
 # libquadmath (the float128 reference): the compiler links it by name, from
 # wherever its own version keeps it.
 include(CheckCXXSourceCompiles)

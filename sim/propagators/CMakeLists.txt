@@ -37,6 +37,10 @@ target_link_libraries(gen_kernels PRIVATE marsim_constants marsim_model marsim_t
 
 # marsim_kernels(TARGET DIR FILES [--exact]): generate and build a kernel library.
 function(marsim_kernels target dir files)
+  if(MARSIM_KERNELS_PREBUILT)  # another tree's objects (cmake/MarsimPrebuiltKernels.cmake)
+    marsim_prebuilt_kernels(${target} ${dir} ${files})
+    return()
+  endif()
   set(sources ${dir}/kernels.cc)
   math(EXPR last "${files} - 1")
   foreach(i RANGE ${last})
