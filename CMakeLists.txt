@@ -123,3 +123,5 @@ add_subdirectory(java)
 
 # cmake --install build --prefix P (docs/install.md).
 include(cmake/MarsimInstall.cmake)
+# What the sanitizer tree leaves out of its build (cmake/MarsimSanitizerScope.cmake).
+include(MarsimSanitizerScope)

@@ -1,0 +1,15 @@
+# The sanitizer tree (-DMARSIM_SANITIZE=ON) runs the tests labelled unit
+# and sanitize (scripts/test.sh --sanitize, tests/CMakeLists.txt). These
+# targets serve no test of either label (the three fuzz and command-line
+# GoogleTest executables carry no label: they run in the normal tree only;
+# no test of the two labels runs marsim-sweep), so the sanitizer tree leaves
+# them out of its default build; cmake --build TREE --target NAME still
+# builds one. CTest lists an unbuilt test executable as NAME_NOT_BUILT,
+# unlabelled, so the label filter never selects it.
+if(MARSIM_SANITIZE)
+  foreach(target table_fuzz_test atmosphere_cli_test scenario_fuzz_test marsim-sweep)
+    if(TARGET ${target})
+      set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+    endif()
+  endforeach()
+endif()
