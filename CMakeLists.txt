@@ -79,8 +79,8 @@ endif()
 
 # Where the shipped data lives, for tests and default scenario paths.
 set(MARSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-# The tests' precompiled GoogleTest header (cmake/MarsimPch.cmake).
-include(MarsimPch)
+# How test sources compile (cmake/MarsimTestBuild.cmake).
+include(MarsimTestBuild)
 # Where the install.prefix test fixture installs the build (cmake/MarsimInstall.cmake).
 set(MARSIM_TEST_PREFIX ${CMAKE_BINARY_DIR}/test-prefix)
 # Every executable in one place: build/bin.

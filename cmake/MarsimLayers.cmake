@@ -50,7 +50,7 @@ function(marsim_gtest name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${MT_DEPENDS} marsim_testing GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}" ${MT_DEFINES})
-  marsim_use_gtest_pch(${name})  # <gtest/gtest.h> parsed once a tree (cmake/MarsimPch.cmake)
+  marsim_test_build(${name})  # precompiled gtest.h; -O0 in the sanitizer tree (cmake/MarsimTestBuild.cmake)
   # Label "unit": in-process tests, run by both CI builds (tests/CMakeLists.txt).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
