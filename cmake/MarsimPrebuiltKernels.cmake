@@ -3,8 +3,10 @@
 # neither generates nor compiles its own. .ci/run gives the sanitizer tree
 # the normal tree this way: the sanitizer tree compiled the kernels without
 # instrumentation anyway (sim/propagators/CMakeLists.txt says why), so it
-# compiled again what the normal tree had compiled already (about 2
-# CPU-minutes of CI). The kernels are double arithmetic, held bit for bit
+# compiled again what the normal tree had compiled already: 12.3 CPU-s a
+# kernel file (kernels_2.cc, 8 files), 20.3 and 22.5 s for the two exact
+# ones (-O0 under ASan), 12.2 s for gen_kernels.cc, about 150 CPU-s of CI
+# (user+sys by /usr/bin/time, the sanitizer tree's own compile commands). The kernels are double arithmetic, held bit for bit
 # to series.h's exact arithmetic and to the interpreter by
 # compiled_kernels_test, in both trees. DIR must be configured with the
 # same MARSIM_TSI_EXACT and MARSIM_TSI_ISA and built first.
