@@ -49,6 +49,7 @@ find_package(LCM REQUIRED)
 find_package(Sodium REQUIRED)  # libsodium-dev: message authentication (lockstep/auth.h)
 include(GNUInstallDirs)
 include(MarsimLayers)
+include(MarsimPrebuiltKernels)  # -DMARSIM_KERNELS_PREBUILT: another tree's compiled Taylor kernels
 # libquadmath (the float128 reference): the compiler links it by name, from
 # wherever its own version keeps it.
 include(CheckCXXSourceCompiles)
@@ -78,6 +79,8 @@ endif()
 
 # Where the shipped data lives, for tests and default scenario paths.
 set(MARSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# How test sources compile (cmake/MarsimTestBuild.cmake).
+include(MarsimTestBuild)
 # Where the install.prefix test fixture installs the build (cmake/MarsimInstall.cmake).
 set(MARSIM_TEST_PREFIX ${CMAKE_BINARY_DIR}/test-prefix)
 # Every executable in one place: build/bin.
@@ -121,3 +124,5 @@ add_subdirectory(java)
 
 # cmake --install build --prefix P (docs/install.md).
 include(cmake/MarsimInstall.cmake)
+# What the sanitizer tree leaves out of its build (cmake/MarsimSanitizerScope.cmake).
+include(MarsimSanitizerScope)

@@ -8,6 +8,10 @@ marsim_library(marsim_taylor sim/taylor INTERFACE)
 # compiled/emit.h: GENERATOR DIR FILES ARGS...) writes into DIR, built as
 # the static library TARGET; their sources in TARGET_sources.
 function(marsim_kernels target generator dir files)
+  if(MARSIM_KERNELS_PREBUILT)  # another tree's objects (cmake/MarsimPrebuiltKernels.cmake)
+    marsim_prebuilt_kernels(${target} ${generator} ${dir} ${files})
+    return()
+  endif()
   set(sources ${dir}/kernels.cc)
   math(EXPR last "${files} - 1")
   foreach(i RANGE ${last})
