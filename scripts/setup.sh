@@ -10,6 +10,15 @@
 #           Python message types).
 #   Without --run: every package of the test suite, the study and the tools,
 #   and every target (scripts/test.sh).
+# A new build folder is configured for Ninja (ninja-build, one of the
+# flying packages) unless CMAKE_GENERATOR says otherwise: Ninja compiles a
+# library's files while the libraries below it still build, where make
+# waits for each whole target (docs/install.md, "The first run"). A build
+# folder configured before keeps its generator.
+# --run configures a new build folder without what flying does not use:
+# no tests (their configure looks for GTest and Python), no benchmarks, no
+# MPI for marsim-sweep, no Java jar. Setup without --run later turns them
+# back on in that folder (BUILD_DIR/.marsim-run-only records the trim).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
@@ -25,7 +34,7 @@ build="${1:-$here/build}"
 
 # Flying: the compiler, CMake, LCM, Eigen, Boost, JSON, libsodium, and the
 # tools run.sh uses (ip and unshare for its private network namespace).
-packages=(build-essential cmake liblcm-dev liblcm-bin libeigen3-dev libboost-dev
+packages=(build-essential cmake ninja-build liblcm-dev liblcm-bin libeigen3-dev libboost-dev
           libboost-program-options-dev iproute2 bc procps util-linux nlohmann-json3-dev libsodium-dev)
 if [ "$run_only" = 0 ]; then
   # The tests and benchmarks; marsim-sweep over MPI (optional at build time).
@@ -61,11 +70,25 @@ if { [ "$run_only" = 0 ] || [ "$view" = 1 ]; } && [ ! -f "$here/view/node_module
   echo "setup: three.js for the live view (npm ci)"
   (cd "$here/view" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
-echo "setup: configuring $build"
+options=()
+trim="$build/.marsim-run-only"  # --run configured this folder without the tests' parts
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  [ -n "${CMAKE_GENERATOR:-}" ] || ! command -v ninja > /dev/null || options+=(-G Ninja)
+  if [ "$run_only" = 1 ]; then
+    options+=(-DMARSIM_BUILD_TESTS=OFF -DMARSIM_BUILD_BENCHMARKS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON
+              -DMARSIM_BUILD_JAVA=OFF)
+    mkdir -p "$build" && touch "$trim"
+  fi
+elif [ "$run_only" = 0 ] && [ -f "$trim" ]; then
+  options+=(-DMARSIM_BUILD_TESTS=ON -DMARSIM_BUILD_BENCHMARKS=ON -DCMAKE_DISABLE_FIND_PACKAGE_MPI=OFF
+            -DMARSIM_BUILD_JAVA=AUTO)
+fi
+echo "setup: configuring $build${options[0]:+ (${options[*]})}"
 configure_log="$(mktemp)"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "${@:2}" > "$configure_log" 2>&1 ||
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "${options[@]+"${options[@]}"}" "${@:2}" > "$configure_log" 2>&1 ||
   { cat "$configure_log"; rm -f "$configure_log"; echo "setup: cmake could not configure $build" >&2; exit 1; }
 rm -f "$configure_log"
+[ "$run_only" = 1 ] || rm -f "$trim"
 if [ "$run_only" = 1 ]; then
   targets=(marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log)
   [ "$view" = 0 ] || targets+=(marsim_python)
