@@ -98,4 +98,4 @@ else
   echo "setup: building everything ($(nproc) jobs)"
   cmake --build "$build" -j"$(nproc)"
 fi
-echo "setup: done"
+echo "setup: done in ${SECONDS} s"
