@@ -24,6 +24,10 @@ endforeach()
 # 300 marsim-log runs and 150 Python reads of damaged logs (slower under the sanitizers).
 set_tests_properties(system.log_fuzz PROPERTIES TIMEOUT 600)
 
+# scripts/setup.sh's configure options (Ninja, --run's trim and its undoing), with stand-ins for cmake.
+add_test(NAME scripts.setup_options COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_options.sh)
+set_tests_properties(scripts.setup_options PROPERTIES TIMEOUT 60 LABELS system)
+
 # The commented template scenario checks and flies, from anywhere (docs/scenarios.md).
 add_test(NAME scenarios.template COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/template_scenario.sh)
 set_tests_properties(scenarios.template PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 120)
