@@ -9,17 +9,19 @@ if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
   list(APPEND study_sources mpi_sweep.cc)
 endif()
 marsim_library(marsim_study study SOURCES ${study_sources}
-               DEPENDS marsim_guidance marsim_flight marsim_scenario marsim_propagators marsim_model
-                       marsim_atmosphere marsim_timing)
+               DEPENDS PRIVATE marsim_guidance PUBLIC marsim_flight marsim_scenario PRIVATE marsim_propagators
+                       PUBLIC marsim_model PRIVATE marsim_atmosphere marsim_timing)
+# PUBLIC: sweep_file.h, run_case.h and ended_by.h take an Ini, FlightSetup, RunResult and the model.
 # The result file records the instruction set the Taylor kernels are built
 # for (study/inputs.h): rows flown by another build are refused by --resume.
 target_compile_definitions(marsim_study PRIVATE MARSIM_SWEEP_TSI_ISA="${MARSIM_TSI_ISA}"
   MARSIM_SWEEP_TSI_EXACT=$<BOOL:${MARSIM_TSI_EXACT}>)
 if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
-  target_link_libraries(marsim_study PUBLIC Boost::mpi Boost::serialization MPI::MPI_CXX)
+  target_link_libraries(marsim_study PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)  # mpi_sweep.cc only
+  # PUBLIC: marsim-sweep includes study/mpi_sweep.h only when the library has it.
   target_compile_definitions(marsim_study PUBLIC MARSIM_HAVE_MPI=1)
   set(MARSIM_HAVE_MPI ON PARENT_SCOPE)
 endif()
-marsim_gtest(study_test test/study_test.cc DEPENDS marsim_study)
+marsim_gtest(study_test test/study_test.cc DEPENDS marsim_study marsim_guidance marsim_flight marsim_scenario)
 marsim_gtest(ended_by_test test/ended_by_test.cc DEPENDS marsim_study)
 marsim_gtest(engine_timing_test test/engine_timing_test.cc DEPENDS marsim_study)

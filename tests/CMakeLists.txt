@@ -57,15 +57,18 @@ foreach(t ${sweep_tests})
 endforeach()
 
 add_executable(marsim-inject inject.cc)
-target_link_libraries(marsim-inject PRIVATE marsim_lockstep marsim_version)
+target_link_libraries(marsim-inject PRIVATE marsim_lockstep marsim_lcmtypes marsim_version)
 # A fifth process of a run, from the lockstep library alone (fifth_participant.sh).
 add_executable(marsim-echo echo.cc)
 target_link_libraries(marsim-echo PRIVATE marsim_lockstep marsim_version)
 
-# The libraries' include graph has no back edges (docs/architecture.md).
+# Every include of another target declared directly, no back edges (docs/architecture.md).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME layers.include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/include_graph.py)
+  # The check fails on a planted undeclared include, back edge and misdeclared visibility (each its own verdict).
+  add_test(NAME layers.include_graph_planted COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_graph_planted.py)
+  set_tests_properties(layers.include_graph_planted PROPERTIES TIMEOUT 60 LABELS unit)
   # No function over 80 lines, no main over 60 (scripts/function_lengths.py).
   add_test(NAME layers.function_lengths COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py)
 endif()

@@ -1,4 +1,5 @@
 # The flight's data as LCM messages and back (commands, states, telemetry).
 marsim_library(marsim_flight_lcm sim/lcm SOURCES command_codec.cc flight_messages.cc
-               DEPENDS marsim_flight marsim_model marsim_lcmtypes)
+               DEPENDS PUBLIC marsim_flight PRIVATE marsim_model PUBLIC marsim_lcmtypes)
+# PUBLIC: the codecs' headers take the flight's records and give messages.
 marsim_gtest(flight_codec_test test/flight_codec_test.cc DEPENDS marsim_flight_lcm)

@@ -69,7 +69,9 @@ install(TARGETS marsim_tsi_kernels EXPORT marsimTargets ARCHIVE DESTINATION ${CM
 
 marsim_library(marsim_propagators sim/propagators
                SOURCES rk_propagator.cc rk_dense.cc make_propagator.cc compiled/flight_series.cc
-               DEPENDS marsim_model marsim_constants marsim_taylor marsim_rk marsim_tsi_kernels Boost::headers ${QUADMATH_LIBRARY})
+               DEPENDS PUBLIC marsim_model PRIVATE marsim_constants PUBLIC marsim_taylor marsim_rk PRIVATE marsim_tsi_kernels PUBLIC Boost::headers ${QUADMATH_LIBRARY})
+# PUBLIC: the headers hold the model, the Taylor engine's tapes and step rules, the Runge-Kutta tableaux
+# and float128 (Boost.Multiprecision, libquadmath); the kernels and constants only in the .cc files.
 
 # The generator's transcription checked bit for bit: the same kernels in
 # series.h's exact arithmetic, for compiled_kernels_test only. Built without
@@ -81,7 +83,7 @@ if(MARSIM_BUILD_TESTS)
     list(APPEND exact_flags -fno-sanitize=undefined)
   endif()
   set_source_files_properties(${marsim_kernels_exact_sources} PROPERTIES COMPILE_OPTIONS "${exact_flags}")
-  marsim_gtest(compiled_kernels_test test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact)
+  marsim_gtest(compiled_kernels_test test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact marsim_propagators)
 endif()
-marsim_gtest(rk_knots_test test/rk_knots_test.cc DEPENDS marsim_flight)
-marsim_gtest(rk_dense_test test/rk_dense_test.cc DEPENDS marsim_flight)
+marsim_gtest(rk_knots_test test/rk_knots_test.cc DEPENDS marsim_flight marsim_propagators)
+marsim_gtest(rk_dense_test test/rk_dense_test.cc DEPENDS marsim_flight marsim_propagators)

@@ -1,6 +1,7 @@
 # Scenario files: the INI reader and the typed, validated scenario.
-marsim_library(marsim_scenario sim/scenario SOURCES ini.cc section_reader.cc scenario.cc data_path.cc json_text.cc DEPENDS marsim_model marsim_propagators marsim_constants)
-target_link_libraries(marsim_scenario PRIVATE nlohmann_json::nlohmann_json)  # json_text.cc only
+marsim_library(marsim_scenario sim/scenario SOURCES ini.cc section_reader.cc scenario.cc data_path.cc json_text.cc DEPENDS PUBLIC marsim_model marsim_propagators PRIVATE marsim_constants)
+# PUBLIC: scenario.h holds the model's types and an IntegratorSpec (sim/propagators/make_propagator.h).
+target_link_libraries(marsim_scenario PUBLIC nlohmann_json::nlohmann_json)  # json_text.h takes an ordered_json
 # Data paths: beside the scenario, then the installed and the source data folders.
 set_source_files_properties(data_path.cc PROPERTIES COMPILE_DEFINITIONS
   "MARSIM_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/marsim/data\";MARSIM_SOURCE_DATA_DIR=\"${MARSIM_SOURCE_DIR}/data\"")
