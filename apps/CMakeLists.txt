@@ -1,21 +1,22 @@
 # The executables: each a thin shell of argument parsing and wiring.
-add_executable(marsim-solo marsim_solo.cc output_file.cc)
+add_executable(marsim-solo marsim_solo.cc)
 target_link_libraries(marsim-solo PRIVATE marsim_guidance marsim_workshop marsim_flight marsim_propagators
-                      marsim_model marsim_atmosphere Boost::program_options)
+                      marsim_model marsim_atmosphere marsim_trajectory Boost::program_options)
 
 add_executable(marsim-integrator marsim_integrator.cc progress.cc)
-target_link_libraries(marsim-integrator PRIVATE marsim_flight_lcm marsim_atmosphere_lcm marsim_lockstep marsim_flight marsim_model)
+target_link_libraries(marsim-integrator PRIVATE marsim_flight_lcm marsim_atmosphere_lcm marsim_lockstep marsim_flight marsim_model
+                      marsim_model_lcm)
 
 add_executable(marsim-guidance marsim_guidance.cc)
 target_link_libraries(marsim-guidance PRIVATE marsim_guidance marsim_flight_lcm marsim_flight marsim_scenario
                       marsim_lockstep marsim_lcmtypes)
 
 add_executable(marsim-atmosphere marsim_atmosphere.cc atmosphere_serve.cc)
-target_link_libraries(marsim-atmosphere PRIVATE marsim_flight marsim_atmosphere_lcm marsim_atmosphere marsim_constants marsim_model
+target_link_libraries(marsim-atmosphere PRIVATE marsim_scenario marsim_atmosphere_lcm marsim_atmosphere marsim_constants marsim_model
                       marsim_lockstep marsim_lcmtypes)
 
-add_executable(marsim-logger marsim_logger.cc run_recorder.cc output_file.cc)
-target_link_libraries(marsim-logger PRIVATE marsim_logger marsim_atmosphere_lcm marsim_flight_lcm marsim_flight
+add_executable(marsim-logger marsim_logger.cc)
+target_link_libraries(marsim-logger PRIVATE marsim_logger marsim_atmosphere_lcm marsim_trajectory marsim_scenario
                       marsim_lockstep marsim_lcmtypes)
 
 add_executable(marsim-log marsim_log.cc)

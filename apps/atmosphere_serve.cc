@@ -15,7 +15,7 @@
 #include "lockstep/process_options.h"
 #include "marsim/atmosphere_query_t.hpp"
 #include "marsim/atmosphere_reply_t.hpp"
-#include "sim/flight/setup.h"
+#include "sim/scenario/atmosphere_setup.h"
 
 using namespace marsim;
 

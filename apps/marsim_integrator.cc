@@ -23,6 +23,7 @@
 #include "sim/flight/summary.h"
 #include "sim/lcm/command_codec.h"
 #include "sim/lcm/flight_messages.h"
+#include "sim/model/lcm/telemetry_codec.h"
 #include "exit_codes.h"
 #include "progress.h"
 

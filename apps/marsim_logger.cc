@@ -27,8 +27,8 @@
 #include "exit_codes.h"
 #include "marsim/version.h"
 #include "lockstep/udpm_node.h"
-#include "output_file.h"
-#include "run_recorder.h"
+#include "logger/trajectory/output_file.h"
+#include "logger/run_recorder.h"
 #include "lockstep/participant.h"
 #include "lockstep/process_options.h"
 #include "marsim/atmosphere_model_t.hpp"
@@ -37,7 +37,7 @@
 #include "marsim/guidance_command_t.hpp"
 #include "marsim/run_summary_t.hpp"
 #include "marsim/taylor_step_t.hpp"
-#include "sim/flight/setup.h"
+#include "sim/scenario/atmosphere_setup.h"
 
 namespace po = boost::program_options;
 using namespace marsim;
@@ -71,10 +71,11 @@ int parse_options(int argc, char** argv, LoggerOptions& lo) {
 // The planet and atmosphere of the derived columns: the scenario's, as
 // marsim-solo uses them; without one, Mars in vacuum (Mach and q zero).
 // Then the output folder. Returns an exit code, or -1 to run.
-int prepare(const LoggerOptions& lo, FlightSetup& setup) {
+int prepare(const LoggerOptions& lo, Scenario& sc, FlightAtmosphere& atm) {
   if (!lo.scenario_path.empty()) {
     try {
-      setup = prepare_flight(load_scenario(lo.scenario_path, lo.sets));
+      sc = load_scenario(lo.scenario_path, lo.sets);
+      atm = prepare_atmosphere(sc);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "marsim-logger: %s\n", e.what());
       return exit_code::kBadInput;
@@ -179,11 +180,12 @@ int main(int argc, char** argv) {
   if (answer_version(argc, argv, "marsim-logger")) return 0;
   LoggerOptions lo;
   if (int rc = parse_options(argc, argv, lo); rc >= 0) return rc;
-  FlightSetup setup;
-  if (int rc = prepare(lo, setup); rc >= 0) return rc;
+  Scenario sc;
+  FlightAtmosphere atm;
+  if (int rc = prepare(lo, sc, atm); rc >= 0) return rc;
   try {
     lockstep::UdpmNode node(lo.process.node("logger"));
-    RunRecorder rec(node, lo.out_dir, setup, lo.sample_s);
+    RunRecorder rec(node, lo.out_dir, sc.planet, atm.at_launch.get(), lo.sample_s);
     subscribe_run_messages(node, rec);
     return record_run(node, rec, lo.process.participant(), lo.process.run_id);
   } catch (const output::OutputError& e) {

@@ -12,7 +12,7 @@
 
 #include "marsim/version.h"
 #include "exit_codes.h"
-#include "output_file.h"
+#include "logger/trajectory/output_file.h"
 #include "atmosphere/table.h"
 #include "guidance/fly.h"
 #include "guidance/guidance.h"
@@ -23,7 +23,7 @@
 #include "sim/flight/solve.h"
 #include "sim/flight/console.h"
 #include "sim/flight/summary.h"
-#include "sim/flight/trajectory_csv.h"
+#include "logger/trajectory/trajectory_csv.h"
 #include "sim/workshop/workshop.h"
 
 namespace po = boost::program_options;

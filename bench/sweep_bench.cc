@@ -14,7 +14,7 @@
 
 #include "benchmark_main.h"
 #include "guidance/fly.h"
-#include "sim/flight/atmosphere_cache.h"
+#include "sim/scenario/atmosphere_cache.h"
 #include "sim/scenario/scenario.h"
 #include "study/engine.h"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/flight/atmosphere_cache.h"
+#include "sim/scenario/atmosphere_cache.h"
 #include "sim/flight/run.h"
 #include "sim/propagators/compiled/flight_series.h"
 #include "sim/propagators/tsi_propagator.h"

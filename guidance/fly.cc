@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "guidance/guidance.h"
-#include "sim/flight/atmosphere_cache.h"
+#include "sim/scenario/atmosphere_cache.h"
 
 namespace marsim::guidance {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/flight/atmosphere_cache.h"
+#include "sim/scenario/atmosphere_cache.h"
 #include "sim/flight/run.h"
 #include "sim/flight/solve.h"
 

@@ -255,8 +255,13 @@ def unneeded_public(targets, header_uses, rep):
     for name, t in sorted(targets.items()):
         if t.kind != "library":
             continue
+        # Headers of a HEADERS_OF library are compiled by this one's users too.
+        needed = set(header_uses.get(name, set()))
+        for d, vis in t.deps.items():
+            if vis == "HEADERS":
+                needed |= header_uses.get(d, set())
         for d, vis in sorted(t.deps.items()):
-            if vis == "PUBLIC" and d not in header_uses.get(name, set()):
+            if vis == "PUBLIC" and d not in needed:
                 rep.visibility.append(f"{t.cmake}: public without need: {name} declares {d} PUBLIC but "
                                       f"no header of {t.folder}/ includes it: make it PRIVATE")
 

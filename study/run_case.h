@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/flight/atmosphere_cache.h"
+#include "sim/scenario/atmosphere_cache.h"
 #include "sim/flight/setup.h"
 #include "sim/model/flight_model.h"
 #include "study/cases.h"
@@ -52,7 +52,7 @@ class ReferenceCache {
   std::map<std::string, std::shared_future<End>> ends_;
 };
 
-// atm: the worker's atmosphere cache (sim/flight/atmosphere_cache.h; one a
+// atm: the worker's atmosphere cache (sim/scenario/atmosphere_cache.h; one a
 // thread), or null to fit each case's atmosphere afresh.
 // flown: when given, the setup the row's flight flew (solve mode: at the
 // solved value), for timing that flight again (--timing interleaved);

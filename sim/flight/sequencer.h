@@ -16,6 +16,7 @@
 
 #include "atmosphere/profile.h"
 #include "sim/flight/setup.h"
+#include "sim/model/telemetry.h"
 #include "sim/propagators/make_propagator.h"
 
 namespace marsim {
@@ -27,23 +28,6 @@ struct FrameCommand {
   // Non-empty: the guidance found its target out of reach (why, in words);
   // the flight ends target_unreachable at the frame's start, unflown.
   std::string target_unreachable;
-};
-
-// A step's polynomials (taylor_step_t): the TSI's Taylor series or a
-// Runge-Kutta step's Hermite interpolant (kind: to_string(StepPolynomial)).
-struct TaylorStepRecord {
-  double t0_s = 0, h_s = 0;
-  int order = 0;
-  std::vector<double> coefficients;  // variable-major, kStateSize x (order + 1)
-  std::string kind = "taylor";
-};
-
-struct FlightEvent {
-  double t_s = 0;
-  std::string kind;  // liftoff, section, staging, cutoff, burnout, impact, apoapsis, altitude, time,
-                     // circularisation, or an off-plan end (ending.h: max_time, step_cap, ...)
-  std::string detail;
-  State x{};
 };
 
 enum class FlightPhase { kBurn = 0, kCoast = 1, kEnded = 2 };

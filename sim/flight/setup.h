@@ -11,6 +11,7 @@
 #include "sim/flight/ending.h"
 #include "sim/flight/table_coverage.h"
 #include "sim/propagators/propagator.h"
+#include "sim/scenario/atmosphere_setup.h"
 #include "sim/scenario/scenario.h"
 
 namespace marsim {
@@ -28,20 +29,10 @@ struct FlightSetup {
   StopRequest coast_stop;
 };
 
-class AtmosphereCache;  // sim/flight/atmosphere_cache.h
 
 // With a cache, the atmosphere is fitted once for all the flights that share
 // it (sweeps, the targeting solver); the same setup, to the bit.
 FlightSetup prepare_flight(const Scenario& sc, AtmosphereCache* cache = nullptr);
-
-// The scenario's atmosphere alone: the fitted grid (model = fit) or the
-// stand-in spline, and the profile at the launch site; both null without
-// drag. What the atmosphere server needs.
-struct FlightAtmosphere {
-  std::shared_ptr<atmosphere::Grid> grid;
-  std::shared_ptr<const atmosphere::Profile> at_launch;
-};
-FlightAtmosphere prepare_atmosphere(const Scenario& sc, AtmosphereCache* cache = nullptr);
 
 // The coast's stop request once the burn ended at t_burnout.
 StopRequest coast_stop_after(const FlightSetup& setup, double t_burnout);

@@ -2,4 +2,4 @@
 marsim_library(marsim_flight_lcm sim/lcm SOURCES command_codec.cc flight_messages.cc
                DEPENDS PUBLIC marsim_flight PRIVATE marsim_model PUBLIC marsim_lcmtypes)
 # PUBLIC: the codecs' headers take the flight's records and give messages.
-marsim_gtest(flight_codec_test test/flight_codec_test.cc DEPENDS marsim_flight_lcm)
+marsim_gtest(flight_codec_test test/flight_codec_test.cc DEPENDS marsim_flight_lcm marsim_model_lcm)

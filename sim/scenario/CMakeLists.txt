@@ -1,6 +1,9 @@
 # Scenario files: the INI reader and the typed, validated scenario.
-marsim_library(marsim_scenario sim/scenario SOURCES ini.cc section_reader.cc scenario.cc data_path.cc json_text.cc DEPENDS PUBLIC marsim_model marsim_propagators PRIVATE marsim_constants)
-# PUBLIC: scenario.h holds the model's types and an IntegratorSpec (sim/propagators/make_propagator.h).
+marsim_library(marsim_scenario sim/scenario SOURCES ini.cc section_reader.cc scenario.cc data_path.cc json_text.cc atmosphere_setup.cc atmosphere_cache.cc DEPENDS PUBLIC marsim_model PRIVATE marsim_constants PUBLIC marsim_atmosphere marsim_taylor
+               HEADERS_OF PUBLIC marsim_propagators)
+# PUBLIC: scenario.h holds the model's types and an IntegratorSpec (a struct of sim/propagators/make_propagator.h,
+# with the Taylor engine's step rule), atmosphere_setup.h the atmosphere's grid and profile. Of the propagators
+# only headers: what reads a scenario (the atmosphere server, the logger) links no integrator.
 target_link_libraries(marsim_scenario PUBLIC nlohmann_json::nlohmann_json)  # json_text.h takes an ordered_json
 # Data paths: beside the scenario, then the installed and the source data folders.
 set_source_files_properties(data_path.cc PROPERTIES COMPILE_DEFINITIONS

@@ -1,8 +1,8 @@
-// The atmosphere cache (sim/flight/atmosphere_cache.h): flights that share
+// The atmosphere cache (sim/scenario/atmosphere_cache.h): flights that share
 // an atmosphere fit it once and fly exactly as with a fresh fit; anything
 // the atmosphere depends on (its settings, the table's bytes, the planet)
 // makes a new fit.
-#include "sim/flight/atmosphere_cache.h"
+#include "sim/scenario/atmosphere_cache.h"
 
 #include <gtest/gtest.h>
 

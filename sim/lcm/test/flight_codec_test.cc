@@ -7,6 +7,7 @@
 
 #include "sim/lcm/command_codec.h"
 #include "sim/lcm/flight_messages.h"
+#include "sim/model/lcm/telemetry_codec.h"
 
 namespace marsim::net {
 namespace {

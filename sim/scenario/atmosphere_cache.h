@@ -18,7 +18,7 @@
 #include <map>
 #include <string>
 
-#include "sim/flight/setup.h"
+#include "sim/scenario/atmosphere_setup.h"
 
 namespace marsim {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/flight/sequencer.h"
+#include "sim/model/telemetry.h"
 
 namespace marsim {
 

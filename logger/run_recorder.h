@@ -13,21 +13,24 @@
 #include <string>
 #include <vector>
 
+#include "atmosphere/profile.h"
 #include "lockstep/node.h"
 #include "logger/frame_log.h"
+#include "logger/trajectory/output_file.h"
+#include "logger/trajectory/trajectory_csv.h"
 #include "marsim/frame_tick_t.hpp"
 #include "marsim/run_summary_t.hpp"
-#include "output_file.h"
-#include "sim/flight/setup.h"
-#include "sim/flight/trajectory_csv.h"
+#include "sim/model/telemetry.h"
 
 namespace marsim {
 
 class RunRecorder {
  public:
   // Removes an earlier run's results from out_dir and opens the .part files.
-  // The derived columns of trajectory.csv take setup's planet and atmosphere.
-  RunRecorder(const lockstep::Node& node, const std::string& out_dir, const FlightSetup& setup, double sample_s);
+  // The derived columns of trajectory.csv take the planet and the atmosphere
+  // at the launch site (null: none); both must outlive the recorder.
+  RunRecorder(const lockstep::Node& node, const std::string& out_dir, const Planet& planet,
+              const atmosphere::Profile* atmosphere, double sample_s);
 
   logger::FrameLog& frames() { return frames_; }
   const std::string& io_error() const { return io_error_; }  // empty: every write so far succeeded

@@ -1,4 +1,4 @@
-#include "sim/flight/atmosphere_cache.h"
+#include "sim/scenario/atmosphere_cache.h"
 
 #include <fstream>
 #include <sstream>

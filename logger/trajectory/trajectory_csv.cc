@@ -1,4 +1,4 @@
-#include "sim/flight/trajectory_csv.h"
+#include "logger/trajectory/trajectory_csv.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/flight/trajectory_csv.h"
+#include "logger/trajectory/trajectory_csv.h"
 
 using namespace marsim;
 

@@ -1,4 +1,4 @@
-#include "run_recorder.h"
+#include "logger/run_recorder.h"
 
 #include <cerrno>
 #include <cmath>
@@ -8,12 +8,12 @@
 #include "lockstep/channels.h"
 #include "marsim/event_t.hpp"
 #include "marsim/taylor_step_t.hpp"
-#include "sim/lcm/flight_messages.h"
+#include "sim/model/lcm/telemetry_codec.h"
 
 namespace marsim {
 
-RunRecorder::RunRecorder(const lockstep::Node& node, const std::string& out_dir, const FlightSetup& setup,
-                         double sample_s)
+RunRecorder::RunRecorder(const lockstep::Node& node, const std::string& out_dir, const Planet& planet,
+                         const atmosphere::Profile* atmosphere, double sample_s)
     : node_(node),
       log_path_(out_dir + "/run.lcmlog"),
       csv_path_(out_dir + "/trajectory.csv"),
@@ -26,7 +26,7 @@ RunRecorder::RunRecorder(const lockstep::Node& node, const std::string& out_dir,
   csv_->keep_partial();
   log_ = std::make_unique<lcm::LogFile>(log_path_ + ".part", "w");
   if (!log_->good()) throw output::OutputError("cannot create " + log_path_ + ".part: " + std::strerror(errno));
-  trajectory_ = std::make_unique<TrajectoryCsv>(csv_->get(), setup.scenario.planet, setup.model.atmosphere, sample_s);
+  trajectory_ = std::make_unique<TrajectoryCsv>(csv_->get(), planet, atmosphere, sample_s);
 }
 
 void RunRecorder::log_failed(const char* what) {
