@@ -65,25 +65,23 @@ def planted(case):
         return case(tmp)
 
 
-def undeclared_in_library(root):
-    line = append_include(root, "lockstep/abort.cc", "sim/model/flight_model.h")
-    return expect("an undeclared include in a library", root, 1,
-                  [rf"^undeclared: lockstep/abort\.cc:{line}: target marsim_lockstep includes "
-                   r"sim/model/flight_model\.h: missing dependency marsim_model"], [r"^back edge:"])
+# (what, the file, the include planted at its end, the target and missing dependency named)
+UNDECLARED = [
+    ("an undeclared include in a library", "lockstep/abort.cc", "sim/model/flight_model.h",
+     "marsim_lockstep", "marsim_model"),
+    ("an undeclared include in a header of apps/", "apps/progress.h", "sim/workshop/workshop.h",
+     "marsim-integrator", "marsim_workshop"),
+    ("an undeclared message header in a unit test", "sim/rk/test/stepper_test.cc", "marsim/frame_tick_t.hpp",
+     "stepper_test", "marsim_lcmtypes"),
+]
 
 
-def undeclared_in_app_header(root):
-    line = append_include(root, "apps/progress.h", "sim/workshop/workshop.h")
-    return expect("an undeclared include in a header of apps/", root, 1,
-                  [rf"^undeclared: apps/progress\.h:{line}: target marsim-integrator includes "
-                   r"sim/workshop/workshop\.h: missing dependency marsim_workshop"], [r"^back edge:"])
-
-
-def undeclared_in_test(root):
-    line = append_include(root, "sim/rk/test/stepper_test.cc", "marsim/frame_tick_t.hpp")
-    return expect("an undeclared message header in a unit test", root, 1,
-                  [rf"^undeclared: sim/rk/test/stepper_test\.cc:{line}: target stepper_test includes "
-                   r"marsim/frame_tick_t\.hpp: missing dependency marsim_lcmtypes"], [r"^back edge:"])
+def undeclared(what, path, header, target, missing):
+    def case(root):
+        line = append_include(root, path, header)
+        return expect(what, root, 1, [rf"^undeclared: {re.escape(path)}:{line}: target {re.escape(target)} includes "
+                                      rf"{re.escape(header)}: missing dependency {missing}"], [r"^back edge:"])
+    return case
 
 
 def back_edge(root):
@@ -111,8 +109,7 @@ def main():
     clean = [r"[1-9]\d library targets, [1-9]\d test targets; [1-9]\d\d include edges",
              r"back edges: 0, undeclared: 0, visibility: 0"]
     results = [planted(lambda root: expect("the tree as it is", root, 0, clean))]
-    for case in (undeclared_in_library, undeclared_in_app_header, undeclared_in_test, back_edge,
-                 private_in_header, public_without_need):
+    for case in [undeclared(*u) for u in UNDECLARED] + [back_edge, private_in_header, public_without_need]:
         results.append(planted(case))
     return 0 if all(results) else 1
 
