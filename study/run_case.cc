@@ -144,7 +144,7 @@ Flown fly_case(const SweepSpec& sp, const std::vector<std::string>& sets, WallLi
       solve_and_remake(sp, sets, limit, atm, &fl);
     } else {
       fl.run = guidance::fly_scenario(*fl.setup, 0.0, limit->get());
-      fl.ended_by = guided_ended_by(*fl.setup, *fl.run);
+      fl.ended_by = to_string(fl.run->flight.ended_by);
     }
   } catch (const WallLimitExceeded& e) {
     fl.ended_by = "wall_limit";
@@ -229,6 +229,22 @@ void append_flight_fields(const SweepSpec& sp, const Flown& flown, double error_
   f->push_back(g17(flown.run->wall_s));
 }
 
+// With [sweep] reference (the sweeps that compare integrators): the steps
+// of each phase (sim/flight/setup.h, StepPhase) and their mean, shortest
+// and longest length [s]; empty without a flight, the lengths empty for a
+// phase without steps.
+void append_phase_fields(const Flown& flown, std::vector<std::string>* f) {
+  for (int p = 0; p < kStepPhases; ++p) {
+    if (!flown.run) {
+      f->insert(f->end(), 4, "");
+      continue;
+    }
+    const PhaseSteps& ps = flown.run->flight.steps_by_phase[p];
+    f->push_back(std::to_string(ps.steps));
+    for (double v : {ps.mean_s(), ps.min_s, ps.max_s}) f->push_back(ps.steps ? g17(v) : "");
+  }
+}
+
 constexpr const char* kSingular =
     "singular: the launch velocity is vertical, where the gimbal-mode thrust angles (measured from the velocity's "
     "vertical plane) are undefined: the flight is whatever the integrator's first steps make of it";
@@ -272,6 +288,10 @@ std::vector<std::string> csv_columns(const SweepSpec& sp) {
                         "mass_end_kg", "solved_value", "simulations", "steps", "rejected", "evaluations",
                         "event_steps", "atm_sections", "error_vs_reference_m", "wall_s", "case_wall_s", "message"})
     c.push_back(n);
+  if (sp.reference)
+    for (const char* p : kStepPhaseNames)
+      for (const char* n : {"steps_", "mean_step_", "min_step_", "max_step_"})
+        c.push_back(std::string(n) + p + (n[0] == 's' ? "" : "_s"));
   if (sp.timing_columns)
     for (const char* n : {"cpu_s_min", "cpu_s_spread"}) c.push_back(n);
   return c;
@@ -346,6 +366,7 @@ CaseRow run_case(const SweepSpec& sp, const Case& c, ReferenceCache* refs, Atmos
   }
   f.push_back(g17(case_wall_s));
   f.push_back(fl.message);
+  if (sp.reference) append_phase_fields(fl, &f);
   for (std::size_t i = 0; i < f.size(); ++i) row.csv += (i ? "," : "") + csv_field(f[i]);
   if (flown) *flown = fl.run ? std::move(fl.setup) : std::nullopt;
   return row;

@@ -10,6 +10,9 @@
 #   "integrator stopped answering", 0 frames logged). The finding's own
 #   1,000,000 steps take 47 s solo and a 1 GB log; here 20,000 steps
 #   against a 1 s timeout make the same long frame in a few seconds.
+# - a guided burn the guidance did not end is a failure (issue 21, item 4):
+#   propellant_exhausted, exit 3, solo and distributed alike (solo said
+#   apoapsis, exit 0, where the sweep said propellant_exhausted).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 source "$(dirname "${BASH_SOURCE[0]}")/bin.sh"
 py="$(marsim_python)" || fail "python3 with numpy is missing"
@@ -72,4 +75,13 @@ solo_off_plan long "$woolley" "${long[@]}"
 distributed_off_plan long "$woolley" "${long[@]}" --timeout 1
 grep -Eq "^MARSIM_TAYLOR +20000 messages" "$tmp/long_check.txt" ||
   { cat "$tmp/long_check.txt" >&2; fail "long: the log does not hold frame 0's 20000 Taylor steps"; }
+# No reserve (dry mass 65.33 kg) and 2 % less I_sp: the propellant runs out
+# at t = 139.6 s, short of the apoapsis cut-off.
+exhausted=(--set guidance.cutoff_apoapsis_km=390.351908696 --set vehicle.isp_s=250.88
+           --set vehicle.dry_mass_kg=65.33 --set burn.duration_s=1000)
+solo_off_plan exhausted "$guided" "${exhausted[@]}"
+[ "$(field "$tmp/exhausted.json" ended_by)" = propellant_exhausted ] || fail "exhausted: ended_by $(field "$tmp/exhausted.json" ended_by)"
+grep -q "the flight ended by propellant_exhausted, not as the scenario plans: the guidance did not end the burn" "$tmp/exhausted.err" ||
+  { cat "$tmp/exhausted.err" >&2; fail "exhausted: marsim-solo does not say how the flight ended"; }
+distributed_off_plan exhausted "$guided" "${exhausted[@]}"
 pass

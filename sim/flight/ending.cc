@@ -16,6 +16,8 @@ const char* to_string(EndedBy e) {
     case EndedBy::kIntegratorFailure: return "integrator_failure";
     case EndedBy::kAboveTable: return "above_table";
     case EndedBy::kTargetUnreachable: return "target_unreachable";
+    case EndedBy::kPropellantExhausted: return "propellant_exhausted";
+    case EndedBy::kBurnLimit: return "burn_limit";
   }
   return "?";
 }

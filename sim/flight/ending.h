@@ -19,6 +19,12 @@ enum class EndedBy {
   kIntegratorFailure,  // the integrator gave up (step size underflow)
   kAboveTable,         // rose above the atmosphere table's top under [atmosphere] above_table = error
   kTargetUnreachable,  // the guidance found its target out of reach in flight (FrameCommand)
+  // A guided ascent (single stage) whose burn the guidance did not end: the
+  // propellant ran out first, or [burn] duration_s, the burn cap, came
+  // first. The coast is flown to its end (coast_end says where), but the
+  // target was out of the vehicle's reach: not the plan.
+  kPropellantExhausted,
+  kBurnLimit,
 };
 
 const char* to_string(EndedBy e);

@@ -108,6 +108,20 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   StateT<S> last_x{};  // the last step end (a crossing's start, for its drag)
   const std::string* stop_above_table = nullptr;  // above_table = error: the tables' names
   Guard* guard = nullptr;
+  // The step lengths by phase (FlightResult::steps_by_phase), each step by
+  // where it starts: the phase flown, and below or above table_top_m.
+  std::array<PhaseSteps, kStepPhases>* phase_steps = nullptr;
+  const FlightPhase* phase = nullptr;
+  double table_top_m = -HUGE_VAL;
+  double step_t0_s = 0, step_h0_m = 0;  // the last step end
+  void count_step(double t_s, const StateT<S>& x) {
+    const StepPhase p = *phase == FlightPhase::kCoast ? StepPhase::kCoast
+                        : step_h0_m < table_top_m      ? StepPhase::kBurnInAtmosphere
+                                                       : StepPhase::kBurnAboveAtmosphere;
+    (*phase_steps)[static_cast<int>(p)].add(t_s - step_t0_s);
+    step_t0_s = t_s;
+    step_h0_m = altitude_m(x, *model);
+  }
   // A TSI flight's Runge-Kutta pre-phase (the first 0.01 s from rest) sends
   // no polynomials: its telemetry stays the Taylor steps' alone, as before.
   bool in_prephase = false;
@@ -116,6 +130,7 @@ class FlightSequencer<S>::Recorder : public StepObserver<S> {
   }
   void on_step(const S& t, const StateT<S>& x) override {
     guard->accept(t, x);
+    count_step(static_cast<double>(t), x);
     if (forward) forward->on_step(t, x);
     if (model && model->atmosphere && section) {
       // Steps end exactly on section bounds (TSI by its event polynomials,
@@ -308,6 +323,12 @@ void FlightSequencer<S>::record_into(Recorder& rec, std::vector<TaylorStepRecord
   rec.forward = observer_;
   rec.model = &model_;
   rec.guard = guard_.get();
+  rec.phase_steps = &result_.steps_by_phase;
+  rec.phase = &phase_;
+  // The launch site's table, as for the coverage: solo and the integrator alike.
+  if (setup_.model.atmosphere) rec.table_top_m = setup_.model.atmosphere->top_m();
+  rec.step_t0_s = static_cast<double>(t_);
+  rec.step_h0_m = altitude_m(x_, model_);
   if (model_.atmosphere) {
     if (section_ == kUnknownSection) section_ = model_.atmosphere->index(altitude_m(x_, model_));
     rec.section = &section_;
@@ -381,6 +402,10 @@ void FlightSequencer<S>::fly_burn(double t_next, const FrameCommand& cmd, const 
   }
   const double m_now = static_cast<double>(x_[6]);
   const bool exhausted = m_now <= m_end + 1e-9 * std::max(1.0, m_end);
+  // A guided ascent's burn is the guidance's to end: ended otherwise, the
+  // target was beyond the vehicle (coast_end gives the verdict).
+  if (sc.guidance.mode == GuidanceMode::kAscent && sc.stages.empty() && (exhausted || t_ >= S(sc.burn.duration_s)))
+    burn_failure_ = exhausted ? EndedBy::kPropellantExhausted : EndedBy::kBurnLimit;
   if (!sc.stages.empty()) {
     record_stage(m_now);
     if (exhausted && stage_ + 1 < static_cast<int>(sc.stages.size())) {
@@ -509,6 +534,14 @@ void FlightSequencer<S>::coast_end(StopReason reason, double t_stop_s, std::vect
       result_.ended_by = t_stop_s == planned_end_s ? EndedBy::kTime : EndedBy::kMaxTime;
       break;
     }
+  }
+  if (burn_failure_ && planned(coast, result_.ended_by)) {  // the coast as planned, the burn not
+    char d[160];
+    std::snprintf(d, sizeof d, "the guidance did not end the burn: %s at t = %.3f s (the target was out of reach)",
+                  *burn_failure_ == EndedBy::kBurnLimit ? "the burn cap [burn] duration_s ended it" : "the propellant ran out",
+                  static_cast<double>(result_.burnout.t));
+    result_.ended_by = *burn_failure_;
+    result_.end_detail = d;
   }
   if (result_.ended_by == EndedBy::kImpact) {
     result_.end_detail = "the vehicle came down during the coast";

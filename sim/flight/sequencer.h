@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,7 @@ class FlightSequencer {
   TableCoverage coverage_;
   std::string tables_;      // the scenario's table files, for the messages  // the flight against its table's top (started with the first frame)
   bool lifted_off_ = false;
+  std::optional<EndedBy> burn_failure_;  // a guided burn the guidance did not end (fly_burn)
   // Attitude dynamics (attitude-mode commands): angles and rates at t_.
   bool has_attitude_ = false;
   double pitch_ = 0, pitch_rate_ = 0, azimuth_ = 0, azimuth_rate_ = 0;

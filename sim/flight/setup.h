@@ -2,6 +2,9 @@
 // flown with any propagator.
 #pragma once
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +69,27 @@ struct StageResult {
   double t_separation_s = 0;
 };
 
+// The accepted steps of one phase of a flight: how many, and their lengths
+// [s]. A step belongs to the phase it starts in.
+struct PhaseSteps {
+  long steps = 0;
+  double sum_s = 0, min_s = HUGE_VAL, max_s = 0;
+  void add(double h_s) {
+    ++steps;
+    sum_s += h_s;
+    min_s = std::min(min_s, h_s);
+    max_s = std::max(max_s, h_s);
+  }
+  double mean_s() const { return steps ? sum_s / steps : NAN; }
+};
+
+// The phases steps are counted by: the burn below the atmosphere table's top
+// (in the atmosphere), the burn above it (or any burn without a table), the
+// coast. Circularisation is an impulse: it takes no step.
+enum class StepPhase { kBurnInAtmosphere = 0, kBurnAboveAtmosphere = 1, kCoast = 2 };
+inline constexpr int kStepPhases = 3;
+inline constexpr const char* kStepPhaseNames[kStepPhases] = {"burn_atm", "burn_vac", "coast"};
+
 template <class S>
 struct FlightResult {
   std::vector<StageResult> stages;  // multi-stage vehicles
@@ -79,6 +103,7 @@ struct FlightResult {
   bool circularised = false;
   TableCoverage above_table;    // how much of the flight was above the atmosphere table's top
   IntegratorStats stats;
+  std::array<PhaseSteps, kStepPhases> steps_by_phase{};  // stats.steps, phase by phase
 };
 
 // The impulsive burn to the circular orbit at x (with the plane change to

@@ -12,6 +12,10 @@ double apoapsis_km(const FlightSetup& s, const RunResult& r) {
   switch (r.flight.ended_by) {
     case EndedBy::kImpact: return -1e9;
     case EndedBy::kApoapsis: break;
+    case EndedBy::kPropellantExhausted:  // a guided burn not ended by the guidance: the coast's apoapsis
+    case EndedBy::kBurnLimit:
+      if (r.flight.coast_end.reason != StopReason::kApoapsis) return std::nan("");
+      break;
     case EndedBy::kMaxTime:
     case EndedBy::kAltitude:
     case EndedBy::kTime: return 1e9;  // still rising when the coast ended

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "sim/flight/run.h"
@@ -86,6 +87,48 @@ TEST(FlightSequencer, StagesUnframedFramedAndInQuadPrecision) {
   const double m_final = s.scenario.stages.back().dry_kg;
   EXPECT_NEAR(one.flight.burnout.x[6], m_final, 1e-9);
   EXPECT_NEAR(static_cast<double>(ref.burnout.x[6]), m_final, 1e-9);
+}
+
+// Each accepted step is counted in the phase it starts in (the burn below
+// the atmosphere table's top, above it, the coast), checked against the
+// flight's own step polynomials as the distributed integrator publishes
+// them: each one's start time and start state, classified here. The burn's
+// and the coast's step lengths add up to their durations.
+TEST(FlightSequencer, CountsEachStepInThePhaseItStartsIn) {
+  for (const char* method : {"rkf78", "dopri87"}) {
+    SCOPED_TRACE(method);
+    const FlightSetup s = setup("mars_woolley.ini", {std::string("integrator.method=") + method});
+    std::vector<TaylorStepRecord> steps;
+    const FrameSink sink = [&](double, const State&, const std::vector<TaylorStepRecord>& frame,
+                               const std::vector<FlightEvent>&) { steps.insert(steps.end(), frame.begin(), frame.end()); };
+    const RunResult r = run_framed(s, 2.0, [&](double t_k, double period, const State&) {
+      FrameCommand c = unframed_command(s);
+      c.thrust.engine_on = t_k < s.scenario.burn.duration_s;
+      if (!(s.scenario.burn.duration_s < t_k + period)) c.cutoff_t_s = -1;
+      return c;
+    }, nullptr, &sink);
+    ASSERT_EQ(r.flight.ended_by, EndedBy::kApoapsis);
+    std::array<PhaseSteps, kStepPhases> mine{};
+    const double top_m = s.model.atmosphere->top_m();
+    for (const auto& st : steps) {
+      State x0{};
+      for (int i = 0; i < kStateSize; ++i) x0[i] = st.coefficients[i * (st.order + 1)];
+      const int p = st.t0_s >= r.flight.burnout.t ? 2 : std::sqrt(x0[0] * x0[0] + x0[1] * x0[1] + x0[2] * x0[2]) - s.model.planet.radius_m < top_m ? 0 : 1;
+      mine[p].add(st.h_s);
+    }
+    const auto& got = r.flight.steps_by_phase;
+    EXPECT_EQ(got[0].steps + got[1].steps + got[2].steps, r.flight.stats.steps);
+    for (int p = 0; p < kStepPhases; ++p) {
+      EXPECT_EQ(got[p].steps, mine[p].steps) << kStepPhaseNames[p];
+      if (!got[p].steps) continue;
+      EXPECT_NEAR(got[p].min_s, mine[p].min_s, 1e-9 * mine[p].max_s) << kStepPhaseNames[p];
+      EXPECT_NEAR(got[p].max_s, mine[p].max_s, 1e-9 * mine[p].max_s) << kStepPhaseNames[p];
+    }
+    EXPECT_GT(got[0].steps, 0);  // Woolley burns out at 37 km, under the table's top
+    EXPECT_EQ(got[1].steps, 0);
+    EXPECT_NEAR(got[0].sum_s, r.flight.burnout.t, 1e-9);
+    EXPECT_NEAR(got[2].sum_s, r.flight.coast_end.t - r.flight.burnout.t, 1e-6);
+  }
 }
 
 }  // namespace
