@@ -58,18 +58,40 @@ def floors_word(wps):
             "method steps towards (docs/tsi.md, Lift-off); the 60 m/s launch moves it about 6 s before launch." % (fmt(a, 2), fmt(b, 2))]
 
 
-def cost(name, comparisons, noise):
+def cost(name, comparisons):
     out = []
     for other, c in sorted(comparisons.items()):
         ms = c["time"]
         if not ms:
             out.append("against %s: %s" % (other, c["verdict"]))
             continue
-        qs = [m[3] for m in ms]
-        out.append("against %s: %s (time ratio %s/TSI %s to %s over errors %s to %s m; in evaluations %s)" % (
-            other, c["verdict"], other, fmt(min(qs), 3), fmt(max(qs), 3), fmt(min(m[0] for m in ms), 2),
-            fmt(max(m[0] for m in ms), 2), c["verdict_evaluations"]))
+        lo, hi = min(ms, key=lambda m: m[3]), max(ms, key=lambda m: m[3])
+        out.append("against %s: %s (time ratio %s/TSI %s to %s, each to the digit its band supports, at errors "
+                   "between %s and %s m, where both reach; in evaluations %s)" % (
+                       other, c["verdict"], other, wp.fmt_timing(lo[3], c["band"](lo)),
+                       wp.fmt_timing(hi[3], c["band"](hi)), fmt(c["overlap"][0], 2), fmt(c["overlap"][1], 2),
+                       c["verdict_evaluations"]))
     return ["- On %s, TSI %s." % (LAUNCHES.get(name, name), "; ".join(out))] if out else []
+
+
+PHASES = (("burn_atm", "the burn below the atmosphere table's top"), ("burn_vac", "the burn above it"),
+          ("coast", "the coast"))
+
+
+def phase_words(r):
+    """A case's steps phase by phase: count and mean, shortest, longest step."""
+    out = []
+    for key, label in PHASES:
+        n = num(r.get("steps_" + key))
+        if n is None:
+            return None
+        if n:
+            out.append("%s %d (mean %s s, %s to %s s)" % (label, n, fmt(num(r["mean_step_%s_s" % key]), 3),
+                                                       fmt(num(r["min_step_%s_s" % key]), 2),
+                                                       fmt(num(r["max_step_%s_s" % key]), 2)))
+        else:
+            out.append("%s none" % label)
+    return ", ".join(out)
 
 
 def steps_words(name, rows):
@@ -79,13 +101,32 @@ def steps_words(name, rows):
         if not sel:
             continue
         (t0, a), (t1, b) = sel[0], sel[-1]
+        pa, pb = phase_words(a), phase_words(b)
+        phases = ("; by phase at %g: %s; at %g: %s" % (t0, pa, t1, pb)) if pa and pb else ""
         out.append("%s takes %s steps at tolerance %g and %s at %g (mean step %s s to %s s), %s to %s of them ending at "
-                   "an event, %s to %s rejected" % (
+                   "an event, %s to %s rejected%s" % (
                        label, a["steps"], t0, b["steps"], t1, fmt(num(a["t_end_s"]) / num(a["steps"]), 3),
                        fmt(num(b["t_end_s"]) / num(b["steps"]), 3), min(int(r["event_steps"]) for _, r in sel),
                        max(int(r["event_steps"]) for _, r in sel), min(int(r["rejected"]) for _, r in sel),
-                       max(int(r["rejected"]) for _, r in sel)))
+                       max(int(r["rejected"]) for _, r in sel), phases))
     return ["- On %s: %s." % (LAUNCHES.get(name, name), "; ".join(out))] if out else []
+
+
+def where_steps_go(wps):
+    """The burn's share of the steps against its share of the flight's time,
+    over every tolerance of TSI and RKF78."""
+    parts = []
+    for name in ("wp", "wp_60ms", "wp_benito"):
+        for m, label in (("tsi", "TSI"), ("rkf78", "RKF78")):
+            rs = [r for r in wps.get(name, []) if r["method"] == m and planned(r) and num(r.get("steps_coast")) is not None]
+            if not rs:
+                continue
+            share = [(num(r["steps_burn_atm"]) + num(r["steps_burn_vac"])) / num(r["steps"]) for r in rs]
+            time = num(rs[0]["t_burnout_s"]) / num(rs[0]["t_end_s"])
+            parts.append("%s on %s %s to %s %% of the steps in %s %% of the time" % (
+                label, name, fmt(100 * min(share), 2), fmt(100 * max(share), 2), fmt(100 * time, 2)))
+    return ["- Where they go: the burn's share of the steps against its share of the flight's time, over every "
+            "tolerance: %s." % "; ".join(parts)] if parts else []
 
 
 def events_words(rows):
@@ -98,9 +139,28 @@ def events_words(rows):
     return out
 
 
+def timing_words(noise):
+    """How much timings move, and the band a ratio gets from it."""
+    med, top, n, kind = noise
+    if kind == "repeats":
+        moved = ("each timed case is the least thread CPU time of 9 warm, interleaved (round-robin) rounds, repeated "
+                 "3 times; within this run the 3 repeats of a case differ by %s %% at the median and %s %% at most "
+                 "(cpu_s_spread, %d timed cases)" % (wp.fmt_timing(100 * med, 0.5), wp.fmt_timing(100 * top, 0.5), n))
+    else:
+        moved = ("over %d groups of cases that did the same work (same method, steps and evaluations), the slowest is "
+                 "%s %% over the fastest at the median%s" % (n, wp.fmt_timing(100 * med, 0.5), "" if top is None else
+                                                             " and %s %% at the 90th percentile" % wp.fmt_timing(100 * top, 0.5)))
+    return ["How much timings move: %s. Between whole reruns of the study a case's time moves further, so a ratio's "
+            "band is the sum of its cases' spreads but never under %d %% (the most a matched ratio moved in three reruns, "
+            "scripts/answer_stability.sh); every timing figure is printed to the digit its band supports, and moves "
+            "between reruns in that digit only. TSI is called faster only where a ratio's lower bound is over 1, "
+            "slower only where its upper bound is under 1, and the same within the timing noise otherwise. Ratios are "
+            "read off each method's Pareto front at TSI's front errors, only where both fronts reach and at least "
+            "%g x above both floors." % (moved, round(100 * wp.RERUN_MARGIN), wp.FLOOR_FACTOR)]
+
+
 def chapter(tables, wps, comps, sens, mcs, noise):
     from . import mission
-    med, p90, groups = noise
     out = ["## The answer", "",
            "The thesis expects TSI to be faster and more accurate than the Runge-Kutta-Fehlberg method it is compared "
            "with (RKF78) on an ascent, as it was on orbits and re-entries (seed thesis, section 2.3), and proposes "
@@ -109,22 +169,15 @@ def chapter(tables, wps, comps, sens, mcs, noise):
            "### Accuracy: is TSI more accurate?", ""]
     for name in ("wp", "wp_60ms", "wp_benito"):
         out += accuracy(name, wps.get(name, []))
-    out += floors_word(wps) + ["", "### Cost: is TSI faster at the same error?", "",
-            "How much timings move: over %d groups of cases that did the same work (same method, steps and "
-            "evaluations), the slowest is %s over the fastest at the median and %s. A ratio "
-            "is therefore bounded by its cases' spreads (the CSV's cpu_s_spread where it has one, else that median "
-            "%s for each of the two cases), and TSI is called faster only where the ratio's lower bound is over 1, "
-            "slower only where its upper bound is under 1. Ratios are read off each method's Pareto front at TSI's "
-            "front errors, only where both fronts reach and at least %g x above both floors." % (
-                groups, "%d %%" % round(100 * med), "%d %% at the 90th percentile" % round(100 * p90) if p90 is not None else "(too few groups for a 90th percentile)",
-                "%d %%" % round(100 * med), wp.FLOOR_FACTOR), ""]
+    out += floors_word(wps) + ["", "### Cost: is TSI faster at the same error?", ""] + timing_words(noise) + [""]
     for name in ("wp", "wp_60ms", "wp_benito"):
-        out += cost(name, {k: v for k, v in comps.get(name, {}).items() if k == "RKF78"}, med)
+        out += cost(name, {k: v for k, v in comps.get(name, {}).items() if k == "RKF78"})
     others = sorted({k for c in comps.values() for k in c if k != "RKF78"})
     out += ["", "Against the other curves (%s), the work-precision sections below give the same verdicts and tables." % ", ".join(others), "",
             "### Step sizes: where do the steps go?", ""]
     for name in ("wp", "wp_60ms", "wp_benito"):
         out += steps_words(name, wps.get(name, []))
+    out += where_steps_go(wps)
     out += ["", "### Event handling: what do the events cost?", ""]
     for name in ("wp", "wp_60ms", "wp_benito"):
         e = events_words(wps.get(name, []))
@@ -134,8 +187,13 @@ def chapter(tables, wps, comps, sens, mcs, noise):
                        "are not the same work: the time is the common measure." % (LAUNCHES.get(name, name), "; ".join(e)))
     out += ["", "### Sensitivities (appendix F)", ""] + mission.sensitivities(sens)
     out += ["", "### Monte Carlo", ""] + mission.monte_carlo(mcs)
+    return out + [""]
+
+
+def run_words(tables):
+    """The run itself (no answer: its wall time moves with the machine's load)."""
     total = sum(len(t[0]) for t in tables.values())
     bad = sum(1 for t in tables.values() for r in t[0] if not planned(r))
     wall = sum(num(r.get("case_wall_s")) or 0.0 for t in tables.values() for r in t[0])
-    return out + ["", "%d cases in all, %d of them ended otherwise than planned (their rows say how); the cases' own "
-                  "wall time (case_wall_s) sums to %s s." % (total, bad, fmt(wall, 4)), ""]
+    return ["## The run", "", "%d cases in all, %d of them ended otherwise than planned (their rows say how); the cases' "
+            "own wall time (case_wall_s) sums to %s s on a machine shared with other work." % (total, bad, fmt(wall, 2)), ""]

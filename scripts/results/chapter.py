@@ -7,9 +7,16 @@ from .table import num, read_csv, sweep_names
 
 
 def timing_noise(tables):
-    """How much a flight's time moves: over every group of cases of one CSV
-    that did the same work (method, steps and evaluations equal), the
-    relative spread (slowest / fastest - 1); its median and 90th percentile."""
+    """How much a flight's time moves within a run: where the CSVs have
+    cpu_s_spread (--timing interleaved), the spread of each timed case's
+    repeats, its median and largest ("repeats"); else, over every group of
+    cases of one CSV that did the same work (method, steps and evaluations
+    equal), the relative spread of wall_s (slowest / fastest - 1), its
+    median and 90th percentile ("groups"). (median, top, count, kind)."""
+    spreads = sorted(num(r.get("cpu_s_spread")) for rows, _, _ in tables.values() for r in rows
+                     if num(r.get("cpu_s_spread")) is not None)
+    if spreads:
+        return statistics.median(spreads), spreads[-1], len(spreads), "repeats"
     groups = {}
     for name, (rows, _, _) in tables.items():
         for r in rows:
@@ -18,9 +25,9 @@ def timing_noise(tables):
                 groups.setdefault((name, r["method"], r["steps"], r["evaluations"]), []).append(t)
     spreads = sorted(max(v) / min(v) - 1 for v in groups.values() if len(v) > 1)
     if not spreads:
-        return 0.0, None, 0
+        return 0.0, None, 0, "groups"
     p90 = stats.percentile(spreads, 90) if len(spreads) >= stats.MIN_CASES else None
-    return statistics.median(spreads), p90, len(spreads)
+    return statistics.median(spreads), p90, len(spreads), "groups"
 
 
 def header(quick):
@@ -37,7 +44,7 @@ def header(quick):
         "as its own marker and never a success.", "",
         "Not in this chapter: the initial TSI step of appendix F.1 (our TSI takes every step, the first too, from the "
         "series' last coefficients, docs/tsi.md: there is no initial step to sweep); the fit's temperature "
-        "tolerance; step counts by flight phase (the CSVs count the steps of a whole flight).", ""]
+        "tolerance.", ""]
 
 
 def load(csvdir, sweepdir):
@@ -61,11 +68,11 @@ def write(csvdir, sweepdir, md, quick):
             sec, base, comps[name] = wp_section.section(name, rows, figdir, mddir, noise[0])
             wps[name] = rows
         elif name.startswith("mc_"):
-            sec, mcs[name] = mc.section(name, rows, cols, figdir, mddir)
+            sec, mcs[name] = mc.section(name, rows, cols, figdir, mddir, os.path.join(sweepdir, name + ".sweep"))
         else:
             sec, s = sweep.section(name, rows, axes, os.path.join(sweepdir, name + ".sweep"), figdir, mddir)
             sens.append(s)
         body += sec
-    text = header(quick) + answer.chapter(tables, wps, comps, sens, mcs, noise) + body
+    text = header(quick) + answer.chapter(tables, wps, comps, sens, mcs, noise) + answer.run_words(tables) + body
     with open(md, "w") as out:
         out.write("\n".join(text) + "\n")

@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 
-from . import plot, stats
+from . import nominal, plot, stats
 from .table import ended_words, fmt, num, planned, words
 
 TITLES = {"mc_fixed": "Monte Carlo: fixed-angle (open-loop) ascent", "mc_guided": "Monte Carlo: guided ascent",
@@ -84,20 +84,67 @@ def convergence(name, ok, q, figdir, mddir):
                                                          for e, a, b in zip(est, lows, highs))), ""]
 
 
-def section(name, rows, cols, figdir, mddir):
+def nominal_load_kg(sweep_path):
+    """The scenario's own propellant load (lift-off mass less its dry mass)
+    and the sweep's (its [set] dry mass, the lift-off mass the same), or
+    (None, None) where the sweep does not change the dry mass."""
+    scenario, sets = nominal.read_sweep(sweep_path)
+    mass = nominal.scenario_value(scenario, {}, "vehicle.mass_kg")
+    dry = nominal.scenario_value(scenario, {}, "vehicle.dry_mass_kg")
+    flown_dry = num(sets.get("vehicle.dry_mass_kg"))
+    if None in (mass, dry, flown_dry) or "vehicle.mass_kg" in sets or flown_dry == dry:
+        return None, None
+    return mass - dry, mass - flown_dry
+
+
+def at_nominal_load(rows, sweep_path):
+    """The guided set flown with a larger tank at the same lift-off mass: at
+    the scenario's own load a case succeeds when it succeeded and its ascent
+    burned no more than that load (the flights are the same up to cut-off:
+    docs/sweeps.md). Its success probability and the load 99 % of the
+    cases need, each with its 95 % interval; {} where it does not apply."""
+    load, flown = nominal_load_kg(sweep_path)
+    if load is None:
+        return {}
+    ok = [r for r in rows if planned(r) and num(r.get("propellant_kg")) is not None]
+    ascent = [num(r["propellant_kg"]) for r in ok]
+    fits = sum(1 for a in ascent if a <= load)
+    out = {"load": load, "flown": flown, "n": len(rows), "fits": fits, "wilson": stats.wilson(fits, len(rows))}
+    if len(ascent) >= stats.MIN_CASES:
+        out.update(p99=stats.percentile(ascent, 99), p99_ci=stats.percentile_ci(ascent, 99))
+    return out
+
+
+def nominal_load_words(m):
+    if not m:
+        return []
+    lo, hi = m["wilson"]
+    text = ("At the scenario's own load, %s kg (this set flies %s kg at the same lift-off mass), %d of the %d cases "
+            "succeed: success probability %s, 95 %% Wilson interval %s to %s (a case succeeds when it reached the "
+            "target with an ascent of no more than that load)." % (fmt(m["load"]), fmt(m["flown"]), m["fits"], m["n"],
+                                                                  fmt(m["fits"] / m["n"], 3), fmt(lo, 3), fmt(hi, 3)))
+    if "p99" in m:
+        text += " The load 99 %% of the cases need is %s kg (95 %% bootstrap interval %s to %s)." % (
+            fmt(m["p99"]), fmt(m["p99_ci"][0]), fmt(m["p99_ci"][1]))
+    return [text, ""]
+
+
+def section(name, rows, cols, figdir, mddir, sweep_path=None):
     keys = inputs(rows, cols)
     ok = [r for r in rows if planned(r) and num(r.get("total_propellant_kg")) is not None]
     fixed = "fixed" in name
     q = "apoapsis_km" if fixed else "total_propellant_kg"
     out = ["## %s" % TITLES.get(name, name), "", "Dispersed: %s." % (", ".join(words(k) for k in keys) or "-"), ""]
     out += success(rows)
+    load = {} if fixed or not sweep_path else at_nominal_load(rows, sweep_path)
+    out += nominal_load_words(load)
     if fixed:
         out += ["The thrust angles are fixed, so the burn time is too: this set is the open-loop dispersion of the "
                 "apoapsis and the burn-out state, not a propellant margin.", ""]
     out += spread_table(ok, OPEN_LOOP if fixed else ("total_propellant_kg", "propellant_kg", "apoapsis_km", "inclination_deg"))
     summary = {"name": name, "n": len(rows), "ok": len(ok), "q": q, "fixed": fixed,
                "wilson": stats.wilson(sum(1 for r in rows if planned(r)), len(rows)),
-               "sd": float(np.std([num(r[q]) for r in ok], ddof=1)) if len(ok) > 2 else None}
+               "sd": float(np.std([num(r[q]) for r in ok], ddof=1)) if len(ok) > 2 else None, "load": load}
     v = [num(r[q]) for r in ok]
     png = os.path.join(figdir, "%s_%s.png" % (name, q.split("_")[0] if fixed else "propellant"))
     if len(ok) < stats.MIN_CASES:  # the bars alone: no percentile from so few

@@ -1,6 +1,6 @@
 """The Answer's mission side: the sensitivities of the sweeps (appendix F)
 and the Monte Carlo sets in words."""
-from . import stats
+from . import stats, sweep
 from .table import fmt, words
 
 # Quantities with a true zero, where 1 % of the nominal means something.
@@ -27,6 +27,9 @@ def sensitivities(sens):
                 if s.get("x0") and s["axis"].startswith(RATIO_SCALE) else ""))
         if s["range"]:
             parts.append("%s to %s kg over the planned cases" % (fmt(s["range"][0]), fmt(s["range"][1])))
+        if s.get("off_target"):
+            parts.append("%d of them end more than %d %% off the nominal's apoapsis (fixed angles: no longer its mission; "
+                         "the section says which)" % (s["off_target"], round(100 * sweep.OFF_TARGET)))
         if s["failed"]:
             parts.append("%d of %d cases did not end as planned (%s)" % (s["failed"], s["cases"], s["ended"]))
         out.append("- %s: %s." % (s["name"], "; ".join(parts) or "no planned case"))
@@ -49,6 +52,14 @@ def monte_carlo(mcs):
             text += ", 1 %% point %s %s: the open-loop dispersion, no propellant margin" % (fmt(m["p1"]), u)
         else:
             text += ": the propellant to load is the 99 %% point, %s kg over the median" % fmt(m["p99"] - m["p50"], 3)
+        load = m.get("load")
+        if load:
+            text += ("; at the scenario's own load of %s kg (the set flies %s kg at the same lift-off mass, so the "
+                     "flights are the same up to cut-off) the success probability is %s (95 %% Wilson interval %s to %s), "
+                     "and 99 %% of the cases need a load of %s kg (95 %% bootstrap interval %s to %s)" % (
+                         fmt(load["load"]), fmt(load["flown"]), fmt(load["fits"] / load["n"], 3), fmt(load["wilson"][0], 3),
+                         fmt(load["wilson"][1], 3), fmt(load.get("p99")), fmt(load.get("p99_ci", (None, None))[0]),
+                         fmt(load.get("p99_ci", (None, None))[1])))
         if m.get("shares"):
             r2, k, _, ci = m["shares"][0]
             text += "; the input with the largest share of its variance is %s (r^2 = %s, 95 %% interval %s to %s)" % (

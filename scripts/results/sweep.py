@@ -142,6 +142,37 @@ def figures(name, rows, x, group, axes, figdir, mddir):
     return out
 
 
+OFF_TARGET = 0.10  # a planned apoapsis more than 10 % off the nominal's: not the nominal's mission
+
+
+def off_target(rows, axes, noms):
+    """Planned cases of a fixed-angle flight whose apoapsis is more than
+    OFF_TARGET off the nominal's: with the angles fixed a flight ends at
+    whatever apoapsis its burn gives, so the propellant of such a case is
+    not that of the nominal's mission. The words, and how many."""
+    n = next(iter(sorted(noms.items())), (None, None))[1]
+    a0 = num(n.get("apoapsis_km")) if n else None
+    if not a0 or (n.get("solved_value") or "").strip():
+        return [], 0
+    off = sorted((r for r in rows if planned(r) and num(r.get("apoapsis_km")) is not None
+                  and abs(num(r["apoapsis_km"]) / a0 - 1) > OFF_TARGET), key=lambda r: num(r["apoapsis_km"]))
+    if not off:
+        return [], 0
+    low = off[0]
+    where = ", ".join("%s = %s" % (words(a), low[a]) for a in axes)
+    text = ("%d of the cases that ended as planned end at an apoapsis more than %d %% off the nominal's %s km (%s to %s "
+            "km): the thrust angles are fixed, so a flight ends at whatever apoapsis its burn gives, and such a case's "
+            "propellant is not that of the nominal's mission. The lowest, %s km (%s), burns out at %s km and %s m/s "
+            "with a flight-path angle of %s deg: its coast rises %s km more to that apoapsis, where the flight ends as "
+            "planned (no fault of the sweep's), and circularising there (%s m/s, %s kg) is no mission either." % (
+                len(off), round(100 * OFF_TARGET), fmt(a0), fmt(num(low["apoapsis_km"])), fmt(num(off[-1]["apoapsis_km"])),
+                fmt(num(low["apoapsis_km"])), where, fmt(num(low["burnout_altitude_km"])),
+                fmt(num(low["burnout_speed_m_s"])), fmt(num(low["burnout_fpa_deg"]), 3),
+                fmt(num(low["apoapsis_km"]) - num(low["burnout_altitude_km"]), 3),
+                fmt(num(low["circularisation_dv_m_s"])), fmt(num(low["circularisation_propellant_kg"]), 3)))
+    return [text, ""], len(off)
+
+
 def section(name, rows, axes, sweep_path, figdir, mddir):
     """The section's lines and its sensitivity summary."""
     x, group = layout(rows, axes)
@@ -159,8 +190,9 @@ def section(name, rows, axes, sweep_path, figdir, mddir):
     gap = method_gap(rows, axes)
     if gap is not None:
         out += ["The methods' total propellant differs by at most %s kg at any case." % fmt(gap, 2), ""]
-    out += figures(name, rows, x, group, axes, figdir, mddir) + table(rows, axes, noms)
+    off_words, off = off_target(rows, axes, noms)
+    out += off_words + figures(name, rows, x, group, axes, figdir, mddir) + table(rows, axes, noms)
     s, m, x0 = slope(rows, x, axes, noms) if x != "tolerance" and noms else (None, None, None)
     ok = [num(r["total_propellant_kg"]) for r in rows if planned(r) and num(r.get("total_propellant_kg")) is not None]
     return out, {"name": name, "axis": x, "slope": s, "method": m, "x0": x0, "failed": len(bad), "cases": len(rows),
-                 "range": (min(ok), max(ok)) if ok else None, "ended": ended_words(bad) if bad else ""}
+                 "range": (min(ok), max(ok)) if ok else None, "ended": ended_words(bad) if bad else "", "off_target": off}

@@ -6,6 +6,14 @@ import math
 from .table import method_name, num, planned
 
 FLOOR_FACTOR = 2.0  # no ratio is quoted at an error under 2 x either method's smallest error
+# The least band a time ratio gets, whatever its cases' own spreads say: a
+# case's cpu_s_spread is the spread of its 3 repeats within one run, but
+# between whole reruns of the study a case's time moves further (measured
+# with scripts/answer_stability.sh, docs/sweeps.md: three reruns of the
+# timed sweeps on one binary under load; a matched ratio moved by at most
+# RERUN_MARGIN there). A ratio within this band of 1 is "the same within
+# the timing noise".
+RERUN_MARGIN = 0.10
 
 
 def curve_label(r):
@@ -24,6 +32,25 @@ def spread_of(r, default):
     default measured from the study."""
     s = num(r.get("cpu_s_spread"))
     return s if s is not None else default
+
+
+def ratio_band(spread_a, spread_b):
+    """The relative band of a time ratio from its two cases' spreads, never
+    under RERUN_MARGIN."""
+    return max(RERUN_MARGIN, spread_a + spread_b)
+
+
+def fmt_timing(v, band):
+    """A timing figure to the digit its band supports: the last digit printed
+    is the one the band's first significant digit sits at (0.671 with a 10 %
+    band: 0.067, so "0.67"; with a 30 % band "0.7")."""
+    if v is None:
+        return "-"
+    step = 10 ** math.floor(math.log10(abs(v) * band)) if v and band > 0 else None
+    if not step:
+        return "%g" % v
+    decimals = max(0, -int(round(math.log10(step))))
+    return "%.*f" % (decimals, round(v / step) * step)
 
 
 def points(rows, label, cost):
@@ -70,23 +97,21 @@ def matched(front_a, front_b):
 
 
 def verdict(ms, band, better="faster", worse="slower"):
-    """Words from the ratios' spread bounds: "faster" only where the lower
-    bound is above 1 at every matched error."""
+    """Words from the ratios' bands: "faster" at an error only where the
+    ratio's lower bound is above 1, "slower" only where its upper bound is
+    under 1, else the same within the timing noise."""
     if not ms:
         return "no matched error (the two fronts do not overlap above their floors)"
-    lows = [m[3] / (1 + band(m)) for m in ms]
-    highs = [m[3] * (1 + band(m)) for m in ms]
-    if min(lows) > 1:
-        return "TSI is %s at every matched error" % better
-    if max(highs) < 1:
-        return "TSI is %s at every matched error" % worse
-    if max(lows) > 1 and min(highs) < 1:
+    ups = sum(1 for m in ms if m[3] / (1 + band(m)) > 1)
+    downs = sum(1 for m in ms if m[3] * (1 + band(m)) < 1)
+    same = len(ms) - ups - downs
+    if ups == len(ms) or downs == len(ms):
+        return "TSI is %s at every matched error" % (better if ups else worse)
+    if ups and downs:
         return "it depends on the error: TSI is %s at some errors and %s at others" % (better, worse)
-    if max(lows) > 1:
-        return "TSI is %s at some errors; at the others the difference is within the timing spread" % better
-    if min(highs) < 1:
-        return "TSI is %s at some errors; at the others the difference is within the timing spread" % worse
-    return "no difference beyond the timing spread"
+    if ups or downs:
+        return "TSI is %s at some errors and the same within the timing noise at the others" % (better if ups else worse)
+    return "the same within the timing noise at every matched error"
 
 
 def fronts(rows, cost):

@@ -52,8 +52,12 @@ def compare(rows, base, other, noise):
     ft, fe = wp.fronts(rows, "time"), wp.fronts(rows, "evaluations")
     mt = wp.matched(ft[base][0], ft[other][0])
     me = wp.matched(fe[base][0], fe[other][0])
-    band = lambda m: wp.spread_of(m[4][0], noise) + max(wp.spread_of(m[4][1], noise), wp.spread_of(m[4][2], noise))
-    return {"time": mt, "evaluations": me, "band": band,
+    band = lambda m: wp.ratio_band(wp.spread_of(m[4][0], noise), max(wp.spread_of(m[4][1], noise), wp.spread_of(m[4][2], noise)))
+    # Where both reach: from FLOOR_FACTOR x the higher floor to the lower of
+    # the two largest errors (every planned case: no timing decides it).
+    errs = [[p[1] for p in f + d] for f, d in (ft[base], ft[other])]
+    overlap = (wp.FLOOR_FACTOR * max(min(e) for e in errs), min(max(e) for e in errs)) if all(errs) else None
+    return {"time": mt, "evaluations": me, "band": band, "overlap": overlap,
             "verdict": wp.verdict(mt, band), "verdict_evaluations": wp.verdict(me, lambda m: 0.0, "cheaper", "dearer")}
 
 

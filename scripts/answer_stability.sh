@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# Is the Results chapter's Answer stable (issue 21's done-when)? Reruns the
+# timed sweeps (wp, wp_60ms, wp_benito, wp_step_rules: the only ones whose
+# columns feed timing words) RUNS times with the built marsim-sweep, as
+# scripts/study.sh runs them (--timing interleaved), each beside a copy of
+# the other sweeps' CSVs from BASE (the rest of the study is deterministic:
+# the same binary and inputs fly the same digits, which this checks on the
+# timed sweeps' own non-timing columns and on one untimed sweep flown again,
+# f1_tolerance); writes each run's chapter (scripts/results.py --no-figures)
+# and diffs the Answer sections (from "## The answer" to the next "## ").
+# Prints how far the timings moved: a case's cpu_s_min and each matched
+# time ratio, largest change between any two runs. Exit 0 when every
+# Answer is the same word for word, 1 when one differs. Not in CI (about
+# 3 minutes a run on a quiet machine; longer when it is shared).
+#   scripts/answer_stability.sh [--runs N] [--base DIR] OUTDIR
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/scripts/tool_info.sh"
+build="${BUILD_DIR:-$here/build}"
+runs=3 base="$here/docs/results" out=""
+usage="usage: scripts/answer_stability.sh [--runs N] [--base DIR] OUTDIR (--help: what it does)"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --runs) [ $# -ge 2 ] || { echo "answer_stability.sh: --runs needs a number; $usage" >&2; exit 2; }; runs="$2"; shift ;;
+    --base) [ $# -ge 2 ] || { echo "answer_stability.sh: --base needs a folder; $usage" >&2; exit 2; }; base="$2"; shift ;;
+    -h|--help) script_help "$0"; exit 0 ;;
+    --version) script_version "$0"; exit 0 ;;
+    -*) echo "answer_stability.sh: unknown option $1; $usage" >&2; exit 2 ;;
+    *) [ -z "$out" ] || { echo "answer_stability.sh: one OUTDIR only; $usage" >&2; exit 2; }; out="$1" ;;
+  esac
+  shift
+done
+[ -n "$out" ] || { echo "answer_stability.sh: no OUTDIR; $usage" >&2; exit 2; }
+[[ "$runs" =~ ^[0-9]+$ ]] && [ "$runs" -ge 2 ] || { echo "answer_stability.sh: --runs '$runs': at least 2; $usage" >&2; exit 2; }
+sweep="$build/bin/marsim-sweep"
+[ -x "$sweep" ] || { echo "answer_stability.sh: no $sweep (build first)" >&2; exit 2; }
+[ -f "$base/wp.csv" ] || { echo "answer_stability.sh: --base $base: no wp.csv (run scripts/study.sh DIR first)" >&2; exit 2; }
+py=/usr/bin/python3
+"$py" -c "import numpy" 2>/dev/null || py=python3
+timed=(wp wp_60ms wp_benito wp_step_rules)
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+strip() { "$py" "$here/tests/strip_timing.py" "$1"; }
+for k in $(seq 1 "$runs"); do
+  d="$out/run$k"
+  rm -rf "$d" && mkdir -p "$d"
+  cp "$base"/*.csv "$d/"
+  t0=$(date +%s)
+  for name in "${timed[@]}"; do
+    rm -f "$d/$name.csv"
+    "$sweep" "$here/study/sweeps/$name.sweep" -o "$d/$name.csv" --timing interleaved --no-progress 2> "$d/$name.log" ||
+      { cat "$d/$name.log" >&2; echo "answer_stability.sh: run $k: $name failed" >&2; exit 1; }
+    cmp -s <(strip "$base/$name.csv") <(strip "$d/$name.csv") ||
+      { echo "answer_stability.sh: run $k: $name's non-timing columns differ from $base (another binary?)" >&2; exit 1; }
+  done
+  "$py" "$here/scripts/results.py" --no-figures "$d" "$here/study/sweeps" "$d/results.md"
+  sed -n '/^## The answer/,/^## /p' "$d/results.md" | sed '$d' > "$d/answer.md"
+  echo "answer_stability.sh: run $k: ${timed[*]} in $(($(date +%s) - t0)) s" >&2
+done
+# One untimed sweep flown again: the same digits as BASE's.
+"$sweep" "$here/study/sweeps/f1_tolerance.sweep" -o "$out/f1_tolerance.csv" --no-progress 2> "$out/f1_tolerance.log"
+cmp -s <(strip "$base/f1_tolerance.csv") <(strip "$out/f1_tolerance.csv") ||
+  { echo "answer_stability.sh: f1_tolerance flown again differs from $base outside the timing columns" >&2; exit 1; }
+echo "answer_stability.sh: f1_tolerance flown again: every non-timing column as in $base" >&2
+PYTHONPATH="$here/scripts" "$py" - "$out" "$runs" <<'PY'
+import sys
+from results import chapter, wp_section
+from results.table import read_csv, num
+out, runs = sys.argv[1], int(sys.argv[2])
+cpu, ratios = {}, {}
+for k in range(1, runs + 1):
+    d = "%s/run%d" % (out, k)
+    tables = {n: read_csv("%s/%s.csv" % (d, n)) for n in ("wp", "wp_60ms", "wp_benito", "wp_step_rules")}
+    noise = chapter.timing_noise(tables)[0]
+    for name, (rows, _, _) in tables.items():
+        for r in rows:
+            if num(r.get("cpu_s_min")):
+                cpu.setdefault((name, r["case"]), []).append(num(r["cpu_s_min"]))
+        _, _, comps = wp_section.section(name, rows, "/nonexistent", d, noise)
+        for other, c in comps.items():
+            for m in c["time"]:
+                ratios.setdefault((name, other, "%.6g" % m[0]), []).append(m[3])
+def moved(v):
+    return max(v) / min(v) - 1
+c = sorted(moved(v) for v in cpu.values() if len(v) == runs)
+q = sorted((moved(v), key) for key, v in ratios.items() if len(v) == runs)
+print("answer_stability.sh: a case's cpu_s_min moved between the %d runs by %.1f %% at the median, %.1f %% at most (%d cases)"
+      % (runs, 100 * c[len(c) // 2], 100 * c[-1], len(c)))
+if q:
+    print("answer_stability.sh: a matched time ratio moved by %.1f %% at the median, %.1f %% at most (%s at %s m; %d ratios in every run)"
+          % (100 * q[len(q) // 2][0], 100 * q[-1][0], " against ".join(q[-1][1][:2]), q[-1][1][2], len(q)))
+PY
+same=1
+for k in $(seq 2 "$runs"); do
+  if ! diff "$out/run1/answer.md" "$out/run$k/answer.md" > "$out/answer_1_$k.diff"; then
+    same=0
+    echo "answer_stability.sh: the Answer of run $k differs from run 1's ($out/answer_1_$k.diff):" >&2
+    head -20 "$out/answer_1_$k.diff" >&2
+  fi
+done
+[ $same = 1 ] || exit 1
+echo "answer_stability.sh: the Answer is the same word for word in all $runs runs ($out/run*/answer.md)"
