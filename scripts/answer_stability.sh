@@ -2,12 +2,13 @@
 # Is the Results chapter's Answer stable (issue 21's done-when)? Reruns the
 # timed sweeps (wp, wp_60ms, wp_benito, wp_step_rules: the only ones whose
 # columns feed timing words) RUNS times with the built marsim-sweep, as
-# scripts/study.sh runs them (--timing interleaved), each beside a copy of
-# the other sweeps' CSVs from BASE (the rest of the study is deterministic:
-# the same binary and inputs fly the same digits, which this checks on the
-# timed sweeps' own non-timing columns and on one untimed sweep flown again,
-# f1_tolerance); writes each run's chapter (scripts/results.py --no-figures)
-# and diffs the Answer sections (from "## The answer" to the next "## ").
+# scripts/study.sh runs them (--timing interleaved), then writes each run's
+# chapter (scripts/results.py --no-figures) beside a copy of the other
+# sweeps' CSVs from BASE and diffs the Answer sections (from "## The
+# answer" to the next "## "). The rest of the study is deterministic (the
+# same binary and inputs fly the same digits: study.results_refly checks
+# shipped rows of ten sweeps); this checks it on the timed sweeps' own
+# non-timing columns, run against run and against BASE's.
 # Prints how far the timings moved: a case's cpu_s_min and each matched
 # time ratio, largest change between any two runs. Exit 0 when every
 # Answer is the same word for word, 1 when one differs. Not in CI (about
@@ -41,27 +42,35 @@ timed=(wp wp_60ms wp_benito wp_step_rules)
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 strip() { "$py" "$here/tests/strip_timing.py" "$1"; }
+# The timed sweeps, run after run (the machine's load as it comes).
 for k in $(seq 1 "$runs"); do
   d="$out/run$k"
   rm -rf "$d" && mkdir -p "$d"
-  cp "$base"/*.csv "$d/"
   t0=$(date +%s)
   for name in "${timed[@]}"; do
-    rm -f "$d/$name.csv"
     "$sweep" "$here/study/sweeps/$name.sweep" -o "$d/$name.csv" --timing interleaved --no-progress 2> "$d/$name.log" ||
       { cat "$d/$name.log" >&2; echo "answer_stability.sh: run $k: $name failed" >&2; exit 1; }
-    cmp -s <(strip "$base/$name.csv") <(strip "$d/$name.csv") ||
-      { echo "answer_stability.sh: run $k: $name's non-timing columns differ from $base (another binary?)" >&2; exit 1; }
+    # Deterministic apart from the timings: the same digits in every run.
+    [ "$k" = 1 ] || cmp -s <(strip "$out/run1/$name.csv") <(strip "$d/$name.csv") ||
+      { echo "answer_stability.sh: run $k: $name's non-timing columns differ from run 1's" >&2; exit 1; }
   done
-  "$py" "$here/scripts/results.py" --no-figures "$d" "$here/study/sweeps" "$d/results.md"
-  sed -n '/^## The answer/,/^## /p' "$d/results.md" | sed '$d' > "$d/answer.md"
   echo "answer_stability.sh: run $k: ${timed[*]} in $(($(date +%s) - t0)) s" >&2
 done
-# One untimed sweep flown again: the same digits as BASE's.
-"$sweep" "$here/study/sweeps/f1_tolerance.sweep" -o "$out/f1_tolerance.csv" --no-progress 2> "$out/f1_tolerance.log"
-cmp -s <(strip "$base/f1_tolerance.csv") <(strip "$out/f1_tolerance.csv") ||
-  { echo "answer_stability.sh: f1_tolerance flown again differs from $base outside the timing columns" >&2; exit 1; }
-echo "answer_stability.sh: f1_tolerance flown again: every non-timing column as in $base" >&2
+for name in "${timed[@]}"; do  # and BASE's, when it comes from this binary (the same columns)
+  if [ "$(grep -v '^#' "$base/$name.csv" | head -1)" = "$(grep -v '^#' "$out/run1/$name.csv" | head -1)" ]; then
+    cmp -s <(strip "$base/$name.csv") <(strip "$out/run1/$name.csv") ||
+      { echo "answer_stability.sh: $name's non-timing columns differ from $base's (another binary?)" >&2; exit 1; }
+  else
+    echo "answer_stability.sh: $base/$name.csv has other columns (an older binary's): not compared" >&2
+  fi
+done
+# Each run's chapter, with BASE's other CSVs, and its Answer.
+for k in $(seq 1 "$runs"); do
+  d="$out/run$k"
+  for f in "$base"/*.csv; do [ -e "$d/$(basename "$f")" ] || cp "$f" "$d/"; done
+  "$py" "$here/scripts/results.py" --no-figures "$d" "$here/study/sweeps" "$d/results.md"
+  sed -n '/^## The answer/,/^## /p' "$d/results.md" | sed '$d' > "$d/answer.md"
+done
 PYTHONPATH="$here/scripts" "$py" - "$out" "$runs" <<'PY'
 import sys
 from results import chapter, wp_section

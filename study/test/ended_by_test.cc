@@ -67,3 +67,35 @@ TEST(GuidedMonteCarlo, AnUnreachableCaseIsAFailureRow) {
     EXPECT_LT(std::stod(r.at("apoapsis_km")), 389.0) << word;
   }
 }
+
+// The set flies a tank 10 kg larger at the same lift-off mass, so the
+// chapter tells success at the scenario's own load from each case's ascent
+// propellant (scripts/results/mc.py): at that load (dry mass 65.33 kg, the
+// scenario's) a case whose ascent burned less flies to the same cut-off (to
+// the cut-off prediction's rounding: its last horizon ends at the smaller
+// tank's end), and one whose ascent burned more runs out (sample 3:
+// 202.073 kg of the 202.07 kg load).
+TEST(GuidedMonteCarlo, AtTheScenariosOwnLoadACaseSucceedsWhenItsAscentFits) {
+  const SweepSpec reserve = parse_sweep_file(kSource + "/study/sweeps/mc_guided.sweep");
+  SweepSpec own = reserve;
+  own.sets.push_back("vehicle.dry_mass_kg=65.33");  // the later --set wins
+  own.set_origins.push_back("test");
+  const double load_kg = 267.4 - 65.33;
+  int fits = 0, not_fits = 0;
+  for (long i : {0L, 1L, 2L, 3L}) {
+    const auto a = row_of(reserve, run_case(reserve, case_at(reserve, i), nullptr));
+    const auto b = row_of(own, run_case(own, case_at(own, i), nullptr));
+    ASSERT_EQ(a.at("ended_by"), "apoapsis") << i;
+    if (std::stod(a.at("propellant_kg")) <= load_kg) {
+      ++fits;
+      EXPECT_EQ(b.at("ended_by"), "apoapsis") << i;
+      EXPECT_NEAR(std::stod(b.at("propellant_kg")), std::stod(a.at("propellant_kg")), 1e-5) << i;
+      EXPECT_NEAR(std::stod(b.at("apoapsis_km")), std::stod(a.at("apoapsis_km")), 1e-3) << i;
+    } else {
+      ++not_fits;
+      EXPECT_EQ(b.at("ended_by"), "propellant_exhausted") << i;
+    }
+  }
+  EXPECT_EQ(fits, 3);
+  EXPECT_EQ(not_fits, 1);
+}
