@@ -20,19 +20,19 @@ source "$here/scripts/tool_info.sh"
 build="${BUILD_DIR:-$here/build}"
 runs=3 base="$here/docs/results" out=""
 usage="usage: scripts/answer_stability.sh [--runs N] [--base DIR] OUTDIR (--help: what it does)"
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --runs) [ $# -ge 2 ] || { echo "answer_stability.sh: --runs needs a number; $usage" >&2; exit 2; }; runs="$2"; shift ;;
-    --base) [ $# -ge 2 ] || { echo "answer_stability.sh: --base needs a folder; $usage" >&2; exit 2; }; base="$2"; shift ;;
+bad() { echo "answer_stability.sh: $1; $usage" >&2; exit 2; }
+for ((i = 1; i <= $#; i++)); do
+  a="${!i}"
+  case "$a" in
+    --runs|--base) ((i++)); [ "$i" -le $# ] || bad "$a needs a value"; [ "$a" = --runs ] && runs="${!i}" || base="${!i}" ;;
     -h|--help) script_help "$0"; exit 0 ;;
     --version) script_version "$0"; exit 0 ;;
-    -*) echo "answer_stability.sh: unknown option $1; $usage" >&2; exit 2 ;;
-    *) [ -z "$out" ] || { echo "answer_stability.sh: one OUTDIR only; $usage" >&2; exit 2; }; out="$1" ;;
+    -*) bad "unknown option $a" ;;
+    *) [ -z "$out" ] || bad "one OUTDIR only"; out="$a" ;;
   esac
-  shift
 done
-[ -n "$out" ] || { echo "answer_stability.sh: no OUTDIR; $usage" >&2; exit 2; }
-[[ "$runs" =~ ^[0-9]+$ ]] && [ "$runs" -ge 2 ] || { echo "answer_stability.sh: --runs '$runs': at least 2; $usage" >&2; exit 2; }
+[ -n "$out" ] || bad "no OUTDIR"
+[[ "$runs" =~ ^[0-9]+$ ]] && [ "$runs" -ge 2 ] || bad "--runs '$runs': at least 2"
 sweep="$build/bin/marsim-sweep"
 [ -x "$sweep" ] || { echo "answer_stability.sh: no $sweep (build first)" >&2; exit 2; }
 [ -f "$base/wp.csv" ] || { echo "answer_stability.sh: --base $base: no wp.csv (run scripts/study.sh DIR first)" >&2; exit 2; }
@@ -64,10 +64,17 @@ for name in "${timed[@]}"; do  # and BASE's, when it comes from this binary (the
     echo "answer_stability.sh: $base/$name.csv has other columns (an older binary's): not compared" >&2
   fi
 done
-# Each run's chapter, with BASE's other CSVs, and its Answer.
+# Each run's chapter, with BASE's other CSVs, and its Answer. The Monte
+# Carlo sets are cut to their first 1000 cases (the same rows in every run,
+# so the same words: only the timed sweeps differ between runs; the whole
+# sets make a chapter take minutes more on a loaded machine).
 for k in $(seq 1 "$runs"); do
   d="$out/run$k"
-  for f in "$base"/*.csv; do [ -e "$d/$(basename "$f")" ] || cp "$f" "$d/"; done
+  for f in "$base"/*.csv; do
+    n="$(basename "$f")"
+    [ -e "$d/$n" ] && continue
+    case "$n" in mc_*) awk '/^#/ || n++ < 1001' "$f" > "$d/$n" ;; *) cp "$f" "$d/" ;; esac
+  done
   "$py" "$here/scripts/results.py" --no-figures "$d" "$here/study/sweeps" "$d/results.md"
   sed -n '/^## The answer/,/^## /p' "$d/results.md" | sed '$d' > "$d/answer.md"
 done
