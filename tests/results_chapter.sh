@@ -47,6 +47,6 @@ grep -q "^24 cases; ended by: apoapsis 24. 1 did not end as planned" "$tmp/futur
 # TSI's cpu_s_min a tenth of its wall_s, 5 % spreads (a 10 % bound): the
 # thesis launch's RKF78/TSI ratios (under 1.3 by wall_s in any shipped
 # wp.csv) are then all over 1 beyond the bound.
-grep -q "^TSI against RKF78: TSI is faster at every matched error in time" "$tmp/future.md" ||
+grep -q "^TSI against RKF78: TSI is faster over the matched errors (their median ratio" "$tmp/future.md" ||
   fail "the timing spread columns (cpu_s_min, cpu_s_spread) are not read"
 echo "results chapter: docs/results.md reproduced; the quick form says so"

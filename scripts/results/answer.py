@@ -142,21 +142,18 @@ def events_words(rows):
 def timing_words(noise):
     """How much timings move, and the band a ratio gets from it."""
     med, top, n, kind = noise
-    if kind == "repeats":
-        moved = ("each timed case is the least thread CPU time of 9 warm, interleaved (round-robin) rounds, repeated "
-                 "3 times; within this run the 3 repeats of a case differ by %s %% at the median and %s %% at most "
-                 "(cpu_s_spread, %d timed cases)" % (wp.fmt_timing(100 * med, 0.5), wp.fmt_timing(100 * top, 0.5), n))
-    else:
-        moved = ("over %d groups of cases that did the same work (same method, steps and evaluations), the slowest is "
-                 "%s %% over the fastest at the median%s" % (n, wp.fmt_timing(100 * med, 0.5), "" if top is None else
-                                                             " and %s %% at the 90th percentile" % wp.fmt_timing(100 * top, 0.5)))
-    return ["How much timings move: %s. Between whole reruns of the study a case's time moves further, so a ratio's "
-            "band is the sum of its cases' spreads but never under %d %% (the most a matched ratio moved in three reruns, "
-            "scripts/answer_stability.sh); every timing figure is printed to the digit its band supports, and moves "
-            "between reruns in that digit only. TSI is called faster only where a ratio's lower bound is over 1, "
-            "slower only where its upper bound is under 1, and the same within the timing noise otherwise. Ratios are "
-            "read off each method's Pareto front at TSI's front errors, only where both fronts reach and at least "
-            "%g x above both floors." % (moved, round(100 * wp.RERUN_MARGIN), wp.FLOOR_FACTOR)]
+    how = ("each timed case is the least thread CPU time of 9 warm, interleaved (round-robin) rounds, repeated 3 "
+           "times (the CSV's cpu_s_min; cpu_s_spread, the spread of its repeats, is in the sections below)"
+           if kind == "repeats" else "the cases were timed once each (no cpu_s_min: a quick or serial run)")
+    return ["How much timings move: %s. Between three whole reruns of the timed sweeps on one binary, on this machine "
+            "shared with other work (scripts/answer_stability.sh), a case's time moved by up to %d %% and a time ratio "
+            "at matched error by up to %d %%: that is a ratio's band. Every timing figure is printed to the digit its "
+            "band supports and moves between reruns in that digit only. TSI is called faster where the median ratio "
+            "over the matched errors is over 1 by more than the band, slower where it is under 1 by more than the band, "
+            "and the same within the timing noise otherwise; the range says how the ratio varies with the error. "
+            "Ratios are read off each method's Pareto front at TSI's front errors, only where both fronts reach and at "
+            "least %g x above both floors." % (how, round(100 * wp.RERUN_CASE_MOVED), round(100 * wp.RERUN_MARGIN),
+                                               wp.FLOOR_FACTOR)]
 
 
 def chapter(tables, wps, comps, sens, mcs, noise):

@@ -6,14 +6,16 @@ import math
 from .table import method_name, num, planned
 
 FLOOR_FACTOR = 2.0  # no ratio is quoted at an error under 2 x either method's smallest error
-# The least band a time ratio gets, whatever its cases' own spreads say: a
-# case's cpu_s_spread is the spread of its 3 repeats within one run, but
-# between whole reruns of the study a case's time moves further (measured
-# with scripts/answer_stability.sh, docs/sweeps.md: three reruns of the
-# timed sweeps on one binary under load; a matched ratio moved by at most
-# RERUN_MARGIN there). A ratio within this band of 1 is "the same within
-# the timing noise".
-RERUN_MARGIN = 0.10
+# The band of a time ratio: how far a matched ratio moved between whole
+# reruns of the timed sweeps on one binary (scripts/answer_stability.sh,
+# three runs on 20-21 December 2026 with the machine at a load average of
+# 16-19: a case's cpu_s_min moved by up to RERUN_CASE_MOVED, a matched ratio
+# by a median 5.9 % and at most 24.9 %). A case's own cpu_s_spread (its 3
+# repeats within one run) is no guide to that: its median was 6 %, 41 % and
+# 7 % in those three runs. A ratio within this band of 1 is "the same
+# within the timing noise".
+RERUN_MARGIN = 0.25
+RERUN_CASE_MOVED = 0.49
 
 
 def curve_label(r):
@@ -35,9 +37,9 @@ def spread_of(r, default):
 
 
 def ratio_band(spread_a, spread_b):
-    """The relative band of a time ratio from its two cases' spreads, never
-    under RERUN_MARGIN."""
-    return max(RERUN_MARGIN, spread_a + spread_b)
+    """The relative band of a time ratio: RERUN_MARGIN, or the sum of its
+    two cases' spreads where that is wider (a quick run's single timing)."""
+    return max(RERUN_MARGIN, spread_a + spread_b) if spread_a + spread_b > 1 else RERUN_MARGIN
 
 
 def fmt_timing(v, band):
@@ -96,22 +98,29 @@ def matched(front_a, front_b):
     return out
 
 
-def verdict(ms, band, better="faster", worse="slower"):
-    """Words from the ratios' bands: "faster" at an error only where the
-    ratio's lower bound is above 1, "slower" only where its upper bound is
-    under 1, else the same within the timing noise."""
+def verdict(ms, band, better="faster", worse="slower", by_median=True):
+    """Words from the ratios and their band. by_median (time): the median
+    ratio over the matched errors against its band (one error's ratio near
+    the band's edge would turn "every" into "some" from run to run); else
+    (evaluations, exact) error by error."""
     if not ms:
         return "no matched error (the two fronts do not overlap above their floors)"
+    if by_median:
+        med = sorted(ms, key=lambda m: m[3])[len(ms) // 2]
+        if med[3] / (1 + band(med)) > 1 or med[3] * (1 + band(med)) < 1:
+            return "TSI is %s over the matched errors (their median ratio, %s, is beyond its band of 1)" % (
+                better if med[3] > 1 else worse, fmt_timing(med[3], band(med)))
+        return "the same within the timing noise over the matched errors (their median ratio, %s, is within its band of 1)" % (
+            fmt_timing(med[3], band(med)))
     ups = sum(1 for m in ms if m[3] / (1 + band(m)) > 1)
     downs = sum(1 for m in ms if m[3] * (1 + band(m)) < 1)
-    same = len(ms) - ups - downs
     if ups == len(ms) or downs == len(ms):
         return "TSI is %s at every matched error" % (better if ups else worse)
     if ups and downs:
         return "it depends on the error: TSI is %s at some errors and %s at others" % (better, worse)
     if ups or downs:
-        return "TSI is %s at some errors and the same within the timing noise at the others" % (better if ups else worse)
-    return "the same within the timing noise at every matched error"
+        return "TSI is %s at some errors and the same at the others" % (better if ups else worse)
+    return "the same at every matched error"
 
 
 def fronts(rows, cost):

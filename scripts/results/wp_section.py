@@ -58,7 +58,7 @@ def compare(rows, base, other, noise):
     errs = [[p[1] for p in f + d] for f, d in (ft[base], ft[other])]
     overlap = (wp.FLOOR_FACTOR * max(min(e) for e in errs), min(max(e) for e in errs)) if all(errs) else None
     return {"time": mt, "evaluations": me, "band": band, "overlap": overlap,
-            "verdict": wp.verdict(mt, band), "verdict_evaluations": wp.verdict(me, lambda m: 0.0, "cheaper", "dearer")}
+            "verdict": wp.verdict(mt, band), "verdict_evaluations": wp.verdict(me, lambda m: 0.0, "cheaper", "dearer", by_median=False)}
 
 
 def section(name, rows, figdir, mddir, noise):
