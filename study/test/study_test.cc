@@ -721,7 +721,11 @@ TEST(Inclination, TheInclinationSweepFliesItsTargets) {
     EXPECT_NEAR(std::stod(r.at("inclination_deg")), std::stod(c.values[0]), 0.5);
     EXPECT_NEAR(std::stod(r.at("apoapsis_km")), 390.0, 1e-3);  // the radial speed re-solved
   }
-  EXPECT_GE(reached, 6);  // 0 to 75 deg: prograde of the pole the rotation helps enough
+  // 0 to 45 deg: prograde of the pole the rotation helps enough. 60 and 75
+  // deg burn all 202.07 kg before the guidance's cut-off (the solve still
+  // finds the radial speed that makes 390 km): propellant_exhausted, the
+  // flight's own verdict (sim/flight), a row with its reason.
+  EXPECT_EQ(reached, 4);
 }
 
 // A target below the latitude is a row with its reason, not a wrong number.
