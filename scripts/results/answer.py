@@ -143,7 +143,7 @@ def timing_words(noise):
     """How much timings move, and the band a ratio gets from it."""
     med, top, n, kind = noise
     how = ("each timed case is the least thread CPU time of 9 warm, interleaved (round-robin) rounds, repeated 3 "
-           "times (the CSV's cpu_s_min; cpu_s_spread, the spread of its repeats, is in the sections below)"
+           "times (the CSV's cpu_s_min; its cpu_s_spread is the spread of the 3 repeats)"
            if kind == "repeats" else "the cases were timed once each (no cpu_s_min: a quick or serial run)")
     return ["How much timings move: %s. Between three whole reruns of the timed sweeps on one binary, on this machine "
             "shared with other work (scripts/answer_stability.sh), a case's time moved by up to %d %% and a time ratio "

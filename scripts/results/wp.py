@@ -28,18 +28,13 @@ def time_of(r):
     return num(r.get("cpu_s_min")) if num(r.get("cpu_s_min")) is not None else num(r.get("wall_s"))
 
 
-def spread_of(r, default):
-    """The case's relative timing spread: the CSV's cpu_s_spread (max/min - 1
-    of its repeats' minima, docs/sweeps.md) where it has one, else the
-    default measured from the study."""
-    s = num(r.get("cpu_s_spread"))
-    return s if s is not None else default
-
-
-def ratio_band(spread_a, spread_b):
-    """The relative band of a time ratio: RERUN_MARGIN, or the sum of its
-    two cases' spreads where that is wider (a quick run's single timing)."""
-    return max(RERUN_MARGIN, spread_a + spread_b) if spread_a + spread_b > 1 else RERUN_MARGIN
+def ratio_band(rows, default):
+    """The relative band of a time ratio of these cases: RERUN_MARGIN where
+    they were timed by the protocol (cpu_s_min), else (a quick or serial
+    run, one timing a case) the wider of it and twice the default spread."""
+    if all(num(r.get("cpu_s_min")) is not None for r in rows):
+        return RERUN_MARGIN
+    return max(RERUN_MARGIN, 2 * default)
 
 
 def fmt_timing(v, band):

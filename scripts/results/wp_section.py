@@ -52,7 +52,7 @@ def compare(rows, base, other, noise):
     ft, fe = wp.fronts(rows, "time"), wp.fronts(rows, "evaluations")
     mt = wp.matched(ft[base][0], ft[other][0])
     me = wp.matched(fe[base][0], fe[other][0])
-    band = lambda m: wp.ratio_band(wp.spread_of(m[4][0], noise), max(wp.spread_of(m[4][1], noise), wp.spread_of(m[4][2], noise)))
+    band = lambda m: wp.ratio_band(m[4], noise)
     # Where both reach: from FLOOR_FACTOR x the higher floor to the lower of
     # the two largest errors (every planned case: no timing decides it).
     errs = [[p[1] for p in f + d] for f, d in (ft[base], ft[other])]
@@ -79,7 +79,7 @@ def section(name, rows, figdir, mddir, noise):
         results[other] = c
         out += ["%s against %s: %s in time; %s in evaluations." % (base[0], other, c["verdict"], c["verdict_evaluations"]), ""]
         if c["time"]:
-            out += ["| error [m] | %s time [s] | %s time [s] | time ratio %s/%s | its spread bounds |" %
+            out += ["| error [m] | %s time [s] | %s time [s] | time ratio %s/%s | its band |" %
                     (base[0], other, other, base[0]), "|---|---|---|---|---|"]
             out += ["| %s | %s | %s | %s | %s to %s |" % (fmt(e, 3), fmt(a, 3), fmt(b, 3), fmt(q, 3),
                                                           fmt(q / (1 + c["band"](m)), 3), fmt(q * (1 + c["band"](m)), 3))
