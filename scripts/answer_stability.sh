@@ -106,13 +106,20 @@ if q:
     print("answer_stability.sh: a matched time ratio moved by %.1f %% at the median, %.1f %% at most (%s at %s m; %d ratios in every run)"
           % (100 * q[len(q) // 2][0], 100 * q[-1][0], " against ".join(q[-1][1][:2]), q[-1][1][2], len(q)))
 PY
+# Word for word, the timing figures aside (they may move in their last
+# printed digit: the time ratios, "median ratio, X" and "/TSI X to Y").
+words() { sed -E 's/(median ratio, )[0-9.]+/\1#/g; s|(/TSI )[0-9.]+ to [0-9.]+|\1# to #|g' "$1"; }
 same=1
 for k in $(seq 2 "$runs"); do
-  if ! diff "$out/run1/answer.md" "$out/run$k/answer.md" > "$out/answer_1_$k.diff"; then
+  diff "$out/run1/answer.md" "$out/run$k/answer.md" > "$out/answer_1_$k.diff" && continue
+  if diff <(words "$out/run1/answer.md") <(words "$out/run$k/answer.md") > "$out/words_1_$k.diff"; then
+    echo "answer_stability.sh: run $k's Answer has run 1's words; its timing figures moved ($out/answer_1_$k.diff):" >&2
+    grep -oE '(median ratio, [0-9.]+|/TSI [0-9.]+ to [0-9.]+)' "$out/run$k/answer.md" | paste -sd ';' >&2
+  else
     same=0
-    echo "answer_stability.sh: the Answer of run $k differs from run 1's ($out/answer_1_$k.diff):" >&2
-    head -20 "$out/answer_1_$k.diff" >&2
+    echo "answer_stability.sh: the Answer of run $k differs from run 1's in words ($out/words_1_$k.diff):" >&2
+    head -20 "$out/words_1_$k.diff" >&2
   fi
 done
 [ $same = 1 ] || exit 1
-echo "answer_stability.sh: the Answer is the same word for word in all $runs runs ($out/run*/answer.md)"
+echo "answer_stability.sh: the Answer has the same words in all $runs runs, timing figures aside ($out/run*/answer.md)"
