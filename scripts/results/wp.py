@@ -6,6 +6,16 @@ import math
 from .table import method_name, num, planned
 
 FLOOR_FACTOR = 2.0  # no ratio is quoted at an error under 2 x either method's smallest error
+# The band of a time ratio: how far a matched ratio moved between whole
+# reruns of the timed sweeps on one binary (scripts/answer_stability.sh,
+# three runs on 20-21 December 2026 with the machine at a load average of
+# 16-19: a case's cpu_s_min moved by up to RERUN_CASE_MOVED, a matched ratio
+# by a median 5.9 % and at most 24.9 %). A case's own cpu_s_spread (its 3
+# repeats within one run) is no guide to that: its median was 6 %, 41 % and
+# 7 % in those three runs. A ratio within this band of 1 is "the same
+# within the timing noise".
+RERUN_MARGIN = 0.25
+RERUN_CASE_MOVED = 0.49
 
 
 def curve_label(r):
@@ -18,12 +28,26 @@ def time_of(r):
     return num(r.get("cpu_s_min")) if num(r.get("cpu_s_min")) is not None else num(r.get("wall_s"))
 
 
-def spread_of(r, default):
-    """The case's relative timing spread: the CSV's cpu_s_spread (max/min - 1
-    of its repeats' minima, docs/sweeps.md) where it has one, else the
-    default measured from the study."""
-    s = num(r.get("cpu_s_spread"))
-    return s if s is not None else default
+def ratio_band(rows, default):
+    """The relative band of a time ratio of these cases: RERUN_MARGIN where
+    they were timed by the protocol (cpu_s_min), else (a quick or serial
+    run, one timing a case) the wider of it and twice the default spread."""
+    if all(num(r.get("cpu_s_min")) is not None for r in rows):
+        return RERUN_MARGIN
+    return max(RERUN_MARGIN, 2 * default)
+
+
+def fmt_timing(v, band):
+    """A timing figure to the digit its band supports: the last digit printed
+    is the one the band's first significant digit sits at (0.671 with a 10 %
+    band: 0.067, so "0.67"; with a 30 % band "0.7")."""
+    if v is None:
+        return "-"
+    step = 10 ** math.floor(math.log10(abs(v) * band)) if v and band > 0 else None
+    if not step:
+        return "%g" % v
+    decimals = max(0, -int(round(math.log10(step))))
+    return "%.*f" % (decimals, round(v / step) * step)
 
 
 def points(rows, label, cost):
@@ -69,24 +93,29 @@ def matched(front_a, front_b):
     return out
 
 
-def verdict(ms, band, better="faster", worse="slower"):
-    """Words from the ratios' spread bounds: "faster" only where the lower
-    bound is above 1 at every matched error."""
+def verdict(ms, band, better="faster", worse="slower", by_median=True):
+    """Words from the ratios and their band. by_median (time): the median
+    ratio over the matched errors against its band (one error's ratio near
+    the band's edge would turn "every" into "some" from run to run); else
+    (evaluations, exact) error by error."""
     if not ms:
         return "no matched error (the two fronts do not overlap above their floors)"
-    lows = [m[3] / (1 + band(m)) for m in ms]
-    highs = [m[3] * (1 + band(m)) for m in ms]
-    if min(lows) > 1:
-        return "TSI is %s at every matched error" % better
-    if max(highs) < 1:
-        return "TSI is %s at every matched error" % worse
-    if max(lows) > 1 and min(highs) < 1:
+    if by_median:
+        med = sorted(ms, key=lambda m: m[3])[len(ms) // 2]
+        if med[3] / (1 + band(med)) > 1 or med[3] * (1 + band(med)) < 1:
+            return "TSI is %s over the matched errors (their median ratio, %s, is beyond its band of 1)" % (
+                better if med[3] > 1 else worse, fmt_timing(med[3], band(med)))
+        return "the same within the timing noise over the matched errors (their median ratio, %s, is within its band of 1)" % (
+            fmt_timing(med[3], band(med)))
+    ups = sum(1 for m in ms if m[3] / (1 + band(m)) > 1)
+    downs = sum(1 for m in ms if m[3] * (1 + band(m)) < 1)
+    if ups == len(ms) or downs == len(ms):
+        return "TSI is %s at every matched error" % (better if ups else worse)
+    if ups and downs:
         return "it depends on the error: TSI is %s at some errors and %s at others" % (better, worse)
-    if max(lows) > 1:
-        return "TSI is %s at some errors; at the others the difference is within the timing spread" % better
-    if min(highs) < 1:
-        return "TSI is %s at some errors; at the others the difference is within the timing spread" % worse
-    return "no difference beyond the timing spread"
+    if ups or downs:
+        return "TSI is %s at some errors and the same at the others" % (better if ups else worse)
+    return "the same at every matched error"
 
 
 def fronts(rows, cost):
