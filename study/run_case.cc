@@ -230,7 +230,7 @@ void append_phase_fields(const Flown& flown, std::vector<std::string>* f) {
     }
     const PhaseSteps& ps = flown.run->flight.steps_by_phase[p];
     f->push_back(std::to_string(ps.steps));
-    for (double v : {ps.mean_s(), ps.min_s, ps.max_s}) f->push_back(ps.steps ? g17(v) : "");
+    for (double v : {ps.mean_s(), ps.min_s, ps.max_s}) f->push_back(ps.steps ? round_trip_text(v) : "");
   }
 }
 
