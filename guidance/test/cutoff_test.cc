@@ -71,7 +71,9 @@ TEST(ApoapsisCutoff, GuidedMarsAscentCutsOffOnItsApoapsisAtAnyThrust) {
     EXPECT_NEAR(apoapsis_radius_m(xb, s.scenario.planet.mu_m3_s2) - s.scenario.planet.radius_m, 390e3, 100.0) << thrust;
     EXPECT_GT(xb[6], 55.33 + 1.0) << thrust;
     EXPECT_NE(std::fmod(r.flight.burnout.t, 2.0), 0.0) << thrust;
-    if (thrust < 3560) EXPECT_GT(r.flight.burnout.t, 142.5);
+    if (thrust < 3560) {
+      EXPECT_GT(r.flight.burnout.t, 142.5);
+    }
   }
 }
 
