@@ -17,8 +17,11 @@
 # folder configured before keeps its generator.
 # --run configures a new build folder without what flying does not use:
 # no tests (their configure looks for GTest and Python), no benchmarks, no
-# MPI for marsim-sweep, no Java jar. Setup without --run later turns them
-# back on in that folder (BUILD_DIR/.marsim-run-only records the trim).
+# MPI for marsim-sweep, no Java jar; and a unity build (each library's
+# files compiled as one source: their headers parsed once; about 60 of 380
+# CPU-seconds of a first build; the kernels stay split). Setup without
+# --run later turns them back on (and unity off) in that folder
+# (BUILD_DIR/.marsim-run-only records the trim).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$here/scripts/tool_info.sh"; answer_help_version "$0" "$@"
@@ -76,12 +79,12 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   [ -n "${CMAKE_GENERATOR:-}" ] || ! command -v ninja > /dev/null || options+=(-G Ninja)
   if [ "$run_only" = 1 ]; then
     options+=(-DMARSIM_BUILD_TESTS=OFF -DMARSIM_BUILD_BENCHMARKS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON
-              -DMARSIM_BUILD_JAVA=OFF)
+              -DMARSIM_BUILD_JAVA=OFF -DCMAKE_UNITY_BUILD=ON)
     mkdir -p "$build" && touch "$trim"
   fi
 elif [ "$run_only" = 0 ] && [ -f "$trim" ]; then
   options+=(-DMARSIM_BUILD_TESTS=ON -DMARSIM_BUILD_BENCHMARKS=ON -DCMAKE_DISABLE_FIND_PACKAGE_MPI=OFF
-            -DMARSIM_BUILD_JAVA=AUTO)
+            -DMARSIM_BUILD_JAVA=AUTO -DCMAKE_UNITY_BUILD=OFF)
 fi
 echo "setup: configuring $build${options[0]:+ (${options[*]})}"
 configure_log="$(mktemp)"

@@ -51,12 +51,14 @@ def monte_carlo(mcs):
         if m["fixed"]:
             text += ", 1 %% point %s %s: the open-loop dispersion, no propellant margin" % (fmt(m["p1"]), u)
         else:
-            text += ": the propellant to load is the 99 %% point, %s kg over the median" % fmt(m["p99"] - m["p50"], 3)
+            text += (": the 99 %% point is %s kg over the median; the circularisation's propellant is the rocket "
+                     "equation's from the mass at apoapsis, not drawn from the ascent's tank (docs/model.md, "
+                     "Circularisation), so the load the tank must hold is the ascent's, below" % fmt(m["p99"] - m["p50"], 3))
         load = m.get("load")
         if load:
             text += ("; at the scenario's own load of %s kg (the set flies %s kg at the same lift-off mass, so the "
                      "flights are the same up to cut-off) the success probability is %s (95 %% Wilson interval %s to %s), "
-                     "and 99 %% of the cases need a load of %s kg (95 %% bootstrap interval %s to %s)" % (
+                     "and 99 %% of the cases need an ascent load of %s kg (95 %% bootstrap interval %s to %s)" % (
                          fmt(load["load"]), fmt(load["flown"]), fmt(load["fits"] / load["n"], 3), fmt(load["wilson"][0], 3),
                          fmt(load["wilson"][1], 3), fmt(load.get("p99")), fmt(load.get("p99_ci", (None, None))[0]),
                          fmt(load.get("p99_ci", (None, None))[1])))

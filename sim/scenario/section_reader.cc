@@ -34,7 +34,7 @@ std::string fmt(double x) {
   return s;
 }
 
-std::string trim(const std::string& s) {
+std::string trim_blanks(const std::string& s) {  // spaces and tabs (ini.cc's trim takes \r too)
   const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
@@ -150,7 +150,7 @@ std::vector<std::string> SectionReader::list(const std::string& key) {
   std::stringstream ss(v->text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    item = trim(item);
+    item = trim_blanks(item);
     if (item.empty()) fail(*v, key, "an empty item in the list");
     out.push_back(item);
   }

@@ -25,6 +25,9 @@ function(marsim_kernels target generator dir files)
     COMMENT "Generating the compiled Taylor kernels of ${generator} ${ARGN}"
     VERBATIM)
   add_library(${target} STATIC ${sources})
+  # Never one unity source (setup.sh --run builds the rest unity): the
+  # kernel files are split so that the cores compile them side by side.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(${target} PRIVATE marsim_taylor Boost::headers)
   # Exact kernels (for the tests) without optimisation: quick to build, and
   # IEEE double arithmetic is the same at any level; outside UBSan's checks
