@@ -21,7 +21,7 @@ target_link_libraries(marsim-logger PRIVATE marsim_logger marsim_atmosphere_lcm 
                       marsim_lockstep marsim_lcmtypes)
 
 add_executable(marsim-log marsim_log.cc)
-target_link_libraries(marsim-log PRIVATE marsim_logger marsim_tool_options)
+target_link_libraries(marsim-log PRIVATE marsim_logger marsim_tool_options marsim_lockstep)
 
 add_executable(marsim-sweep marsim_sweep.cc)
 target_link_libraries(marsim-sweep PRIVATE marsim_study Boost::program_options)

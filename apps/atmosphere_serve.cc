@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "atmosphere/lcm/atmosphere_codec.h"
+#include "exit_codes.h"
 #include "atmosphere/parse_number.h"
 #include "lockstep/udpm_node.h"
 #include "apps/options/tool_options.h"
@@ -39,10 +40,10 @@ int ask(int argc, char** argv) {
   po::positional_options_description pos;
   pos.add("args", -1);
   po::variables_map vm;
-  if (tools::parse_tool_options(argc, argv, 1, program, opts, pos, vm) >= 0) return 2;
+  if (tools::parse_tool_options(argc, argv, 1, program, opts, pos, vm) >= 0) return exit_code::kBadInput;
   if (!rest.empty()) {
     std::fprintf(stderr, "%s: unknown argument %s\n", program.c_str(), atmosphere::printable(rest.front()).c_str());
-    return 2;
+    return exit_code::kBadInput;
   }
   // Every number strictly (atmosphere/parse_number.h): atof read "abc" as 0.
   auto number = [&](const char* name, double& out, double lo, double hi, bool open_lo, const char* unit) {
@@ -50,20 +51,20 @@ int ask(int argc, char** argv) {
   };
   if (!number("height-km", h, -1e6, 1e6, false, " km") || !number("lat", lat, -90, 90, false, "") ||
       !number("lon", lon, -360, 360, false, "") || !number("wait", wait_s, 0, 3600, true, " s"))
-    return 2;
+    return exit_code::kBadInput;
   std::optional<lockstep::Key> key;
   if (vm.count("key")) {
     try {
       key = lockstep::load_key(key_file);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: --key: %s\n", program.c_str(), e.what());
-      return 2;
+      return exit_code::kBadInput;
     }
   }
   if (std::isnan(h)) {
     std::fprintf(stderr, "usage: marsim-atmosphere ask --height-km H [--lat D --lon D] [--wait S] [--lcm-url URL] "
                          "[--key FILE]\n");
-    return 2;
+    return exit_code::kBadInput;
   }
   lockstep::UdpmNode node({"ask", 0, url, 0.0, 1, key});
   atmosphere_query_t q{};
@@ -83,7 +84,7 @@ int ask(int argc, char** argv) {
   }
   if (!got) {
     std::fprintf(stderr, "marsim-atmosphere ask: no server answered within %.1f s\n", wait_s);
-    return 4;  // docs/exit-codes.md: no process answered
+    return exit_code::kLostParticipant;  // docs/exit-codes.md: no process answered
   }
   std::printf("height %.6g km MOLA: density %.6e kg/m^3, temperature %.4f K, pressure %.6e Pa, "
               "speed of sound %.4f m/s%s\n", h, reply.density_kg_m3, reply.temperature_K, reply.pressure_Pa,
@@ -189,7 +190,7 @@ int serve(int argc, char** argv) {
     atm = prepare_atmosphere(sc);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
-    return 2;
+    return exit_code::kBadInput;
   }
   const std::int64_t run_id = o.run_id;
   try {

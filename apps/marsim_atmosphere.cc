@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apps/options/tool_options.h"
+#include "exit_codes.h"
 #include "marsim/version.h"
 #include "atmosphere/fit.h"
 #include "atmosphere/grid.h"
@@ -42,7 +43,7 @@ constexpr const char* kUsage =
 
 int usage() {
   std::fputs(kUsage, stderr);
-  return 2;
+  return marsim::exit_code::kBadInput;
 }
 
 // The command line of fit and query.
@@ -167,7 +168,7 @@ int main(int argc, char** argv) {
   if (mode == "serve") return serve(argc - 1, argv + 1);
   if (mode == "ask") return ask(argc - 1, argv + 1);
   Options o;
-  if (!parse_options(argc, argv, o)) return 2;
+  if (!parse_options(argc, argv, o)) return marsim::exit_code::kBadInput;
   if (o.table.empty()) return usage();
   try {
     if (o.tables.empty()) o.tables.push_back(o.table);
@@ -176,7 +177,7 @@ int main(int argc, char** argv) {
     if (mode == "query") return run_query(o, columns);
   } catch (const TableError& e) {
     std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
-    return 2;
+    return marsim::exit_code::kBadInput;
   } catch (const std::exception& e) {
     // Not an input error the library knows: said, never an abort.
     std::fprintf(stderr, "marsim-atmosphere: internal error: %s\n", e.what());

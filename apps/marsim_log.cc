@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "logger/log_tools.h"
+#include "exit_codes.h"
 #include "marsim/version.h"
 #include "apps/options/tool_options.h"
 
@@ -54,15 +55,15 @@ int parse_mode_options(int argc, char** argv, const std::string& mode, std::stri
   if (int rc = tools::parse_tool_options(argc, argv, 3, program, opts, pos, vm); rc >= 0) return rc;
   if (!rest.empty()) {
     std::fprintf(stderr, "%s: unknown argument %s (one log a run)\n", program.c_str(), rest.front().c_str());
-    return 2;
+    return exit_code::kBadInput;
   }
   if (vm.count("key") && key_file.empty()) {
     std::fprintf(stderr, "%s: --key needs a file\n", program.c_str());
-    return 2;
+    return exit_code::kBadInput;
   }
   if (!(timeout_s > 0) || !std::isfinite(timeout_s)) {
     std::fprintf(stderr, "%s: --timeout must be a finite number > 0 [s]\n", program.c_str());
-    return 2;
+    return exit_code::kBadInput;
   }
   return -1;
 }
@@ -74,12 +75,12 @@ int main(int argc, char** argv) {
   if (answer_help(argc, argv, kUsage)) return 0;
   if (argc < 3) {
     std::fputs(kUsage, stderr);
-    return 2;
+    return exit_code::kBadInput;
   }
   const std::string mode = argv[1], path = argv[2];
   if (mode != "check" && mode != "taylor" && mode != "compare-replay") {
     std::fprintf(stderr, "marsim-log: unknown mode %s (check, taylor, compare-replay; --help)\n", mode.c_str());
-    return 2;
+    return exit_code::kBadInput;
   }
   std::string key_file, url;
   double timeout_s = 10;

@@ -6,7 +6,7 @@
 // big-endian. The numbers count up from 0, one per event.
 //
 // Every C++ log read goes through this, not lcm::LogFile (which the
-// recorder, apps/run_recorder.cc, still uses to write). liblcm 1.3.1's
+// recorder, logger/run_recorder.cc, still uses to write). liblcm 1.3.1's
 // reader, lcm_eventlog_read_next_event in lcm/eventlog.c (tag v1.3.1 of
 // github.com/lcm-proj/lcm), searches byte by byte for the next sync word,
 // callocs an event's data by its length field as `datalen + 1` (an int:

@@ -18,8 +18,8 @@
 # --run configures a new build folder without what flying does not use:
 # no tests (their configure looks for GTest and Python), no benchmarks, no
 # MPI for marsim-sweep, no Java jar; and a unity build (each library's
-# files compiled as one source: their headers parsed once; about 60 of 380
-# CPU-seconds of a first build; the kernels stay split). Setup without
+# files compiled as one source: their headers parsed once; 379 -> 332
+# CPU-seconds of a first build (docs/install.md); the kernels stay split). Setup without
 # --run later turns them back on (and unity off) in that folder
 # (BUILD_DIR/.marsim-run-only records the trim).
 set -euo pipefail

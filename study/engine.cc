@@ -8,6 +8,7 @@
 
 #include "bench/timing/timing_protocol.h"
 #include "guidance/fly.h"
+#include "sim/text/number_text.h"
 
 namespace marsim::study {
 
@@ -179,9 +180,7 @@ SweepTotals run_interleaved(const SweepSpec& sp, CsvFile& out, const SweepOption
   if (!g_stop_requested.load()) t = time_interleaved(flights, opt.timing_rounds, opt.interleaved_repeats);
   std::vector<std::string> extra(rows.size(), ",,");
   for (std::size_t j = 0; j < t.size(); ++j) {
-    char fields[64];  // cpu_s_min, cpu_s_spread
-    std::snprintf(fields, sizeof fields, ",%.6g,%.6g", t[j].min_s, t[j].spread);
-    extra[timed[j]] = fields;
+    extra[timed[j]] = "," + significant_text(t[j].min_s, 6) + "," + significant_text(t[j].spread, 6);  // cpu_s_min, cpu_s_spread
   }
   for (std::size_t k = 0; k < rows.size(); ++k) {
     out.write_row(rows[k].csv + extra[k]);

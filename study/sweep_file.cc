@@ -11,6 +11,7 @@
 
 #include "sim/propagators/methods.h"
 #include "sim/scenario/scenario.h"
+#include "sim/text/number_text.h"
 #include "study/inputs.h"
 #include "study/nominal.h"
 
@@ -46,9 +47,7 @@ double number(const std::string& text, const std::string& where, const std::stri
 }
 
 std::string shortest(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.15g", v);  // 0.30000000000000004 -> 0.3
-  return buf;
+  return significant_text(v, 15);  // %.15g's digits: 0.30000000000000004 -> 0.3
 }
 
 struct Line {

@@ -1,4 +1,5 @@
-# The flight's data as LCM messages and back (commands, states, telemetry).
+# The flight's data as LCM messages and back (commands, states, the run summary;
+# the telemetry's codec is sim/model/lcm).
 marsim_library(marsim_flight_lcm sim/lcm SOURCES command_codec.cc flight_messages.cc
                DEPENDS PUBLIC marsim_flight PRIVATE marsim_model PUBLIC marsim_lcmtypes)
 # PUBLIC: the codecs' headers take the flight's records and give messages.
