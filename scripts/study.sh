@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The study (issue 10, docs/sweeps.md): runs every sweep of study/sweeps/
 # with marsim-sweep into OUTDIR/<name>.csv, then scripts/results.py makes
-# the figures (OUTDIR/figures) and the Results chapter: docs/results.md, or
-# with --quick (3 values per axis and tolerance, one timing run) OUTDIR/
-# results.md, and checks that every table and figure is there and every
+# the figures (OUTDIR/figures) and the Results chapter: docs/results.md
+# when OUTDIR is docs/results, else (and always with --quick: 3 values per
+# axis and tolerance, one timing run) OUTDIR/results.md, and checks that every table and figure is there and every
 # case has its row with how it ended. It prints a line a sweep (its case
 # count and time) and, on a terminal, marsim-sweep's own progress.
 # --resume continues the CSVs already in OUTDIR (marsim-sweep --resume).
@@ -74,8 +74,12 @@ if [r["case"] for r in rows] != [str(i) for i in range(len(rows))]:
     sys.exit("study.sh: %s: the rows are not cases 0..%d, once each" % (sys.argv[1], len(rows) - 1))
 PY
 done
-md="$here/docs/results.md" quick_flag=()
-[ $quick = 1 ] && md="$out/results.md" quick_flag=(--quick)
+# The shipped chapter only from the shipped folder: a study into any other
+# folder (a rerun to compare, scripts/answer_stability.sh) writes its own
+# OUTDIR/results.md and leaves docs/results.md alone.
+md="$out/results.md" quick_flag=()
+[ "$(cd "$out" && pwd)" = "$here/docs/results" ] && [ $quick = 0 ] && md="$here/docs/results.md"
+[ $quick = 1 ] && quick_flag=(--quick)
 echo "study.sh: the chapter and its figures (scripts/results.py) ..." >&2
 "$py" "$here/scripts/results.py" "${quick_flag[@]}" "$out" "$here/study/sweeps" "$md"
 # Every sweep has its figures, every figure is a non-empty PNG.
