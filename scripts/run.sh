@@ -300,6 +300,11 @@ if [ -z "$url" ] && [ -z "$inner" ]; then
       wait "$ns_pid" || rc=$?
       kill -0 "$ns_pid" 2>/dev/null || break  # else a signal interrupted the wait
     done
+    # A signal can interrupt the last wait just as the namespace ends: that
+    # wait says 128 + the signal (143), not the run's status (130). Bash keeps
+    # the status of an ended child, so one more wait gives the run's own.
+    rc=0
+    wait "$ns_pid" || rc=$?
     trap - INT TERM
   fi
   if [ "$rc" -eq 3 ] && [ -f "$out/summary.json" ]; then
