@@ -295,14 +295,10 @@ if [ -z "$url" ] && [ -z "$inner" ]; then
     # unshare ignores INT and TERM (and so does the namespace's PID 1): hand
     # them to the inner run.sh, its child.
     trap 'for c in $(pgrep -P "$ns_pid"); do pkill -TERM -P "$c" 2>/dev/null || true; done' INT TERM
-    while true; do
-      rc=0
-      wait "$ns_pid" || rc=$?
-      kill -0 "$ns_pid" 2>/dev/null || break  # else a signal interrupted the wait
-    done
-    # A signal can interrupt the last wait just as the namespace ends: that
-    # wait says 128 + the signal (143), not the run's status (130). Bash keeps
-    # the status of an ended child, so one more wait gives the run's own.
+    # Wait until the namespace has ended (a signal interrupts a wait, which
+    # then says 128 + the signal, not the run's status), then take the run's
+    # own status: bash keeps an ended child's status for one more wait.
+    until wait "$ns_pid" 2>/dev/null; ! kill -0 "$ns_pid" 2>/dev/null; do :; done
     rc=0
     wait "$ns_pid" || rc=$?
     trap - INT TERM
