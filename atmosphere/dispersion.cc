@@ -54,17 +54,23 @@ std::vector<double> correlated_normal(const std::vector<double>& height_km, doub
   return std::vector<double>(z.data(), z.data() + z.size());
 }
 
-void disperse_density(Column& column, const DensityDispersion& d) {
-  if (d.scale == 0.0) return;
+std::vector<double> density_perturbation(const Column& column, const DensityDispersion& d) {
+  if (d.scale == 0.0) return std::vector<double>(column.height_km.size(), 0.0);
   if (!(d.scale > 0.0 && d.scale <= 10.0))
     throw TableError(column.where() + ": density dispersion scale must be in (0, 10] standard deviations");
   if (!(d.correlation_km >= 0.1 && d.correlation_km <= 1e4))
     throw TableError(column.where() + ": density correlation length must be in [0.1, 10000] km");
-  if (column.density_sigma_pct.size() != column.density_kg_m3.size())
+  if (column.density_sigma_pct.size() != column.height_km.size())
     throw TableError(column.where() + ": no sigD column, so no density standard deviation to disperse by");
-  const std::vector<double> z = correlated_normal(column.height_km, d.correlation_km, d.seed);
-  for (size_t i = 0; i < z.size(); ++i)
-    column.density_kg_m3[i] *= std::exp(d.scale * column.density_sigma_pct[i] * 1e-2 * z[i]);
+  std::vector<double> z = correlated_normal(column.height_km, d.correlation_km, d.seed);
+  for (size_t i = 0; i < z.size(); ++i) z[i] *= d.scale * column.density_sigma_pct[i] * 1e-2;
+  return z;
+}
+
+void disperse_density(Column& column, const DensityDispersion& d) {
+  if (d.scale == 0.0) return;
+  const std::vector<double> delta = density_perturbation(column, d);
+  for (size_t i = 0; i < delta.size(); ++i) column.density_kg_m3[i] *= std::exp(delta[i]);
 }
 
 }  // namespace marsim::atmosphere

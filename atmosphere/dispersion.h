@@ -25,7 +25,12 @@ struct DensityDispersion {
 std::vector<double> correlated_normal(const std::vector<double>& height_km, double correlation_km,
                                       std::uint64_t seed);
 
-// Disperses every row's density. Throws TableError when the table has no
+// The perturbation of ln rho at every row: scale sigD/100 z (zero when the
+// scale is 0). Throws TableError when the table has no sigD column, or for a
+// scale or correlation length out of range.
+std::vector<double> density_perturbation(const Column& column, const DensityDispersion& d);
+
+// Disperses every row's density: rho exp(density_perturbation). Throws TableError when the table has no
 // sigD column, or for a scale or correlation length out of range.
 void disperse_density(Column& column, const DensityDispersion& d);
 

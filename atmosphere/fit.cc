@@ -43,33 +43,44 @@ struct Candidate {
   double max_dev = HUGE_VAL;
 };
 
-// Least-squares fit of degree n on rows [i0, i1] (inclusive). With `pinned`,
-// value y_a and slope dy_dkm_a (per km) at h_km[i0] are imposed: p(s) = y_a +
-// d_a (s + 1) + (s + 1)^2 q(s), q in Legendre polynomials, so the fit is
-// C1-continuous with the section below by construction. The scaled altitude
-// s is the same in km and m; the polynomial returned is in metres.
-Candidate fit_section(const std::vector<double>& h_km, const std::vector<double>& y, int i0, int i1,
-                      int n, bool pinned, double y_a, double dy_dkm_a) {
-  const double lo_km = h_km[i0], hi_km = h_km[i1];
-  const double mid_km = 0.5 * (lo_km + hi_km), half_km = 0.5 * (hi_km - lo_km);
-  const int rows = i1 - i0 + 1;
-  const int cols = pinned ? n - 1 : n + 1;  // q has degree n - 2
-  Candidate c;
-  if (cols < 1 || rows <= cols) return c;
-  Eigen::MatrixXd a(rows, cols);
-  Eigen::VectorXd b(rows);
+// The least-squares system of a section of degree n on rows [i0, i1]
+// (inclusive). With `pinned`, value y_a and slope dy_dkm_a (per km) at
+// h_km[i0] are imposed: p(s) = y_a + d_a (s + 1) + (s + 1)^2 q(s), q in
+// Legendre polynomials, so the fit is C1-continuous with the section below
+// by construction. The scaled altitude s is the same in km and m.
+struct SectionSystem {
+  double mid_km = 0, half_km = 0;
+  int rows = 0, cols = 0;
+  Eigen::MatrixXd a;        // rows x cols: the basis at the rows
+  Eigen::VectorXd s_plus1;  // s + 1 at the rows
+  bool valid() const { return cols >= 1 && rows > cols; }
+};
+
+SectionSystem section_system(const std::vector<double>& h_km, int i0, int i1, int n, bool pinned) {
+  SectionSystem q;
+  q.mid_km = 0.5 * (h_km[i0] + h_km[i1]);
+  q.half_km = 0.5 * (h_km[i1] - h_km[i0]);
+  q.rows = i1 - i0 + 1;
+  q.cols = pinned ? n - 1 : n + 1;  // q has degree n - 2
+  if (!q.valid()) return q;
+  q.a.resize(q.rows, q.cols);
+  q.s_plus1.resize(q.rows);
   std::vector<double> p(n + 1);
-  const double d_a = dy_dkm_a * half_km;  // slope per unit s
-  for (int r = 0; r < rows; ++r) {
-    const double s = (h_km[i0 + r] - mid_km) / half_km;
+  for (int r = 0; r < q.rows; ++r) {
+    const double s = (h_km[i0 + r] - q.mid_km) / q.half_km;
     legendre(s, n, p.data());
     const double w = pinned ? (s + 1) * (s + 1) : 1.0;
-    for (int j = 0; j < cols; ++j) a(r, j) = w * p[j];
-    b(r) = pinned ? y[i0 + r] - y_a - d_a * (s + 1) : y[i0 + r];
+    for (int j = 0; j < q.cols; ++j) q.a(r, j) = w * p[j];
+    q.s_plus1(r) = s + 1;
   }
-  const Eigen::VectorXd x = a.householderQr().solve(b);
-  // Monomial coefficients in s.
+  return q;
+}
+
+// Monomial coefficients in s of the solution x of a section's system (with
+// `pinned`, the value y_a and the slope d_a per unit s imposed).
+std::vector<double> monomials_of(const Eigen::VectorXd& x, int n, bool pinned, double y_a, double d_a) {
   const auto m = legendre_monomials(n);
+  const int cols = static_cast<int>(x.size());
   std::vector<double> coef(n + 1, 0.0);
   if (pinned) {
     std::vector<double> q(n + 1, 0.0);  // q(s) monomials, degree n-2
@@ -87,17 +98,36 @@ Candidate fit_section(const std::vector<double>& h_km, const std::vector<double>
     for (int j = 0; j < cols; ++j)
       for (int k = 0; k <= j; ++k) coef[k] += x(j) * m[j][k];
   }
-  c.poly.mid_m = m_of_km(mid_km);
-  c.poly.half_m = m_of_km(half_km);
-  c.poly.c = coef;
+  return coef;
+}
+
+// The standard deviation and largest |p - y| over rows [i0, i1].
+void residuals(const std::vector<double>& h_km, const std::vector<double>& y, int i0, int i1, Candidate& c) {
   double ss = 0, mx = 0;
-  for (int r = 0; r < rows; ++r) {
-    const double d = c.poly.eval(m_of_km(h_km[i0 + r])) - y[i0 + r];
+  for (int r = i0; r <= i1; ++r) {
+    const double d = c.poly.eval(m_of_km(h_km[r])) - y[r];
     ss += d * d;
     mx = std::max(mx, std::abs(d));
   }
-  c.std_dev = std::sqrt(ss / rows);
+  c.std_dev = std::sqrt(ss / (i1 - i0 + 1));
   c.max_dev = mx;
+}
+
+// Least-squares fit of degree n on rows [i0, i1] (section_system); the
+// polynomial returned is in metres.
+Candidate fit_section(const std::vector<double>& h_km, const std::vector<double>& y, int i0, int i1,
+                      int n, bool pinned, double y_a, double dy_dkm_a) {
+  const SectionSystem q = section_system(h_km, i0, i1, n, pinned);
+  Candidate c;
+  if (!q.valid()) return c;
+  const double d_a = dy_dkm_a * q.half_km;  // slope per unit s
+  Eigen::VectorXd b(q.rows);
+  for (int r = 0; r < q.rows; ++r) b(r) = pinned ? y[i0 + r] - y_a - d_a * q.s_plus1(r) : y[i0 + r];
+  const Eigen::VectorXd x = q.a.householderQr().solve(b);
+  c.poly.mid_m = m_of_km(q.mid_km);
+  c.poly.half_m = m_of_km(q.half_km);
+  c.poly.c = monomials_of(x, n, pinned, y_a, d_a);
+  residuals(h_km, y, i0, i1, c);
   return c;
 }
 
@@ -336,6 +366,37 @@ std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::ve
   return fit_curve_in(h_km, y, cr, Context{});
 }
 
+SectionOperator section_operator(const std::vector<double>& h_km, int i0, int i1, int degree, bool pinned) {
+  if (i0 < 0 || i1 >= static_cast<int>(h_km.size()) || i0 >= i1)
+    throw std::invalid_argument("section_operator: rows out of range");
+  const SectionSystem q = section_system(h_km, i0, i1, degree, pinned);
+  if (!q.valid()) throw std::invalid_argument("section_operator: too few rows for the degree");
+  SectionOperator op;
+  op.i0 = i0;
+  op.i1 = i1;
+  op.degree = degree;
+  op.pinned = pinned;
+  op.mid_m = m_of_km(q.mid_km);
+  op.half_m = m_of_km(q.half_km);
+  op.inputs = q.rows + (pinned ? 2 : 0);
+  // The right-hand sides of unit inputs: each row, then (pinned) the value
+  // and the slope per km imposed (b = y - y_a - d_a (s + 1), d_a = dy half).
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(q.rows, op.inputs);
+  b.leftCols(q.rows).setIdentity();
+  if (pinned) {
+    b.col(q.rows).setConstant(-1.0);
+    b.col(q.rows + 1) = -q.half_km * q.s_plus1;
+  }
+  const Eigen::MatrixXd x = q.a.householderQr().solve(b);
+  op.k.assign(static_cast<size_t>(degree + 1) * op.inputs, 0.0);
+  for (int c = 0; c < op.inputs; ++c) {
+    const double y_a = c == q.rows ? 1.0 : 0.0, d_a = c == q.rows + 1 ? q.half_km : 0.0;
+    const std::vector<double> coef = monomials_of(x.col(c), degree, pinned, y_a, d_a);
+    for (int k = 0; k <= degree; ++k) op.k[static_cast<size_t>(k) * op.inputs + c] = coef[k];
+  }
+  return op;
+}
+
 Profile fit_profile(const Column& col, const FitOptions& opt, double mu_m3_s2, double radius_m,
                     double gas_constant_J_kgK, double gamma, FitReport* report) {
   std::vector<double> ln_rho(col.density_kg_m3.size());
@@ -377,19 +438,22 @@ Profile fit_profile(const Column& col, const FitOptions& opt, double mu_m3_s2, d
   if (report) {
     report->temperature = t_fit;
     report->ln_density = l_fit;
-    report->max_rel_density_error = 0;
-    report->max_temperature_error_K = 0;
-    for (size_t i = 0; i < col.height_km.size(); ++i) {
-      double t, rho;
-      // At a bound, the section above (the table row belongs to both).
-      p.eval(m_of_km(col.height_km[i]), t, rho);
-      report->max_rel_density_error =
-          std::max(report->max_rel_density_error, std::abs(rho / col.density_kg_m3[i] - 1));
-      report->max_temperature_error_K =
-          std::max(report->max_temperature_error_K, std::abs(t - col.temperature_K[i]));
-    }
+    measure_fit_errors(col.height_km, col.temperature_K, col.density_kg_m3, p, *report);
   }
   return p;
+}
+
+void measure_fit_errors(const std::vector<double>& h_km, const std::vector<double>& temperature_K,
+                        const std::vector<double>& density_kg_m3, const Profile& p, FitReport& report) {
+  report.max_rel_density_error = 0;
+  report.max_temperature_error_K = 0;
+  for (size_t i = 0; i < h_km.size(); ++i) {
+    double t, rho;
+    // At a bound, the section above (the table row belongs to both).
+    p.eval(m_of_km(h_km[i]), t, rho);
+    report.max_rel_density_error = std::max(report.max_rel_density_error, std::abs(rho / density_kg_m3[i] - 1));
+    report.max_temperature_error_K = std::max(report.max_temperature_error_K, std::abs(t - temperature_K[i]));
+  }
 }
 
 }  // namespace marsim::atmosphere

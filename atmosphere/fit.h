@@ -50,10 +50,31 @@ struct FitReport {
 std::vector<FitSection> fit_curve(const std::vector<double>& h_km, const std::vector<double>& y,
                                   const FitCriteria& criteria);
 
+// The linear map of one section's least-squares fit, fit_curve's at fixed
+// rows [i0, i1] and degree: the monomial coefficients in s of the section's
+// polynomial (ScaledPoly::c, on mid_m, half_m as fit_curve's) are k times
+// [y_i0 .. y_i1, y_a, dy_dkm_a]; the last two, the value and the slope per
+// km imposed at h_km[i0], only when pinned (every section above the first).
+// Linear in y: the fit of y + dy is the fit of y plus k dy (pins included).
+// Throws std::invalid_argument for rows out of range or too few for degree.
+struct SectionOperator {
+  int i0 = 0, i1 = 0, degree = 0;
+  bool pinned = false;
+  double mid_m = 0, half_m = 0;
+  int inputs = 0;         // the rows, and 2 more when pinned
+  std::vector<double> k;  // (degree + 1) x inputs, row-major
+};
+SectionOperator section_operator(const std::vector<double>& h_km, int i0, int i1, int degree, bool pinned);
+
 // Fits a column and builds the profile integrators use. Errors as fit_curve,
 // naming the column's file and the line of the worst row.
 Profile fit_profile(const Column& column, const FitOptions& options, double mu_m3_s2,
                     double radius_m, double gas_constant_J_kgK, double gamma,
                     FitReport* report = nullptr);
+
+// The report's two largest errors over the rows: |rho_fit / rho - 1| and
+// |T_fit - T|, at a bound the section above.
+void measure_fit_errors(const std::vector<double>& h_km, const std::vector<double>& temperature_K,
+                        const std::vector<double>& density_kg_m3, const Profile& p, FitReport& report);
 
 }  // namespace marsim::atmosphere

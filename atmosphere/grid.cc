@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <utility>
 
 namespace marsim::atmosphere {
 namespace {
@@ -71,7 +72,19 @@ Profile blend_profiles(const std::vector<const Profile*>& ps, const std::vector<
   return out;
 }
 
-Grid::Grid(std::vector<Column> columns, const GridOptions& opt, const std::string& source) {
+Grid::Grid(std::vector<Column> columns, const GridOptions& opt, const std::string& source)
+    : Grid(
+          columns,
+          [&](size_t i) {
+            FittedColumn f;
+            f.profile = fit_profile(columns[i], opt.fit, opt.mu_m3_s2, opt.radius_m, opt.gas_constant_J_kgK,
+                                    opt.gamma, &f.report);
+            return f;
+          },
+          source) {}
+
+Grid::Grid(const std::vector<Column>& columns, const std::function<FittedColumn(size_t)>& fitted,
+           const std::string& source) {
   std::set<double> lat_set, lon_set;
   std::map<std::pair<double, double>, size_t> index;
   for (size_t i = 0; i < columns.size(); ++i) {
@@ -104,10 +117,9 @@ Grid::Grid(std::vector<Column> columns, const GridOptions& opt, const std::strin
       if (it == index.end())
         throw TableError(source + ": the grid has a hole: no column at lat " + std::to_string(la) +
                          ", lon " + std::to_string(lo));
-      FitReport rep;
-      profiles_.push_back(fit_profile(columns[it->second], opt.fit, opt.mu_m3_s2, opt.radius_m,
-                                      opt.gas_constant_J_kgK, opt.gamma, &rep));
-      reports_.push_back(rep);
+      FittedColumn f = fitted(it->second);
+      profiles_.push_back(std::move(f.profile));
+      reports_.push_back(std::move(f.report));
     }
 }
 

@@ -3,6 +3,7 @@
 // polynomial, so the blended profile serves a Taylor integrator as well.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -28,6 +29,14 @@ class Grid {
   // Columns from one or several tables; throws TableError for a grid with a
   // hole (a latitude-longitude pair with no column) or mismatched columns.
   Grid(std::vector<Column> columns, const GridOptions& opt, const std::string& source);
+  // Columns fitted already: fitted(i) gives column i's profile and report
+  // (atmosphere/dispersion_fit.h). The same checks of the grid.
+  struct FittedColumn {
+    Profile profile;
+    FitReport report;
+  };
+  Grid(const std::vector<Column>& columns, const std::function<FittedColumn(size_t)>& fitted,
+       const std::string& source);
 
   const std::vector<double>& latitudes() const { return lats_; }
   const std::vector<double>& longitudes() const { return lons_; }

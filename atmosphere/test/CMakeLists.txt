@@ -1,4 +1,5 @@
 marsim_gtest(dispersion_test dispersion_test.cc DEPENDS marsim_atmosphere)
+marsim_gtest(dispersion_fit_test dispersion_fit_test.cc DEPENDS marsim_atmosphere Eigen3::Eigen)
 marsim_gtest(atmosphere_test atmosphere_test.cc DEPENDS marsim_atmosphere marsim_constants)
 
 # The fuzz corpus of the table reader and the fit, and of marsim-atmosphere

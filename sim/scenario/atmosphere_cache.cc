@@ -12,9 +12,7 @@ std::string AtmosphereCache::key_of(const Scenario& sc) {
     << a.stride << '\n'
     << a.temperature_tol_K << '\n'
     << a.density_tol << '\n'
-    << a.density_dispersion << '\n'
-    << a.density_correlation_km << '\n'
-    << a.density_seed << '\n'
+    << (a.density_dispersion != 0.0) << '\n'  // dispersible: the maps made (not the scale nor the seed)
     << sc.planet.mu_m3_s2 << '\n'
     << sc.planet.radius_m << '\n'
     << a.table << '\n';
@@ -36,7 +34,7 @@ std::string AtmosphereCache::key_of(const Scenario& sc) {
   return key;
 }
 
-const FlightAtmosphere* AtmosphereCache::find(const std::string& key) {
+const NominalAtmosphere* AtmosphereCache::find(const std::string& key) {
   if (key.empty()) return nullptr;
   auto it = entries_.find(key);
   if (it == entries_.end()) {
@@ -47,7 +45,7 @@ const FlightAtmosphere* AtmosphereCache::find(const std::string& key) {
   return &it->second;
 }
 
-void AtmosphereCache::put(const std::string& key, FlightAtmosphere a) {
+void AtmosphereCache::put(const std::string& key, NominalAtmosphere a) {
   if (key.empty()) return;
   if (static_cast<int>(entries_.size()) >= kMaxEntries) entries_.clear();
   entries_[key] = std::move(a);
