@@ -389,17 +389,21 @@ int main(int argc, char** argv) {
   per_node_figures(main_flight->base, opt);
   std::printf("\nstep anatomy at tol 1e-12\n");
   for (const Flight& f : flights) step_anatomy(f.base, f.vehicle, f.launch.c_str(), 1e-12);
-  const SweepRate sweep = sweep_rate(opt);
+  const SweepRate sweep = sweep_rate(opt, "mc_fixed_no_density");
+  const SweepRate sweep_density = sweep_rate(opt, "mc_fixed");  // the density dispersed
   const double fma_fraction = fma_peak_fraction(flights, opt);
 
   const Headline h = headline(*main_flight, coast, opt.timing.repeats);
-  std::printf("\nspread over the %d repeats: best rk %.3f, dopri87 %.3f, coast %.3f, sweep %.3f\n",
-              opt.timing.repeats, h.best_rk.spread, h.dopri.spread, h.coast.spread, sweep.spread);
+  std::printf("\nspread over the %d repeats: best rk %.3f, dopri87 %.3f, coast %.3f, sweep %.3f, sweep %s %.3f\n",
+              opt.timing.repeats, h.best_rk.spread, h.dopri.spread, h.coast.spread, sweep.spread,
+              sweep_density.name.c_str(), sweep_density.spread);
   std::printf("\ntsi_vs_best_rk_speedup_at_matched_error: %.3f (error %.3e, peer %s)\n", h.best_rk.value,
               h.error_best, h.best_rk.peer.c_str());
   std::printf("tsi_vs_dopri87_speedup_at_matched_error: %.3f (error %.3e)\n", h.dopri.value, h.error_dopri);
   std::printf("tsi_coast_vs_best_rk_speedup_at_matched_error: %.3f (error %.3e)\n", h.coast.value, h.error_coast);
   std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes 1)\n", sweep.ratio, sweep.name.c_str());
+  std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes 1)\n", sweep_density.ratio,
+              sweep_density.name.c_str());
   std::printf("tsi_step_fraction_of_fma_peak: %.3f\n", fma_fraction);
   return 0;
 }

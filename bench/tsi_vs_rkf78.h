@@ -63,7 +63,7 @@ struct SweepRate {
   std::string name;
   double tsi_per_s = 0, rkf78_per_s = 0, ratio = 0, spread = 0;
 };
-SweepRate sweep_rate(const Options& opt);
+SweepRate sweep_rate(const Options& opt, const std::string& name);  // a sweep of study/sweeps/
 
 // A TSI burn step's multiply-adds over (its measured time x the machine's
 // measured scalar multiply-add peak).

@@ -207,9 +207,9 @@ void step_anatomy(const FlightSetup& base, const std::string& vehicle, const cha
   }
 }
 
-SweepRate sweep_rate(const Options& opt) {
+SweepRate sweep_rate(const Options& opt, const std::string& name) {
   SweepRate out;
-  out.name = "mc_fixed_no_density";
+  out.name = name;
   const study::SweepSpec sp =
       study::parse_sweep_file(std::string(MARSIM_SOURCE_DIR) + "/study/sweeps/" + out.name + ".sweep");
   const long n = std::min(opt.sweep_cases, study::num_cases(sp));

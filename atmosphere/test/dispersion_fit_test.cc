@@ -126,6 +126,47 @@ TEST(DispersionFit, DispersedProfilesMeetTheFitCriteriaAtTheRows) {
   std::printf("dispersion_fit: refitted %d of 200 columns at k = 1, %d of 20 at k = 3\n", refits[0], refits[1]);
 }
 
+// Against today's refit (the dispersed table fitted afresh by the nominal
+// search, fit_profile): over 100 draws at k = 1, both fits of the dispersed
+// rows meet the criteria, and they differ from each other at the rows by no
+// more than the two allowances. Prints the figures docs/model.md quotes.
+TEST(DispersionFit, AgainstARefitBothMeetTheCriteria) {
+  const DispersibleColumn& c = shipped();
+  const Column& col = c.column();
+  const FitCriteria cr = FitOptions{}.ln_density;
+  double new_worst = 0, old_worst = 0, apart = 0, new_sd = 0, old_sd = 0;
+  size_t old_sections_min = 1000, old_sections_max = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const std::vector<double> delta = density_perturbation(col, {1.0, 10.0, seed});
+    const DispersedFit d = c.disperse(delta);
+    Column dispersed = col;
+    disperse_density(dispersed, {1.0, 10.0, seed});
+    FitReport old_report;
+    const Profile old = fit_profile(dispersed, FitOptions{}, 4.2828e13, 3396.0e3, 191.8, 1.3, &old_report);
+    old_sections_min = std::min(old_sections_min, old_report.ln_density.size());
+    old_sections_max = std::max(old_sections_max, old_report.ln_density.size());
+    for (const FitSection& s : d.report.ln_density) new_sd = std::max(new_sd, s.std_dev);
+    for (const FitSection& s : old_report.ln_density) old_sd = std::max(old_sd, s.std_dev);
+    for (size_t i = 0; i < col.height_km.size(); ++i) {
+      const double y = std::log(col.density_kg_m3[i]) + delta[i], h_m = col.height_km[i] * 1e3;
+      double t, rho_new, rho_old;
+      d.profile.eval(h_m, t, rho_new);
+      old.eval(h_m, t, rho_old);
+      new_worst = std::max(new_worst, std::abs(std::log(rho_new) - y));
+      old_worst = std::max(old_worst, std::abs(std::log(rho_old) - y));
+      apart = std::max(apart, std::abs(std::log(rho_new) - std::log(rho_old)));
+    }
+  }
+  EXPECT_LE(new_worst, cr.max_deviation);
+  EXPECT_LE(old_worst, cr.max_deviation);
+  EXPECT_LE(new_sd, cr.max_std_dev);
+  EXPECT_LE(apart, 2 * cr.max_deviation);
+  std::printf("dispersion_fit vs refit, 100 draws at k = 1: max |ln rho error| at the rows %.4g (maps, %zu sections) "
+              "against %.4g (refit, %zu-%zu sections); worst section sd %.4g against %.4g; max |difference| %.4g\n",
+              new_worst, c.base_report().ln_density.size(), old_worst, old_sections_min, old_sections_max, new_sd,
+              old_sd, apart);
+}
+
 // The same seed gives the same grid to the bit; another seed another.
 TEST(DispersionFit, TheSameSeedGivesTheSameAtmosphereAndAnotherSeedAnother) {
   const std::vector<Column> cols = read_table(kTable);

@@ -74,13 +74,28 @@ TEST(AtmosphereCache, EverySettingTheFitReadsMakesANewFit) {
     EXPECT_EQ(cache.hits(), 0) << c;
     EXPECT_NE(changed.grid, base.grid) << c;
   }
-  // Dispersed atmospheres differ by their seed.
+}
+
+// A Monte Carlo over density seeds shares one fit: the seed is not in the
+// key, each case's dispersed grid is made from the cached fit, to the bit as
+// without the cache (a solo run), and another seed gives another grid.
+TEST(AtmosphereCache, DensitySeedsShareOneFitAndDisperseAsWithoutTheCache) {
   AtmosphereCache seeds;
-  setup({"atmosphere.density_dispersion=1", "atmosphere.density_seed=1"}, &seeds);
-  setup({"atmosphere.density_dispersion=1", "atmosphere.density_seed=2"}, &seeds);
-  setup({"atmosphere.density_dispersion=1", "atmosphere.density_seed=1"}, &seeds);
-  EXPECT_EQ(seeds.misses(), 2);
-  EXPECT_EQ(seeds.hits(), 1);
+  const std::vector<std::string> one{"atmosphere.density_dispersion=1", "atmosphere.density_seed=1"};
+  const std::vector<std::string> two{"atmosphere.density_dispersion=1", "atmosphere.density_seed=2"};
+  const FlightSetup a = setup(one, &seeds);
+  const FlightSetup b = setup(two, &seeds);
+  const FlightSetup c = setup(one, &seeds);
+  EXPECT_EQ(seeds.misses(), 1);
+  EXPECT_EQ(seeds.hits(), 2);
+  expect_same_profile(*a.atmosphere, *c.atmosphere);
+  const FlightSetup fresh = setup(one, nullptr);
+  expect_same_profile(*a.atmosphere, *fresh.atmosphere);
+  expect_same_flight(a, fresh);
+  bool differs = false;
+  for (size_t i = 0; i < a.atmosphere->sections.size() && i < b.atmosphere->sections.size(); ++i)
+    differs = differs || a.atmosphere->sections[i].ln_density.c != b.atmosphere->sections[i].ln_density.c;
+  EXPECT_TRUE(differs);
 }
 
 // The key holds the table's bytes, not its name: a table changed on disk
@@ -136,11 +151,11 @@ TEST(AtmosphereCache, AnEmptyTableIsNotCachedAndGivesTheUncachedError) {
   fs::remove(table);
 }
 
-// Bounded: a Monte Carlo over density seeds never hits and must not grow.
+// Bounded: a sweep over fit settings must not grow.
 TEST(AtmosphereCache, KeepsAtMostItsBound) {
   AtmosphereCache cache;
-  for (int seed = 1; seed <= AtmosphereCache::kMaxEntries + 2; ++seed)
-    setup({"atmosphere.density_dispersion=1", "atmosphere.density_seed=" + std::to_string(seed)}, &cache);
+  for (int i = 1; i <= AtmosphereCache::kMaxEntries + 2; ++i)
+    setup({"atmosphere.density_tol=0.0" + std::to_string(i + 1)}, &cache);
   EXPECT_EQ(cache.misses(), AtmosphereCache::kMaxEntries + 2);
   EXPECT_LE(cache.size(), static_cast<size_t>(AtmosphereCache::kMaxEntries));
 }
