@@ -21,9 +21,12 @@ struct DensityDispersion {
 
 // z at the heights [km]: deterministic in `seed` (std::mt19937_64, whose
 // sequence the C++ standard fixes, and Box-Muller), through the
-// eigen-decomposition of the correlation matrix (cached per heights and L).
+// eigen-decomposition of the correlation matrix (cached per heights and L),
+// of which only the eigenpairs it resolves are used (eigenvalues above
+// n eps lambda_max; correlation_terms says how many).
 std::vector<double> correlated_normal(const std::vector<double>& height_km, double correlation_km,
                                       std::uint64_t seed);
+int correlation_terms(const std::vector<double>& height_km, double correlation_km);
 
 // The perturbation of ln rho at every row: scale sigD/100 z (zero when the
 // scale is 0). Throws TableError when the table has no sigD column, or for a

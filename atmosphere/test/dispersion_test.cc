@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "atmosphere/fit.h"
 
@@ -48,6 +49,18 @@ TEST(Dispersion, TheSameSeedGivesTheSameDrawAndAnotherSeedAnother) {
   const std::vector<double> h = heights(20, 0.5);
   EXPECT_EQ(correlated_normal(h, 10, 7), correlated_normal(h, 10, 7));
   EXPECT_NE(correlated_normal(h, 10, 7), correlated_normal(h, 10, 8));
+}
+
+// Only the resolved eigenpairs are used: fewer than the rows for a smooth
+// process on a fine grid, all of them for an uncorrelated one (L far below
+// the spacing: C = I, every eigenvalue 1).
+TEST(Dispersion, TheDrawUsesTheResolvedEigenpairs) {
+  const std::vector<double> h = heights(200, 0.5);
+  const int kept = correlation_terms(h, 10.0);
+  std::printf("dispersion: %d of %zu eigenpairs kept (0.5 km rows to 200 km, L = 10 km)\n", kept, h.size());
+  EXPECT_LT(kept, static_cast<int>(h.size()) / 2);
+  EXPECT_GT(kept, 20);  // at least the ~ 200 km / 10 km independent wavelengths
+  EXPECT_EQ(correlation_terms(heights(20, 1.0), 0.1), 21);
 }
 
 // The shipped table's density at scale 1: ln(rho'/rho) is sigD/100 times
