@@ -30,6 +30,14 @@ done
 grep -q "Taylor steps chained, largest relative mismatch 0.000e+00" "$tmp/check_tsi.txt" || { cat "$tmp/check_tsi.txt"; fail "dense output"; }
 # RKF78's Hermite steps chain to rounding (their ends are evaluated, not the integrated states).
 grep -Eq "dense output: [1-9][0-9]* Taylor steps chained" "$tmp/check_rkf78.txt" || { cat "$tmp/check_rkf78.txt"; fail "rkf78: no dense output"; }
+# A dispersed density profile: the atmosphere server disperses the fit
+# through prepare_atmosphere as marsim-solo does, so the flights agree to the bit.
+disp=(--set atmosphere.density_dispersion=1 --set atmosphere.density_seed=7)
+"$runsh" "$woolley" "${disp[@]}" --integrator tsi --out "$tmp/dispersed" > /dev/null 2> "$tmp/dispersed.err" ||
+  { cat "$tmp/dispersed.err"; fail "run.sh failed (dispersed density)"; }
+"$solo" "$woolley" "${disp[@]}" --integrator tsi --frames 2 --no-wall-time --summary-json "$tmp/solo_dispersed.json" > /dev/null
+cmp "$tmp/solo_dispersed.json" "$tmp/dispersed/summary.json" || fail "dispersed density: summary.json differs from marsim-solo"
+cmp -s "$tmp/solo_dispersed.json" "$tmp/solo_tsi.json" && fail "dispersed density: the summary is the undispersed one"
 # Closed-loop guidance polled in the guidance process; a staged vehicle.
 for name in lunar_ascent staging_two; do
   "$runsh" "$here/scenarios/$name.ini" --out "$tmp/$name" > /dev/null 2> "$tmp/$name.err" || { cat "$tmp/$name.err"; fail "run.sh failed ($name)"; }
