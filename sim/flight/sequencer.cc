@@ -415,6 +415,7 @@ void FlightSequencer<S>::fly_burn(double t_next, const FrameCommand& cmd, const 
   }
   result_.burnout = {t_, x_, StopReason::kTime};
   phase_ = FlightPhase::kCoast;
+  if (!events) return;  // the description only for a caller that reports it
   char d[96];
   std::snprintf(d, sizeof d, "%s, mass %.6f kg", exhausted ? "propellant exhausted" : "engine cut-off", m_now);
   event(events, "cutoff", d);
@@ -454,6 +455,7 @@ void FlightSequencer<S>::separate_stage(std::vector<FlightEvent>* events) {
   result_.stages_separated = stage_;
   stage_start_t_ = t_;
   stage_start_mass_ = x_[6];
+  if (!events) return;  // the description only for a caller that reports it
   char d[96];
   std::snprintf(d, sizeof d, "stage %d separated, stage %d ignites, mass %.6f kg", stage_, stage_ + 1,
                 static_cast<double>(x_[6]));
@@ -558,6 +560,7 @@ void FlightSequencer<S>::coast_end(StopReason reason, double t_stop_s, std::vect
   if (!(setup_.scenario.planet.mu_m3_s2 > 0)) return;  // no gravity: no orbit to circularise into
   result_.circularisation = circularise(setup_, to_double(x_));
   result_.circularised = true;
+  if (!events) return;  // the description only for a caller that reports it
   char d[128];
   std::snprintf(d, sizeof d, "dV %.6f m/s, propellant %.6f kg, plane change %.6f deg",
                 result_.circularisation.dv_m_s, result_.circularisation.propellant_kg,

@@ -71,6 +71,9 @@ struct Event {
   bool stops;             // true: stop with `stop`; false: step the regime
   StopReason stop = StopReason::kTime;
   Regime regime_step{};   // e.g. {+1, 0}: into the next atmosphere section
+  // TSI: the Mach number's lower bound falls below the knot where C_D's
+  // flat tail begins: back from the constant-C_D tape (tsi_propagator.h).
+  bool leaves_flat_drag = false;
 };
 
 // Whether g0 -> g1 (values of quantity - level at a step's ends) crosses
@@ -81,25 +84,34 @@ inline bool crosses(const Event& e, double g0, double g1) {
 
 // The stop events of a request, in the order they are checked: apoapsis,
 // altitude, impact.
-inline std::vector<Event> stop_events(const StopRequest& req) {
-  std::vector<Event> ev;
+inline void append_stop_events(const StopRequest& req, std::vector<Event>& ev) {
   if (req.at_apoapsis) ev.push_back({Observable::kRadialRate, 0.0, -1, true, StopReason::kApoapsis});
   if (req.at_altitude) ev.push_back({Observable::kAltitude, req.altitude_m, req.altitude_direction, true, StopReason::kAltitude});
   if (req.at_impact) ev.push_back({Observable::kAltitude, req.impact_altitude_m, -1, true, StopReason::kImpact});
+}
+inline std::vector<Event> stop_events(const StopRequest& req) {
+  std::vector<Event> ev;
+  append_stop_events(req, ev);
   return ev;
 }
 
 // The bounds of the model's current smooth piece (atmosphere section, C_D
 // segment), in the order they are checked: section below, above, Mach knot
-// below, above. Empty without drag.
-inline std::vector<Event> regime_events(const FlightModel& fm, const Regime& regime) {
-  std::vector<Event> ev;
-  if (fm.atmosphere == nullptr || !fm.vehicle.drag) return ev;
+// below, above (appended to ev, none without drag); with_mach = false leaves
+// the knots out.
+inline void append_regime_events(const FlightModel& fm, const Regime& regime, std::vector<Event>& ev,
+                                 bool with_mach = true) {
+  if (fm.atmosphere == nullptr || !fm.vehicle.drag) return;
   const auto& atm = *fm.atmosphere;
   if (regime.atmosphere >= 0) ev.push_back({Observable::kAltitude, atm.lower(regime.atmosphere), -1, false, StopReason::kTime, {-1, 0}});
   if (regime.atmosphere < atm.num_sections()) ev.push_back({Observable::kAltitude, atm.upper(regime.atmosphere), +1, false, StopReason::kTime, {+1, 0}});
+  if (!with_mach) return;
   if (regime.drag > 0) ev.push_back({Observable::kMach, fm.drag.lower(regime.drag), -1, false, StopReason::kTime, {0, -1}});
   if (fm.drag.upper(regime.drag) > 0) ev.push_back({Observable::kMach, fm.drag.upper(regime.drag), +1, false, StopReason::kTime, {0, +1}});
+}
+inline std::vector<Event> regime_events(const FlightModel& fm, const Regime& regime) {
+  std::vector<Event> ev;
+  append_regime_events(fm, regime, ev);
   return ev;
 }
 
@@ -123,12 +135,16 @@ struct IntegratorStats {
   // event or the request's end cuts short counts as neither.
   long drag_limited_steps = 0;
   long mach_limited_steps = 0;
+  // TSI: steps flown on the constant-C_D tape (beyond the last C_D knot,
+  // where dC_D/dM = 0: no Mach number, temperature or knots in the tape).
+  long flat_drag_steps = 0;
   void add(const IntegratorStats& o) {
     steps += o.steps; rejected += o.rejected; rhs_evals += o.rhs_evals;
     dense_rhs_evals += o.dense_rhs_evals;
     event_steps += o.event_steps;
     drag_limited_steps += o.drag_limited_steps;
     mach_limited_steps += o.mach_limited_steps;
+    flat_drag_steps += o.flat_drag_steps;
   }
 };
 

@@ -25,6 +25,28 @@ inline int order_for_tolerance(double tol) {
 // state variable i may err by tol * max(1, |x_i|) (absolute and relative
 // tolerance tol, as Odeint's error checker), the step is the smallest any
 // variable allows.
+// The Jorba-Zou step, the safety factor exp(-0.7/(p-1)) given (so a caller
+// computes it once, not a step). min_i (eps_i / |c_i|)^(1/q) is
+// (min_i eps_i / |c_i|)^(1/q): one power per order instead of one per
+// variable and order.
+template <class SeriesT, class S>
+S jorba_zou_step_size(const SeriesT& s, int p, const S& tol, const S& safety) {
+  using std::abs;
+  using std::pow;
+  const int n = s.tape().num_vars();
+  S h_min(HUGE_VAL), r_pm1(HUGE_VAL), r_p(HUGE_VAL);
+  for (int i = 0; i < n; ++i) {
+    const S* c = s.var(i);
+    const S eps = tol * std::max(S(1), S(abs(c[0])));
+    const S n_pm1 = abs(c[p - 1]), n_p = abs(c[p]);
+    if (n_pm1 > S(0)) r_pm1 = std::min(r_pm1, S(eps / n_pm1));
+    if (n_p > S(0)) r_p = std::min(r_p, S(eps / n_p));
+  }
+  if (r_pm1 < S(HUGE_VAL)) h_min = std::min(h_min, S(pow(r_pm1, S(1) / S(p - 1))));
+  if (r_p < S(HUGE_VAL)) h_min = std::min(h_min, S(pow(r_p, S(1) / S(p))));
+  return h_min * safety;
+}
+
 template <class SeriesT, class S>
 S step_size(const SeriesT& s, int p, const S& tol, StepRule rule, const S& previous_step) {
   using std::abs;
@@ -32,21 +54,7 @@ S step_size(const SeriesT& s, int p, const S& tol, StepRule rule, const S& previ
   using std::pow;
   const int n = s.tape().num_vars();
   S h_min(HUGE_VAL);
-  if (rule == StepRule::kJorbaZou) {
-    // min_i (eps_i / |c_i|)^(1/q) is (min_i eps_i / |c_i|)^(1/q): one power
-    // per order instead of one per variable and order.
-    S r_pm1(HUGE_VAL), r_p(HUGE_VAL);
-    for (int i = 0; i < n; ++i) {
-      const S* c = s.var(i);
-      const S eps = tol * std::max(S(1), S(abs(c[0])));
-      const S n_pm1 = abs(c[p - 1]), n_p = abs(c[p]);
-      if (n_pm1 > S(0)) r_pm1 = std::min(r_pm1, S(eps / n_pm1));
-      if (n_p > S(0)) r_p = std::min(r_p, S(eps / n_p));
-    }
-    if (r_pm1 < S(HUGE_VAL)) h_min = std::min(h_min, S(pow(r_pm1, S(1) / S(p - 1))));
-    if (r_p < S(HUGE_VAL)) h_min = std::min(h_min, S(pow(r_p, S(1) / S(p))));
-    return h_min * S(exp(S(-0.7) / S(p - 1)));
-  }
+  if (rule == StepRule::kJorbaZou) return jorba_zou_step_size(s, p, tol, S(exp(S(-0.7) / S(p - 1))));
   for (int i = 0; i < n; ++i) {
     const S* c = s.var(i);
     const S eps = tol * std::max(S(1), S(abs(c[0])));

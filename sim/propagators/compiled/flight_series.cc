@@ -22,6 +22,7 @@ struct Prepared {
   std::unique_ptr<Tape<double>> tape;
   std::vector<double> kc;
   std::vector<int> param_of;  // kernel parameter -> run parameter, -1: zero
+  int run_params = 0;         // how many parameters the run's tape has
 };
 
 namespace {
@@ -144,6 +145,7 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
           p->kernel->num_params == p->tape->num_params()) {
         for (const auto& nd : p->tape->nodes()) p->kc.push_back(nd.c);
         const auto run = tagged_params(shape, shape.temperature_degree, shape.density_degree);
+        p->run_params = static_cast<int>(run.size());
         const auto ker = tagged_params(shape, padded.temperature_degree, padded.density_degree);
         for (double tag : ker) {
           int j = -1;
@@ -159,9 +161,7 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
     }
     prep = slot.get();
   }
-  if (prep->kernel == nullptr || tape.num_params() != static_cast<int>(tagged_params(
-                                     shape, shape.temperature_degree, shape.density_degree).size()))
-    return false;
+  if (prep->kernel == nullptr || tape.num_params() != prep->run_params) return false;
   if (tape.num_outputs() != prep->tape->num_outputs()) return false;
 
   prep_ = prep;
