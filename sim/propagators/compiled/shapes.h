@@ -54,7 +54,9 @@ inline std::string describe(const FlightShape& fs) {
 }
 
 // Degree pairs kernels exist for (besides 0, 0 below and above the table).
-inline constexpr int kPaddedDegrees[][2] = {{3, 3}, {8, 10}, {12, 12}};
+// Temperature degree 0: the constant-C_D tape beyond the flat tail's knot
+// (TsiPropagator), whose temperature is the section's bound, a constant.
+inline constexpr int kPaddedDegrees[][2] = {{0, 10}, {3, 3}, {8, 10}, {12, 12}};
 
 // The kernel shape a run's shape uses (the degrees padded), or false.
 inline bool padded_shape(const TapeShape& in, bool with_drag, TapeShape* out) {
