@@ -299,9 +299,19 @@ class TsiPropagator : public Propagator<S> {
       s.h = t_end - w.t;
       s.to_end = true;
     }
+    // How far each observable can move within the step (sum_k |c_k| h^k),
+    // once per observable, not per event: an event farther than that from
+    // its level is not crossed (the step only shortens, so the reach over
+    // the first length holds for every later one).
+    std::array<S, kNumObservables> reach;
+    std::array<bool, kNumObservables> known{};
     for (const Event& e : events_) {
-      auto tau = taylor::first_crossing(series_.coeffs(w.tape->output(static_cast<int>(e.quantity))), order_,
-                                        S(e.level), e.direction, s.h);
+      const int q = static_cast<int>(e.quantity);
+      const S* c = series_.coeffs(w.tape->output(q));
+      if (!known[q]) reach[q] = polynomial_reach(c, s.h), known[q] = true;
+      using std::abs;
+      if (abs(c[0] - S(e.level)) > reach[q]) continue;
+      auto tau = taylor::first_crossing(c, order_, S(e.level), e.direction, s.h);
       if (tau && *tau <= s.h) {
         s.h = *tau;
         s.hit = &e;
@@ -309,6 +319,16 @@ class TsiPropagator : public Propagator<S> {
       }
     }
     return s;
+  }
+
+  S polynomial_reach(const S* c, const S& h) const {
+    using std::abs;
+    S bound(0), hk(1);
+    for (int k = 1; k <= order_; ++k) {
+      hk *= h;
+      bound += abs(c[k]) * hk;
+    }
+    return bound;
   }
 
   // Moves w to the step's end; true when the step ends on a stop.

@@ -307,12 +307,14 @@ TEST(Woolley, TsiEndsStepsOnKnotsAndBounds) {
 TEST(Woolley, TsiCountsTheStepsItsDragAndMachSeriesCut) {
   // Without drag no step is cut by the drag or Mach series; with it, at
   // 1e-12, the Mach series cuts steps short of the knots it approaches
-  // (the benchmark's step anatomy), and no step is counted twice.
+  // (the benchmark's step anatomy; on the full tape: this flight's such
+  // steps are beyond Mach 4, where the constant-C_D tape's Mach bound has
+  // no temperature polynomial in it and cuts none, below), and no step is
+  // counted twice.
   const std::vector<std::string> launch = {"launch.ground_speed_m_s=60", "launch.flight_path_deg=75",
                                            "integrator.tolerance=1e-12"};
   FlightSetup s = woolley(launch);
   const IntegratorStats with = run_flight(s).flight.stats;
-  EXPECT_GT(with.mach_limited_steps, 0);
   EXPECT_LE(with.event_steps + with.drag_limited_steps + with.mach_limited_steps, with.steps);
   std::vector<std::string> vacuum = launch;
   vacuum.push_back("vehicle.drag=off");
@@ -339,11 +341,18 @@ TEST(Woolley, TsiCountsTheStepsItsDragAndMachSeriesCut) {
   EXPECT_GE(capped.stats().steps, 2000);
   EXPECT_EQ(capped.stats().drag_limited_steps, 0);
   EXPECT_EQ(capped.stats().mach_limited_steps, 0);
-  // Uncapped over the same 100 s, the Mach series does cut steps.
+  // Uncapped over the same 100 s, on the full tape, the Mach series does
+  // cut steps; on the constant-C_D tape beyond Mach 4 fewer or none.
   o.max_step_s = HUGE_VAL;
+  o.flat_drag = false;
   TsiPropagator<double> free(s.model, o);
   free.propagate(s.burn_command, 0.0, s.x0, stop, nullptr);
   EXPECT_GT(free.stats().mach_limited_steps, 0);
+  o.flat_drag = true;
+  TsiPropagator<double> flat(s.model, o);
+  flat.propagate(s.burn_command, 0.0, s.x0, stop, nullptr);
+  EXPECT_GT(flat.stats().flat_drag_steps, 0);
+  EXPECT_LT(flat.stats().mach_limited_steps, free.stats().mach_limited_steps);
 }
 
 TEST(Solve, ThrustElevationReachesTheTargetApoapsis) {
