@@ -1,12 +1,18 @@
-// A TSI burn step against the machine's scalar multiply-add peak: the
+// A TSI step against the machine's scalar multiply-add peak: the
 // multiply-adds the step's recurrences perform at the order used, over the
 // step's measured time x the peak measured here (a calibrated loop of
-// independent scalar multiply-adds; no frequency is assumed).
+// independent scalar multiply-adds; no frequency is assumed). The burn and
+// the coast of the Woolley 60 m/s ascent at 1e-12, each step counted on
+// the tape of the region it starts in.
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "sim/flight/setup.h"
 #include "sim/propagators/tsi_propagator.h"
 #include "sim/taylor/step_control.h"
 #include "tsi_vs_rkf78.h"
@@ -48,6 +54,38 @@ long step_multiply_adds(const taylor::Tape<double>& tape, int p) {
   return n + 2L * p * tape.num_vars();
 }
 
+// The multiply-adds of a flown phase: every step's on the tape of the
+// atmosphere region its start lies in (engine as flown), at its order.
+class StepCounter : public StepObserver<double> {
+ public:
+  StepCounter(const FlightModel& model, bool engine_on) : model_(model), engine_on_(engine_on) {}
+  void on_step(const double&, const State&) override {}
+  void on_taylor_step(const double&, const double&, int order, const std::array<const double*, kStateSize>& c,
+                      StepPolynomial) override {
+    const auto& atm = *model_.atmosphere;
+    const double r_m = std::sqrt(c[0][0] * c[0][0] + c[1][0] * c[1][0] + c[2][0] * c[2][0]);
+    const auto& reg = atm.region(atm.index(r_m - atm.radius_m));
+    TapeShape shape;
+    shape.engine_on = engine_on_;
+    shape.temperature_degree = reg.temperature_K.degree;
+    shape.density_degree = reg.ln_density.degree;
+    shape.uses_inv_r = reg.uses_inv_r;
+    const auto key = std::make_tuple(shape.temperature_degree, shape.density_degree, shape.uses_inv_r, order);
+    auto it = counts_.find(key);
+    if (it == counts_.end())
+      it = counts_.emplace(key, step_multiply_adds(*record_flight_tape<double>(model_, shape), order)).first;
+    total += it->second;
+    ++steps;
+  }
+  bool wants_polynomials() const override { return true; }
+  long total = 0, steps = 0;
+
+ private:
+  const FlightModel& model_;
+  bool engine_on_;
+  std::map<std::tuple<int, int, bool, int>, long> counts_;
+};
+
 volatile double g_sink = 0;
 
 // n rounds of 12 independent scalar multiply-adds (two FMA units of
@@ -86,38 +124,41 @@ const FlightSetup& sixty_ms_flight(const std::vector<Flight>& flights) {
 double fma_peak_fraction(const std::vector<Flight>& flights, const Options& opt) {
   const FlightSetup& setup = sixty_ms_flight(flights);
   const double tol = 1e-12;
-  const int p = taylor::order_for_tolerance(tol);
   TsiOptions o;
   o.tolerance = tol;
   TsiPropagator<double> tsi(setup.model, o);
   StopRequest burn;
   burn.t_end_s = setup.burn_end_s;
+  const ThrustCommand off;
+  // Counted once, untimed: each phase's steps and multiply-adds.
+  StepCounter burn_count(setup.model, true), coast_count(setup.model, false);
+  const Stop<double> burnout = tsi.propagate(setup.burn_command, 0.0, setup.x0, burn, &burn_count);
+  const StopRequest coast = coast_stop_after(setup, burnout.t);
+  tsi.propagate(off, burnout.t, burnout.x, coast, &coast_count);
   const long loop_n = 200000;
   const std::vector<Configuration> configs = {
       {"burn", [&] { tsi.propagate(setup.burn_command, 0.0, setup.x0, burn, nullptr); }},
+      {"coast", [&] { tsi.propagate(off, burnout.t, burnout.x, coast, nullptr); }},
       {"multiply-adds", [&] { multiply_add_loop(loop_n); }},
       {"add-chain", [&] { add_chain_loop(loop_n); }}};
-  const long steps0 = tsi.stats().steps;
-  tsi.propagate(setup.burn_command, 0.0, setup.x0, burn, nullptr);
-  const long steps = tsi.stats().steps - steps0;
   const ProtocolResult t = timing::run_protocol(configs, opt.timing);
-  const double step_s = t.configs[0].best_s() / static_cast<double>(steps);
-  const double peak_per_s = 12.0 * loop_n / t.configs[1].best_s();
-  const double hz = 8.0 * loop_n / t.configs[2].best_s();
-  TapeShape shape;
-  shape.engine_on = true;
-  const auto& reg = setup.model.atmosphere->region(3);
-  shape.temperature_degree = reg.temperature_K.degree;
-  shape.density_degree = reg.ln_density.degree;
-  const auto tape = record_flight_tape<double>(setup.model, shape);
-  const long mas = step_multiply_adds(*tape, p);
-  const double fraction = static_cast<double>(mas) / (step_s * peak_per_s);
-  std::printf("\nburn step at tol %.0e (order %d, Woolley 60 m/s burn, %ld steps): %.2f us a step; %ld "
-              "multiply-adds a step (burn tape in section 3, sweeps to order %d and the state's update)\n",
-              tol, p, steps, step_s * 1e6, mas, p);
+  const double peak_per_s = 12.0 * loop_n / t.configs[2].best_s();
+  const double hz = 8.0 * loop_n / t.configs[3].best_s();
+  std::printf("\nsteps against the machine at tol %.0e (order %d), Woolley 60 m/s; multiply-adds counted node by "
+              "node on each step's tape (its start's region) to the step's order, plus the state's update:\n",
+              tol, taylor::order_for_tolerance(tol));
+  double fraction = 0;
+  for (const auto& [name, count, i] : {std::tuple{"burn", &burn_count, 0}, std::tuple{"coast", &coast_count, 1}}) {
+    const double step_s = t.configs[i].best_s() / static_cast<double>(count->steps);
+    const double mas = static_cast<double>(count->total) / static_cast<double>(count->steps);
+    const double f = mas / (step_s * peak_per_s);
+    std::printf("  %-5s %3ld steps: %.3f us a step (spread %.3f), %.0f multiply-adds a step, %.1f %% of the peak\n",
+                name, count->steps, step_s * 1e6, t.configs[i].spread(), mas, 100.0 * f);
+    if (i == 0) fraction = f;
+  }
   std::printf("machine: scalar multiply-add peak %.2f G/s measured (12 independent chains), integer add chain "
-              "%.2f GHz, so %.2f multiply-adds a cycle; the step reaches %.1f %% of the peak\n",
-              peak_per_s * 1e-9, hz * 1e-9, peak_per_s / hz, 100.0 * fraction);
+              "%.2f GHz, so %.2f multiply-adds a cycle; the fraction below is the burn step's\n",
+              peak_per_s * 1e-9, hz * 1e-9, peak_per_s / hz);
   return fraction;
 }
 

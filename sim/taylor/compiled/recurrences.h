@@ -85,51 +85,72 @@ template <int Lo, int Hi, int K>
   return vec::sum_of_products<Lo, Hi, K, true>(f, g);
 }
 
+// The order of the sums. At order K a node's recurrence reads its
+// operands' coefficient K, computed just before it in the same sweep
+// ("fresh"), and otherwise only coefficients below K, known since the
+// last sweep. Each form below sums the known terms first and adds the one
+// or two fresh terms last, so a node waits on its operands only for those
+// last one or two multiply-adds, not for its whole sum: the long sums of
+// successive nodes (the atmosphere's Horner chains run 8-10 products deep)
+// then overlap in the core instead of running one after the other.
+
 template <int K>
 [[gnu::always_inline]] inline double mul(const double* f, const double* g) {
-  return dot<0, K, K>(f, g);
+  const double known = dot<1, K - 1, K>(f, g);
+  return f[K] * g[0] + (f[0] * g[K] + known);
 }
 template <int K>
 [[gnu::always_inline]] inline double sqr(const double* f) {
-  double s = 2.0 * dot<0, (K + 1) / 2 - 1, K>(f, f);
-  if constexpr (K % 2 == 0) s += f[K / 2] * f[K / 2];
-  return s;
+  double known = 2.0 * dot<1, (K + 1) / 2 - 1, K>(f, f);
+  if constexpr (K % 2 == 0) known += f[K / 2] * f[K / 2];
+  return (2.0 * f[0]) * f[K] + known;
 }
 // w = f / g, r = 1 / g[0].
 template <int K>
 [[gnu::always_inline]] inline double div(const double* f, const double* g, const double* w, double r) {
-  return (f[K] - dot<1, K, K>(g, w)) * r;
+  const double known = dot<1, K - 1, K>(g, w);
+  return (f[K] - (g[K] * w[0] + known)) * r;
 }
 // w = c / g (K >= 1), r = 1 / g[0].
 template <int K>
 [[gnu::always_inline]] inline double cdiv(const double* g, const double* w, double r) {
-  return -dot<1, K, K>(g, w) * r;
+  const double known = dot<1, K - 1, K>(g, w);
+  return -(g[K] * w[0] + known) * r;
 }
-// w = sqrt(f), r = 1 / (2 w[0]).
+// w = sqrt(f), r = 1 / (2 w[0]) (the sum reads w only below K: all known).
 template <int K>
 [[gnu::always_inline]] inline double sqrt(const double* f, const double* w, double r) {
   double s = 2.0 * dot<1, (K + 1) / 2 - 1, K>(w, w);
   if constexpr (K % 2 == 0) s += w[K / 2] * w[K / 2];
   return (f[K] - s) * r;
 }
-// w = f^alpha, r = 1 / f[0].
+// w = f^alpha, r = 1 / f[0]: K alpha sum_{j<K} w_j f_{K-j} - (alpha + 1)
+// sum_{j<K} j w_j f_{K-j}, whose one fresh term is j = 0's of the first.
 template <int K>
 [[gnu::always_inline]] inline double pow(const double* f, const double* w, double alpha, double r) {
-  const double plain = dot<0, K - 1, K>(w, f), weighted = wdot<0, K - 1, K>(w, f);
-  return (K * alpha * plain - (alpha + 1.0) * weighted) * (1.0 / K) * r;
+  const double plain = dot<1, K - 1, K>(w, f), weighted = wdot<1, K - 1, K>(w, f);
+  const double ka = K * alpha;
+  const double known = ka * plain - (alpha + 1.0) * weighted;
+  return ((ka * w[0]) * f[K] + known) * (1.0 / K) * r;
+}
+// sum_{j=1}^{K} j f_j g_{K-j} / K, whose fresh term is j = K's.
+template <int K>
+[[gnu::always_inline]] inline double wdot_fresh_last(const double* f, const double* g) {
+  const double known = wdot<1, K - 1, K>(f, g);
+  return (f[K] * (double(K) * g[0]) + known) * (1.0 / K);
 }
 template <int K>
 [[gnu::always_inline]] inline double exp(const double* f, const double* w) {
-  return wdot<1, K, K>(f, w) * (1.0 / K);
+  return wdot_fresh_last<K>(f, w);
 }
-// w = log(f), r = 1 / f[0].
+// w = log(f), r = 1 / f[0] (the sum reads f and w only below K).
 template <int K>
 [[gnu::always_inline]] inline double log(const double* f, const double* w, double r) {
   return (f[K] - wdot<1, K - 1, K>(w, f) * (1.0 / K)) * r;
 }
 template <int K>
 [[gnu::always_inline]] inline double sin_from_cos(const double* f, const double* c) {
-  return wdot<1, K, K>(f, c) * (1.0 / K);
+  return wdot_fresh_last<K>(f, c);
 }
 
 }  // namespace marsim::taylor::compiled::rec
