@@ -26,7 +26,13 @@ inline constexpr int kWidth = 4;
 typedef double V __attribute__((vector_size(32), aligned(8), may_alias));
 typedef long long I __attribute__((vector_size(32)));
 [[gnu::always_inline]] inline V reversed(V a) { return __builtin_shuffle(a, I{3, 2, 1, 0}); }
-[[gnu::always_inline]] inline double sum(V a) { return (a[0] + a[1]) + (a[2] + a[3]); }
+typedef double V2 __attribute__((vector_size(16)));
+// The halves added as vectors first: four instructions (extract, add,
+// unpack, add), not the seven of (a0 + a1) + (a2 + a3).
+[[gnu::always_inline]] inline double sum(V a) {
+  const V2 s = V2{a[0], a[1]} + V2{a[2], a[3]};
+  return s[0] + s[1];
+}
 template <int J>
 [[gnu::always_inline]] inline V weights() { return V{double(J), double(J + 1), double(J + 2), double(J + 3)}; }
 #else

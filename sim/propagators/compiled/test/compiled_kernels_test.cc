@@ -259,6 +259,7 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
   const FlightSetup& setup = woolley();
   ASSERT_NE(setup.model.atmosphere, nullptr);
   long compared = 0, nonzero = 0, loose = 0, by_bound = 0;
+  double used = 0;  // the largest |fast - interpreter| / allowance
   for (int i = 0; i < taylor::compiled::num_kernels(); ++i) {
     const Kernel& k = taylor::compiled::kernel(i);
     const KernelCase kcase(setup, k);
@@ -283,6 +284,8 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
         // How tight the allowance is: would an error of 1e-12 relative pass?
         for (int kk = 0; kk <= order; ++kk) {
           const double want = ref.coeffs(n)[kk];
+          const double allowance = std::max(1e-14 * std::abs(want), 2 * scale[n][kk]);
+          if (allowance > 0) used = std::max(used, std::abs(cs.row(n)[kk] - want) / allowance);
           if (want == 0) continue;
           ++nonzero;
           if (std::max(1e-14 * std::abs(want), 2 * scale[n][kk]) >= 1e-12 * std::abs(want)) ++loose;
@@ -295,7 +298,8 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
   // How much the allowance gives away (reported, not asserted: exactness
   // of the transcription is the exact kernels' test below).
   std::printf("compared %ld coefficients, %ld nonzero; allowance above 1e-14 relative for %ld, "
-              "at or above 1e-12 relative for %ld\n", compared, nonzero, by_bound, loose);
+              "at or above 1e-12 relative for %ld; the fast kernels use at most %.3f of it\n", compared, nonzero,
+              by_bound, loose, used);
 }
 
 // The transcription itself: the exact build of every kernel (series.h's
