@@ -17,7 +17,9 @@
 namespace marsim::taylor::compiled {
 
 inline constexpr int kMaxOrder = 20;  // the order rule picks 20 at tolerance 3.1e-17, 15 at 1e-12
-inline constexpr int kStride = 24;  // coefficients per node row (>= kMaxOrder + 1)
+// Coefficients per node row (>= kMaxOrder + 1). Not 32: rows 256 bytes
+// apart put every row's orders 0-15 in the same half of the L1 sets.
+inline constexpr int kStride = 24;
 
 using Rows = double (*)[kStride];
 // Order 0 of every node: rows of the state variables already hold x0.
