@@ -50,6 +50,7 @@ find_package(Sodium REQUIRED)  # libsodium-dev: message authentication (lockstep
 include(GNUInstallDirs)
 include(MarsimLayers)
 include(MarsimPrebuiltKernels)  # -DMARSIM_KERNELS_PREBUILT: another tree's compiled Taylor kernels
+include(MarsimIsa)  # MARSIM_ISAS: the instruction sets the propagators are built for
 # libquadmath (the float128 reference): the compiler links it by name, from
 # wherever its own version keeps it.
 include(CheckCXXSourceCompiles)

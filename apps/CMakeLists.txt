@@ -29,6 +29,10 @@ target_link_libraries(marsim-sweep PRIVATE marsim_study Boost::program_options)
 foreach(t marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log marsim-sweep)
   target_link_libraries(${t} PRIVATE marsim_version)
 endforeach()
+# The tools that fly take --isa and print the instruction set (sim/isa).
+foreach(t marsim-solo marsim-integrator marsim-sweep)
+  target_link_libraries(${t} PRIVATE marsim_isa)
+endforeach()
 # apps/exit_codes.h takes the lost participant's code from the lockstep
 # protocol's table (lockstep/exit_codes.h, constants only); the tools that do
 # not link the protocol see that one header's folder, not its library.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "marsim/version.h"
+#include "sim/isa/isa.h"
 #include "atmosphere/lcm/atmosphere_codec.h"
 #include "lockstep/clock.h"
 #include "lockstep/process_options.h"
@@ -146,6 +147,7 @@ struct IntegratorOptions {
   lockstep::ClockOptions clock;
   double resend_ms = 20.0;
   std::string progress_mode = "none";
+  std::string isa;  // --isa: [integrator] isa's override
   std::vector<std::string> extra_participants;
 };
 
@@ -173,6 +175,7 @@ int parse_options(int argc, char** argv, IntegratorOptions& io) {
       "resend-ms", po::value(&io.resend_ms), "resend an unanswered tick after this long [ms]")(
       "progress", po::value(&io.progress_mode), "status line on stdout: tty (rewritten in place), lines (every 5 s) or none")(
       "no-wall-time", "summary with \"wall_s\": null (byte-comparable runs)")(
+      "isa", po::value(&io.isa), "instruction set the propagators run in: auto|baseline|x86-64-v3|x86-64-v4 (overrides [integrator] isa)")(
       "participant", po::value(&io.extra_participants)->composing(),
       "wait also on this process (its node name), which acknowledges every tick; repeatable");
   if (int rc = lockstep::parse_process_options(argc, argv, "marsim-integrator", extra, true, io.process); rc >= 0)
@@ -182,6 +185,13 @@ int parse_options(int argc, char** argv, IntegratorOptions& io) {
     return kExitConfig;
   }
   if (int rc = check_participant_names(io.extra_participants); rc >= 0) return rc;
+  if (io.process.vm.count("isa")) {
+    if (const std::string why = isa::option_error(io.isa); !why.empty()) {
+      std::fprintf(stderr, "marsim-integrator: %s\n", why.c_str());
+      return kExitConfig;
+    }
+    io.process.sets.push_back("integrator.isa=" + io.isa);
+  }
   io.clock.resend_s = io.resend_ms * 1e-3;
   io.clock.timeout_s = io.process.timeout_s;
   io.clock.handshake_min_s = io.process.join_timeout_s;
@@ -224,7 +234,10 @@ int run_flight_clock(const IntegratorOptions& io, const FlightSetup& setup) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (answer_version(argc, argv, "marsim-integrator")) return 0;
+  if (answer_version(argc, argv, "marsim-integrator")) {  // and the instruction set a run would use
+    std::printf("%s\n", isa::version_line().c_str());
+    return 0;
+  }
   IntegratorOptions io;
   if (int rc = parse_options(argc, argv, io); rc >= 0) return rc;
   FlightSetup setup;

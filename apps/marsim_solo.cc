@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "marsim/version.h"
+#include "sim/isa/isa.h"
 #include "exit_codes.h"
 #include "logger/trajectory/output_file.h"
 #include "atmosphere/table.h"
@@ -49,7 +50,7 @@ void write_json_file(const std::string& path, Write&& write) {
 }
 
 struct SoloOptions {
-  std::string scenario_path, integrator, summary_json, trajectory_csv, reference_csv, compare, solve, target;
+  std::string scenario_path, integrator, isa, summary_json, trajectory_csv, reference_csv, compare, solve, target;
   double tol = 0, frames_s = 0, sample_s = 1.0;
   std::vector<std::string> sets;  // every override: --set, then --integrator and --tol
   bool check = false, reference = false, wall_time = true;
@@ -64,6 +65,7 @@ int parse_options(int argc, char** argv, SoloOptions& o) {
       ("scenario", po::value(&o.scenario_path), "scenario file (INI)")
       ("integrator", po::value(&o.integrator), kIntegratorHelp.c_str())
       ("tol", po::value(&o.tol), "tolerance (overrides [integrator] tolerance)")
+      ("isa", po::value(&o.isa), "instruction set the propagators run in: auto|baseline|x86-64-v3|x86-64-v4 (overrides [integrator] isa)")
       ("set", po::value(&o.sets)->composing(), "override a key: section.key=value (repeatable)")
       ("summary-json", po::value(&o.summary_json), "write the summary JSON here")
       ("trajectory-csv", po::value(&o.trajectory_csv), "write the trajectory CSV here (docs/trajectory.md)")
@@ -91,6 +93,13 @@ int parse_options(int argc, char** argv, SoloOptions& o) {
     return vm.count("help") ? 0 : kExitConfig;
   }
   if (!o.integrator.empty()) o.sets.push_back("integrator.method=" + o.integrator);
+  if (vm.count("isa")) {
+    if (const std::string why = isa::option_error(o.isa); !why.empty()) {
+      std::fprintf(stderr, "marsim-solo: %s\n", why.c_str());
+      return kExitConfig;
+    }
+    o.sets.push_back("integrator.isa=" + o.isa);
+  }
   if (vm.count("tol")) {
     o.sets.push_back("integrator.tolerance=" + significant_text(o.tol, 17));
   }
@@ -285,7 +294,10 @@ int fly(SoloOptions& o, FlightSetup& setup) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (answer_version(argc, argv, "marsim-solo")) return 0;
+  if (answer_version(argc, argv, "marsim-solo")) {  // and the instruction set a run would use
+    std::printf("%s\n", isa::version_line().c_str());
+    return 0;
+  }
   SoloOptions o;
   if (int rc = parse_options(argc, argv, o); rc >= 0) return rc;
   if (std::optional<int> rc = run_if_workshop(o)) return *rc;

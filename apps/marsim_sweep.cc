@@ -13,6 +13,7 @@
 
 #include "exit_codes.h"
 #include "marsim/version.h"
+#include "sim/isa/isa.h"
 #include "study/engine.h"
 #include "study/sweep_file.h"
 #ifdef MARSIM_HAVE_MPI
@@ -38,7 +39,7 @@ bool under_mpirun() {
 }
 
 struct SweepArgs {
-  std::string sweep_path, out_path, timing;
+  std::string sweep_path, out_path, timing, isa;
   SweepOptions opt;
   int repeats = 3, rounds = 9, thin_to = 0;
   double wall_limit_s = -1;
@@ -54,6 +55,7 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
       ("sweep", po::value(&a.sweep_path), "sweep file (INI, docs/sweeps.md)")
       ("out,o", po::value(&a.out_path), "result CSV (default: the sweep file's name with .csv, here)")
       ("workers", po::value(&a.opt.workers), "threads (default: every core)")
+      ("isa", po::value(&a.isa), "instruction set the cases fly in: auto|baseline|x86-64-v3|x86-64-v4 (overrides [integrator] isa)")
       ("resume", "continue the CSV: run only the cases it does not hold")
       ("timing", po::value(&a.timing), "interleaved: every flight timed round-robin over the cases, --rounds a "
                                         "repeat, --repeats repeats (columns cpu_s_min, cpu_s_spread); serial: one "
@@ -77,6 +79,7 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
     if (a.repeats < 1) throw po::error("--repeats must be at least 1");
     if (a.rounds < 1) throw po::error("--rounds must be at least 1");
     if (a.opt.workers < 0) throw po::error("--workers must be at least 1 (0: every core)");
+    if (vm.count("isa") && !isa::option_error(a.isa).empty()) throw po::error(isa::option_error(a.isa));
   } catch (const po::error& e) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
     return exit_code::kBadInput;
@@ -103,6 +106,10 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
 int read_sweep(const SweepArgs& a, SweepSpec& sp, FileHead& head) {
   try {
     sp = parse_sweep_file(a.sweep_path);
+    if (!a.isa.empty()) {  // after the file's [set] lines: it wins
+      sp.sets.push_back("integrator.isa=" + a.isa);
+      sp.set_origins.push_back("--isa");
+    }
     sp.timing_columns = a.opt.interleaved;
     if (a.thin_to > 0) thin(&sp, a.thin_to);
     if (a.wall_limit_s >= 0) sp.case_wall_limit_s = a.wall_limit_s;
@@ -159,7 +166,10 @@ int run_sweep(const SweepArgs& a, const SweepSpec& sp, const FileHead& head) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (answer_version(argc, argv, "marsim-sweep")) return exit_code::kOk;
+  if (answer_version(argc, argv, "marsim-sweep")) {  // and the instruction set a run would use
+    std::printf("%s\n", isa::version_line().c_str());
+    return exit_code::kOk;
+  }
   SweepArgs a;
   if (int rc = parse_options(argc, argv, a); rc >= 0) return rc;
   SweepSpec sp;

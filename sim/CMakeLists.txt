@@ -1,5 +1,6 @@
 # The simulation: from the model (pure functions of the state) up to the
 # flight sequencer and the summary. No LCM below sim/lcm.
+add_subdirectory(isa)  # the instruction sets built and this CPU's
 add_subdirectory(taylor)
 add_subdirectory(rk)
 add_subdirectory(model)

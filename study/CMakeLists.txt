@@ -12,10 +12,10 @@ marsim_library(marsim_study study SOURCES ${study_sources}
                DEPENDS PRIVATE marsim_guidance PUBLIC marsim_flight marsim_scenario PRIVATE marsim_propagators
                        PUBLIC marsim_model PRIVATE marsim_atmosphere marsim_text marsim_timing)
 # PUBLIC: sweep_file.h, run_case.h and ended_by.h take an Ini, FlightSetup, RunResult and the model.
-# The result file records the instruction set the Taylor kernels are built
-# for (study/inputs.h): rows flown by another build are refused by --resume.
-target_compile_definitions(marsim_study PRIVATE MARSIM_SWEEP_TSI_ISA="${MARSIM_TSI_ISA}"
-  MARSIM_SWEEP_TSI_EXACT=$<BOOL:${MARSIM_TSI_EXACT}>)
+# The result file records the instruction set the cases fly in and whether
+# the Taylor kernels are exact (study/inputs.h): rows flown otherwise are refused by --resume.
+target_compile_definitions(marsim_study PRIVATE MARSIM_SWEEP_TSI_EXACT=$<BOOL:${MARSIM_TSI_EXACT}>)
+target_link_libraries(marsim_study PRIVATE marsim_isa)
 if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
   target_link_libraries(marsim_study PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)  # mpi_sweep.cc only
   # PUBLIC: marsim-sweep includes study/mpi_sweep.h only when the library has it.

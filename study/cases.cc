@@ -141,7 +141,11 @@ void load_checked(const SweepSpec& sp, const std::vector<std::string>& sets, con
 
 void check_sweep(const SweepSpec& sp) {
   load_checked(sp, sp.sets, origin_of(sp, "scenario"), "[sweep] scenario with [set]");
-  for (const Axis& a : sp.axes)
+  for (const Axis& a : sp.axes) {
+    // One instruction set a sweep: the result file records it (study/inputs.h).
+    if (a.key == "integrator.isa")
+      throw ConfigError(a.origin + ": [axes] integrator.isa: a sweep flies in one instruction set (set it in [set] "
+                                   "or with --isa; sweep twice to compare)");
     for (const std::string& v : a.values) {
       auto sets = sp.sets;
       sets.push_back(a.key + "=" + v);
@@ -156,6 +160,7 @@ void check_sweep(const SweepSpec& sp) {
       }
       load_checked(sp, derived, a.origin, "[axes] " + a.key + " = " + excerpt(v));
     }
+  }
   if (sp.samples > 0) {
     // The first draw of every dispersed key, all at once.
     const Case c0 = case_at(sp, 0);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "atmosphere/table.h"
+#include "sim/isa/isa.h"
 #include "sim/scenario/scenario.h"
 #include "sim/text/number_text.h"
 
@@ -86,7 +87,7 @@ std::string hex64(std::uint64_t h) {
   return b;
 }
 
-std::string build_isa() {
+std::string build_isa(const SweepSpec& sp) {
 #if defined(__x86_64__)
   std::string isa = "x86_64";
 #elif defined(__aarch64__)
@@ -94,15 +95,18 @@ std::string build_isa() {
 #else
   std::string isa = "other";
 #endif
-  const std::string level = MARSIM_SWEEP_TSI_ISA;
-  isa += ",tsi_isa=" + (level.empty() ? std::string("baseline") : level);
+  // The cases' [integrator] isa as [set] and --isa leave it, resolved
+  // (check_sweep checked it, and refuses an axis over it).
+  const ScenarioText text = sp.scenario.with(sp.sets);
+  const IniValue* v = text.value("integrator", "isa");
+  isa += std::string(",isa=") + isa::name(isa::resolve(v ? v->text : "auto"));
   return isa + (MARSIM_SWEEP_TSI_EXACT ? ",tsi_exact" : "");
 }
 
 std::vector<Input> record_inputs(const SweepSpec& sp, const std::string& marsim_version) {
   const std::string options =
       "thin=" + std::to_string(sp.thinned_to) + ",case_wall_limit_s=" + significant_text(sp.case_wall_limit_s, 17);
-  std::vector<Input> inputs{{"marsim", marsim_version, ""}, {"isa", build_isa(), ""}, {"options", options, ""}};
+  std::vector<Input> inputs{{"marsim", marsim_version, ""}, {"isa", build_isa(sp), ""}, {"options", options, ""}};
   inputs.push_back({"sweep", hex64(sp.text_fnv1a), printable(sp.path)});
   // The bytes the sweep read its scenario from (once), not the file read again.
   inputs.push_back({"scenario", hex64(fnv1a64(sp.scenario.bytes())), printable(sp.scenario_path)});

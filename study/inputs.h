@@ -26,10 +26,11 @@ struct Input {
   std::string role, value, path;
 };
 
-// The build's instruction set: the machine and the TSI kernels' ISA level
-// (CMake MARSIM_TSI_ISA; "baseline": the compiler's default) and whether
-// they are the exact ones (MARSIM_TSI_EXACT).
-std::string build_isa();
+// The instruction set sp's cases fly in: the machine, the ISA the
+// propagators run in (the scenario's [integrator] isa after [set] and
+// --isa, auto resolved: sim/isa/isa.h) and whether the TSI kernels are the
+// exact ones (MARSIM_TSI_EXACT). Rows flown in another are refused by --resume.
+std::string build_isa(const SweepSpec& sp);
 
 // Every input of sp's cases. Throws ConfigError for a file it cannot read.
 std::vector<Input> record_inputs(const SweepSpec& sp, const std::string& marsim_version);

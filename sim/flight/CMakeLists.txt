@@ -2,7 +2,7 @@
 # staging, coast, circularisation in frames), runs by method, summary,
 # targeting.
 marsim_library(marsim_flight sim/flight SOURCES setup.cc ending.cc sequencer.cc run.cc summary.cc solve.cc console.cc table_coverage.cc
-               DEPENDS PUBLIC marsim_scenario marsim_propagators marsim_model PRIVATE marsim_taylor marsim_text PUBLIC marsim_atmosphere ${QUADMATH_LIBRARY})
+               DEPENDS PUBLIC marsim_scenario marsim_propagators marsim_model PRIVATE marsim_taylor marsim_text marsim_isa PUBLIC marsim_atmosphere ${QUADMATH_LIBRARY})
 # PUBLIC: setup.h, sequencer.h and ending.h hold the Scenario, propagators, the telemetry records, the
 # atmosphere grid and profile, and FlightResult<quad> (libquadmath); the Taylor engine only in the .cc files.
 target_link_libraries(marsim_flight PRIVATE nlohmann_json::nlohmann_json)  # summary.cc only

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sim/isa/isa.h"
 #include "sim/model/reference_frames.h"
 #include "sim/text/json_text.h"
 #include "sim/propagators/rk_propagator.h"
@@ -62,6 +63,8 @@ void write_summary_json(std::ostream& o, const FlightSetup& s, const RunResult& 
   } else {
     ig["tolerance"] = number(run.tolerance);
   }
+  // The instruction set the propagators ran in (auto resolved, sim/isa/isa.h).
+  ig["isa"] = isa::name(isa::resolve(sc.integrator.isa));
   j["integrator"] = ig;
   j["ended_by"] = to_string(f.ended_by);
   j["planned"] = planned(sc.coast, f.ended_by);

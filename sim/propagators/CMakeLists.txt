@@ -5,9 +5,29 @@
 # their options (compiled/CMakeLists.txt).
 add_subdirectory(compiled)
 
+# The sources compiled once per instruction set (MARSIM_ISAS): the code a
+# flight spends its time in, Runge-Kutta and TSI alike (cmake/MarsimIsa.cmake).
+set(isa_sources rk_propagator.cc rk_dense.cc make_propagator.cc compiled/flight_series.cc)
+set(kernels marsim_tsi_kernels)
+if(NOT "baseline" IN_LIST MARSIM_ISAS)
+  set(kernels)
+endif()
 marsim_library(marsim_propagators sim/propagators
-               SOURCES rk_propagator.cc rk_dense.cc make_propagator.cc compiled/flight_series.cc
-               DEPENDS PUBLIC marsim_model PRIVATE marsim_constants PUBLIC marsim_taylor marsim_rk PRIVATE marsim_tsi_kernels PUBLIC Boost::headers ${QUADMATH_LIBRARY})
+               SOURCES ${isa_sources} isa_dispatch.cc
+               DEPENDS PUBLIC marsim_model PRIVATE marsim_constants PUBLIC marsim_taylor marsim_rk PRIVATE marsim_isa ${kernels} PUBLIC Boost::headers ${QUADMATH_LIBRARY})
+if(NOT kernels)
+  target_compile_definitions(marsim_propagators PRIVATE MARSIM_NO_BASELINE_KERNELS)
+endif()
+foreach(isa ${MARSIM_ISA_VARIANTS})
+  marsim_isa_tag(${isa} tag)
+  add_library(marsim_propagators_${tag} OBJECT ${isa_sources})
+  target_include_directories(marsim_propagators_${tag} PRIVATE ${CMAKE_BINARY_DIR}/include/marsim_propagators)
+  target_link_libraries(marsim_propagators_${tag} PRIVATE marsim_model marsim_constants marsim_taylor marsim_rk marsim_isa Boost::headers)
+  target_compile_options(marsim_propagators_${tag} PRIVATE -march=${isa})
+  target_compile_definitions(marsim_propagators_${tag} PRIVATE MARSIM_ISA_VARIANT=${tag} MARSIM_ISA_VARIANT_NAME="${isa}")
+  set_target_properties(marsim_propagators_${tag} PROPERTIES UNITY_BUILD OFF)
+  marsim_isa_copy(marsim_propagators ${isa} OBJECTS marsim_propagators_${tag} marsim_tsi_kernels_${tag})
+endforeach()
 # PUBLIC: the headers hold the model, the Taylor engine's tapes and step rules, the Runge-Kutta tableaux
 # and float128 (Boost.Multiprecision, libquadmath); the kernels and constants only in the .cc files.
 

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "sim/isa/isa.h"
+#include "sim/propagators/compiled/flight_series.h"
+#include "sim/propagators/isa_entry.h"
 #include "sim/propagators/rk_propagator.h"
 #include "sim/propagators/tsi_propagator.h"
 
@@ -14,8 +17,11 @@ IntegratorSpec reference_spec(double tolerance) {
   return s;
 }
 
+namespace {
+
+// The propagators of this copy (this file is compiled once per ISA, cmake/MarsimIsa.cmake).
 template <class S>
-Propagators<S> make_propagators(const IntegratorSpec& spec, const FlightModel& model) {
+Propagators<S> make_here(const IntegratorSpec& spec, const FlightModel& model) {
   Propagators<S> p;
   if (spec.method == "tsi") {
     TsiOptions o;
@@ -49,7 +55,39 @@ Propagators<S> make_propagators(const IntegratorSpec& spec, const FlightModel& m
   }
 }
 
+}  // namespace
+
+#ifndef MARSIM_ISA_VARIANT
+// The baseline copy: the spec's ISA chosen here, and flown by its copy.
+template <class S>
+Propagators<S> make_propagators(const IntegratorSpec& spec, const FlightModel& model) {
+  const isa::Isa which = isa::resolve(spec.isa);  // std::invalid_argument: the scenario reader checked it
+  if (which == isa::Isa::kBaseline) return make_here<S>(spec, model);
+  const IsaEntry* e = isa_entry(which);
+  if (e == nullptr) throw std::logic_error(std::string("no linked copy of the propagators for ") + isa::name(which));
+  if constexpr (std::is_same_v<S, double>) return e->make_double(spec, model);
+  else return e->make_quad(spec, model);
+}
+
 template Propagators<double> make_propagators<double>(const IntegratorSpec&, const FlightModel&);
 template Propagators<quad> make_propagators<quad>(const IntegratorSpec&, const FlightModel&);
+#endif
 
 }  // namespace marsim
+
+#ifdef MARSIM_ISA_VARIANT
+// This copy's entry, the one symbol of its object that keeps its name.
+#define MARSIM_ISA_CAT2(a, b) a##b
+#define MARSIM_ISA_CAT(a, b) MARSIM_ISA_CAT2(a, b)
+extern "C" const marsim::IsaEntry* MARSIM_ISA_CAT(marsim_isa_entry_, MARSIM_ISA_VARIANT)() {
+  namespace tc = marsim::taylor::compiled;
+  static const marsim::IsaEntry entry{MARSIM_ISA_VARIANT_NAME,
+                                      &marsim::make_here<double>,
+                                      &marsim::make_here<marsim::quad>,
+                                      &tc::CompiledSeries::num_compiled,
+                                      &tc::CompiledSeries::num_fallbacks,
+                                      &tc::num_kernels,
+                                      &tc::kernel};
+  return &entry;
+}
+#endif

@@ -24,6 +24,10 @@ struct IntegratorSpec {
   bool rk_stop_at_knots = true;  // Runge-Kutta: end steps at C_D knots, section bounds
   bool rk_predict_knots = false;  // ... cutting steps to end on them (rk_knots = predict)
   bool tsi_compiled = true;  // TSI: generated kernels (tsi_engine = compiled) or the interpreter
+  // The instruction set the propagators run in ([integrator] isa, --isa):
+  // "auto" (the best this build has and this CPU runs) or an isa::name
+  // (sim/isa/isa.h); make_propagators resolves it (isa::resolve).
+  std::string isa = "auto";
   // Caps on one flight (the sequencer ends it with ended_by step_cap or
   // wall_cap): far above any sane flight's (Woolley: 110 TSI steps, 18,000
   // RK4 steps at 0.1 s; well under a second).

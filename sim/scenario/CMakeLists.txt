@@ -1,5 +1,5 @@
 # Scenario files: the INI reader and the typed, validated scenario.
-marsim_library(marsim_scenario sim/scenario SOURCES ini.cc section_reader.cc scenario.cc data_path.cc atmosphere_setup.cc atmosphere_cache.cc DEPENDS PUBLIC marsim_model PRIVATE marsim_constants PUBLIC marsim_atmosphere marsim_taylor
+marsim_library(marsim_scenario sim/scenario SOURCES ini.cc section_reader.cc scenario.cc data_path.cc atmosphere_setup.cc atmosphere_cache.cc DEPENDS PUBLIC marsim_model PRIVATE marsim_constants PUBLIC marsim_atmosphere marsim_taylor PRIVATE marsim_isa
                HEADERS_OF PUBLIC marsim_propagators)
 # PUBLIC: scenario.h holds the model's types and an IntegratorSpec (a struct of sim/propagators/make_propagator.h,
 # with the Taylor engine's step rule), atmosphere_setup.h the atmosphere's grid and profile. Of the propagators

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/constants/constants.h"
+#include "sim/isa/isa.h"
 #include "sim/propagators/methods.h"
 #include "sim/scenario/data_path.h"
 #include "sim/scenario/section_reader.h"
@@ -171,6 +172,15 @@ IntegratorSpec read_integrator(Ini& ini) {
                            {{"jorba-zou", taylor::StepRule::kJorbaZou}, {"scott-martini", taylor::StepRule::kScottMartini}});
   ig.tsi_compiled = rd.choice("tsi_engine", ig.tsi_compiled, {{"compiled", true}, {"interpreter", false}});
   ig.fixed_step_s = rd.number("fixed_step_s", ig.fixed_step_s, {0, 1e6, true});
+  // auto, or an ISA this build compiled and this CPU runs (sim/isa/isa.h).
+  if (IniValue* v = rd.raw("isa")) {
+    try {
+      isa::resolve(v->text);
+    } catch (const std::invalid_argument& e) {
+      rd.fail(*v, "isa", e.what());
+    }
+    ig.isa = v->text;
+  }
   // stop: end steps on knots found after the crossing; predict: also cut
   // steps to end on the predicted knot; ignore: step through them.
   enum class Knots { kStop, kPredict, kIgnore };
@@ -374,7 +384,7 @@ const KeyTable& flight_scenario_keys() {
       {"coast", {"until", "max_time_s"}},
       {"target", {"apoapsis_km", "inclination_deg", "plane_change"}},
       {"integrator", {"method", "tolerance", "order", "step_rule", "tsi_engine", "fixed_step_s", "rk_knots",
-                      "prephase_s", "max_steps", "max_wall_s"}},
+                      "isa", "prephase_s", "max_steps", "max_wall_s"}},
       {"atmosphere", {"enabled", "table", "model", "temperature_tol_K", "density_tol", "stride",
                       "density_dispersion", "density_correlation_km", "density_seed", "above_table"}},
       {"guidance", {"mode", "period_s", "attitude_dynamics", "profile", "profile_mode", "target_altitude_km",

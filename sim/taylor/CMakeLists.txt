@@ -25,6 +25,11 @@ function(marsim_kernels target generator dir files)
     COMMENT "Generating the compiled Taylor kernels of ${generator} ${ARGN}"
     VERBATIM)
   add_library(${target} STATIC ${sources})
+  # The generation as a target of its own, so that other targets compiling
+  # these sources (the ISA copies, cmake/MarsimIsa.cmake) wait for it
+  # instead of running it again beside it (Makefile generators).
+  add_custom_target(${target}_generated DEPENDS ${sources})
+  add_dependencies(${target} ${target}_generated)
   # Never one unity source (setup.sh --run builds the rest unity): the
   # kernel files are split so that the cores compile them side by side.
   set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)

@@ -3,8 +3,7 @@
 # by the Taylor layer's emitter, sim/taylor/compiled/emit.h). The generated
 # code needs only the Taylor engine's recurrences (marsim_taylor).
 set(MARSIM_TSI_KERNEL_FILES 8)
-set(MARSIM_TSI_ISA "" CACHE STRING
-    "Instruction set the generated Taylor kernels are compiled for (-march=...), e.g. x86-64-v3 for FMA and AVX2; empty: the compiler's default")
+# The instruction sets they are compiled for: MARSIM_ISAS (cmake/MarsimIsa.cmake).
 # No debug information for the generated code: its straight-line functions
 # exceed GCC's variable-tracking limits and only slow the build (-g builds).
 # Under the sanitizers -O1: instrumented, each kernel file took GCC about
@@ -40,10 +39,21 @@ if(MARSIM_TSI_EXACT)
 endif()
 marsim_kernels(marsim_tsi_kernels gen_kernels ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels ${MARSIM_TSI_KERNEL_FILES} ${kernel_args})
 separate_arguments(kernel_flags UNIX_COMMAND "${MARSIM_TSI_KERNEL_FLAGS}")
-if(MARSIM_TSI_ISA)
-  list(APPEND kernel_flags -march=${MARSIM_TSI_ISA})
-endif()
 set_source_files_properties(${marsim_tsi_kernels_sources} PROPERTIES COMPILE_OPTIONS "${kernel_flags}")
+if(NOT "baseline" IN_LIST MARSIM_ISAS)
+  set_target_properties(marsim_tsi_kernels PROPERTIES EXCLUDE_FROM_ALL ON)  # only its generated sources are used
+endif()
+# Each other ISA's kernels: the same generated sources, compiled with
+# -march=ISA (objects for that ISA's copy of marsim_propagators,
+# sim/propagators/CMakeLists.txt).
+foreach(isa ${MARSIM_ISA_VARIANTS})
+  marsim_isa_tag(${isa} tag)
+  add_library(marsim_tsi_kernels_${tag} OBJECT ${marsim_tsi_kernels_sources})
+  set_target_properties(marsim_tsi_kernels_${tag} PROPERTIES UNITY_BUILD OFF)
+  target_compile_options(marsim_tsi_kernels_${tag} PRIVATE -march=${isa})
+  target_link_libraries(marsim_tsi_kernels_${tag} PRIVATE marsim_taylor Boost::headers)
+  add_dependencies(marsim_tsi_kernels_${tag} marsim_tsi_kernels_generated)
+endforeach()
 set_target_properties(marsim_tsi_kernels PROPERTIES EXPORT_NAME tsi_kernels)
 install(TARGETS marsim_tsi_kernels EXPORT marsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 

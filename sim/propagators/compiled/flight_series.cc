@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "sim/propagators/compiled/shapes.h"
+#include "sim/propagators/isa_entry.h"
 #include "sim/taylor/compiled/signature.h"
 
 namespace marsim::taylor::compiled {
@@ -27,6 +28,12 @@ struct Prepared {
 namespace {
 
 const Kernel* find_kernel(std::uint64_t sig) {
+#ifdef MARSIM_NO_BASELINE_KERNELS
+  // A build without the baseline (MARSIM_ISAS): its flights run in another
+  // copy (isa::resolve refuses the baseline), this copy's TSI interpreted.
+  (void)sig;
+  return nullptr;
+#else
   static const std::unordered_map<std::uint64_t, const Kernel*> by_signature = [] {
     std::unordered_map<std::uint64_t, const Kernel*> m;
     for (int i = 0; i < num_kernels(); ++i) m.emplace(kernel(i).signature, &kernel(i));
@@ -34,6 +41,7 @@ const Kernel* find_kernel(std::uint64_t sig) {
   }();
   auto it = by_signature.find(sig);
   return it == by_signature.end() ? nullptr : it->second;
+#endif
 }
 
 // Parameter layouts, by tagging every input number with its own code and
@@ -106,8 +114,14 @@ CompiledSeries::~CompiledSeries() {
 const Tape<double>& CompiledSeries::kernel_tape() const { return *prep_->tape; }
 const Kernel& CompiledSeries::kernel() const { return *prep_->kernel; }
 
+#ifdef MARSIM_ISA_VARIANT
 long CompiledSeries::num_compiled() { return compiled_count; }
 long CompiledSeries::num_fallbacks() { return fallback_count; }
+#else
+// The baseline's counts and every other ISA's copy's (isa_entry.h).
+long CompiledSeries::num_compiled() { return compiled_count + isa_copies_num_compiled(); }
+long CompiledSeries::num_fallbacks() { return fallback_count + isa_copies_num_fallbacks(); }
+#endif
 
 bool CompiledSeries::reset(const FlightModel& fm, const TapeShape& shape, const Tape<double>& tape,
                            int max_order) {

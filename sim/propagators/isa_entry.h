@@ -1,0 +1,35 @@
+// The copies of the propagators compiled for other instruction sets
+// (CMake MARSIM_ISAS, cmake/MarsimIsa.cmake): each is one object whose
+// symbols all carry a prefix of its own but one, its entry, which gives
+// this table. make_propagators (the baseline copy, the library itself)
+// flies a spec's ISA through it.
+#pragma once
+
+#include "sim/isa/isa.h"
+#include "sim/propagators/make_propagator.h"
+
+namespace marsim {
+
+namespace taylor::compiled {
+struct Kernel;
+}
+
+struct IsaEntry {
+  const char* isa;  // isa::name of the copy's ISA
+  Propagators<double> (*make_double)(const IntegratorSpec&, const FlightModel&);
+  Propagators<quad> (*make_quad)(const IntegratorSpec&, const FlightModel&);
+  long (*num_compiled)();  // the copy's CompiledSeries counts
+  long (*num_fallbacks)();
+  int (*num_kernels)();  // the copy's own kernels (compiled for its ISA)
+  const taylor::compiled::Kernel& (*kernel)(int i);
+};
+
+// The copy of `isa` this build linked; null for the baseline (the library
+// itself) and for an ISA not built.
+const IsaEntry* isa_entry(isa::Isa isa);
+
+// The sums of every copy's CompiledSeries counts (the baseline's own not included).
+long isa_copies_num_compiled();
+long isa_copies_num_fallbacks();
+
+}  // namespace marsim
