@@ -2,14 +2,14 @@
 # CMakeLists.txt before study/, which links it too.
 
 # TSI against the Runge-Kutta methods (docs/tsi.md). Its header prints the
-# flags both sides were built with: for a fair comparison give the whole
-# tree the kernels' ISA, -DCMAKE_CXX_FLAGS=-march=X with -DMARSIM_TSI_ISA=X.
+# flags the tree was built with and the instruction set both sides run in
+# (--isa: the propagators and kernels of that ISA's copy, cmake/MarsimIsa.cmake).
 add_executable(tsi_vs_rkf78 tsi_vs_rkf78.cc tsi_vs_rkf78_parts.cc tsi_step_peak.cc)
-target_link_libraries(tsi_vs_rkf78 PRIVATE marsim_flight marsim_study marsim_timing marsim_propagators marsim_taylor marsim_scenario marsim_version marsim_tool_options)
+target_link_libraries(tsi_vs_rkf78 PRIVATE marsim_flight marsim_study marsim_timing marsim_propagators marsim_taylor marsim_scenario marsim_version marsim_tool_options marsim_isa)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" marsim_bench_build_type)
 target_compile_definitions(tsi_vs_rkf78 PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
   MARSIM_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${marsim_bench_build_type}}"
-  MARSIM_BENCH_TSI_ISA="${MARSIM_TSI_ISA}" MARSIM_BENCH_KERNEL_FLAGS="${MARSIM_TSI_KERNEL_FLAGS}")
+  MARSIM_BENCH_KERNEL_FLAGS="${MARSIM_TSI_KERNEL_FLAGS}")
 
 add_executable(marsim-lcm-rtt lcm_rtt.cc)
 target_link_libraries(marsim-lcm-rtt PRIVATE marsim_lockstep marsim_lcmtypes marsim_version marsim_tool_options)

@@ -41,6 +41,7 @@
 #include "marsim/version.h"
 #include "sim/flight/run.h"
 #include "sim/flight/setup.h"
+#include "sim/isa/isa.h"
 #include "sim/propagators/compiled/flight_series.h"
 #include "tsi_vs_rkf78.h"
 
@@ -287,15 +288,19 @@ Headline headline(const Flight& main, const Flight& coast, int repeats) {
 
 // [--quick] [SCENARIO.ini ...] through Boost.Program_options (apps/options);
 // bad (said, naming it) on an option it does not know or a file it cannot open.
-std::vector<std::string> scenario_paths(int argc, char** argv, bool& quick, bool& bad) {
+std::vector<std::string> scenario_paths(int argc, char** argv, bool& quick, std::string& isa, bool& bad) {
   namespace po = boost::program_options;
   std::vector<std::string> paths;
   po::options_description opts;
-  opts.add_options()("quick", po::bool_switch(&quick))("scenario", po::value(&paths));
+  opts.add_options()("quick", po::bool_switch(&quick))("isa", po::value(&isa))("scenario", po::value(&paths));
   po::positional_options_description pos;
   pos.add("scenario", -1);
   po::variables_map vm;
   bad = marsim::tools::parse_tool_options(argc, argv, 1, "tsi_vs_rkf78", opts, pos, vm) >= 0;
+  if (!bad && !isa::option_error(isa).empty()) {
+    std::fprintf(stderr, "tsi_vs_rkf78: %s\n", isa::option_error(isa).c_str());
+    bad = true;
+  }
   for (const std::string& p : paths) {
     if (bad) break;
     if (!std::ifstream(p)) {
@@ -327,7 +332,8 @@ std::vector<Flight> ascents(const std::vector<std::string>& paths, const Options
   for (const auto& path : paths)
     for (const auto& l : launches) {
       const Scenario sc = load_scenario(path, {"launch.ground_speed_m_s=" + std::to_string(l.speed),
-                                               "launch.flight_path_deg=" + std::to_string(l.fpa)});
+                                               "launch.flight_path_deg=" + std::to_string(l.fpa),
+                                               "integrator.isa=" + opt.isa});
       Flight f{sc.name, l.name, prepare_flight(sc), {}};
       const bool first = flights.size() == 1;  // the first scenario's second launch: 60 m/s
       measure(f, first ? all : core, opt);
@@ -339,7 +345,7 @@ std::vector<Flight> ascents(const std::vector<std::string>& paths, const Options
 
 Flight vacuum_coast(const Options& opt) {
   const Scenario sc = load_scenario(std::string(MARSIM_SOURCE_DIR) + "/scenarios/coast_only.ini",
-                                    {"coast.until=time_s=5000"});
+                                    {"coast.until=time_s=5000", "integrator.isa=" + opt.isa});
   Flight f{sc.name, "coast_5000s", prepare_flight(sc), {}};
   std::vector<const Method*> ms;
   for (const Method& m : kMethods)
@@ -354,21 +360,27 @@ Flight vacuum_coast(const Options& opt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (marsim::answer_version(argc, argv, "tsi_vs_rkf78")) return 0;
+  if (marsim::answer_version(argc, argv, "tsi_vs_rkf78")) {  // and the instruction set auto picks
+    std::puts(isa::version_line().c_str());
+    return 0;
+  }
   constexpr const char* kUsage =
-      "usage: tsi_vs_rkf78 [--quick] [SCENARIO.ini ...]\n"
+      "usage: tsi_vs_rkf78 [--quick] [--isa auto|baseline|x86-64-v3|x86-64-v4] [SCENARIO.ini ...]\n"
       "  TSI against the Runge-Kutta methods on each scenario (default: mars_woolley, mars_benito) at\n"
       "  two launches, and on a vacuum coast: steps, evaluations, CPU time (interleaved rounds, minimum,\n"
-      "  3 repeats) and error against the float128 reference; --quick: fewer tolerances and rounds.\n"
+      "  3 repeats) and error against the float128 reference; --quick: fewer tolerances and rounds;\n"
+      "  --isa: the instruction set both sides run in (default auto).\n"
       "  --help, --version\n";
   if (marsim::answer_help(argc, argv, kUsage)) return 0;
   bool quick = false, bad = false;
-  const std::vector<std::string> paths = scenario_paths(argc, argv, quick, bad);
+  std::string isa_request = "auto";
+  const std::vector<std::string> paths = scenario_paths(argc, argv, quick, isa_request, bad);
   if (bad) {
     std::fputs(kUsage, stderr);
     return 2;
   }
-  const Options opt = options_for(quick);
+  Options opt = options_for(quick);
+  opt.isa = isa::name(isa::resolve(isa_request));
   print_header(opt);
   std::printf("%-14s %-22s %-10s %8s %7s %9s %12s %12s\n", "vehicle", "launch", "method", "tol", "steps",
               "rhs_evals", "cpu_us", "rel_error");

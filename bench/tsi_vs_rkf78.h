@@ -26,6 +26,9 @@ struct Options {
   std::vector<int> tol_exponents;  // tolerances 10^-e
   timing::ProtocolOptions timing;
   long sweep_cases = 40;
+  // The instruction set both sides run in (--isa, resolved: sim/isa/isa.h),
+  // set on every flight's and the sweep's scenario.
+  std::string isa = "baseline";
 };
 
 // One flight of one method at one tolerance.

@@ -11,6 +11,7 @@
 
 #include "sim/scenario/atmosphere_cache.h"
 #include "sim/flight/run.h"
+#include "sim/isa/isa.h"
 #include "sim/propagators/compiled/flight_series.h"
 #include "sim/propagators/tsi_propagator.h"
 #include "sim/taylor/step_control.h"
@@ -26,8 +27,8 @@ using timing::ProtocolResult;
 
 namespace {
 
-// The instruction set this file (and, built with the same flags, the
-// Runge-Kutta side: model, propagators, Odeint) was compiled for.
+// The instruction set this file (and the rest of the tree, the baseline
+// copy of the propagators included) was compiled for.
 const char* rk_side_isa() {
 #if defined(__AVX512F__)
   return "AVX-512 (FMA, AVX2)";
@@ -47,15 +48,13 @@ void print_header(const Options& opt) {
     std::printf("QUICK RUN (--quick): %zu tolerances, %d rounds x %d repeats, batches >= %.0f ms, without the "
                 "peers dopri87-kn and rkf56; figures are indicative only\n",
                 opt.tol_exponents.size(), opt.timing.rounds, opt.timing.repeats, opt.timing.min_batch_s * 1e3);
-  std::printf("build: Runge-Kutta side and benchmark compiled with '%s': %s\n", MARSIM_BENCH_CXX_FLAGS,
-              rk_side_isa());
-  const std::string isa = MARSIM_BENCH_TSI_ISA;
-  std::printf("build: TSI kernels compiled with '%s %s%s' (on top of the flags above)\n", MARSIM_BENCH_CXX_FLAGS,
-              MARSIM_BENCH_KERNEL_FLAGS, isa.empty() ? "" : (" -march=" + isa).c_str());
-  if (!isa.empty() && std::string(MARSIM_BENCH_CXX_FLAGS).find("-march=" + isa) == std::string::npos)
-    std::printf("WARNING: the kernels are built for %s and the Runge-Kutta side is not: the comparison "
-                "favours TSI; configure with -DCMAKE_CXX_FLAGS=-march=%s -DMARSIM_TSI_ISA=%s\n",
-                isa.c_str(), isa.c_str(), isa.c_str());
+  std::printf("build: the tree compiled with '%s': %s (the propagators once more for each other ISA built)\n",
+              MARSIM_BENCH_CXX_FLAGS, rk_side_isa());
+  std::printf("build: TSI kernels compiled with '%s %s' (on top of the flags above)\n", MARSIM_BENCH_CXX_FLAGS,
+              MARSIM_BENCH_KERNEL_FLAGS);
+  std::printf("isa: both sides (the propagators, RK and TSI, and the kernels) run in %s (--isa; %s); the "
+              "per-node and step-peak parts, which call the engine directly, run in the baseline\n",
+              opt.isa.c_str(), isa::version_line().c_str());
   std::printf("timing: thread CPU time; each flight's configurations warmed once, then timed round-robin "
               "(interleaved) in batches >= %.0f ms; minimum of %d rounds; %d repeats (spread = max/min - 1 "
               "of the repeats' minima)\n\n",
@@ -210,8 +209,10 @@ void step_anatomy(const FlightSetup& base, const std::string& vehicle, const cha
 SweepRate sweep_rate(const Options& opt) {
   SweepRate out;
   out.name = "mc_fixed_no_density";
-  const study::SweepSpec sp =
+  study::SweepSpec sp =
       study::parse_sweep_file(std::string(MARSIM_SOURCE_DIR) + "/study/sweeps/" + out.name + ".sweep");
+  sp.sets.push_back("integrator.isa=" + opt.isa);  // as marsim-sweep --isa
+  sp.set_origins.push_back("--isa");
   const long n = std::min(opt.sweep_cases, study::num_cases(sp));
   AtmosphereCache cache_tsi, cache_rk;
   bool noted = false;  // a failing case is named once, not every round

@@ -3,7 +3,7 @@
 # atmosphere server, guidance computer, logger and the integrator (which is
 # the lockstep clock), talking over LCM.
 #
-#   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--rate R]
+#   scripts/run.sh [SCENARIO] [--out DIR] [--integrator M] [--isa I] [--rate R]
 #                  [--lcm-url URL] [--run-id N] [--set k=v]... [--timeout S]
 #                  [--period S] [--drop-rate P] [--view] [--view-port P]
 #                  [--key FILE|generate] [--insecure] [--sample-s S] [--only P,P...]
@@ -21,6 +21,8 @@
 # (default 10, at least --timeout) for the others, e.g. the run.sh of the
 # other hosts, started by hand (docs/lockstep.md, "Across hosts").
 #
+# --isa auto|baseline|x86-64-v3|x86-64-v4: the instruction set the
+# integrator's propagators run in ([integrator] isa; docs/tsi.md).
 # trajectory.csv holds a row every S seconds of simulation time (default 1;
 # 0: every integrator step) from the Taylor telemetry, plus every event, in
 # marsim-solo's layout (docs/trajectory.md).
@@ -108,6 +110,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --integrator) sets+=(--set "integrator.method=$2"); shift 2 ;;
+    --isa) sets+=(--set "integrator.isa=$2"); shift 2 ;;  # every process reads it: one choice for the run
     --rate) rate="$2"; shift 2 ;;
     --period) period="$2"; shift 2 ;;
     --lcm-url) url="$2"; shift 2 ;;

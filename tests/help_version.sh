@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every tool answers --help (its usage on stdout, exit 0) and --version
-# ("NAME (marsim X.Y)", X.Y the project() version of CMakeLists.txt, exit 0):
+# ("NAME (marsim X.Y)", X.Y the project() version of CMakeLists.txt, exit 0;
+# the tools that fly add "isa: ..." on a second line):
 # every executable of the build (build/bin), every one cmake --install puts
 # in bin/, marsim-view, and every executable script of scripts/ (*.sh, *.py).
 # --help must be the tool's own words: they name the tool or marsim's
@@ -42,8 +43,18 @@ for t in "${tools[@]}"; do
   rc=0; got="$(timeout 20 "$t" --version 2> "$tmp/version.err" < /dev/null)" || rc=$?
   if [ "$rc" -ne 0 ]; then
     bad "$name --version exits $rc ($(head -c 200 "$tmp/version.err"))"; ok=0
-  elif [ "$got" != "$name (marsim $version)" ]; then
+  elif [ "$(printf '%s\n' "$got" | head -n 1)" != "$name (marsim $version)" ]; then
     bad "$name --version says '$(printf '%s' "$got" | head -c 200)'"; ok=0
+  else
+    # The tools that fly say on a second line the instruction set they would
+    # fly in (docs/tsi.md, "Instruction sets"); the others say nothing more.
+    second="$(printf '%s\n' "$got" | sed -n 2,99p)"
+    case "$name" in
+      marsim-solo|marsim-integrator|marsim-sweep|tsi_vs_rkf78)
+        printf '%s\n' "$second" | grep -Eqx 'isa: (baseline|x86-64-v3|x86-64-v4) \(auto; built: [a-z0-9 -]+; this cpu runs: [a-z0-9 -]+\)' ||
+          { bad "$name --version gives no isa line: '$(printf '%s' "$second" | head -c 200)'"; ok=0; } ;;
+      *) [ -z "$second" ] || { bad "$name --version says more than its name: '$(printf '%s' "$got" | head -c 200)'"; ok=0; } ;;
+    esac
   fi
   [ "$ok" = 0 ] || checked=$((checked + 1))
 done

@@ -32,7 +32,10 @@ endforeach()
 # and float128 (Boost.Multiprecision, libquadmath); the kernels and constants only in the .cc files.
 
 if(MARSIM_BUILD_TESTS)
-  marsim_gtest(compiled_kernels_test compiled/test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact marsim_propagators marsim_taylor)
+  marsim_gtest(compiled_kernels_test compiled/test/compiled_kernels_test.cc DEPENDS marsim_flight marsim_kernels_exact marsim_propagators marsim_taylor marsim_isa
+               DEFINES MARSIM_TEST_TSI_EXACT=$<BOOL:${MARSIM_TSI_EXACT}>)
 endif()
 marsim_gtest(rk_knots_test test/rk_knots_test.cc DEPENDS marsim_flight marsim_propagators)
 marsim_gtest(rk_dense_test test/rk_dense_test.cc DEPENDS marsim_flight marsim_propagators)
+# Each ISA's copy flies its ISA's flights and agrees with the others (cmake/MarsimIsa.cmake).
+marsim_gtest(isa_copies_test test/isa_copies_test.cc DEPENDS marsim_flight marsim_propagators marsim_isa)

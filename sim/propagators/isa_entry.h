@@ -22,6 +22,7 @@ struct IsaEntry {
   long (*num_fallbacks)();
   int (*num_kernels)();  // the copy's own kernels (compiled for its ISA)
   const taylor::compiled::Kernel& (*kernel)(int i);
+  long (*num_made)();  // make_propagators calls the copy answered
 };
 
 // The copy of `isa` this build linked; null for the baseline (the library

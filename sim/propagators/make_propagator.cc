@@ -1,5 +1,6 @@
 #include "sim/propagators/make_propagator.h"
 
+#include <atomic>
 #include <stdexcept>
 
 #include "sim/isa/isa.h"
@@ -19,9 +20,12 @@ IntegratorSpec reference_spec(double tolerance) {
 
 namespace {
 
+std::atomic<long> made_count{0};  // make_here calls: which copy made a run's propagators (tests)
+
 // The propagators of this copy (this file is compiled once per ISA, cmake/MarsimIsa.cmake).
 template <class S>
 Propagators<S> make_here(const IntegratorSpec& spec, const FlightModel& model) {
+  ++made_count;
   Propagators<S> p;
   if (spec.method == "tsi") {
     TsiOptions o;
@@ -87,7 +91,8 @@ extern "C" const marsim::IsaEntry* MARSIM_ISA_CAT(marsim_isa_entry_, MARSIM_ISA_
                                       &tc::CompiledSeries::num_compiled,
                                       &tc::CompiledSeries::num_fallbacks,
                                       &tc::num_kernels,
-                                      &tc::kernel};
+                                      &tc::kernel,
+                                      [] { return marsim::made_count.load(); }};
   return &entry;
 }
 #endif

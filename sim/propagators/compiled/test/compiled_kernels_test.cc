@@ -11,8 +11,10 @@
 
 #include "sim/flight/setup.h"
 #include "sim/flight/run.h"
+#include "sim/isa/isa.h"
 #include "sim/propagators/compiled/flight_series.h"
 #include "sim/propagators/compiled/shapes.h"
+#include "sim/propagators/isa_entry.h"
 #include "sim/propagators/tsi_propagator.h"
 #include "sim/taylor/ops.h"
 
@@ -338,6 +340,53 @@ TEST(CompiledKernels, ExactKernelsEqualTheInterpreter) {
   std::printf("exact kernels: %ld coefficients compared, %ld bit for bit the interpreter's\n", compared,
               identical);
   EXPECT_GT(compared, 100000);
+}
+
+// The kernels of each other ISA's copy this CPU runs (cmake/MarsimIsa.cmake:
+// the same generated sources, compiled with -march=ISA), every kernel and
+// node, orders 1..kMaxOrder, against the baseline interpreter: within the
+// rounding allowance above (FMA contraction and vector code round
+// otherwise); in the exact build (MARSIM_TSI_EXACT, whose copies compile
+// without contraction) bit for bit.
+TEST(CompiledKernels, EveryIsaCopysKernelsMatchTheInterpreter) {
+  const FlightSetup& setup = woolley();
+  int copies = 0;
+  for (isa::Isa which : isa::kAllIsas) {
+    const IsaEntry* entry = isa_entry(which);
+    if (entry == nullptr || !isa::cpu_supports(which)) continue;
+    ++copies;
+    ASSERT_EQ(entry->num_kernels(), taylor::compiled::num_kernels()) << isa::name(which);
+    long compared = 0, identical = 0;
+    for (int i = 0; i < entry->num_kernels(); ++i) {
+      const Kernel& k = entry->kernel(i);
+      EXPECT_NE(&k, &taylor::compiled::kernel(i)) << "the copy's own kernel table";
+      const KernelCase kcase(setup, k);
+      CompiledSeries cs;
+      ASSERT_TRUE(kcase.bind(&cs)) << isa::name(which) << " kernel " << i;
+      Tape<double> ktape = cs.kernel_tape();
+      for (int order = 1; order <= taylor::compiled::kMaxOrder; ++order) {
+        cs.compute_with(k, 55.0, kcase.x.data(), order);
+        for (int p = 0; p < ktape.num_params(); ++p) ktape.set_param(p, cs.kernel_params()[p]);
+        Series<double> ref(&ktape, order);
+        ref.compute(55.0, kcase.x.data(), order);
+        const auto scale = rounding_errors(ktape, ref, order);
+        for (int n = 0; n < ktape.size(); ++n) {
+          std::string first;
+          EXPECT_EQ(count_mismatches(cs.row(n), ref.coeffs(n), scale[n], order, &first), 0)
+              << isa::name(which) << " kernel " << i << " order " << order << " node " << n << ": " << first;
+          for (int kk = 0; kk <= order; ++kk) identical += cs.row(n)[kk] == ref.coeffs(n)[kk];
+          compared += order + 1;
+        }
+      }
+    }
+    std::printf("%s copy: %ld coefficients compared, %ld bit for bit the interpreter's\n", isa::name(which),
+                compared, identical);
+    EXPECT_GT(compared, 100000);
+    if (MARSIM_TEST_TSI_EXACT) {
+      EXPECT_EQ(identical, compared) << isa::name(which) << ": the exact kernels round as the interpreter";
+    }
+  }
+  if (copies == 0) GTEST_SKIP() << "no other ISA's copy this CPU runs in this build (MARSIM_ISAS)";
 }
 
 // The kernels' shape ids (kernel.h's opaque number) are the flight's: every
