@@ -39,3 +39,14 @@ marsim_gtest(rk_knots_test test/rk_knots_test.cc DEPENDS marsim_flight marsim_pr
 marsim_gtest(rk_dense_test test/rk_dense_test.cc DEPENDS marsim_flight marsim_propagators)
 # Each ISA's copy flies its ISA's flights and agrees with the others (cmake/MarsimIsa.cmake).
 marsim_gtest(isa_copies_test test/isa_copies_test.cc DEPENDS marsim_flight marsim_propagators marsim_isa)
+# The copies' symbols: none shared with the baseline but non-inline ones (the ODR check, nm).
+if(MARSIM_BUILD_TESTS)
+  foreach(isa ${MARSIM_ISA_VARIANTS})
+    marsim_isa_tag(${isa} tag)
+    add_test(NAME propagators.isa_symbols_${tag}
+             COMMAND ${CMAKE_COMMAND} -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/isa_${tag}/marsim_propagators_${tag}.o
+                     -DPREFIX=marsim_${tag}. -DKEEP=marsim_isa_entry_${tag} -DEXE=$<TARGET_FILE:isa_copies_test>
+                     -DNM=${CMAKE_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/test/isa_symbols.cmake)
+    set_tests_properties(propagators.isa_symbols_${tag} PROPERTIES LABELS unit TIMEOUT 120)
+  endforeach()
+endif()

@@ -1,0 +1,52 @@
+# cmake -DCOPY=copy.o -DPREFIX=p. -DKEEP=entry -DEXE=program -DNM=nm -P isa_symbols.cmake
+# The ODR check of an ISA's copy (cmake/MarsimIsa.cmake): (1) every symbol
+# the copy defines carries its prefix but its entry, so no inline or
+# template function of the copy is merged with the baseline's; (2) every
+# marsim symbol the copy uses without defining it is a strong definition in
+# a program that links the copy (a non-inline function or datum of another
+# library: one copy by design, compiled for the baseline), never a weak one
+# (an inline or template function the copy should have had its own of).
+execute_process(COMMAND ${NM} --defined-only ${COPY} OUTPUT_VARIABLE defined RESULT_VARIABLE rc1)
+execute_process(COMMAND ${NM} --undefined-only ${COPY} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc2)
+execute_process(COMMAND ${NM} ${EXE} OUTPUT_VARIABLE program RESULT_VARIABLE rc3)
+if(NOT (rc1 EQUAL 0 AND rc2 EQUAL 0 AND rc3 EQUAL 0))
+  message(FATAL_ERROR "nm failed on ${COPY} or ${EXE}")
+endif()
+string(REPLACE "\n" ";" defined "${defined}")
+set(n_defined 0)
+set(kept 0)
+foreach(line ${defined})
+  if(line MATCHES "^[0-9a-fA-F]* *[A-Za-z] (.+)$")
+    math(EXPR n_defined "${n_defined} + 1")
+    string(FIND "${CMAKE_MATCH_1}" "${PREFIX}" at)
+    if(CMAKE_MATCH_1 STREQUAL KEEP)
+      set(kept 1)
+    elseif(NOT at EQUAL 0)
+      message(SEND_ERROR "${COPY} defines ${CMAKE_MATCH_1} without the prefix ${PREFIX}")
+    endif()
+  endif()
+endforeach()
+if(NOT kept)
+  message(SEND_ERROR "${COPY} does not define its entry ${KEEP}")
+endif()
+string(REPLACE "\n" ";" undefined "${undefined}")
+string(REPLACE "\n" ";" program "${program}")
+set(shared "")
+foreach(line ${undefined})
+  if(line MATCHES " U (_ZN6marsim.*)$")
+    set(sym "${CMAKE_MATCH_1}")
+    set(found "")
+    foreach(p ${program})
+      if(p MATCHES "^[0-9a-fA-F]+ ([A-Za-z]) (.+)$" AND CMAKE_MATCH_2 STREQUAL sym)
+        set(found "${CMAKE_MATCH_1}")
+      endif()
+    endforeach()
+    if(NOT found MATCHES "^[TDRB]$")
+      message(SEND_ERROR "${COPY} uses ${sym}, which ${EXE} defines as '${found}' (not a strong definition): shared with the baseline")
+    endif()
+    list(APPEND shared ${sym})
+  endif()
+endforeach()
+list(LENGTH shared n_shared)
+message(STATUS "${COPY}: ${n_defined} symbols defined, all but the entry prefixed ${PREFIX}; "
+               "${n_shared} marsim symbols shared (strong, non-inline): ${shared}")
