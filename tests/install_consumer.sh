@@ -40,7 +40,8 @@ n=0
 for t in "$prefix"/bin/*; do
   name="$(basename "$t")"
   got="$("${bare[@]}" "$t" --version 2> "$tmp/err")" || fail "$name --version from the prefix: $(head -c 300 "$tmp/err")"
-  [ "$got" = "$name (marsim $version)" ] || fail "$name --version from the prefix says '$got'"
+  # (the tools that fly add the instruction set on a second line, tests/help_version.sh)
+  [ "$(printf '%s\n' "$got" | head -n 1)" = "$name (marsim $version)" ] || fail "$name --version from the prefix says '$got'"
   "${bare[@]}" "$t" --help > "$tmp/help.txt" 2> "$tmp/err" || fail "$name --help from the prefix: $(head -c 300 "$tmp/err")"
   grep -qF -e "$name" -e "marsim $version" "$tmp/help.txt" || fail "$name --help from the prefix: $(head -c 200 "$tmp/help.txt")"
   n=$((n + 1))

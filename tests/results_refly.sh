@@ -2,7 +2,8 @@
 # The shipped CSVs (docs/results/*.csv) come from the current binary and
 # inputs: the last rows of ten sweeps (30 cases: integrator settings, flight
 # inputs, impacts, unreachable targets, Monte Carlo samples, timed
-# work-precision cases) are cut off and flown again with --resume, which
+# work-precision cases) are cut off and flown again with --resume (in the
+# instruction set the file records, --isa), which
 # also refuses the file unless its record of inputs (sweep, scenario,
 # tables, version, ISA, options: docs/sweeps.md) is the current one; every
 # row then equals the shipped one digit for digit, the timing columns
@@ -15,7 +16,11 @@ for name in f1_altitude f1_order f1_site f2_fpa f2_glom f2_inclination f2_vehicl
   shipped="$here/docs/results/$name.csv"
   # The shipped file less its last $cut rows, its '#' record kept.
   head -n "-$cut" "$shipped" > "$tmp/$name.csv"
-  args=()
+  # In the instruction set the file records (its '# input isa' line): the
+  # rows are that ISA's digits, and --resume refuses any other.
+  isa="$(sed -n 's/^# input isa [^,]*,isa=\([a-z0-9-]*\).*/\1/p' "$shipped")"
+  [ -n "$isa" ] || fail "$name: no '# input isa ...,isa=' line in docs/results/$name.csv"
+  args=(--isa "$isa")
   case "$name" in wp*) args+=(--timing interleaved) ;; esac  # as scripts/study.sh runs it
   "$sweep" "$here/study/sweeps/$name.sweep" -o "$tmp/$name.csv" --resume --no-progress --workers 2 "${args[@]}" \
     2> "$tmp/$name.err" || { cat "$tmp/$name.err"; fail "$name: --resume of the shipped rows refused or failed"; }

@@ -98,6 +98,7 @@ rc=0; "$sweep" "$tmp/set.sweep" --check 2> "$tmp/set.err" || rc=$?
 [ $rc -eq 2 ] && grep -q "set.sweep:4: \[set\]" "$tmp/set.err" && ! grep -q -- "--set" "$tmp/set.err" ||
   { cat "$tmp/set.err"; fail "a bad [set] value: exit $rc, not naming set.sweep:4"; }
 version="$(sed -n 's/^project(marsim VERSION \([0-9.]*\).*/\1/p' "$here/CMakeLists.txt")"
-[ "$("$sweep" --version)" = "marsim-sweep (marsim $version)" ] || fail "marsim-sweep --version"
+# (its second line the instruction set, tests/help_version.sh)
+[ "$("$sweep" --version | head -n 1)" = "marsim-sweep (marsim $version)" ] || fail "marsim-sweep --version"
 "$sweep" --help > /dev/null || fail "marsim-sweep --help exits $?"
 pass
