@@ -5,6 +5,9 @@
 #                rest of the tree's) and any of x86-64-v3, x86-64-v4 (-march=).
 #                Default baseline;x86-64-v3 (x86-64-v4 costs as much again
 #                and runs on AVX-512 CPUs only); the sanitizer tree: baseline.
+#                "native": only the best level this machine's CPU runs
+#                (/proc/cpuinfo's flags at configure time), what
+#                scripts/setup.sh --run builds: one set of kernels, not two.
 #
 # The baseline copy is the libraries themselves. Each other ISA's copy of a
 # library's sources (and of its kernels) is compiled with -march=ISA, linked
@@ -23,9 +26,40 @@ else()
 endif()
 set(MARSIM_ISAS "${marsim_default_isas}" CACHE STRING
     "Instruction sets the propagators and Taylor kernels are compiled for, chosen at start-up (baseline, x86-64-v3, x86-64-v4)")
+# The best level /proc/cpuinfo's flags (the kernel's reading of CPUID, the
+# OS's AVX state included: osxsave) allow; baseline without the file.
+function(marsim_native_isa var)
+  set(best baseline)
+  if(EXISTS /proc/cpuinfo)
+    file(STRINGS /proc/cpuinfo flags REGEX "^flags" LIMIT_COUNT 1)
+    set(v3 TRUE)
+    foreach(f avx avx2 fma bmi1 bmi2 f16c movbe abm osxsave)
+      if(NOT flags MATCHES " ${f}( |$)")
+        set(v3 FALSE)
+      endif()
+    endforeach()
+    set(v4 ${v3})
+    foreach(f avx512f avx512bw avx512cd avx512dq avx512vl)
+      if(NOT flags MATCHES " ${f}( |$)")
+        set(v4 FALSE)
+      endif()
+    endforeach()
+    if(v4)
+      set(best x86-64-v4)
+    elseif(v3)
+      set(best x86-64-v3)
+    endif()
+  endif()
+  set(${var} ${best} PARENT_SCOPE)
+endfunction()
+if(MARSIM_ISAS STREQUAL "native")
+  marsim_native_isa(marsim_isas_resolved)
+  set(MARSIM_ISAS ${marsim_isas_resolved})  # this run's value; the cache keeps "native"
+  message(STATUS "MARSIM_ISAS=native: ${MARSIM_ISAS} (this CPU's best)")
+endif()
 foreach(isa ${MARSIM_ISAS})
   if(NOT isa MATCHES "^(baseline|x86-64-v3|x86-64-v4)$")
-    message(FATAL_ERROR "MARSIM_ISAS: '${isa}' is none of baseline, x86-64-v3, x86-64-v4")
+    message(FATAL_ERROR "MARSIM_ISAS: '${isa}' is none of baseline, x86-64-v3, x86-64-v4 (or the whole list native)")
   endif()
 endforeach()
 if(NOT MARSIM_ISAS)

@@ -19,7 +19,10 @@
 # no tests (their configure looks for GTest and Python), no benchmarks, no
 # MPI for marsim-sweep, no Java jar; and a unity build (each library's
 # files compiled as one source: their headers parsed once; 379 -> 332
-# CPU-seconds of a first build (docs/install.md); the kernels stay split). Setup without
+# CPU-seconds of a first build (docs/install.md); the kernels stay split);
+# and the propagators and kernels for this CPU's best instruction set only
+# (MARSIM_ISAS=native: one kernel set, not the baseline's and x86-64-v3's;
+# --isa baseline is then refused as not built). Setup without
 # --run later turns them back on (and unity off) in that folder
 # (BUILD_DIR/.marsim-run-only records the trim).
 set -euo pipefail
@@ -79,12 +82,12 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   [ -n "${CMAKE_GENERATOR:-}" ] || ! command -v ninja > /dev/null || options+=(-G Ninja)
   if [ "$run_only" = 1 ]; then
     options+=(-DMARSIM_BUILD_TESTS=OFF -DMARSIM_BUILD_BENCHMARKS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON
-              -DMARSIM_BUILD_JAVA=OFF -DCMAKE_UNITY_BUILD=ON)
+              -DMARSIM_BUILD_JAVA=OFF -DCMAKE_UNITY_BUILD=ON -DMARSIM_ISAS=native)
     mkdir -p "$build" && touch "$trim"
   fi
 elif [ "$run_only" = 0 ] && [ -f "$trim" ]; then
   options+=(-DMARSIM_BUILD_TESTS=ON -DMARSIM_BUILD_BENCHMARKS=ON -DCMAKE_DISABLE_FIND_PACKAGE_MPI=OFF
-            -DMARSIM_BUILD_JAVA=AUTO -DCMAKE_UNITY_BUILD=OFF)
+            -DMARSIM_BUILD_JAVA=AUTO -DCMAKE_UNITY_BUILD=OFF -UMARSIM_ISAS)
 fi
 echo "setup: configuring $build${options[0]:+ (${options[*]})}"
 configure_log="$(mktemp)"

@@ -25,7 +25,6 @@ foreach(isa ${MARSIM_ISA_VARIANTS})
   target_link_libraries(marsim_propagators_${tag} PRIVATE marsim_model marsim_constants marsim_taylor marsim_rk marsim_isa Boost::headers)
   target_compile_options(marsim_propagators_${tag} PRIVATE -march=${isa})
   target_compile_definitions(marsim_propagators_${tag} PRIVATE MARSIM_ISA_VARIANT=${tag} MARSIM_ISA_VARIANT_NAME="${isa}")
-  set_target_properties(marsim_propagators_${tag} PROPERTIES UNITY_BUILD OFF)
   marsim_isa_copy(marsim_propagators ${isa} OBJECTS marsim_propagators_${tag} marsim_tsi_kernels_${tag})
 endforeach()
 # PUBLIC: the headers hold the model, the Taylor engine's tapes and step rules, the Runge-Kutta tableaux
