@@ -27,13 +27,14 @@ endif()
 set(MARSIM_ISAS "${marsim_default_isas}" CACHE STRING
     "Instruction sets the propagators and Taylor kernels are compiled for, chosen at start-up (baseline, x86-64-v3, x86-64-v4)")
 # The best level /proc/cpuinfo's flags (the kernel's reading of CPUID, the
-# OS's AVX state included: osxsave) allow; baseline without the file.
+# OS's AVX state included: Linux lists avx only when it saves it) allow;
+# baseline without the file.
 function(marsim_native_isa var)
   set(best baseline)
   if(EXISTS /proc/cpuinfo)
     file(STRINGS /proc/cpuinfo flags REGEX "^flags" LIMIT_COUNT 1)
     set(v3 TRUE)
-    foreach(f avx avx2 fma bmi1 bmi2 f16c movbe abm osxsave)
+    foreach(f avx avx2 fma bmi1 bmi2 f16c movbe abm)  # (Linux lists avx only when the OS saves its state)
       if(NOT flags MATCHES " ${f}( |$)")
         set(v3 FALSE)
       endif()

@@ -5,10 +5,13 @@
 // flies a spec's ISA through it.
 #pragma once
 
-#include "sim/isa/isa.h"
 #include "sim/propagators/make_propagator.h"
 
 namespace marsim {
+
+namespace isa {
+enum class Isa;  // sim/isa/isa.h
+}
 
 namespace taylor::compiled {
 struct Kernel;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "sim/taylor/tape.h"
@@ -223,11 +224,31 @@ class Series {
   std::vector<int> leaves_;
 };
 
-// Horner evaluation of sum_k c[k] tau^k, k = 0..order.
+// a * b, never fused with a following addition into an FMA: the product
+// leaves through an empty asm in a register, which the compiler cannot
+// see through (-ffp-contract=fast and -march=x86-64-v3 would fuse it).
+template <class S>
+inline S unfused_mul(const S& a, const S& b) {
+  S p = a * b;
+  if constexpr (std::is_same_v<S, double>) {
+#if defined(__x86_64__) || defined(__i386__)
+    asm("" : "+x"(p));
+#else
+    asm("" : "+m"(p));
+#endif
+  }
+  return p;
+}
+
+// Horner evaluation of sum_k c[k] tau^k, k = 0..order. In double without
+// FMA in every instruction set the propagators are built for (docs/tsi.md,
+// "Instruction sets"): a step's end state is then the same function of its
+// coefficients in every ISA, so the logged polynomials chain bit for bit
+// when the log check and the trajectory writer (baseline) evaluate them.
 template <class S>
 S eval_poly(const S* c, int order, const S& tau) {
   S s = c[order];
-  for (int k = order - 1; k >= 0; --k) s = s * tau + c[k];
+  for (int k = order - 1; k >= 0; --k) s = unfused_mul(s, tau) + c[k];
   return s;
 }
 // Its derivative with respect to tau.
