@@ -1,3 +1,5 @@
+#include <utility>
+
 #include "sim/isa/isa.h"
 #include "sim/propagators/isa_entry.h"
 
@@ -15,21 +17,18 @@ const marsim::IsaEntry* marsim_isa_entry_x86_64_v4();
 namespace marsim {
 
 const IsaEntry* isa_entry(isa::Isa isa) {
-  switch (isa) {
-    case isa::Isa::kBaseline: return nullptr;
-    case isa::Isa::kX86_64_V3:
+  using Entry = const IsaEntry* (*)();
+  static const std::pair<isa::Isa, Entry> copies[] = {
+      {isa::Isa::kBaseline, nullptr},  // the library itself, no copy
 #ifdef MARSIM_HAVE_ISA_x86_64_v3
-      return marsim_isa_entry_x86_64_v3();
-#else
-      return nullptr;
+      {isa::Isa::kX86_64_V3, &marsim_isa_entry_x86_64_v3},
 #endif
-    case isa::Isa::kX86_64_V4:
 #ifdef MARSIM_HAVE_ISA_x86_64_v4
-      return marsim_isa_entry_x86_64_v4();
-#else
-      return nullptr;
+      {isa::Isa::kX86_64_V4, &marsim_isa_entry_x86_64_v4},
 #endif
-  }
+  };
+  for (const auto& [which, entry] : copies)
+    if (which == isa && entry != nullptr) return entry();
   return nullptr;
 }
 
