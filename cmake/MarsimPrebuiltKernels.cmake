@@ -9,7 +9,7 @@
 # (user+sys by /usr/bin/time, the sanitizer tree's own compile commands). The kernels are double arithmetic, held bit for bit
 # to series.h's exact arithmetic and to the interpreter by
 # compiled_kernels_test, in both trees. DIR must be configured with the
-# same MARSIM_TSI_EXACT and MARSIM_TSI_ISA and built first.
+# same MARSIM_TSI_EXACT and with MARSIM_ISAS=baseline, and built first.
 set(MARSIM_KERNELS_PREBUILT "" CACHE PATH
     "A build tree of this source whose compiled Taylor kernels this tree links instead of compiling its own (.ci/run: the sanitizer tree takes the normal tree's)")
 
