@@ -17,8 +17,15 @@ done
 [ -n "$held" ] || { cat "$tmp/stderr"; fail "run.sh --view never said it holds the view"; }
 url="$(grep -o 'http://127.0.0.1:[0-9]*/' "$tmp/stderr" | head -1)"
 [ -n "$url" ] || fail "run.sh printed no view URL"
-# The page serves, and has seen the run's final tick.
-final="$(python3 -c "import json, sys, urllib.request; print(json.load(urllib.request.urlopen(sys.argv[1] + 'status'))['final'])" "$url")" ||
+# The page serves, and has seen the run's final tick (within 10 s: the
+# viewer reads the relayed messages on its own time).
+final="$(python3 -c "
+import json, sys, time, urllib.request
+for _ in range(100):
+    final = json.load(urllib.request.urlopen(sys.argv[1] + 'status'))['final']
+    if final: break
+    time.sleep(0.1)
+print(final)" "$url")" ||
   fail "the held view does not answer at $url"
 [ "$final" = True ] || fail "the held view has not seen the final tick (final: $final)"
 [ ! -e "$out/FAILED" ] || fail "FAILED exists while the view is held: $(cat "$out/FAILED")"
