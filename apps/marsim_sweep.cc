@@ -79,7 +79,7 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
     if (a.repeats < 1) throw po::error("--repeats must be at least 1");
     if (a.rounds < 1) throw po::error("--rounds must be at least 1");
     if (a.opt.workers < 0) throw po::error("--workers must be at least 1 (0: every core)");
-    if (vm.count("isa") && !isa::option_error(a.isa).empty()) throw po::error(isa::option_error(a.isa));
+    if (const std::string why = vm.count("isa") ? isa::option_error(a.isa) : ""; !why.empty()) throw po::error(why);
   } catch (const po::error& e) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
     return exit_code::kBadInput;

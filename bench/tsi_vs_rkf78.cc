@@ -297,8 +297,8 @@ std::vector<std::string> scenario_paths(int argc, char** argv, bool& quick, std:
   pos.add("scenario", -1);
   po::variables_map vm;
   bad = marsim::tools::parse_tool_options(argc, argv, 1, "tsi_vs_rkf78", opts, pos, vm) >= 0;
-  if (!bad && !isa::option_error(isa).empty()) {
-    std::fprintf(stderr, "tsi_vs_rkf78: %s\n", isa::option_error(isa).c_str());
+  if (const std::string why = bad ? "" : isa::option_error(isa); !why.empty()) {
+    std::fprintf(stderr, "tsi_vs_rkf78: %s\n", why.c_str());
     bad = true;
   }
   for (const std::string& p : paths) {
