@@ -214,6 +214,6 @@ int serve(int argc, char** argv) {
     return rc;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-atmosphere: %s\n", e.what());
-    return 1;
+    return marsim::exit_code::kFailure;
   }
 }

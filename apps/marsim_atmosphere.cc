@@ -113,9 +113,11 @@ int run_fit(const Options& o, const std::vector<Column>& columns) {
     }
   if (!o.json.empty()) {
     std::ofstream out(o.json);
-    if (!out) { std::fprintf(stderr, "marsim-atmosphere: cannot write %s\n", o.json.c_str()); return 1; }
+    if (!out) { std::fprintf(stderr, "marsim-atmosphere: cannot write %s\n", o.json.c_str()); return marsim::exit_code::kIo; }
     // The JSON reports the first column (the shipped tables have one).
     write_report_json(out, o.table, grid.report(0, 0), o.fit);
+    out.close();
+    if (!out) { std::fprintf(stderr, "marsim-atmosphere: cannot write all of %s\n", o.json.c_str()); return marsim::exit_code::kIo; }
   }
   return 0;
 }
@@ -181,7 +183,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // Not an input error the library knows: said, never an abort.
     std::fprintf(stderr, "marsim-atmosphere: internal error: %s\n", e.what());
-    return 1;
+    return marsim::exit_code::kFailure;
   }
   return usage();
 }

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "exit_codes.h"
 #include "marsim/version.h"
 #include "sim/lcm/command_codec.h"
 #include "lockstep/udpm_node.h"
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
     sc = load_scenario(o.scenario, o.sets);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
-    return 2;
+    return exit_code::kBadInput;
   }
   const double timeout = o.timeout_s;
   std::unique_ptr<guidance::Guidance> gd;
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     gd = std::make_unique<guidance::Guidance>(sc);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
-    return 2;
+    return exit_code::kBadInput;
   }
   const auto& vm = o.vm;
   try {
@@ -69,11 +70,13 @@ int main(int argc, char** argv) {
         if (t.is_final) done = true;
       }, false);
       while (!done && lockstep::now_s() - last < timeout) node.wait_until(lockstep::now_s() + 0.1, [&] { return done; });
-      return done ? 0 : 3;
+      if (done) return exit_code::kOk;
+      std::fprintf(stderr, "marsim-guidance: no tick for %g s before the replay's final tick\n", timeout);
+      return exit_code::kLostParticipant;
     }
     return lockstep::run_participant(node, o.participant(), answer);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-guidance: %s\n", e.what());
-    return 1;
+    return exit_code::kFailure;
   }
 }

@@ -227,7 +227,7 @@ int run_flight_clock(const IntegratorOptions& io, const FlightSetup& setup) {
     return exit_code::kOk;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "marsim-integrator: %s\n", e.what());
-    return 1;
+    return exit_code::kFailure;
   }
 }
 
