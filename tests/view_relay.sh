@@ -81,4 +81,19 @@ print("replayed: %d steps, %d points, each the log's polynomial at its point (la
 assert worst == 0.0
 PY
 kill $replay; wait $replay 2>/dev/null || true
+
+# (3) An idle relay stops on TERM: no packet comes, so it waits its 0.2 s
+# and exits (once it spun on its socket until run.sh killed it).
+"$view_exe" --relay-to "$tmp/idle.sock" --ready-file "$tmp/idle.ready" > /dev/null 2> "$tmp/idle.err" &
+idle=$!
+for i in $(seq 100); do [ -f "$tmp/idle.ready" ] && break; sleep 0.05; done
+[ -f "$tmp/idle.ready" ] || { cat "$tmp/idle.err"; fail "the idle relay did not start"; }
+sleep 0.3
+kill -TERM $idle
+for i in $(seq 20); do kill -0 $idle 2>/dev/null || break; sleep 0.05; done
+if kill -0 $idle 2>/dev/null; then
+  kill -9 $idle; fail "an idle relay was still running 1 s after TERM"
+fi
+wait $idle || fail "the idle relay exited with $? on TERM"
+echo "an idle relay stopped within 1 s of TERM"
 pass
