@@ -58,6 +58,7 @@ DispersibleColumn::DispersibleColumn(Column column, const GridOptions& options, 
                           options_.gamma, &base_report_);
     } catch (const TableError&) {
       // The nominal fit's sections: dispersions refit where they miss.
+      headroom_met_ = false;
     }
   }
   ln_rho_.resize(column_.density_kg_m3.size());

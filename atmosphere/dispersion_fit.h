@@ -52,6 +52,10 @@ class DispersibleColumn {
   // The fit the dispersions start from (the criteria times the headroom).
   const Profile& base() const { return base_; }
   const FitReport& base_report() const { return base_report_; }
+  // False when the table cannot meet the criteria times the headroom: the
+  // dispersions then start from the nominal fit's sections, and most of
+  // them miss the criteria and are refitted (about 8 ms a case).
+  bool headroom_met() const { return headroom_met_; }
 
   // The column with ln rho + delta (one value a row). Throws
   // std::logic_error when not made dispersible, std::invalid_argument for a
@@ -64,6 +68,7 @@ class DispersibleColumn {
   Column column_;
   GridOptions options_;
   bool dispersible_ = false;
+  bool headroom_met_ = true;
   std::vector<double> ln_rho_;
   Profile nominal_, base_;
   FitReport report_, base_report_;

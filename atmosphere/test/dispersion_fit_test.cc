@@ -124,6 +124,35 @@ TEST(DispersionFit, DispersedProfilesMeetTheFitCriteriaAtTheRows) {
       EXPECT_DOUBLE_EQ(d.report.max_rel_density_error, worst_rel);
     }
   std::printf("dispersion_fit: refitted %d of 200 columns at k = 1, %d of 20 at k = 3\n", refits[0], refits[1]);
+  // The refit path is among what the criteria above were checked on.
+  EXPECT_GT(refits[1], 0) << "no k = 3 draw was refitted: the refit path went unchecked";
+}
+
+// A headroom the table cannot meet: the dispersions start from the nominal
+// fit's sections (said by headroom_met), and a draw that misses the
+// criteria there is refitted, within them at every row.
+TEST(DispersionFit, AHeadroomTheTableCannotMeetFallsBackToTheNominalSections) {
+  const DispersibleColumn c(read_table(kTable).front(), GridOptions{}, true, 1e-6);
+  EXPECT_TRUE(shipped().headroom_met());
+  ASSERT_FALSE(c.headroom_met());
+  ASSERT_EQ(c.base_report().ln_density.size(), c.nominal_report().ln_density.size());
+  for (size_t j = 0; j < c.base_report().ln_density.size(); ++j)
+    EXPECT_EQ(c.base_report().ln_density[j].poly.c, c.nominal_report().ln_density[j].poly.c) << "section " << j;
+  const auto& col = c.column();
+  int refits = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const std::vector<double> delta = density_perturbation(col, {1.0, 10.0, seed});
+    const DispersedFit d = c.disperse(delta);
+    refits += d.refitted;
+    for (size_t i = 0; i < col.height_km.size(); ++i) {
+      double t, rho;
+      d.profile.eval(col.height_km[i] * 1e3, t, rho);
+      EXPECT_LE(std::abs(std::log(rho) - (std::log(col.density_kg_m3[i]) + delta[i])),
+                FitOptions{}.ln_density.max_deviation * (1 + 1e-9)) << "seed " << seed << ", row " << i;
+    }
+  }
+  std::printf("dispersion_fit: from the nominal sections, %d of 10 draws at k = 1 refitted\n", refits);
+  EXPECT_GT(refits, 0);
 }
 
 // Against today's refit (the dispersed table fitted afresh by the nominal
