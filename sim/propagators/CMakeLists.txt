@@ -48,5 +48,10 @@ if(MARSIM_BUILD_TESTS)
                      -DPREFIX=marsim_${tag}. -DKEEP=marsim_isa_entry_${tag} -DEXE=$<TARGET_FILE:isa_copies_test>
                      -DNM=${CMAKE_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/test/isa_symbols.cmake)
     set_tests_properties(propagators.isa_symbols_${tag} PROPERTIES LABELS unit TIMEOUT 120)
+    # Its start-up code runs on every CPU, before the ISA is chosen: baseline only.
+    add_test(NAME propagators.isa_startup_${tag}
+             COMMAND ${CMAKE_COMMAND} -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/isa_${tag}/marsim_propagators_${tag}.o
+                     -DPREFIX=marsim_${tag}. -DOBJDUMP=${CMAKE_OBJDUMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/test/isa_startup.cmake)
+    set_tests_properties(propagators.isa_startup_${tag} PROPERTIES LABELS unit TIMEOUT 60)
   endforeach()
 endif()

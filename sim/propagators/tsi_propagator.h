@@ -225,8 +225,9 @@ struct TsiStep {
 // where that bound is beyond the knot by kFlatEntryMargin, leaves it where
 // the bound falls through the knot (an event) or where a new section's
 // bound is below it: the switch happens only where dC_D/dM = 0, and the
-// temperature polynomial, the Mach knots and their step limits leave the
-// steps there.
+// temperature polynomial and the other Mach knots leave the steps there
+// (the bound's series still limits a step, by its distance to the flat
+// tail's knot: mach_tolerance).
 template <class S>
 class TsiPropagator : public Propagator<S> {
  public:
@@ -466,6 +467,9 @@ class TsiPropagator : public Propagator<S> {
     const S base = h / safety_limits_;
     S pw(1);
     for (int q = 0; q < order_ - 1; ++q) pw *= base;  // base^(p-1)
+    // Near the bottom of double's range the powers lose digits (subnormal)
+    // and the margin no longer covers their rounding: the exact test then.
+    if (pw < S(1e-290) || pw * base < S(1e-290)) return true;
     const S margin(1.0 + 1e-9);
     const S n_pm1 = abs(c[order_ - 1]), n_p = abs(c[order_]);
     return (n_pm1 > S(0) && eps < pw * margin * n_pm1) || (n_p > S(0) && eps < pw * base * margin * n_p);
