@@ -54,6 +54,8 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
       ("sweep", po::value(&a.sweep_path), "sweep file (INI, docs/sweeps.md)")
       ("out,o", po::value(&a.out_path), "result CSV (default: the sweep file's name with .csv, here)")
       ("workers", po::value(&a.opt.workers), "threads (default: every core)")
+      ("lanes", po::value(&a.opt.lanes), "flights at once in each thread, in the lanes of vector registers (rows the "
+                                         "same as flown one at a time; default 1)")
       ("resume", "continue the CSV: run only the cases it does not hold")
       ("timing", po::value(&a.timing), "interleaved: every flight timed round-robin over the cases, --rounds a "
                                         "repeat, --repeats repeats (columns cpu_s_min, cpu_s_spread); serial: one "
@@ -77,6 +79,7 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
     if (a.repeats < 1) throw po::error("--repeats must be at least 1");
     if (a.rounds < 1) throw po::error("--rounds must be at least 1");
     if (a.opt.workers < 0) throw po::error("--workers must be at least 1 (0: every core)");
+    if (a.opt.lanes < 1) throw po::error("--lanes must be at least 1");
   } catch (const po::error& e) {
     std::fprintf(stderr, "marsim-sweep: %s\n", e.what());
     return exit_code::kBadInput;

@@ -5,7 +5,7 @@
 # flags both sides were built with: for a fair comparison give the whole
 # tree the kernels' ISA, -DCMAKE_CXX_FLAGS=-march=X with -DMARSIM_TSI_ISA=X.
 add_executable(tsi_vs_rkf78 tsi_vs_rkf78.cc tsi_vs_rkf78_parts.cc tsi_step_peak.cc)
-target_link_libraries(tsi_vs_rkf78 PRIVATE marsim_flight marsim_study marsim_timing marsim_propagators marsim_taylor marsim_scenario marsim_version marsim_tool_options)
+target_link_libraries(tsi_vs_rkf78 PRIVATE marsim_flight marsim_ensemble marsim_study marsim_timing marsim_propagators marsim_taylor marsim_scenario marsim_version marsim_tool_options)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" marsim_bench_build_type)
 target_compile_definitions(tsi_vs_rkf78 PRIVATE MARSIM_SOURCE_DIR="${MARSIM_SOURCE_DIR}"
   MARSIM_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${marsim_bench_build_type}}"

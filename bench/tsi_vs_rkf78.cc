@@ -287,11 +287,12 @@ Headline headline(const Flight& main, const Flight& coast, int repeats) {
 
 // [--quick] [SCENARIO.ini ...] through Boost.Program_options (apps/options);
 // bad (said, naming it) on an option it does not know or a file it cannot open.
-std::vector<std::string> scenario_paths(int argc, char** argv, bool& quick, bool& bad) {
+std::vector<std::string> scenario_paths(int argc, char** argv, bool& quick, bool& bad, long& sweep_only) {
   namespace po = boost::program_options;
   std::vector<std::string> paths;
   po::options_description opts;
-  opts.add_options()("quick", po::bool_switch(&quick))("scenario", po::value(&paths));
+  opts.add_options()("quick", po::bool_switch(&quick))("scenario", po::value(&paths))(
+      "sweep-only", po::value(&sweep_only));
   po::positional_options_description pos;
   pos.add("scenario", -1);
   po::variables_map vm;
@@ -356,20 +357,29 @@ Flight vacuum_coast(const Options& opt) {
 int main(int argc, char** argv) {
   if (marsim::answer_version(argc, argv, "tsi_vs_rkf78")) return 0;
   constexpr const char* kUsage =
-      "usage: tsi_vs_rkf78 [--quick] [SCENARIO.ini ...]\n"
+      "usage: tsi_vs_rkf78 [--quick] [--sweep-only N] [SCENARIO.ini ...]\n"
       "  TSI against the Runge-Kutta methods on each scenario (default: mars_woolley, mars_benito) at\n"
       "  two launches, and on a vacuum coast: steps, evaluations, CPU time (interleaved rounds, minimum,\n"
-      "  3 repeats) and error against the float128 reference; --quick: fewer tolerances and rounds.\n"
+      "  3 repeats) and error against the float128 reference; --quick: fewer tolerances and rounds;\n"
+      "  --sweep-only N: only the sweep throughput, on the sweep's first N cases.\n"
       "  --help, --version\n";
   if (marsim::answer_help(argc, argv, kUsage)) return 0;
   bool quick = false, bad = false;
-  const std::vector<std::string> paths = scenario_paths(argc, argv, quick, bad);
-  if (bad) {
+  long sweep_only = 0;
+  const std::vector<std::string> paths = scenario_paths(argc, argv, quick, bad, sweep_only);
+  if (bad || sweep_only < 0) {
     std::fputs(kUsage, stderr);
     return 2;
   }
-  const Options opt = options_for(quick);
+  Options opt = options_for(quick);
   print_header(opt);
+  if (sweep_only > 0) {
+    opt.sweep_cases = sweep_only;
+    const SweepRate sweep = sweep_rate(opt);
+    std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes %d)\n", sweep.ratio, sweep.name.c_str(),
+                sweep.lanes);
+    return 0;
+  }
   std::printf("%-14s %-22s %-10s %8s %7s %9s %12s %12s\n", "vehicle", "launch", "method", "tol", "steps",
               "rhs_evals", "cpu_us", "rel_error");
   const long fallbacks0 = taylor::compiled::CompiledSeries::num_fallbacks();
@@ -399,7 +409,8 @@ int main(int argc, char** argv) {
               h.error_best, h.best_rk.peer.c_str());
   std::printf("tsi_vs_dopri87_speedup_at_matched_error: %.3f (error %.3e)\n", h.dopri.value, h.error_dopri);
   std::printf("tsi_coast_vs_best_rk_speedup_at_matched_error: %.3f (error %.3e)\n", h.coast.value, h.error_coast);
-  std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes 1)\n", sweep.ratio, sweep.name.c_str());
+  std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes %d)\n", sweep.ratio, sweep.name.c_str(),
+              sweep.lanes);
   std::printf("tsi_step_fraction_of_fma_peak: %.3f\n", fma_fraction);
   return 0;
 }

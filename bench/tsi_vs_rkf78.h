@@ -58,10 +58,13 @@ void per_node_figures(const FlightSetup& setup, const Options& opt);
 void step_anatomy(const FlightSetup& base, const std::string& vehicle, const char* launch, double tol);
 
 // Cases a second of a sweep file's first cases flown through the study's
-// run_case in this thread (one lane), TSI against RKF78.
+// run_case in this thread, TSI in `lanes` lanes (sim/ensemble) against
+// RKF78 (one at a time), and TSI in lanes against TSI one at a time.
 struct SweepRate {
   std::string name;
+  int lanes = 1;
   double tsi_per_s = 0, rkf78_per_s = 0, ratio = 0, spread = 0;
+  double tsi_alone_per_s = 0, lanes_gain = 0, lanes_gain_spread = 0;
 };
 SweepRate sweep_rate(const Options& opt);
 

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "sim/ensemble/ensemble.h"
 #include "sim/scenario/atmosphere_cache.h"
 #include "sim/flight/run.h"
 #include "sim/propagators/compiled/flight_series.h"
@@ -210,30 +212,42 @@ void step_anatomy(const FlightSetup& base, const std::string& vehicle, const cha
 SweepRate sweep_rate(const Options& opt) {
   SweepRate out;
   out.name = "mc_fixed_no_density";
+  out.lanes = ensemble::native_lanes();
   const study::SweepSpec sp =
       study::parse_sweep_file(std::string(MARSIM_SOURCE_DIR) + "/study/sweeps/" + out.name + ".sweep");
   const long n = std::min(opt.sweep_cases, study::num_cases(sp));
-  AtmosphereCache cache_tsi, cache_rk;
+  AtmosphereCache cache_tsi, cache_rk, cache_alone;
   bool noted = false;  // a failing case is named once, not every round
-  auto fly = [&sp, n, &noted](const char* method, AtmosphereCache* cache) {
-    for (long i = 0; i < n; ++i) {
-      study::Case c = study::case_at(sp, i);
-      c.method = method;
-      const study::CaseRow row = study::run_case(sp, c, nullptr, cache);
-      if (!row.ok && !noted) std::printf("note: sweep case %ld (%s) ended by %s\n", i, method, row.ended_by.c_str());
-    }
+  auto fly = [&sp, n, &noted](const char* method, AtmosphereCache* cache, int lanes) {
+    long i = 0;
+    ensemble::run_in_lanes(lanes, [&](std::function<void()>* job) {
+      if (i >= n) return false;
+      *job = [&, k = i++] {
+        study::Case c = study::case_at(sp, k);
+        c.method = method;
+        const study::CaseRow row = study::run_case(sp, c, nullptr, cache);
+        if (!row.ok && !noted) std::printf("note: sweep case %ld (%s) ended by %s\n", k, method, row.ended_by.c_str());
+      };
+      return true;
+    });
     if (!std::strcmp(method, "rkf78")) noted = true;
   };
-  const std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi); }},
-                                              {"rkf78", [&] { fly("rkf78", &cache_rk); }}};
+  const std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi, out.lanes); }},
+                                              {"rkf78", [&] { fly("rkf78", &cache_rk, 1); }},
+                                              {"tsi-alone", [&] { fly("tsi", &cache_alone, 1); }}};
   const ProtocolResult t = timing::run_protocol(configs, opt.timing);
   out.tsi_per_s = static_cast<double>(n) / t.configs[0].best_s();
   out.rkf78_per_s = static_cast<double>(n) / t.configs[1].best_s();
+  out.tsi_alone_per_s = static_cast<double>(n) / t.configs[2].best_s();
   out.ratio = t.ratio(1, 0);
   out.spread = t.ratio_spread(1, 0);
+  out.lanes_gain = t.ratio(2, 0);
+  out.lanes_gain_spread = t.ratio_spread(2, 0);
   std::printf("\nsweep %s, its first %ld cases through study::run_case in one thread (the scenario's "
-              "tolerance, default rk_knots): tsi %.1f cases/s, rkf78 %.1f cases/s, ratio %.3f (spread %.3f)\n",
-              out.name.c_str(), n, out.tsi_per_s, out.rkf78_per_s, out.ratio, out.spread);
+              "tolerance, default rk_knots): tsi in %d lanes %.1f cases/s, rkf78 %.1f cases/s, ratio %.3f (spread "
+              "%.3f); tsi alone %.1f cases/s, lanes against alone %.3f (spread %.3f)\n",
+              out.name.c_str(), n, out.lanes, out.tsi_per_s, out.rkf78_per_s, out.ratio, out.spread,
+              out.tsi_alone_per_s, out.lanes_gain, out.lanes_gain_spread);
   return out;
 }
 

@@ -10,7 +10,7 @@ if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
 endif()
 marsim_library(marsim_study study SOURCES ${study_sources}
                DEPENDS PRIVATE marsim_guidance PUBLIC marsim_flight marsim_scenario PRIVATE marsim_propagators
-                       PUBLIC marsim_model PRIVATE marsim_atmosphere marsim_text marsim_timing)
+                       PUBLIC marsim_model PRIVATE marsim_atmosphere marsim_text marsim_timing marsim_ensemble)
 # PUBLIC: sweep_file.h, run_case.h and ended_by.h take an Ini, FlightSetup, RunResult and the model.
 # The result file records the instruction set the Taylor kernels are built
 # for (study/inputs.h): rows flown by another build are refused by --resume.

@@ -8,6 +8,7 @@
 
 #include "bench/timing/timing_protocol.h"
 #include "guidance/fly.h"
+#include "sim/ensemble/ensemble.h"
 #include "sim/text/number_text.h"
 
 namespace marsim::study {
@@ -217,14 +218,22 @@ SweepTotals run_local(const SweepSpec& sp, CsvFile& out, const SweepOptions& opt
     return true;
   };
   std::vector<std::thread> pool;
+  // A worker's lanes share its atmosphere cache: they run in its thread,
+  // one at a time (each suspends only inside its Taylor steps).
+  const int lanes = lanes_of(opt);
   for (int w = 0; w < workers; ++w)
     pool.emplace_back([&] {
       AtmosphereCache atm;  // one a worker: Grid::at is not thread-safe
-      for (long i; take(&i);) {
-        const Case c = case_at(sp, i);
-        rows.put(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, &atm, opt.timing_repeats)
-                                        : run_case(sp, c, &refs, &atm));
-      }
+      ensemble::run_in_lanes(lanes, [&](std::function<void()>* job) {
+        long i;
+        if (!take(&i)) return false;
+        *job = [&, i] {
+          const Case c = case_at(sp, i);
+          rows.put(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, &atm, opt.timing_repeats)
+                                          : run_case(sp, c, &refs, &atm));
+        };
+        return true;
+      });
     });
   Progress progress(end, first, opt.progress);
   std::exception_ptr io_error;

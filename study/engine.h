@@ -4,6 +4,7 @@
 // of workers and any order of completion.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -50,6 +51,10 @@ class Progress {
 
 struct SweepOptions {
   int workers = 0;       // 0: every core
+  // Flights at once in each worker, in the lanes of the lane kernels
+  // (sim/ensemble/ensemble.h; each case's row the same as flown alone);
+  // 1: one at a time. --timing (either) flies one at a time.
+  int lanes = 1;
   bool resume = false;
   int timing_repeats = 0;  // > 0: --timing serial, one worker, best of this many
   // --timing interleaved: one worker; every case flown once for its row,
@@ -61,6 +66,11 @@ struct SweepOptions {
   int interleaved_repeats = 3;
   bool progress = true;
 };
+
+// The lanes a worker flies in: opt.lanes, one under --timing.
+inline int lanes_of(const SweepOptions& opt) {
+  return opt.timing_repeats > 0 || opt.interleaved ? 1 : std::max(1, opt.lanes);
+}
 
 struct SweepTotals {
   long cases = 0, resumed = 0, run = 0, failed = 0;

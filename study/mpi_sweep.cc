@@ -2,8 +2,12 @@
 
 #include <boost/mpi.hpp>
 #include <boost/serialization/string.hpp>
+#include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <sstream>
+
+#include "sim/ensemble/ensemble.h"
 
 namespace marsim::study {
 namespace {
@@ -40,7 +44,9 @@ void coordinate(const mpi::communicator& world, const SweepSpec& sp, CsvFile& ou
   OrderedRows rows(first);
   Progress progress(end, first, opt.progress);
   long next = first;
-  int active = world.size() - 1;
+  // Every rank asks for up to --lanes cases at a time (work()), each lane
+  // ending with its own "no more" (every rank has the same options).
+  long active = static_cast<long>(world.size() - 1) * lanes_of(opt);
   while (active > 0) {
     std::string msg;
     const mpi::status st = world.recv(mpi::any_source, kResult, msg);
@@ -58,19 +64,38 @@ void coordinate(const mpi::communicator& world, const SweepSpec& sp, CsvFile& ou
   tot->interrupted = rows.next() < end;
 }
 
+// A worker rank: its lanes (one unless --lanes) each ask rank 0 for a case
+// (sending the last one's row with the request), fly it, and ask again,
+// until told "no more". Rank 0 answers every lane's last request with "no
+// more": a lane that got no case asks once too, and the answers still owed
+// after the last case are taken before leaving.
 void work(const mpi::communicator& world, const SweepSpec& sp, const SweepOptions& opt) {
   ReferenceCache refs;
   AtmosphereCache atm;
-  std::string msg;  // empty: the first request
-  for (;;) {
-    world.send(0, kResult, msg);
+  const int lanes = lanes_of(opt);
+  long owed = 0;       // requests sent, not yet answered
+  int first_asks = 0;  // lanes that asked for their first case
+  auto ask_first = [&] {
+    world.send(0, kResult, std::string());  // empty: the first request
+    ++owed;
+    ++first_asks;
+  };
+  ensemble::run_in_lanes(lanes, [&](std::function<void()>* job) {
+    if (owed == 0) ask_first();  // else the lane's last row asked
     long i = -1;
     world.recv(0, kAssign, i);
-    if (i < 0) return;
-    const Case c = case_at(sp, i);
-    msg = encode(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, &atm, opt.timing_repeats)
-                                        : run_case(sp, c, &refs, &atm));
-  }
+    --owed;
+    if (i < 0) return false;
+    *job = [&, i] {
+      const Case c = case_at(sp, i);
+      world.send(0, kResult, encode(opt.timing_repeats > 0 ? run_case_timed(sp, c, &refs, &atm, opt.timing_repeats)
+                                                           : run_case(sp, c, &refs, &atm)));
+      ++owed;
+    };
+    return true;
+  });
+  while (first_asks < lanes) ask_first();
+  for (long i = -1; owed > 0; --owed) world.recv(0, kAssign, i);
 }
 
 }  // namespace

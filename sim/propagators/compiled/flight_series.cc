@@ -195,6 +195,15 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
   return true;
 }
 
+namespace {
+thread_local SeriesScheduler* scheduler_of_thread = nullptr;
+}  // namespace
+
+SeriesScheduler* thread_scheduler() { return scheduler_of_thread; }
+void set_thread_scheduler(SeriesScheduler* s) { scheduler_of_thread = s; }
+
+const double* CompiledSeries::kernel_constants() const { return prep_->kc.data(); }
+
 void CompiledSeries::compute_with(const Kernel& k, double t0, const double* x0, int order) {
   if (k.signature != prep_->kernel->signature)
     throw std::logic_error("CompiledSeries: a kernel of another tape");
@@ -207,5 +216,7 @@ void CompiledSeries::compute_with(const Kernel& k, double t0, const double* x0, 
   k.sweep0(rows_, prep_->kc.data(), prm_.data(), inv_.data(), t0);
   for (int kk = 1; kk <= order; ++kk) k.sweep[kk](rows_, prep_->kc.data(), inv_.data());
 }
+
+void CompiledSeries::compute_order0(double t0, const double* x0) { compute_with(kernel(), t0, x0, 0); }
 
 }  // namespace marsim::taylor::compiled

@@ -23,6 +23,22 @@ enum class Engine { kCompiled, kInterpreter };
 namespace compiled {
 
 struct Prepared;  // a kernel with what a run's model gives it (flight_series.cc)
+class CompiledSeries;
+
+// An ensemble's scheduler (sim/ensemble): while one is set for a thread,
+// CompiledSeries::compute hands it the request instead of sweeping, and it
+// sweeps the series (with others of the same kernel, in lanes) before it
+// returns.
+class SeriesScheduler {
+ public:
+  virtual void compute(CompiledSeries& s, double t0, const double* x0, int order) = 0;
+
+ protected:
+  ~SeriesScheduler() = default;
+};
+// The thread's scheduler (null: none), and setting it (null to end).
+SeriesScheduler* thread_scheduler();
+void set_thread_scheduler(SeriesScheduler* s);
 
 // A kernel bound to a run's tape. double only.
 class CompiledSeries {
@@ -36,7 +52,11 @@ class CompiledSeries {
   // tape it was not made from).
   bool reset(const FlightModel& fm, const TapeShape& shape, const Tape<double>& tape, int max_order);
   // All coefficients to `order`, the parameters taken from the run's tape.
-  void compute(double t0, const double* x0, int order) { compute_with(kernel(), t0, x0, order); }
+  // (With a thread scheduler set, through it.)
+  void compute(double t0, const double* x0, int order) {
+    if (SeriesScheduler* s = thread_scheduler()) s->compute(*this, t0, x0, order);
+    else compute_with(kernel(), t0, x0, order);
+  }
   // The same with another build of the chosen kernel (the same signature),
   // for tests.
   void compute_with(const Kernel& k, double t0, const double* x0, int order);
@@ -48,6 +68,14 @@ class CompiledSeries {
   const double* row(int kernel_node) const { return rows_[kernel_node]; }
   const Kernel& kernel() const;
   const std::vector<double>& kernel_params() const { return prm_; }
+
+  // What a scheduler sweeping in lanes needs (sim/ensemble): order 0 by
+  // the scalar kernel (the state into the rows, the parameters, sweep0),
+  // the rows, the kernel's constants and the reciprocals sweep0 computed.
+  void compute_order0(double t0, const double* x0);
+  Rows rows() const { return rows_; }
+  const double* kernel_constants() const;
+  const double* reciprocals() const { return inv_.data(); }
 
   // Process-wide counts of reset(): kernels chosen, and tapes left to the
   // interpreter for want of one (for tests and the benchmark).

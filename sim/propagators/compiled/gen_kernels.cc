@@ -7,7 +7,11 @@
 // the table of operations (sim/taylor/ops.h). Nothing is derived by hand:
 // the code is a transcription of the tape.
 //
-//   gen_kernels OUTDIR NUM_FILES [--exact]
+//   gen_kernels OUTDIR NUM_FILES [--exact | --lanes MAX_ORDER]
+//
+// (--lanes: the same kernels over lanes, orders 1 to MAX_ORDER, in
+// namespace marsim::taylor::compiled::lanes: sim/taylor/compiled/lane_kernel.h,
+// for sim/ensemble.)
 //
 // writes OUTDIR/kernels_0.cc .. kernels_{NUM_FILES-1}.cc (the kernels, spread
 // over the files so a parallel build compiles them side by side) and
@@ -56,17 +60,23 @@ std::vector<std::unique_ptr<Tape<double>>> record_distinct_tapes(std::vector<com
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: gen_kernels OUTDIR NUM_FILES [--exact]\n");
+    std::fprintf(stderr, "usage: gen_kernels OUTDIR NUM_FILES [--exact | --lanes MAX_ORDER]\n");
     return 2;
   }
   const std::string dir = argv[1];
   const int num_files = std::stoi(argv[2]);
   const bool exact = argc > 3 && std::string(argv[3]) == "--exact";
+  const bool lanes = argc > 4 && std::string(argv[3]) == "--lanes";
+  compiled::KernelForm form = lanes ? compiled::kLaneForm : compiled::kScalarForm;
+  if (lanes) form.max_order = std::stoi(argv[4]);
   std::vector<compiled::KernelSource> srcs;
   const auto tapes = record_distinct_tapes(&srcs);
   compiled::write_kernels(srcs, dir, num_files, exact,
-                          exact ? "marsim::taylor::compiled::exact" : "marsim::taylor::compiled",
-                          "sim/propagators/compiled/gen_kernels.cc from the flight model's tapes");
-  std::printf("gen_kernels: %zu kernels in %d files (%s)\n", srcs.size(), num_files, exact ? "exact" : "fast");
+                          exact   ? "marsim::taylor::compiled::exact"
+                          : lanes ? "marsim::taylor::compiled::lanes"
+                                  : "marsim::taylor::compiled",
+                          "sim/propagators/compiled/gen_kernels.cc from the flight model's tapes", form);
+  std::printf("gen_kernels: %zu kernels in %d files (%s)\n", srcs.size(), num_files,
+              exact ? "exact" : lanes ? "fast, lanes" : "fast");
   return 0;
 }
