@@ -58,8 +58,9 @@ void per_node_figures(const FlightSetup& setup, const Options& opt);
 void step_anatomy(const FlightSetup& base, const std::string& vehicle, const char* launch, double tol);
 
 // Cases a second of a sweep file's first cases flown through the study's
-// run_case in this thread, TSI in `lanes` lanes (sim/ensemble) against
-// RKF78 (one at a time), and TSI in lanes against TSI one at a time.
+// run_case in this thread: TSI in lanes (sim/ensemble) and alone, RKF78
+// alone; the ratio is the faster TSI's against RKF78, `lanes` its flights
+// at once (1: alone).
 struct SweepRate {
   std::string name;
   int lanes = 1;

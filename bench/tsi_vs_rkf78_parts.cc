@@ -212,7 +212,10 @@ void step_anatomy(const FlightSetup& base, const std::string& vehicle, const cha
 SweepRate sweep_rate(const Options& opt) {
   SweepRate out;
   out.name = "mc_fixed_no_density";
-  out.lanes = ensemble::native_lanes();
+  // Flights at once in the lanes configuration: four vectors' worth (a
+  // group of one kernel and order fills its lanes more often from more
+  // flights: 3.5 of 4 lanes from 16, 2.1-2.2 from 4; docs/sweeps.md).
+  const int flights = 4 * ensemble::native_lanes();
   const study::SweepSpec sp =
       study::parse_sweep_file(std::string(MARSIM_SOURCE_DIR) + "/study/sweeps/" + out.name + ".sweep");
   const long n = std::min(opt.sweep_cases, study::num_cases(sp));
@@ -232,22 +235,27 @@ SweepRate sweep_rate(const Options& opt) {
     });
     if (!std::strcmp(method, "rkf78")) noted = true;
   };
-  const std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi, out.lanes); }},
+  const std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi, flights); }},
                                               {"rkf78", [&] { fly("rkf78", &cache_rk, 1); }},
                                               {"tsi-alone", [&] { fly("tsi", &cache_alone, 1); }}};
   const ProtocolResult t = timing::run_protocol(configs, opt.timing);
   out.tsi_per_s = static_cast<double>(n) / t.configs[0].best_s();
   out.rkf78_per_s = static_cast<double>(n) / t.configs[1].best_s();
   out.tsi_alone_per_s = static_cast<double>(n) / t.configs[2].best_s();
-  out.ratio = t.ratio(1, 0);
-  out.spread = t.ratio_spread(1, 0);
   out.lanes_gain = t.ratio(2, 0);
   out.lanes_gain_spread = t.ratio_spread(2, 0);
   std::printf("\nsweep %s, its first %ld cases through study::run_case in one thread (the scenario's "
-              "tolerance, default rk_knots): tsi in %d lanes %.1f cases/s, rkf78 %.1f cases/s, ratio %.3f (spread "
-              "%.3f); tsi alone %.1f cases/s, lanes against alone %.3f (spread %.3f)\n",
-              out.name.c_str(), n, out.lanes, out.tsi_per_s, out.rkf78_per_s, out.ratio, out.spread,
-              out.tsi_alone_per_s, out.lanes_gain, out.lanes_gain_spread);
+              "tolerance, default rk_knots): tsi in lanes (%d flights at once, %d-wide) %.1f cases/s, tsi alone "
+              "%.1f cases/s, lanes against alone %.3f (spread %.3f), rkf78 %.1f cases/s\n",
+              out.name.c_str(), n, flights, ensemble::native_lanes(), out.tsi_per_s, out.tsi_alone_per_s,
+              out.lanes_gain, out.lanes_gain_spread, out.rkf78_per_s);
+  // The headline takes the faster TSI: the lanes only where they pay.
+  const bool lanes_pay = out.lanes_gain > 1.0;
+  out.lanes = lanes_pay ? flights : 1;
+  out.ratio = t.ratio(1, lanes_pay ? 0 : 2);
+  out.spread = t.ratio_spread(1, lanes_pay ? 0 : 2);
+  if (!lanes_pay) out.tsi_per_s = out.tsi_alone_per_s;
+  std::printf("tsi (lanes %d) against rkf78: ratio %.3f (spread %.3f)\n", out.lanes, out.ratio, out.spread);
   return out;
 }
 

@@ -87,11 +87,23 @@ class Scheduler final : public taylor::compiled::SeriesScheduler {
   void resume(int i);
   void refill(int i, const NextJob& next);
   void sweep_round();
-  void sweep_lanes(const std::vector<int>& ids, const LaneKernel& lk);
+  void sweep_lanes(const int* ids, int n, const LaneKernel& lk);
+  const LaneKernel* lane_kernel_of(const taylor::compiled::Kernel& k) {
+    auto it = lane_of_.find(&k);
+    if (it == lane_of_.end()) it = lane_of_.emplace(&k, lane_kernel_for(k.signature)).first;
+    return it->second;
+  }
+  struct Group {
+    const LaneKernel* kernel;
+    int order;
+    std::vector<int> ids;
+  };
 
   std::vector<std::unique_ptr<Fiber>> fibers_;
   std::vector<Request> requests_;
   std::map<const LaneKernel*, std::unique_ptr<LaneArrays>> arrays_;
+  std::unordered_map<const taylor::compiled::Kernel*, const LaneKernel*> lane_of_;
+  std::vector<Group> groups_;
   int current_ = 0;
   int max_wait_;
   LaneStats* stats_;
@@ -124,8 +136,9 @@ void Scheduler::refill(int i, const NextJob& next) {
 
 std::exception_ptr Scheduler::run(const NextJob& next) {
   for (int i = 0; i < static_cast<int>(fibers_.size()); ++i) refill(i, next);
+  std::vector<int> served;
   for (;;) {
-    std::vector<int> served;
+    served.clear();
     for (int i = 0; i < static_cast<int>(requests_.size()); ++i)
       if (requests_[i].pending) served.push_back(i);
     if (served.empty()) break;
@@ -143,37 +156,40 @@ std::exception_ptr Scheduler::run(const NextJob& next) {
 // groups and those that waited max_wait rounds, a lone series by its scalar
 // kernel; the others wait a round for partners.
 void Scheduler::sweep_round() {
-  std::map<std::pair<const LaneKernel*, int>, std::vector<int>> groups;
+  groups_.clear();
   for (int i = 0; i < static_cast<int>(requests_.size()); ++i) {
     Request& r = requests_[i];
     if (!r.pending) continue;
-    const LaneKernel* lk = lane_kernel_for(r.series->kernel().signature);
+    const LaneKernel* lk = lane_kernel_of(r.series->kernel());
     if (lk != nullptr && lk->sweep[r.order] == nullptr) lk = nullptr;
-    groups[{lk, r.order}].push_back(i);
+    auto g = std::find_if(groups_.begin(), groups_.end(),
+                          [&](const Group& x) { return x.kernel == lk && x.order == r.order; });
+    if (g == groups_.end()) g = groups_.insert(groups_.end(), Group{lk, r.order, {}});
+    g->ids.push_back(i);
   }
   std::size_t largest = 0;
-  for (const auto& [key, ids] : groups)
-    if (key.first != nullptr) largest = std::max(largest, ids.size());
-  for (const auto& [key, ids] : groups) {
-    bool now = key.first == nullptr || ids.size() == largest || max_wait_ == 0;
-    for (int i : ids) now = now || requests_[i].waited >= max_wait_;
+  for (const Group& g : groups_)
+    if (g.kernel != nullptr) largest = std::max(largest, g.ids.size());
+  for (const Group& g : groups_) {
+    bool now = g.kernel == nullptr || g.ids.size() == largest || max_wait_ == 0;
+    for (int i : g.ids) now = now || requests_[i].waited >= max_wait_;
     if (!now) {
-      for (int i : ids) ++requests_[i].waited;
+      for (int i : g.ids) ++requests_[i].waited;
       continue;
     }
-    for (std::size_t at = 0; at < ids.size(); at += kLanes) {
-      const std::vector<int> chunk(ids.begin() + static_cast<long>(at),
-                                   ids.begin() + static_cast<long>(std::min(ids.size(), at + kLanes)));
-      if (chunk.size() == 1 || key.first == nullptr) {
-        for (int i : chunk) {
-          const Request& r = requests_[i];
+    for (std::size_t at = 0; at < g.ids.size(); at += kLanes) {
+      const std::size_t n = std::min(g.ids.size() - at, static_cast<std::size_t>(kLanes));
+      const int* ids = g.ids.data() + at;
+      if (n == 1 || g.kernel == nullptr) {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Request& r = requests_[ids[j]];
           r.series->compute_with(r.series->kernel(), r.t0, r.x0, r.order);
           ++stats_->scalar_sweeps;
         }
       } else {
-        sweep_lanes(chunk, *key.first);
+        sweep_lanes(ids, static_cast<int>(n), *g.kernel);
       }
-      for (int i : chunk) requests_[i].pending = false;
+      for (std::size_t j = 0; j < n; ++j) requests_[ids[j]].pending = false;
     }
   }
 }
@@ -181,12 +197,12 @@ void Scheduler::sweep_round() {
 // Order 0 of each series by its scalar kernel, gathered into the lanes
 // (lanes beyond the group repeat its last series); orders 1 to the order
 // by the lane kernel; the rows the flights read scattered back.
-void Scheduler::sweep_lanes(const std::vector<int>& ids, const LaneKernel& lk) {
+void Scheduler::sweep_lanes(const int* ids, int n, const LaneKernel& lk) {
   const Request& first = requests_[ids[0]];
   auto& slot = arrays_[&lk];
   if (!slot) slot = std::make_unique<LaneArrays>(lk, *first.series);
   LaneArrays& a = *slot;
-  const int n = static_cast<int>(ids.size()), order = first.order;
+  const int order = first.order;
   for (int l = 0; l < n; ++l) {
     const Request& r = requests_[ids[l]];
     r.series->compute_order0(r.t0, r.x0);
