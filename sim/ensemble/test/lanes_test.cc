@@ -203,36 +203,3 @@ TEST(Lanes, TheSweepCsvWithLanesIsTheCsvWithout) {
 
 }  // namespace
 }  // namespace marsim::ensemble
-#include <cstdlib>
-#include <ctime>
-namespace marsim::ensemble {
-TEST(Lanes, DISABLED_Probe) {
-  const study::SweepSpec sp = study::parse_sweep_file(kSweeps + "mc_fixed_no_density.sweep");
-  std::vector<study::Case> cases;
-  for (long i = 0; i < 200; ++i) cases.push_back(study::case_at(sp, i));
-  auto cpu = [] { timespec t; clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); return t.tv_sec + 1e-9 * t.tv_nsec; };
-  AtmosphereCache atm;
-  struct C { int lanes, wait; double best = 1e9, worst = 0; LaneStats st; };
-  std::vector<C> cs = {{1, 0}, {4, 2}, {4, 8}, {8, 2}, {8, 8}, {16, 2}, {16, 8}, {32, 8}};
-  for (int rep = 0; rep < 7; ++rep)
-    for (C& c : cs) {
-      LaneStats st;
-      std::size_t next = 0;
-      const double t0 = cpu();
-      run_in_lanes(c.lanes, [&](std::function<void()>* job) {
-        if (next >= cases.size()) return false;
-        const std::size_t i = next++;
-        *job = [&, i] { study::run_case(sp, cases[i], nullptr, &atm); };
-        return true;
-      }, &st, c.wait);
-      const double t = cpu() - t0;
-      c.best = std::min(c.best, t);
-      c.worst = std::max(c.worst, t);
-      c.st = st;
-    }
-  for (const C& c : cs)
-    std::printf("lanes %2d wait %d: min %.1f ms (max %.1f), %.0f cases/s, %.3f of lanes 1; groups %ld, %.2f a group, alone %ld\n",
-                c.lanes, c.wait, 1e3 * c.best, 1e3 * c.worst, 200 / c.best, cs[0].best / c.best, c.st.lane_groups,
-                double(c.st.lanes_filled) / std::max(1L, c.st.lane_groups), c.st.scalar_sweeps);
-}
-}  // namespace marsim::ensemble
