@@ -9,11 +9,13 @@
 set(MARSIM_LANE_KERNEL_FILES 8)
 marsim_kernels(marsim_lane_kernels gen_kernels ${CMAKE_CURRENT_BINARY_DIR}/lane_kernels ${MARSIM_LANE_KERNEL_FILES}
                --lanes 20)
-separate_arguments(lane_kernel_flags UNIX_COMMAND "${MARSIM_TSI_KERNEL_FLAGS}")
-if(MARSIM_TSI_ISA)
-  list(APPEND lane_kernel_flags -march=${MARSIM_TSI_ISA})
+# The scalar kernels' own options, as sim/propagators/compiled set them
+# (none to copy when the kernels are another tree's objects).
+get_source_file_property(lane_kernel_flags ${CMAKE_BINARY_DIR}/sim/propagators/compiled/taylor_kernels/kernels_0.cc
+                         DIRECTORY ${CMAKE_SOURCE_DIR}/sim/propagators/compiled COMPILE_OPTIONS)
+if(lane_kernel_flags)
+  set_source_files_properties(${marsim_lane_kernels_sources} PROPERTIES COMPILE_OPTIONS "${lane_kernel_flags}")
 endif()
-set_source_files_properties(${marsim_lane_kernels_sources} PROPERTIES COMPILE_OPTIONS "${lane_kernel_flags}")
 set_target_properties(marsim_lane_kernels PROPERTIES EXPORT_NAME lane_kernels)
 install(TARGETS marsim_lane_kernels EXPORT marsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
