@@ -74,7 +74,7 @@ template <int Lo, int Hi, int K, bool Weighted>
 #pragma GCC unroll 4
     for (int m = 0; m < kWidth; ++m) v[m] = a0[m] + a1[m];
     Lane s;
-    if constexpr (kWidth == 4) s = (v[0] + v[1]) + (v[2] + v[3]);
+    if constexpr (kWidth == 4) s = (v[0] + v[2]) + (v[1] + v[3]);  // rec::vec::sum: the halves as vectors
     else s = v[0] + v[1];
 #pragma GCC unroll 4
     for (int j = tail; j <= Hi; ++j) s += (Weighted ? double(j) : 1.0) * f[j] * g[K - j];
@@ -93,23 +93,28 @@ template <int Lo, int Hi, int K>
   return sums::sum_of_products<Lo, Hi, K, true>(f, g);
 }
 
+// recurrences.h's forms, each with its known terms first and its fresh
+// ones (this order's operands) last, as there.
 template <int K>
 [[gnu::always_inline]] inline Lane mul(const Lane* f, const Lane* g) {
-  return dot<0, K, K>(f, g);
+  const Lane known = dot<1, K - 1, K>(f, g);
+  return f[K] * g[0] + (f[0] * g[K] + known);
 }
 template <int K>
 [[gnu::always_inline]] inline Lane sqr(const Lane* f) {
-  Lane s = 2.0 * dot<0, (K + 1) / 2 - 1, K>(f, f);
-  if constexpr (K % 2 == 0) s += f[K / 2] * f[K / 2];
-  return s;
+  Lane known = 2.0 * dot<1, (K + 1) / 2 - 1, K>(f, f);
+  if constexpr (K % 2 == 0) known += f[K / 2] * f[K / 2];
+  return (2.0 * f[0]) * f[K] + known;
 }
 template <int K>
 [[gnu::always_inline]] inline Lane div(const Lane* f, const Lane* g, const Lane* w, Lane r) {
-  return (f[K] - dot<1, K, K>(g, w)) * r;
+  const Lane known = dot<1, K - 1, K>(g, w);
+  return (f[K] - (g[K] * w[0] + known)) * r;
 }
 template <int K>
 [[gnu::always_inline]] inline Lane cdiv(const Lane* g, const Lane* w, Lane r) {
-  return -dot<1, K, K>(g, w) * r;
+  const Lane known = dot<1, K - 1, K>(g, w);
+  return -(g[K] * w[0] + known) * r;
 }
 template <int K>
 [[gnu::always_inline]] inline Lane sqrt(const Lane* f, const Lane* w, Lane r) {
@@ -119,12 +124,19 @@ template <int K>
 }
 template <int K>
 [[gnu::always_inline]] inline Lane pow(const Lane* f, const Lane* w, Lane alpha, Lane r) {
-  const Lane plain = dot<0, K - 1, K>(w, f), weighted = wdot<0, K - 1, K>(w, f);
-  return (double(K) * alpha * plain - (alpha + 1.0) * weighted) * (1.0 / K) * r;
+  const Lane plain = dot<1, K - 1, K>(w, f), weighted = wdot<1, K - 1, K>(w, f);
+  const Lane ka = double(K) * alpha;
+  const Lane known = ka * plain - (alpha + 1.0) * weighted;
+  return ((ka * w[0]) * f[K] + known) * (1.0 / K) * r;
+}
+template <int K>
+[[gnu::always_inline]] inline Lane wdot_fresh_last(const Lane* f, const Lane* g) {
+  const Lane known = wdot<1, K - 1, K>(f, g);
+  return (f[K] * (double(K) * g[0]) + known) * (1.0 / K);
 }
 template <int K>
 [[gnu::always_inline]] inline Lane exp(const Lane* f, const Lane* w) {
-  return wdot<1, K, K>(f, w) * (1.0 / K);
+  return wdot_fresh_last<K>(f, w);
 }
 template <int K>
 [[gnu::always_inline]] inline Lane log(const Lane* f, const Lane* w, Lane r) {
@@ -132,7 +144,7 @@ template <int K>
 }
 template <int K>
 [[gnu::always_inline]] inline Lane sin_from_cos(const Lane* f, const Lane* c) {
-  return wdot<1, K, K>(f, c) * (1.0 / K);
+  return wdot_fresh_last<K>(f, c);
 }
 
 }  // namespace marsim::taylor::compiled::lanes::rec
