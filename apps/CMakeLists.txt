@@ -24,7 +24,7 @@ add_executable(marsim-log marsim_log.cc)
 target_link_libraries(marsim-log PRIVATE marsim_logger marsim_tool_options marsim_lockstep)
 
 add_executable(marsim-sweep marsim_sweep.cc)
-target_link_libraries(marsim-sweep PRIVATE marsim_study Boost::program_options)
+target_link_libraries(marsim-sweep PRIVATE marsim_study marsim_ensemble Boost::program_options)
 # Every tool answers --version and --help (marsim/version.h).
 foreach(t marsim-solo marsim-integrator marsim-guidance marsim-atmosphere marsim-logger marsim-log marsim-sweep)
   target_link_libraries(${t} PRIVATE marsim_version)

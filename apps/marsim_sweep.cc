@@ -8,13 +8,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <unistd.h>
 
 #include "exit_codes.h"
 #include "marsim/version.h"
+#include "sim/ensemble/ensemble.h"
 #include "sim/isa/isa.h"
 #include "study/engine.h"
+#include "study/inputs.h"
 #include "study/sweep_file.h"
 #ifdef MARSIM_HAVE_MPI
 #include "study/mpi_sweep.h"
@@ -104,6 +107,19 @@ int parse_options(int argc, char** argv, SweepArgs& a) {
   return -1;
 }
 
+// --lanes N > 1 where this build has lane kernels for the cases' ISA
+// (sim/ensemble: x86-64-v3); else std::invalid_argument, saying so.
+void check_lanes(const SweepSpec& sp, int lanes) {
+  const std::string isa = sweep_isa(sp);
+  if (lanes <= 1 || ensemble::has_lanes(isa)) return;
+  std::string built;
+  for (const std::string& l : ensemble::lane_isas()) built += (built.empty() ? "" : ", ") + l;
+  throw std::invalid_argument("--lanes " + std::to_string(lanes) + ": no lane kernels for the cases' instruction set " + isa +
+                    " ([integrator] isa, --isa) in this build (lane kernels: " + (built.empty() ? "none" : built) +
+                    "; docs/sweeps.md, \"Ensemble mode\"); use --lanes 1" +
+                    (built.empty() ? std::string() : " or --isa " + ensemble::lane_isas().front()));
+}
+
 // Reads and checks the sweep file (--list: counts it) and makes the result
 // file's head; returns an exit code, or -1 to run.
 int read_sweep(const SweepArgs& a, SweepSpec& sp, FileHead& head) {
@@ -121,6 +137,7 @@ int read_sweep(const SweepArgs& a, SweepSpec& sp, FileHead& head) {
       return exit_code::kOk;
     }
     check_sweep(sp);
+    check_lanes(sp, a.opt.lanes);
     if (!a.check) fly_nominal(&sp);  // every rank: each row's d_propellant_kg
     head = result_file_head(sp, record_inputs(sp, kVersion));
   } catch (const std::exception& e) {  // a ConfigError, or a file system's error about a path

@@ -236,9 +236,13 @@ SweepRate sweep_rate(const Options& opt, const std::string& name) {
     });
     if (!std::strcmp(method, "rkf78")) noted = true;
   };
-  const std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi, flights); }},
-                                              {"rkf78", [&] { fly("rkf78", &cache_rk, 1); }},
-                                              {"tsi-alone", [&] { fly("tsi", &cache_alone, 1); }}};
+  // In lanes only where this build has lane kernels for the ISA (else they
+  // would fly alone in the fibers: no lanes to measure).
+  const bool lanes_here = ensemble::has_lanes(opt.isa);
+  std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi, flights); }},
+                                        {"rkf78", [&] { fly("rkf78", &cache_rk, 1); }},
+                                        {"tsi-alone", [&] { fly("tsi", &cache_alone, 1); }}};
+  if (!lanes_here) configs[0] = configs[2];
   const ProtocolResult t = timing::run_protocol(configs, opt.timing);
   out.tsi_per_s = static_cast<double>(n) / t.configs[0].best_s();
   out.rkf78_per_s = static_cast<double>(n) / t.configs[1].best_s();
@@ -246,12 +250,15 @@ SweepRate sweep_rate(const Options& opt, const std::string& name) {
   out.lanes_gain = t.ratio(2, 0);
   out.lanes_gain_spread = t.ratio_spread(2, 0);
   std::printf("\nsweep %s, its first %ld cases through study::run_case in one thread (the scenario's "
-              "tolerance, default rk_knots): tsi in lanes (%d flights at once, %d-wide) %.1f cases/s, tsi alone "
-              "%.1f cases/s, lanes against alone %.3f (spread %.3f), rkf78 %.1f cases/s\n",
-              out.name.c_str(), n, flights, ensemble::native_lanes(), out.tsi_per_s, out.tsi_alone_per_s,
-              out.lanes_gain, out.lanes_gain_spread, out.rkf78_per_s);
+              "tolerance, default rk_knots): ", out.name.c_str(), n);
+  if (lanes_here)
+    std::printf("tsi in lanes (%d flights at once, %d-wide) %.1f cases/s, lanes against alone %.3f (spread %.3f), ",
+                flights, ensemble::native_lanes(), out.tsi_per_s, out.lanes_gain, out.lanes_gain_spread);
+  else
+    std::printf("(no lane kernels for %s in this build: tsi alone only) ", opt.isa.c_str());
+  std::printf("tsi alone %.1f cases/s, rkf78 %.1f cases/s\n", out.tsi_alone_per_s, out.rkf78_per_s);
   // The headline takes the faster TSI: the lanes only where they pay.
-  const bool lanes_pay = out.lanes_gain > 1.0;
+  const bool lanes_pay = lanes_here && out.lanes_gain > 1.0;
   out.lanes = lanes_pay ? flights : 1;
   out.ratio = t.ratio(1, lanes_pay ? 0 : 2);
   out.spread = t.ratio_spread(1, lanes_pay ? 0 : 2);

@@ -78,11 +78,16 @@ function(marsim_isa_tag isa var)
   set(${var} ${tag} PARENT_SCOPE)
 endfunction()
 
-# marsim_isa_copy(LIBRARY ISA OBJECTS target ...): the renamed object of
-# ISA's copy, from the OBJECT libraries listed, added to LIBRARY's sources.
+# marsim_isa_copy(LIBRARY ISA OBJECTS target ... [ENTRY name]): the renamed
+# object of ISA's copy, from the OBJECT libraries listed, added to LIBRARY's
+# sources; ENTRY: the symbol that keeps its name (default
+# marsim_isa_entry_TAG; sim/ensemble's lane kernels have their own).
 function(marsim_isa_copy library isa)
-  cmake_parse_arguments(MIC "" "" "OBJECTS" ${ARGN})
+  cmake_parse_arguments(MIC "" "ENTRY" "OBJECTS" ${ARGN})
   marsim_isa_tag(${isa} tag)
+  if(NOT MIC_ENTRY)
+    set(MIC_ENTRY marsim_isa_entry_${tag})
+  endif()
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/isa_${tag})
   set(combined ${dir}/${library}_combined.o)
   set(out ${dir}/${library}_${tag}.o)
@@ -95,7 +100,7 @@ function(marsim_isa_copy library isa)
     COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
     COMMAND ${CMAKE_LINKER} -r -o ${combined} ${objects}
     COMMAND ${CMAKE_COMMAND} -DIN=${combined} -DOUT=${out} -DPREFIX=marsim_${tag}.
-            -DKEEP=marsim_isa_entry_${tag} -DNM=${CMAKE_NM} -DOBJCOPY=${CMAKE_OBJCOPY}
+            -DKEEP=${MIC_ENTRY} -DNM=${CMAKE_NM} -DOBJCOPY=${CMAKE_OBJCOPY}
             -P ${PROJECT_SOURCE_DIR}/cmake/MarsimIsaRename.cmake
     DEPENDS ${objects} ${MIC_OBJECTS} ${PROJECT_SOURCE_DIR}/cmake/MarsimIsaRename.cmake
     COMMAND_EXPAND_LISTS VERBATIM

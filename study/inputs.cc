@@ -95,12 +95,16 @@ std::string build_isa(const SweepSpec& sp) {
 #else
   std::string isa = "other";
 #endif
+  isa += ",isa=" + sweep_isa(sp);
+  return isa + (MARSIM_SWEEP_TSI_EXACT ? ",tsi_exact" : "");
+}
+
+std::string sweep_isa(const SweepSpec& sp) {
   // The cases' [integrator] isa as [set] and --isa leave it, resolved
   // (check_sweep checked it, and refuses an axis over it).
   const ScenarioText text = sp.scenario.with(sp.sets);
   const IniValue* v = text.value("integrator", "isa");
-  isa += std::string(",isa=") + isa::name(isa::resolve(v ? v->text : "auto"));
-  return isa + (MARSIM_SWEEP_TSI_EXACT ? ",tsi_exact" : "");
+  return isa::name(isa::resolve(v ? v->text : "auto"));
 }
 
 std::vector<Input> record_inputs(const SweepSpec& sp, const std::string& marsim_version) {

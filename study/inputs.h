@@ -31,6 +31,8 @@ struct Input {
 // --isa, auto resolved: sim/isa/isa.h) and whether the TSI kernels are the
 // exact ones (MARSIM_TSI_EXACT). Rows flown in another are refused by --resume.
 std::string build_isa(const SweepSpec& sp);
+// The ISA alone, as isa::name gives it ("baseline", "x86-64-v3", ...).
+std::string sweep_isa(const SweepSpec& sp);
 
 // Every input of sp's cases. Throws ConfigError for a file it cannot read.
 std::vector<Input> record_inputs(const SweepSpec& sp, const std::string& marsim_version);

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
+#include <new>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -12,32 +16,55 @@
 #include "sim/propagators/compiled/flight_series.h"
 #include "sim/taylor/compiled/lane_kernel.h"
 
+// The lane kernels' copies this build has (CMakeLists.txt: one per ISA in
+// MARSIM_LANE_ISAS, each defining its entry, lane_entry.cc).
+extern "C" {
+#ifdef MARSIM_HAVE_ISA_x86_64_v3
+const marsim::taylor::compiled::lanes::LaneTable* marsim_lane_entry_x86_64_v3();
+#endif
+}
+
 namespace marsim::ensemble {
 
 namespace {
 
 using taylor::compiled::CompiledSeries;
+using taylor::compiled::SeriesOps;
 using taylor::compiled::kStride;
 using taylor::compiled::Rows;
 using taylor::compiled::lanes::kLanes;
 using taylor::compiled::lanes::Lane;
 using taylor::compiled::lanes::LaneKernel;
 using taylor::compiled::lanes::LaneRows;
+using taylor::compiled::lanes::LaneTable;
 
-const LaneKernel* lane_kernel_for(std::uint64_t signature) {
-  static const std::unordered_map<std::uint64_t, const LaneKernel*> by_signature = [] {
-    std::unordered_map<std::uint64_t, const LaneKernel*> m;
-    for (int i = 0; i < taylor::compiled::lanes::num_kernels(); ++i)
-      m.emplace(taylor::compiled::lanes::kernel(i).signature, &taylor::compiled::lanes::kernel(i));
-    return m;
+const std::vector<const LaneTable*>& lane_tables() {
+  static const std::vector<const LaneTable*> tables = [] {
+    std::vector<const LaneTable*> t;
+#ifdef MARSIM_HAVE_ISA_x86_64_v3
+    t.push_back(marsim_lane_entry_x86_64_v3());
+#endif
+    return t;
   }();
-  const auto it = by_signature.find(signature);
-  return it == by_signature.end() ? nullptr : it->second;
+  return tables;
+}
+
+// The lane kernel of a scalar kernel's signature among the lane kernels
+// compiled for `isa` (the instruction set of the copy that flies the
+// series: its arithmetic, contracted as the scalar kernel's); null if none.
+const LaneKernel* lane_kernel_for(std::uint64_t signature, const char* isa) {
+  for (const LaneTable* t : lane_tables()) {
+    if (std::strcmp(t->isa, isa) != 0) continue;
+    for (int i = 0; i < t->num_kernels(); ++i)
+      if (t->kernel(i).signature == signature) return &t->kernel(i);
+  }
+  return nullptr;
 }
 
 // A series waiting for its coefficients.
 struct Request {
   CompiledSeries* series = nullptr;
+  const SeriesOps* ops = nullptr;  // the sweeps of the copy (ISA) that flies it
   double t0 = 0;
   const double* x0 = nullptr;
   int order = 0;
@@ -45,14 +72,30 @@ struct Request {
   bool pending = false;
 };
 
+// n lanes, zeroed, 64-byte aligned. Not new Lane[] nor std::vector<Lane>:
+// compiled for the baseline, Lane is aligned to 16 bytes only (GCC's
+// alignment of a 32-byte vector without AVX), and the lane kernels,
+// compiled for x86-64-v3, load and store it with 32-byte aligned moves.
+struct FreeLanes {
+  void operator()(Lane* p) const { std::free(p); }
+};
+using LaneArray = std::unique_ptr<Lane[], FreeLanes>;
+LaneArray lane_array(std::size_t n) {
+  const std::size_t bytes = (n * sizeof(Lane) + 63) / 64 * 64;
+  void* p = std::aligned_alloc(64, bytes);
+  if (p == nullptr) throw std::bad_alloc();
+  std::memset(p, 0, bytes);
+  return LaneArray(static_cast<Lane*>(p));
+}
+
 // One lane kernel's arrays: the rows of every lane (zeroed once: rows that
 // are constant series stay zero above order 0, as in a scalar array), each
 // lane's constants and reciprocals, and the rows the flight reads back (the
 // state and the outputs).
 struct LaneArrays {
   explicit LaneArrays(const LaneKernel& k, const CompiledSeries& s)
-      : storage(new Lane[static_cast<std::size_t>(k.num_nodes) * kStride]()),
-        kc(static_cast<std::size_t>(k.num_nodes)), inv(static_cast<std::size_t>(k.num_inv) + 1) {
+      : storage(lane_array(static_cast<std::size_t>(k.num_nodes) * kStride)),
+        kc(lane_array(static_cast<std::size_t>(k.num_nodes))), inv(lane_array(static_cast<std::size_t>(k.num_inv) + 1)) {
     rows = reinterpret_cast<LaneRows>(storage.get());
     const auto& tape = s.kernel_tape();
     for (int v = 0; v < tape.num_vars(); ++v) read_rows.push_back(v);
@@ -60,9 +103,9 @@ struct LaneArrays {
     std::sort(read_rows.begin(), read_rows.end());
     read_rows.erase(std::unique(read_rows.begin(), read_rows.end()), read_rows.end());
   }
-  std::unique_ptr<Lane[]> storage;
+  LaneArray storage;
   LaneRows rows;
-  std::vector<Lane> kc, inv;
+  LaneArray kc, inv;
   const double* kc_of[kLanes] = {};  // whose constants each lane holds
   std::vector<int> read_rows;
 };
@@ -74,9 +117,9 @@ class Scheduler final : public taylor::compiled::SeriesScheduler {
     for (int i = 0; i < num_fibers; ++i) fibers_.push_back(std::make_unique<Fiber>());
   }
 
-  void compute(CompiledSeries& s, double t0, const double* x0, int order) override {
-    if (!in_fiber_) return s.compute_with(s.kernel(), t0, x0, order);  // the scheduler's own side
-    requests_[current_] = {&s, t0, x0, order, 0, true};
+  void compute(CompiledSeries& s, const SeriesOps& ops, double t0, const double* x0, int order) override {
+    if (!in_fiber_) return ops.compute_alone(s, t0, x0, order);  // the scheduler's own side
+    requests_[current_] = {&s, &ops, t0, x0, order, 0, true};
     fibers_[current_]->suspend();
   }
 
@@ -88,9 +131,11 @@ class Scheduler final : public taylor::compiled::SeriesScheduler {
   void refill(int i, const NextJob& next);
   void sweep_round();
   void sweep_lanes(const int* ids, int n, const LaneKernel& lk);
-  const LaneKernel* lane_kernel_of(const taylor::compiled::Kernel& k) {
+  // (Each copy has its own table of scalar kernels: a kernel's address
+  // names its ISA too.)
+  const LaneKernel* lane_kernel_of(const taylor::compiled::Kernel& k, const SeriesOps& ops) {
     auto it = lane_of_.find(&k);
-    if (it == lane_of_.end()) it = lane_of_.emplace(&k, lane_kernel_for(k.signature)).first;
+    if (it == lane_of_.end()) it = lane_of_.emplace(&k, lane_kernel_for(k.signature, ops.isa)).first;
     return it->second;
   }
   struct Group {
@@ -160,7 +205,7 @@ void Scheduler::sweep_round() {
   for (int i = 0; i < static_cast<int>(requests_.size()); ++i) {
     Request& r = requests_[i];
     if (!r.pending) continue;
-    const LaneKernel* lk = lane_kernel_of(r.series->kernel());
+    const LaneKernel* lk = lane_kernel_of(r.series->kernel(), *r.ops);
     if (lk != nullptr && lk->sweep[r.order] == nullptr) lk = nullptr;
     auto g = std::find_if(groups_.begin(), groups_.end(),
                           [&](const Group& x) { return x.kernel == lk && x.order == r.order; });
@@ -183,7 +228,7 @@ void Scheduler::sweep_round() {
       if (n == 1 || g.kernel == nullptr) {
         for (std::size_t j = 0; j < n; ++j) {
           const Request& r = requests_[ids[j]];
-          r.series->compute_with(r.series->kernel(), r.t0, r.x0, r.order);
+          r.ops->compute_alone(*r.series, r.t0, r.x0, r.order);
           ++stats_->scalar_sweeps;
         }
       } else {
@@ -205,7 +250,7 @@ void Scheduler::sweep_lanes(const int* ids, int n, const LaneKernel& lk) {
   const int order = first.order;
   for (int l = 0; l < n; ++l) {
     const Request& r = requests_[ids[l]];
-    r.series->compute_order0(r.t0, r.x0);
+    r.ops->compute_order0(*r.series, r.t0, r.x0);
   }
   for (int l = 0; l < kLanes; ++l) {
     const CompiledSeries& s = *requests_[ids[std::min(l, n - 1)]].series;
@@ -218,7 +263,7 @@ void Scheduler::sweep_lanes(const int* ids, int n, const LaneKernel& lk) {
     const double* inv = s.reciprocals();
     for (int i = 0; i < lk.num_inv; ++i) a.inv[i][l] = inv[i];
   }
-  for (int k = 1; k <= order; ++k) lk.sweep[k](a.rows, a.kc.data(), a.inv.data());
+  for (int k = 1; k <= order; ++k) lk.sweep[k](a.rows, a.kc.get(), a.inv.get());
   for (int l = 0; l < n; ++l) {
     const Rows rows = requests_[ids[l]].series->rows();
     for (int r : a.read_rows)
@@ -241,6 +286,17 @@ struct Installed {
 }  // namespace
 
 int native_lanes() { return kLanes; }
+
+std::vector<std::string> lane_isas() {
+  std::vector<std::string> out;
+  for (const LaneTable* t : lane_tables()) out.emplace_back(t->isa);
+  return out;
+}
+
+bool has_lanes(const std::string& isa) {
+  const std::vector<std::string> all = lane_isas();
+  return std::find(all.begin(), all.end(), isa) != all.end();
+}
 
 void run_in_lanes(int num_lanes, const NextJob& next, LaneStats* stats, int max_wait) {
   if (num_lanes < 1) throw std::invalid_argument("ensemble: num_lanes must be at least 1");

@@ -4,8 +4,9 @@
 // alone, with its own step sizes, orders, events and ending. Where a job's
 // TSI step asks for its Taylor coefficients (CompiledSeries::compute), it
 // suspends; once every running job waits, the scheduler sweeps the waiting
-// series, those of one kernel and order together in the lanes of a lane
-// kernel (sim/taylor/compiled/lane_kernel.h), and resumes them. A job that
+// series, those of one kernel, order and instruction set together in the
+// lanes of a lane kernel compiled for that ISA
+// (sim/taylor/compiled/lane_kernel.h), and resumes them. A job that
 // ends makes room for the next.
 //
 // A lane's coefficients are its scalar kernel's bit for bit where the
@@ -15,12 +16,21 @@
 #pragma once
 
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace marsim::ensemble {
 
-// The lanes this build's lane kernels hold: 8 with AVX-512, 4 otherwise
-// (one AVX2 register; narrower instruction sets split it).
+// The lanes a lane kernel holds: 4 (one AVX2 register).
 int native_lanes();
+
+// The instruction sets (isa::name) this build has lane kernels for:
+// x86-64-v3 when MARSIM_ISAS has it, none in the sanitizer and exact builds
+// (sim/ensemble/CMakeLists.txt). A flight of another ISA, or of a kernel or
+// order without a lane kernel, still runs inside run_in_lanes, alone: each
+// of its sweeps by its own scalar kernel (LaneStats::scalar_sweeps).
+std::vector<std::string> lane_isas();
+bool has_lanes(const std::string& isa);
 
 // What the scheduler did (for tests and benchmarks).
 struct LaneStats {

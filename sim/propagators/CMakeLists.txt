@@ -13,7 +13,7 @@ if(NOT "baseline" IN_LIST MARSIM_ISAS)
   set(kernels)
 endif()
 marsim_library(marsim_propagators sim/propagators
-               SOURCES ${isa_sources} isa_dispatch.cc
+               SOURCES ${isa_sources} isa_dispatch.cc compiled/series_scheduler.cc
                DEPENDS PUBLIC marsim_model PRIVATE marsim_constants PUBLIC marsim_taylor marsim_rk PRIVATE marsim_isa ${kernels} PUBLIC Boost::headers ${QUADMATH_LIBRARY})
 if(NOT kernels)
   target_compile_definitions(marsim_propagators PRIVATE MARSIM_NO_BASELINE_KERNELS)

@@ -12,6 +12,7 @@
 
 #include "sim/ensemble/ensemble.h"
 #include "sim/ensemble/fiber.h"
+#include "sim/isa/isa.h"
 #include "sim/scenario/atmosphere_cache.h"
 #include "study/cases.h"
 #include "study/csv_file.h"
@@ -72,6 +73,38 @@ TEST(RunInLanes, AThrowingJobStopsTakingJobsAndIsRethrown) {
 
 const std::string kSweeps = std::string(MARSIM_SOURCE_DIR) + "/study/sweeps/";
 
+// Every instruction set this build has propagators for and this CPU runs:
+// the ensemble is tested at each (a flight flies its ISA's copy, and an
+// ensemble must see its sweeps whichever copy it is).
+std::vector<std::string> isas_here() {
+  std::vector<std::string> out;
+  for (isa::Isa i : isa::built())
+    if (isa::cpu_supports(i)) out.emplace_back(isa::name(i));
+  return out;
+}
+
+// sp with its cases pinned to `isa` (as marsim-sweep --isa).
+study::SweepSpec at_isa(study::SweepSpec sp, const std::string& isa) {
+  sp.sets.push_back("integrator.isa=" + isa);
+  sp.set_origins.push_back("--isa");
+  return sp;
+}
+
+// What the scheduler must have done at `isa`: where the build has lane
+// kernels for it, swept in lanes (a flight whose sweeps the scheduler never
+// sees, or sees but cannot match to its ISA's lane kernels, runs alone and
+// would pass the row comparisons all the same); elsewhere, never.
+void expect_lanes_used(const LaneStats& st, const std::string& isa, const std::string& what) {
+  if (has_lanes(isa)) {
+    EXPECT_GT(st.lane_groups, 0) << what << " at " << isa << ": flown alone inside the ensemble";
+  } else {
+    EXPECT_EQ(st.lane_groups, 0) << what << " at " << isa;
+    EXPECT_GT(st.scalar_sweeps, 0) << what << " at " << isa << ": the scheduler saw no sweep";
+    std::printf("%s at %s: no lane kernels for this ISA in this build: every sweep alone (%ld)\n", what.c_str(),
+                isa.c_str(), st.scalar_sweeps);
+  }
+}
+
 // A row's fields by column, the timing columns (which differ run to run)
 // left out.
 std::vector<std::pair<std::string, std::string>> untimed(const study::SweepSpec& sp, const std::string& row) {
@@ -112,8 +145,8 @@ Flown fly_both(const study::SweepSpec& sp, const std::vector<study::Case>& cases
 // flown alone, field by field: the ending, the end state (r, v, mass, at
 // the sweeps' round-trip digits: every bit), the steps, evaluations and
 // event steps. More cases than lanes, so lanes are refilled as flights end.
-TEST(Lanes, EveryCaseFlownInLanesIsTheCaseFlownAlone) {
-  const study::SweepSpec sp = study::parse_sweep_file(kSweeps + "mc_fixed_no_density.sweep");
+void every_case_at(const std::string& isa) {
+  const study::SweepSpec sp = at_isa(study::parse_sweep_file(kSweeps + "mc_fixed_no_density.sweep"), isa);
   std::vector<study::Case> cases;
   for (long i = 0; i < 40; ++i) cases.push_back(study::case_at(sp, i));
   // Thrust below weight: it falls back within seconds.
@@ -127,46 +160,63 @@ TEST(Lanes, EveryCaseFlownInLanesIsTheCaseFlownAlone) {
   EXPECT_GE(impacts, 2);
   EXPECT_EQ(f.alone[2].ended_by, "impact");
   ASSERT_EQ(f.stats.jobs, static_cast<long>(cases.size()));
-  EXPECT_GT(f.stats.lane_groups, 0);
-  // Most sweeps ran in lanes, not alone.
-  EXPECT_GT(f.stats.lanes_filled, 3 * f.stats.scalar_sweeps);
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    EXPECT_EQ(f.in_lanes[i].ended_by, f.alone[i].ended_by) << "case " << i;
-    EXPECT_EQ(untimed(sp, f.in_lanes[i].csv), untimed(sp, f.alone[i].csv)) << "case " << i;
+  expect_lanes_used(f.stats, isa, "mc_fixed_no_density");
+  // Most sweeps ran in lanes, not alone (4 flights in 6 kernels: a lone
+  // request is swept alone after waiting two rounds).
+  if (has_lanes(isa)) {
+    EXPECT_GT(f.stats.lanes_filled, f.stats.scalar_sweeps) << isa;
   }
-  std::printf("lanes %d: %ld lane sweeps of %ld series, %ld alone\n", native_lanes(), f.stats.lane_groups,
-              f.stats.lanes_filled, f.stats.scalar_sweeps);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    EXPECT_EQ(f.in_lanes[i].ended_by, f.alone[i].ended_by) << isa << " case " << i;
+    EXPECT_EQ(untimed(sp, f.in_lanes[i].csv), untimed(sp, f.alone[i].csv)) << isa << " case " << i;
+  }
+  std::printf("%s, lanes %d: %ld lane sweeps of %ld series, %ld alone\n", isa.c_str(), native_lanes(),
+              f.stats.lane_groups, f.stats.lanes_filled, f.stats.scalar_sweeps);
+}
+
+TEST(Lanes, EveryCaseFlownInLanesIsTheCaseFlownAlone) {
+  for (const std::string& isa : isas_here()) every_case_at(isa);
 }
 
 // Lanes of different orders and shapes in one run: the Benito MAV at three
-// tolerances (orders 11, 15 and 19 side by side, each grouped with its own
-// order), the guided Woolley ascent (closed-loop guidance, attitude mode)
-// and the Woolley ascent without drag (the vacuum kernels), each case's row
-// the row flown alone.
-TEST(Lanes, OtherOrdersAndShapesInLanesAreTheCasesFlownAlone) {
+// tolerances (orders 11 and 15 side by side, each grouped with its own
+// order, and 19, above the lane kernels' orders: alone), the guided Woolley
+// ascent (closed-loop guidance, its attitude-mode burn alone, its coasts in
+// lanes) and the Woolley ascent without drag (the vacuum kernels), each
+// case's row the row flown alone, at every ISA.
+void other_orders_at(const std::string& isa) {
   struct Sweep {
     const char *scenario, *sweep_lines, *axis;
+    bool some_without_lane_kernel;  // order 19, the attitude mode's burn
   };
   const Sweep sweeps[] = {
-      {"mars_benito.ini", "tolerances = 1e-9, 1e-12, 1e-15\n", "launch.ground_speed_m_s = 0.01, 30, 60"},
-      {"mars_guided.ini", "", "launch.latitude_deg = 0, 0.5, 1, 1.5, 2"},
-      {"mars_woolley.ini", "[set]\nvehicle.drag = off\n", "launch.heading_deg = 80, 85, 90, 95, 100"}};
+      {"mars_benito.ini", "tolerances = 1e-9, 1e-12, 1e-15\n", "launch.ground_speed_m_s = 0.01, 30, 60", true},
+      {"mars_guided.ini", "", "launch.latitude_deg = 0, 0.5, 1, 1.5, 2", true},
+      {"mars_woolley.ini", "[set]\nvehicle.drag = off\n", "launch.heading_deg = 80, 85, 90, 95, 100", false}};
   for (const Sweep& w : sweeps) {
     const char* scenario = w.scenario;
     const std::string text = "[sweep]\nscenario = " + std::string(MARSIM_SOURCE_DIR) + "/scenarios/" + scenario +
                              "\nmethods = tsi\n" + w.sweep_lines + "[axes]\n" + w.axis + "\n";
-    const study::SweepSpec sp = study::parse_sweep_string(text, "t.sweep");
+    const study::SweepSpec sp = at_isa(study::parse_sweep_string(text, "t.sweep"), isa);
     std::vector<study::Case> cases;
     for (long i = 0; i < study::num_cases(sp); ++i) cases.push_back(study::case_at(sp, i));
     const Flown f = fly_both(sp, cases, native_lanes());
-    std::printf("%s: %zu cases, %ld lane sweeps of %ld series, %ld alone\n", scenario, cases.size(),
-                f.stats.lane_groups, f.stats.lanes_filled, f.stats.scalar_sweeps);
-    EXPECT_GT(f.stats.lane_groups, 0) << scenario;
+    std::printf("%s at %s: %zu cases, %ld lane sweeps of %ld series, %ld alone\n", scenario, isa.c_str(),
+                cases.size(), f.stats.lane_groups, f.stats.lanes_filled, f.stats.scalar_sweeps);
+    expect_lanes_used(f.stats, isa, scenario);
+    if (w.some_without_lane_kernel) {
+      EXPECT_GT(f.stats.scalar_sweeps, 0) << scenario << " at " << isa;
+    }
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      EXPECT_EQ(f.in_lanes[i].ended_by, f.alone[i].ended_by) << scenario << " case " << i;
-      EXPECT_EQ(untimed(sp, f.in_lanes[i].csv), untimed(sp, f.alone[i].csv)) << scenario << " case " << i;
+      EXPECT_EQ(f.in_lanes[i].ended_by, f.alone[i].ended_by) << scenario << " at " << isa << " case " << i;
+      EXPECT_EQ(untimed(sp, f.in_lanes[i].csv), untimed(sp, f.alone[i].csv))
+          << scenario << " at " << isa << " case " << i;
     }
   }
+}
+
+TEST(Lanes, OtherOrdersAndShapesInLanesAreTheCasesFlownAlone) {
+  for (const std::string& isa : isas_here()) other_orders_at(isa);
 }
 
 // A sweep's result file flown with lanes (two workers, so threads run on

@@ -209,13 +209,6 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
   return true;
 }
 
-namespace {
-thread_local SeriesScheduler* scheduler_of_thread = nullptr;
-}  // namespace
-
-SeriesScheduler* thread_scheduler() { return scheduler_of_thread; }
-void set_thread_scheduler(SeriesScheduler* s) { scheduler_of_thread = s; }
-
 const double* CompiledSeries::kernel_constants() const { return prep_->kc.data(); }
 
 void CompiledSeries::compute_with(const Kernel& k, double t0, const double* x0, int order) {
@@ -231,6 +224,20 @@ void CompiledSeries::compute_with(const Kernel& k, double t0, const double* x0, 
   for (int kk = 1; kk <= order; ++kk) k.sweep[kk](rows_, prep_->kc.data(), inv_.data());
 }
 
-void CompiledSeries::compute_order0(double t0, const double* x0) { compute_with(kernel(), t0, x0, 0); }
+namespace {
+void compute_alone(CompiledSeries& s, double t0, const double* x0, int order) {
+  s.compute_with(s.kernel(), t0, x0, order);
+}
+void compute_order0(CompiledSeries& s, double t0, const double* x0) { s.compute_with(s.kernel(), t0, x0, 0); }
+}  // namespace
+
+const SeriesOps& CompiledSeries::ops() {
+#ifdef MARSIM_ISA_VARIANT
+  static const SeriesOps here{MARSIM_ISA_VARIANT_NAME, &compute_alone, &compute_order0};
+#else
+  static const SeriesOps here{"baseline", &compute_alone, &compute_order0};
+#endif
+  return here;
+}
 
 }  // namespace marsim::taylor::compiled

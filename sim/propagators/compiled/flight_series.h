@@ -25,18 +25,30 @@ namespace compiled {
 struct Prepared;  // a kernel with what a run's model gives it (flight_series.cc)
 class CompiledSeries;
 
+// What a scheduler needs of the copy of this library a series was made by
+// (one copy per instruction set, cmake/MarsimIsa.cmake): its ISA, and its
+// own sweeps, compiled for that ISA, so that a flight swept by a scheduler
+// runs the arithmetic it runs alone.
+struct SeriesOps {
+  const char* isa;  // isa::name of the copy ("baseline", "x86-64-v3", ...)
+  void (*compute_alone)(CompiledSeries& s, double t0, const double* x0, int order);
+  void (*compute_order0)(CompiledSeries& s, double t0, const double* x0);  // order 0 only
+};
+
 // An ensemble's scheduler (sim/ensemble): while one is set for a thread,
 // CompiledSeries::compute hands it the request instead of sweeping, and it
-// sweeps the series (with others of the same kernel, in lanes) before it
-// returns.
+// sweeps the series (with others of the same kernel and ISA, in lanes)
+// before it returns.
 class SeriesScheduler {
  public:
-  virtual void compute(CompiledSeries& s, double t0, const double* x0, int order) = 0;
+  virtual void compute(CompiledSeries& s, const SeriesOps& ops, double t0, const double* x0, int order) = 0;
 
  protected:
   ~SeriesScheduler() = default;
 };
 // The thread's scheduler (null: none), and setting it (null to end).
+// Defined once, outside the per-ISA copies (series_scheduler.cc): a copy
+// references them by their own names, so every copy sees the one pointer.
 SeriesScheduler* thread_scheduler();
 void set_thread_scheduler(SeriesScheduler* s);
 
@@ -54,7 +66,7 @@ class CompiledSeries {
   // All coefficients to `order`, the parameters taken from the run's tape.
   // (With a thread scheduler set, through it.)
   void compute(double t0, const double* x0, int order) {
-    if (SeriesScheduler* s = thread_scheduler()) s->compute(*this, t0, x0, order);
+    if (SeriesScheduler* s = thread_scheduler()) s->compute(*this, ops(), t0, x0, order);
     else compute_with(kernel(), t0, x0, order);
   }
   // The same with another build of the chosen kernel (the same signature),
@@ -69,10 +81,11 @@ class CompiledSeries {
   const Kernel& kernel() const;
   const std::vector<double>& kernel_params() const { return prm_; }
 
-  // What a scheduler sweeping in lanes needs (sim/ensemble): order 0 by
-  // the scalar kernel (the state into the rows, the parameters, sweep0),
-  // the rows, the kernel's constants and the reciprocals sweep0 computed.
-  void compute_order0(double t0, const double* x0);
+  // What a scheduler sweeping in lanes needs (sim/ensemble): this copy's
+  // sweeps (order 0 by the scalar kernel: the state into the rows, the
+  // parameters, sweep0), the rows, the kernel's constants and the
+  // reciprocals sweep0 computed.
+  static const SeriesOps& ops();
   Rows rows() const { return rows_; }
   const double* kernel_constants() const;
   const double* reciprocals() const { return inv_.data(); }

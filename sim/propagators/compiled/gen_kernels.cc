@@ -11,7 +11,9 @@
 //
 // (--lanes: the same kernels over lanes, orders 1 to MAX_ORDER, in
 // namespace marsim::taylor::compiled::lanes: sim/taylor/compiled/lane_kernel.h,
-// for sim/ensemble.)
+// for sim/ensemble; only the shapes of the gimbal mode, engine on or off,
+// which the sweeps fly: the guided flights' attitude-mode kernels fly
+// alone in an ensemble, and each lane kernel costs build time.)
 //
 // writes OUTDIR/kernels_0.cc .. kernels_{NUM_FILES-1}.cc (the kernels, spread
 // over the files so a parallel build compiles them side by side) and
@@ -37,13 +39,15 @@ namespace {
 // has the constants of a Mars flight: their values do not enter the code
 // (it reads them from the run's own tape), only the structure they give the
 // tape does.
-std::vector<std::unique_ptr<Tape<double>>> record_distinct_tapes(std::vector<compiled::KernelSource>* out) {
+std::vector<std::unique_ptr<Tape<double>>> record_distinct_tapes(std::vector<compiled::KernelSource>* out,
+                                                                 bool gimbal_only) {
   atmosphere::Profile atm;
   atm.gamma = kGammaMarsAir;
   atm.gas_constant_J_kgK = kMolarGas_J_molK / kMolarMassMars_kg_mol;
   std::vector<std::unique_ptr<Tape<double>>> tapes;
   std::set<std::uint64_t> seen;
   for (const auto& fs : compiled::generated_shapes()) {
+    if (gimbal_only && fs.tape.mode != ThrustMode::kGimbal) continue;
     FlightModel fm;
     fm.vehicle.drag = fs.with_drag;
     fm.atmosphere = fs.with_drag ? &atm : nullptr;
@@ -70,7 +74,7 @@ int main(int argc, char** argv) {
   compiled::KernelForm form = lanes ? compiled::kLaneForm : compiled::kScalarForm;
   if (lanes) form.max_order = std::stoi(argv[4]);
   std::vector<compiled::KernelSource> srcs;
-  const auto tapes = record_distinct_tapes(&srcs);
+  const auto tapes = record_distinct_tapes(&srcs, lanes);
   compiled::write_kernels(srcs, dir, num_files, exact,
                           exact   ? "marsim::taylor::compiled::exact"
                           : lanes ? "marsim::taylor::compiled::lanes"

@@ -12,13 +12,10 @@
 
 namespace marsim::taylor::compiled::lanes {
 
-// Lanes a vector holds: 8 with AVX-512, else 4 (one AVX2 register; without
-// AVX GCC splits it into two SSE2 halves).
-#ifdef __AVX512F__
-inline constexpr int kLanes = 8;
-#else
+// Lanes a vector holds: 4 (one AVX2 register). The lane kernels are built
+// for x86-64-v3 only (sim/ensemble/CMakeLists.txt); the scheduler, built
+// for the baseline, only moves these vectors through memory.
 inline constexpr int kLanes = 4;
-#endif
 typedef double Lane __attribute__((vector_size(8 * kLanes)));
 using LaneRows = Lane (*)[kStride];
 // Order K of every node that is not a constant series, in every lane: rows
@@ -39,5 +36,14 @@ struct LaneKernel {
 // Every generated lane kernel (generated, sim/ensemble's library).
 int num_kernels();
 const LaneKernel& kernel(int i);
+
+// One ISA's copy of the lane kernels (its symbols renamed, as the
+// propagators' copies, cmake/MarsimIsa.cmake): what its entry,
+// marsim_lane_entry_TAG (sim/ensemble/lane_entry.cc), gives.
+struct LaneTable {
+  const char* isa;  // isa::name of the ISA it is compiled for
+  int (*num_kernels)();
+  const LaneKernel& (*kernel)(int i);
+};
 
 }  // namespace marsim::taylor::compiled::lanes
