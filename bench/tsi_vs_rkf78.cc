@@ -359,6 +359,19 @@ Flight vacuum_coast(const Options& opt) {
   return f;
 }
 
+constexpr const char* kUsage =
+    "usage: tsi_vs_rkf78 [--quick] [--isa auto|baseline|x86-64-v3|x86-64-v4] [--sweep-only N] [SCENARIO.ini ...]\n"
+    "  TSI against the Runge-Kutta methods on each scenario (default: mars_woolley, mars_benito) at\n"
+    "  two launches, and on a vacuum coast: steps, evaluations, CPU time (interleaved rounds, minimum,\n"
+    "  3 repeats) and error against the float128 reference; --quick: fewer tolerances and rounds;\n"
+    "  --isa: the instruction set both sides run in (default auto);\n"
+    "  --sweep-only N: only the sweeps' throughput, on each sweep's first N cases.\n"
+    "  --help, --version\n";
+
+void print_sweep_line(const SweepRate& s) {
+  std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes %d)\n", s.ratio, s.name.c_str(), s.lanes);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -366,14 +379,6 @@ int main(int argc, char** argv) {
     std::puts(isa::version_line().c_str());
     return 0;
   }
-  constexpr const char* kUsage =
-      "usage: tsi_vs_rkf78 [--quick] [--isa auto|baseline|x86-64-v3|x86-64-v4] [--sweep-only N] [SCENARIO.ini ...]\n"
-      "  TSI against the Runge-Kutta methods on each scenario (default: mars_woolley, mars_benito) at\n"
-      "  two launches, and on a vacuum coast: steps, evaluations, CPU time (interleaved rounds, minimum,\n"
-      "  3 repeats) and error against the float128 reference; --quick: fewer tolerances and rounds;\n"
-      "  --isa: the instruction set both sides run in (default auto);\n"
-      "  --sweep-only N: only the sweeps' throughput, on each sweep's first N cases.\n"
-      "  --help, --version\n";
   if (marsim::answer_help(argc, argv, kUsage)) return 0;
   bool quick = false, bad = false;
   std::string isa_request = "auto";
@@ -388,11 +393,7 @@ int main(int argc, char** argv) {
   print_header(opt);
   if (sweep_only > 0) {
     opt.sweep_cases = sweep_only;
-    for (const char* name : {"mc_fixed_no_density", "mc_fixed"}) {
-      const SweepRate sweep = sweep_rate(opt, name);
-      std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes %d)\n", sweep.ratio, sweep.name.c_str(),
-                  sweep.lanes);
-    }
+    for (const char* name : {"mc_fixed_no_density", "mc_fixed"}) print_sweep_line(sweep_rate(opt, name));
     return 0;
   }
   std::printf("%-14s %-22s %-10s %8s %7s %9s %12s %12s\n", "vehicle", "launch", "method", "tol", "steps",
@@ -426,10 +427,8 @@ int main(int argc, char** argv) {
               h.error_best, h.best_rk.peer.c_str());
   std::printf("tsi_vs_dopri87_speedup_at_matched_error: %.3f (error %.3e)\n", h.dopri.value, h.error_dopri);
   std::printf("tsi_coast_vs_best_rk_speedup_at_matched_error: %.3f (error %.3e)\n", h.coast.value, h.error_coast);
-  std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes %d)\n", sweep.ratio, sweep.name.c_str(),
-              sweep.lanes);
-  std::printf("sweep_cases_per_s_tsi_vs_rkf78: %.3f (sweep %s, lanes %d)\n", sweep_density.ratio,
-              sweep_density.name.c_str(), sweep_density.lanes);
+  print_sweep_line(sweep);
+  print_sweep_line(sweep_density);
   std::printf("tsi_step_fraction_of_fma_peak: %.3f\n", fma_fraction);
   return 0;
 }
