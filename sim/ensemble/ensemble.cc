@@ -17,7 +17,7 @@
 #include "sim/taylor/compiled/lane_kernel.h"
 
 // The lane kernels' copies this build has (CMakeLists.txt: one per ISA in
-// MARSIM_LANE_ISAS, each defining its entry, lane_entry.cc).
+// its lane_isas, each defining its entry, lane_entry.cc).
 extern "C" {
 #ifdef MARSIM_HAVE_ISA_x86_64_v3
 const marsim::taylor::compiled::lanes::LaneTable* marsim_lane_entry_x86_64_v3();
@@ -28,15 +28,8 @@ namespace marsim::ensemble {
 
 namespace {
 
-using taylor::compiled::CompiledSeries;
-using taylor::compiled::SeriesOps;
-using taylor::compiled::kStride;
-using taylor::compiled::Rows;
-using taylor::compiled::lanes::kLanes;
-using taylor::compiled::lanes::Lane;
-using taylor::compiled::lanes::LaneKernel;
-using taylor::compiled::lanes::LaneRows;
-using taylor::compiled::lanes::LaneTable;
+using taylor::compiled::CompiledSeries, taylor::compiled::SeriesOps, taylor::compiled::kStride, taylor::compiled::Rows;
+using namespace taylor::compiled::lanes;  // Lane, LaneRows, LaneKernel, LaneTable, kLanes
 
 const std::vector<const LaneTable*>& lane_tables() {
   static const std::vector<const LaneTable*> tables = [] {
