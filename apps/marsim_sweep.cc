@@ -114,10 +114,10 @@ void check_lanes(const SweepSpec& sp, int lanes) {
   if (lanes <= 1 || ensemble::has_lanes(isa)) return;
   std::string built;
   for (const std::string& l : ensemble::lane_isas()) built += (built.empty() ? "" : ", ") + l;
-  throw std::invalid_argument("--lanes " + std::to_string(lanes) + ": no lane kernels for the cases' instruction set " + isa +
-                    " ([integrator] isa, --isa) in this build (lane kernels: " + (built.empty() ? "none" : built) +
-                    "; docs/sweeps.md, \"Ensemble mode\"); use --lanes 1" +
-                    (built.empty() ? std::string() : " or --isa " + ensemble::lane_isas().front()));
+  throw std::invalid_argument("--lanes " + std::to_string(lanes) + ": no lane kernels for the cases' instruction set " +
+                              isa + " ([integrator] isa, --isa) in this build (lane kernels: " +
+                              (built.empty() ? "none" : built) + "; docs/sweeps.md, \"Ensemble mode\"); use --lanes 1" +
+                              (built.empty() ? std::string() : " or --isa " + ensemble::lane_isas().front()));
 }
 
 // Reads and checks the sweep file (--list: counts it) and makes the result

@@ -38,14 +38,21 @@ nominal = [r for r in rows if r["launch.flight_path_deg"] == "89" and r["method"
 sys.exit(0 if len(nominal) == 1 and nominal[0]["d_propellant_kg"] == "0" and all(r["d_propellant_kg"] for r in rows) else 1)
 PY
 done
+# (4 lanes where the build has lane kernels for the ISA auto picks here,
+# x86-64-v3; else marsim-sweep refuses --lanes 4, and the runs below fly 1.)
+lanes=4
+if ! "$sweep" "$tmp/small.sweep" --check --lanes 4 > /dev/null 2>&1; then
+  lanes=1
+  echo "sweep_mpi: no lane kernels for this CPU's instruction set in this build: --lanes 1"
+fi
 # The ensemble mode under MPI: each worker rank flies its cases 4 at a time
 # in lanes, asking rank 0 lane by lane (more lanes than the ranks' cases,
 # so some lanes get none); the same file.
-"${mpi[@]}" -np 3 "$sweep" "$tmp/small.sweep" -o "$tmp/mpi_lanes.csv" --lanes 4 --no-progress > "$tmp/mpi_lanes.out" 2>&1 ||
+"${mpi[@]}" -np 3 "$sweep" "$tmp/small.sweep" -o "$tmp/mpi_lanes.csv" --lanes $lanes --no-progress > "$tmp/mpi_lanes.out" 2>&1 ||
   { cat "$tmp/mpi_lanes.out"; fail "mpirun -np 3 --lanes 4"; }
 python3 "$here/tests/strip_timing.py" "$tmp/mpi_lanes.csv" > "$tmp/mpi_lanes.cmp"
 diff "$tmp/local.cmp" "$tmp/mpi_lanes.cmp" || fail "mpirun -np 3 --lanes 4: the file differs from the local run's"
-"$sweep" "$tmp/small.sweep" -o "$tmp/local_lanes.csv" --workers 2 --lanes 4 --no-progress 2> "$tmp/local_lanes.err" ||
+"$sweep" "$tmp/small.sweep" -o "$tmp/local_lanes.csv" --workers 2 --lanes $lanes --no-progress 2> "$tmp/local_lanes.err" ||
   { cat "$tmp/local_lanes.err"; fail "local sweep --lanes 4"; }
 python3 "$here/tests/strip_timing.py" "$tmp/local_lanes.csv" > "$tmp/local_lanes.cmp"
 diff "$tmp/local.cmp" "$tmp/local_lanes.cmp" || fail "--lanes 4: the file differs from the run without lanes"

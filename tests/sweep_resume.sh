@@ -97,6 +97,14 @@ printf '[sweep]\nscenario = %s\n[set]\nvehicle.isp_s = -1\n' "$woolley" > "$tmp/
 rc=0; "$sweep" "$tmp/set.sweep" --check 2> "$tmp/set.err" || rc=$?
 [ $rc -eq 2 ] && grep -q "set.sweep:4: \[set\]" "$tmp/set.err" && ! grep -q -- "--set" "$tmp/set.err" ||
   { cat "$tmp/set.err"; fail "a bad [set] value: exit $rc, not naming set.sweep:4"; }
+# --lanes N > 1 where the build has no lane kernels for the cases' ISA (the
+# baseline's: sim/ensemble builds them for x86-64-v3 only) exits 2 naming
+# --lanes and the ISA.
+if "$sweep" --version | grep -q "built: baseline"; then
+  rc=0; "$sweep" "$tmp/fpa.sweep" --check --isa baseline --lanes 4 2> "$tmp/lanes.err" || rc=$?
+  [ $rc -eq 2 ] && grep -q -- "--lanes 4: no lane kernels for the cases' instruction set baseline" "$tmp/lanes.err" ||
+    { cat "$tmp/lanes.err"; fail "--lanes 4 at the baseline: exit $rc"; }
+fi
 version="$(sed -n 's/^project(marsim VERSION \([0-9.]*\).*/\1/p' "$here/CMakeLists.txt")"
 # (its second line the instruction set, tests/help_version.sh)
 [ "$("$sweep" --version | head -n 1)" = "marsim-sweep (marsim $version)" ] || fail "marsim-sweep --version"

@@ -88,7 +88,8 @@ LaneArray lane_array(std::size_t n) {
 struct LaneArrays {
   explicit LaneArrays(const LaneKernel& k, const CompiledSeries& s)
       : storage(lane_array(static_cast<std::size_t>(k.num_nodes) * kStride)),
-        kc(lane_array(static_cast<std::size_t>(k.num_nodes))), inv(lane_array(static_cast<std::size_t>(k.num_inv) + 1)) {
+        kc(lane_array(static_cast<std::size_t>(k.num_nodes))),
+        inv(lane_array(static_cast<std::size_t>(k.num_inv) + 1)) {
     rows = reinterpret_cast<LaneRows>(storage.get());
     const auto& tape = s.kernel_tape();
     for (int v = 0; v < tape.num_vars(); ++v) read_rows.push_back(v);
