@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "sim/ensemble/ensemble.h"
 #include "sim/scenario/atmosphere_cache.h"
 #include "sim/flight/run.h"
 #include "sim/isa/isa.h"
@@ -209,32 +211,59 @@ void step_anatomy(const FlightSetup& base, const std::string& vehicle, const cha
 SweepRate sweep_rate(const Options& opt, const std::string& name) {
   SweepRate out;
   out.name = name;
+  // Flights at once in the lanes configuration: four vectors' worth (a
+  // group of one kernel and order fills its lanes more often from more
+  // flights: 3.5 of 4 lanes from 16, 2.1-2.2 from 4; docs/sweeps.md).
+  const int flights = 4 * ensemble::native_lanes();
   study::SweepSpec sp =
       study::parse_sweep_file(std::string(MARSIM_SOURCE_DIR) + "/study/sweeps/" + out.name + ".sweep");
   sp.sets.push_back("integrator.isa=" + opt.isa);  // as marsim-sweep --isa
   sp.set_origins.push_back("--isa");
   const long n = std::min(opt.sweep_cases, study::num_cases(sp));
-  AtmosphereCache cache_tsi, cache_rk;
+  AtmosphereCache cache_tsi, cache_rk, cache_alone;
   bool noted = false;  // a failing case is named once, not every round
-  auto fly = [&sp, n, &noted](const char* method, AtmosphereCache* cache) {
-    for (long i = 0; i < n; ++i) {
-      study::Case c = study::case_at(sp, i);
-      c.method = method;
-      const study::CaseRow row = study::run_case(sp, c, nullptr, cache);
-      if (!row.ok && !noted) std::printf("note: sweep case %ld (%s) ended by %s\n", i, method, row.ended_by.c_str());
-    }
+  auto fly = [&sp, n, &noted](const char* method, AtmosphereCache* cache, int lanes) {
+    long i = 0;
+    ensemble::run_in_lanes(lanes, [&](std::function<void()>* job) {
+      if (i >= n) return false;
+      *job = [&, k = i++] {
+        study::Case c = study::case_at(sp, k);
+        c.method = method;
+        const study::CaseRow row = study::run_case(sp, c, nullptr, cache);
+        if (!row.ok && !noted) std::printf("note: sweep case %ld (%s) ended by %s\n", k, method, row.ended_by.c_str());
+      };
+      return true;
+    });
     if (!std::strcmp(method, "rkf78")) noted = true;
   };
-  const std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi); }},
-                                              {"rkf78", [&] { fly("rkf78", &cache_rk); }}};
+  // In lanes only where this build has lane kernels for the ISA (else they
+  // would fly alone in the fibers: no lanes to measure).
+  const bool lanes_here = ensemble::has_lanes(opt.isa);
+  std::vector<Configuration> configs = {{"tsi", [&] { fly("tsi", &cache_tsi, flights); }},
+                                        {"rkf78", [&] { fly("rkf78", &cache_rk, 1); }},
+                                        {"tsi-alone", [&] { fly("tsi", &cache_alone, 1); }}};
+  if (!lanes_here) configs[0] = configs[2];
   const ProtocolResult t = timing::run_protocol(configs, opt.timing);
   out.tsi_per_s = static_cast<double>(n) / t.configs[0].best_s();
   out.rkf78_per_s = static_cast<double>(n) / t.configs[1].best_s();
-  out.ratio = t.ratio(1, 0);
-  out.spread = t.ratio_spread(1, 0);
+  out.tsi_alone_per_s = static_cast<double>(n) / t.configs[2].best_s();
+  out.lanes_gain = t.ratio(2, 0);
+  out.lanes_gain_spread = t.ratio_spread(2, 0);
   std::printf("\nsweep %s, its first %ld cases through study::run_case in one thread (the scenario's "
-              "tolerance, default rk_knots): tsi %.1f cases/s, rkf78 %.1f cases/s, ratio %.3f (spread %.3f)\n",
-              out.name.c_str(), n, out.tsi_per_s, out.rkf78_per_s, out.ratio, out.spread);
+              "tolerance, default rk_knots): ", out.name.c_str(), n);
+  if (lanes_here)
+    std::printf("tsi in lanes (%d flights at once, %d-wide) %.1f cases/s, lanes against alone %.3f (spread %.3f), ",
+                flights, ensemble::native_lanes(), out.tsi_per_s, out.lanes_gain, out.lanes_gain_spread);
+  else
+    std::printf("(no lane kernels for %s in this build: tsi alone only) ", opt.isa.c_str());
+  std::printf("tsi alone %.1f cases/s, rkf78 %.1f cases/s\n", out.tsi_alone_per_s, out.rkf78_per_s);
+  // The headline takes the faster TSI: the lanes only where they pay.
+  const bool lanes_pay = lanes_here && out.lanes_gain > 1.0;
+  out.lanes = lanes_pay ? flights : 1;
+  out.ratio = t.ratio(1, lanes_pay ? 0 : 2);
+  out.spread = t.ratio_spread(1, lanes_pay ? 0 : 2);
+  if (!lanes_pay) out.tsi_per_s = out.tsi_alone_per_s;
+  std::printf("tsi (lanes %d) against rkf78: ratio %.3f (spread %.3f)\n", out.lanes, out.ratio, out.spread);
   return out;
 }
 

@@ -209,6 +209,8 @@ bool CompiledSeries::bind(const FlightModel& fm, const TapeShape& shape, const T
   return true;
 }
 
+const double* CompiledSeries::kernel_constants() const { return prep_->kc.data(); }
+
 void CompiledSeries::compute_with(const Kernel& k, double t0, const double* x0, int order) {
   if (k.signature != prep_->kernel->signature)
     throw std::logic_error("CompiledSeries: a kernel of another tape");
@@ -220,6 +222,22 @@ void CompiledSeries::compute_with(const Kernel& k, double t0, const double* x0, 
   for (int v = 0; v < nv; ++v) rows_[v][0] = x0[v];
   k.sweep0(rows_, prep_->kc.data(), prm_.data(), inv_.data(), t0);
   for (int kk = 1; kk <= order; ++kk) k.sweep[kk](rows_, prep_->kc.data(), inv_.data());
+}
+
+namespace {
+void compute_alone(CompiledSeries& s, double t0, const double* x0, int order) {
+  s.compute_with(s.kernel(), t0, x0, order);
+}
+void compute_order0(CompiledSeries& s, double t0, const double* x0) { s.compute_with(s.kernel(), t0, x0, 0); }
+}  // namespace
+
+const SeriesOps& CompiledSeries::ops() {
+#ifdef MARSIM_ISA_VARIANT
+  static const SeriesOps here{MARSIM_ISA_VARIANT_NAME, &compute_alone, &compute_order0};
+#else
+  static const SeriesOps here{"baseline", &compute_alone, &compute_order0};
+#endif
+  return here;
 }
 
 }  // namespace marsim::taylor::compiled
