@@ -13,9 +13,13 @@ namespace isa {
 enum class Isa;  // sim/isa/isa.h
 }
 
-namespace taylor::compiled {
+namespace taylor {
+template <class S>
+class Tape;
+namespace compiled {
 struct Kernel;
 }
+}  // namespace taylor
 
 struct IsaEntry {
   const char* isa;  // isa::name of the copy's ISA
@@ -26,6 +30,10 @@ struct IsaEntry {
   int (*num_kernels)();  // the copy's own kernels (compiled for its ISA)
   const taylor::compiled::Kernel& (*kernel)(int i);
   long (*num_made)();  // make_propagators calls the copy answered
+  // The copy's interpreter (series.h, compiled for its ISA): coefficients
+  // 0..order of every node of `tape` about (t0, x0), node n's at
+  // out[n * (order + 1)] (tests: the same numbers as the baseline's).
+  void (*interpret)(const taylor::Tape<double>& tape, double t0, const double* x0, int order, double* out);
 };
 
 // The copy of `isa` this build linked; null for the baseline (the library

@@ -8,6 +8,7 @@
 #include "sim/propagators/isa_entry.h"
 #include "sim/propagators/rk_propagator.h"
 #include "sim/propagators/tsi_propagator.h"
+#include "sim/taylor/series.h"
 
 namespace marsim {
 
@@ -59,6 +60,15 @@ Propagators<S> make_here(const IntegratorSpec& spec, const FlightModel& model) {
   }
 }
 
+// This copy's interpreter on `tape` (IsaEntry::interpret).
+[[maybe_unused]] void interpret_here(const taylor::Tape<double>& tape, double t0, const double* x0, int order,
+                                     double* out) {
+  taylor::Series<double> s(&tape, order);
+  s.compute(t0, x0, order);
+  for (int n = 0; n < tape.size(); ++n)
+    for (int k = 0; k <= order; ++k) out[static_cast<size_t>(n) * (order + 1) + k] = s.coeffs(n)[k];
+}
+
 }  // namespace
 
 #ifndef MARSIM_ISA_VARIANT
@@ -92,7 +102,8 @@ extern "C" const marsim::IsaEntry* MARSIM_ISA_CAT(marsim_isa_entry_, MARSIM_ISA_
                                       &tc::CompiledSeries::num_fallbacks,
                                       &tc::num_kernels,
                                       &tc::kernel,
-                                      [] { return marsim::made_count.load(); }};
+                                      [] { return marsim::made_count.load(); },
+                                      &marsim::interpret_here};
   return &entry;
 }
 #endif

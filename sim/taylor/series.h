@@ -17,35 +17,63 @@
 
 namespace marsim::taylor {
 
+// a * b, never fused with a following addition into an FMA: the product
+// leaves through an empty asm in a register, which the compiler cannot
+// see through (-ffp-contract=fast and -march=x86-64-v3 would fuse it).
+template <class S>
+inline S unfused_mul(const S& a, const S& b) {
+  S p = a * b;
+  if constexpr (std::is_same_v<S, double>) {
+#if defined(__x86_64__) || defined(__i386__)
+    asm("" : "+x"(p));
+#else
+    asm("" : "+m"(p));
+#endif
+  }
+  return p;
+}
+
 namespace detail {
+
+// A term of a sum, a * b: in the exact forms (Fusable false: the
+// interpreter's and the generated exact kernels') never fused with the sum
+// into an FMA (unfused_mul), so that they round the same in every
+// instruction set, at every optimisation level and under any
+// -ffp-contract; the fast kernels' short sums (compiled/recurrences.h) let
+// the compiler fuse.
+template <bool Fusable, class S>
+[[gnu::always_inline]] inline S term(const S& a, const S& b) {
+  if constexpr (Fusable) return a * b;
+  else return unfused_mul(a, b);
+}
 
 // sum_{j=lo}^{hi} f[j] g[k-j], with four partial sums (the additions are
 // the latency bound of a single running sum).
-template <class S>
+template <class S, bool Fusable = false>
 [[gnu::always_inline]] inline S dot(const S* f, const S* g, int lo, int hi, int k) {
   S s0(0), s1(0), s2(0), s3(0);
   int j = lo;
   for (; j + 3 <= hi; j += 4) {
-    s0 += f[j] * g[k - j];
-    s1 += f[j + 1] * g[k - j - 1];
-    s2 += f[j + 2] * g[k - j - 2];
-    s3 += f[j + 3] * g[k - j - 3];
+    s0 += term<Fusable>(f[j], g[k - j]);
+    s1 += term<Fusable>(f[j + 1], g[k - j - 1]);
+    s2 += term<Fusable>(f[j + 2], g[k - j - 2]);
+    s3 += term<Fusable>(f[j + 3], g[k - j - 3]);
   }
-  for (; j <= hi; ++j) s0 += f[j] * g[k - j];
+  for (; j <= hi; ++j) s0 += term<Fusable>(f[j], g[k - j]);
   return (s0 + s1) + (s2 + s3);
 }
 // sum_{j=lo}^{hi} j f[j] g[k-j].
-template <class S>
+template <class S, bool Fusable = false>
 [[gnu::always_inline]] inline S wdot(const S* f, const S* g, int lo, int hi, int k) {
   S s0(0), s1(0), s2(0), s3(0);
   int j = lo;
   for (; j + 3 <= hi; j += 4) {
-    s0 += S(j) * f[j] * g[k - j];
-    s1 += S(j + 1) * f[j + 1] * g[k - j - 1];
-    s2 += S(j + 2) * f[j + 2] * g[k - j - 2];
-    s3 += S(j + 3) * f[j + 3] * g[k - j - 3];
+    s0 += term<Fusable>(S(j) * f[j], g[k - j]);
+    s1 += term<Fusable>(S(j + 1) * f[j + 1], g[k - j - 1]);
+    s2 += term<Fusable>(S(j + 2) * f[j + 2], g[k - j - 2]);
+    s3 += term<Fusable>(S(j + 3) * f[j + 3], g[k - j - 3]);
   }
-  for (; j <= hi; ++j) s0 += S(j) * f[j] * g[k - j];
+  for (; j <= hi; ++j) s0 += term<Fusable>(S(j) * f[j], g[k - j]);
   return (s0 + s1) + (s2 + s3);
 }
 
@@ -57,8 +85,8 @@ inline S mul(const S* f, const S* g, int k) {
 // Coefficient k of w = f^2.
 template <class S>
 inline S sqr(const S* f, int k) {
-  S s = S(2) * dot(f, f, 0, (k + 1) / 2 - 1, k);
-  if (k % 2 == 0) s += f[k / 2] * f[k / 2];
+  S s = unfused_mul(S(2), dot(f, f, 0, (k + 1) / 2 - 1, k));
+  if (k % 2 == 0) s += unfused_mul(f[k / 2], f[k / 2]);
   return s;
 }
 // Coefficient k of w = f / g (w[0..k-1] known).
@@ -74,8 +102,8 @@ inline S cdiv(const S& c, const S* g, const S* w, int k) {
 // Coefficient k >= 1 of w = sqrt(f).
 template <class S>
 inline S sqrt(const S* f, const S* w, int k) {
-  S s = S(2) * dot(w, w, 1, (k + 1) / 2 - 1, k);
-  if (k % 2 == 0) s += w[k / 2] * w[k / 2];
+  S s = unfused_mul(S(2), dot(w, w, 1, (k + 1) / 2 - 1, k));
+  if (k % 2 == 0) s += unfused_mul(w[k / 2], w[k / 2]);
   return (f[k] - s) / (S(2) * w[0]);
 }
 // Coefficient k >= 1 of w = f^alpha (eq. 5.91):
@@ -83,7 +111,7 @@ inline S sqrt(const S* f, const S* w, int k) {
 template <class S>
 inline S pow(const S* f, const S* w, const S& alpha, int k) {
   const S plain = dot(w, f, 0, k - 1, k), weighted = wdot(w, f, 0, k - 1, k);
-  return (S(k) * alpha * plain - (alpha + S(1)) * weighted) / (S(k) * f[0]);
+  return (unfused_mul(S(k) * alpha, plain) - unfused_mul(alpha + S(1), weighted)) / (S(k) * f[0]);
 }
 // Coefficient k >= 1 of w = exp(f) (eq. 5.92): sum_{i=1}^{k} i f[i] w[k-i] / k.
 template <class S>
@@ -223,22 +251,6 @@ class Series {
   std::vector<Instr> prog0_, progk_;
   std::vector<int> leaves_;
 };
-
-// a * b, never fused with a following addition into an FMA: the product
-// leaves through an empty asm in a register, which the compiler cannot
-// see through (-ffp-contract=fast and -march=x86-64-v3 would fuse it).
-template <class S>
-inline S unfused_mul(const S& a, const S& b) {
-  S p = a * b;
-  if constexpr (std::is_same_v<S, double>) {
-#if defined(__x86_64__) || defined(__i386__)
-    asm("" : "+x"(p));
-#else
-    asm("" : "+m"(p));
-#endif
-  }
-  return p;
-}
 
 // Horner evaluation of sum_k c[k] tau^k, k = 0..order. In double without
 // FMA in every instruction set the propagators are built for (docs/tsi.md,

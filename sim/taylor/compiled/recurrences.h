@@ -45,8 +45,9 @@ template <int J>
 [[gnu::always_inline]] inline V weights() { return V{double(J), double(J + 1)}; }
 #endif
 // Sums of fewer blocks than this run as series.h's scalar sums (four
-// accumulators): by tsi_vs_rkf78's per-sweep figures, vectors from 2 blocks
-// on were slower at orders 10-12, and from 3 blocks on the fastest of 2-4.
+// accumulators; here their products may fuse into FMAs): by tsi_vs_rkf78's
+// per-sweep figures, vectors from 2 blocks on were slower at orders 10-12,
+// and from 3 blocks on the fastest of 2-4.
 inline constexpr int kMinBlocks = 3;
 [[gnu::always_inline]] inline V load(const double* p) { return *reinterpret_cast<const V*>(p); }
 
@@ -68,7 +69,8 @@ template <int Lo, int Hi, int K, bool Weighted>
 [[gnu::always_inline]] inline double sum_of_products(const double* f, const double* g) {
   constexpr int n = Hi >= Lo ? (Hi - Lo + 1) / kWidth : 0, tail = Lo + kWidth * n;
   if constexpr (n < kMinBlocks) {
-    return Weighted ? taylor::detail::wdot(f, g, Lo, Hi, K) : taylor::detail::dot(f, g, Lo, Hi, K);
+    return Weighted ? taylor::detail::wdot<double, true>(f, g, Lo, Hi, K)
+                    : taylor::detail::dot<double, true>(f, g, Lo, Hi, K);
   } else {
     V a0 = {}, a1 = {};
     blocks<Lo, Hi, K, Weighted>(f, g, a0, a1);

@@ -260,7 +260,7 @@ TEST(CompiledKernels, GeneratedForEveryShape) {
 TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
   const FlightSetup& setup = woolley();
   ASSERT_NE(setup.model.atmosphere, nullptr);
-  long compared = 0, nonzero = 0, loose = 0, by_bound = 0;
+  long compared = 0, nonzero = 0, loose = 0, by_bound = 0, identical = 0;
   double used = 0;  // the largest |fast - interpreter| / allowance
   for (int i = 0; i < taylor::compiled::num_kernels(); ++i) {
     const Kernel& k = taylor::compiled::kernel(i);
@@ -288,6 +288,7 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
           const double want = ref.coeffs(n)[kk];
           const double allowance = std::max(1e-14 * std::abs(want), 2 * scale[n][kk]);
           if (allowance > 0) used = std::max(used, std::abs(cs.row(n)[kk] - want) / allowance);
+          identical += cs.row(n)[kk] == want;
           if (want == 0) continue;
           ++nonzero;
           if (std::max(1e-14 * std::abs(want), 2 * scale[n][kk]) >= 1e-12 * std::abs(want)) ++loose;
@@ -300,8 +301,12 @@ TEST(CompiledKernels, EveryCoefficientMatchesTheInterpreter) {
   // How much the allowance gives away (reported, not asserted: exactness
   // of the transcription is the exact kernels' test below).
   std::printf("compared %ld coefficients, %ld nonzero; allowance above 1e-14 relative for %ld, "
-              "at or above 1e-12 relative for %ld; the fast kernels use at most %.3f of it\n", compared, nonzero,
-              by_bound, loose, used);
+              "at or above 1e-12 relative for %ld; the fast kernels use at most %.3f of it; %ld bit for bit\n",
+              compared, nonzero, by_bound, loose, used, identical);
+  // The exact build's flight kernels are series.h's arithmetic: the interpreter's to the bit.
+  if (MARSIM_TEST_TSI_EXACT) {
+    EXPECT_EQ(identical, compared) << "MARSIM_TSI_EXACT: the flights' kernels are exact";
+  }
 }
 
 // The transcription itself: the exact build of every kernel (series.h's
@@ -346,12 +351,25 @@ TEST(CompiledKernels, ExactKernelsEqualTheInterpreter) {
   EXPECT_GT(compared, 100000);
 }
 
+// The copy's interpreter (series.h compiled for its ISA) on ktape against
+// the baseline's, ref: how many of the coefficients are bit for bit equal.
+long same_as_copys_interpreter(const IsaEntry& entry, const Tape<double>& ktape, const Series<double>& ref,
+                               const State& x, int order) {
+  std::vector<double> out(static_cast<size_t>(ktape.size()) * (order + 1));
+  entry.interpret(ktape, 55.0, x.data(), order, out.data());
+  long same = 0;
+  for (int n = 0; n < ktape.size(); ++n)
+    for (int k = 0; k <= order; ++k) same += out[static_cast<size_t>(n) * (order + 1) + k] == ref.coeffs(n)[k];
+  return same;
+}
+
 // The kernels of each other ISA's copy this CPU runs (cmake/MarsimIsa.cmake:
 // the same generated sources, compiled with -march=ISA), every kernel and
 // node, orders 1..kMaxOrder, against the baseline interpreter: within the
 // rounding allowance above (FMA contraction and vector code round
-// otherwise); in the exact build (MARSIM_TSI_EXACT, whose copies compile
-// without contraction) bit for bit.
+// otherwise); in the exact build (MARSIM_TSI_EXACT) bit for bit. The
+// copy's own interpreter gives the baseline's numbers bit for bit in every
+// build: series.h's exact forms never fuse a product into an FMA.
 TEST(CompiledKernels, EveryIsaCopysKernelsMatchTheInterpreter) {
   const FlightSetup& setup = woolley();
   int copies = 0;
@@ -360,7 +378,7 @@ TEST(CompiledKernels, EveryIsaCopysKernelsMatchTheInterpreter) {
     if (entry == nullptr || !isa::cpu_supports(which)) continue;
     ++copies;
     ASSERT_EQ(entry->num_kernels(), taylor::compiled::num_kernels()) << isa::name(which);
-    long compared = 0, identical = 0;
+    long compared = 0, identical = 0, interpreted_alike = 0;
     for (int i = 0; i < entry->num_kernels(); ++i) {
       const Kernel& k = entry->kernel(i);
       EXPECT_NE(&k, &taylor::compiled::kernel(i)) << "the copy's own kernel table";
@@ -374,6 +392,7 @@ TEST(CompiledKernels, EveryIsaCopysKernelsMatchTheInterpreter) {
         Series<double> ref(&ktape, order);
         ref.compute(55.0, kcase.x.data(), order);
         const auto scale = rounding_errors(ktape, ref, order);
+        interpreted_alike += same_as_copys_interpreter(*entry, ktape, ref, kcase.x, order);
         for (int n = 0; n < ktape.size(); ++n) {
           std::string first;
           EXPECT_EQ(count_mismatches(cs.row(n), ref.coeffs(n), scale[n], order, &first), 0)
@@ -383,9 +402,10 @@ TEST(CompiledKernels, EveryIsaCopysKernelsMatchTheInterpreter) {
         }
       }
     }
-    std::printf("%s copy: %ld coefficients compared, %ld bit for bit the interpreter's\n", isa::name(which),
-                compared, identical);
+    std::printf("%s copy: %ld coefficients compared, %ld bit for bit the interpreter's; its interpreter: %ld\n",
+                isa::name(which), compared, identical, interpreted_alike);
     EXPECT_GT(compared, 100000);
+    EXPECT_EQ(interpreted_alike, compared) << isa::name(which) << ": the copy's interpreter rounds as the baseline's";
     if (MARSIM_TEST_TSI_EXACT) {
       EXPECT_EQ(identical, compared) << isa::name(which) << ": the exact kernels round as the interpreter";
     }
@@ -506,8 +526,8 @@ TEST(CompiledKernels, AHandedOnRowArrayGivesTheCoefficientsOfANewOne) {
 }
 
 // The shipped ascents find a kernel for every tape they meet, and fly as
-// the interpreter does (to the tolerance, not bitwise: the kernels round
-// differently).
+// the interpreter does: to the tolerance (the fast kernels round
+// differently), bit for bit in the exact build.
 TEST(CompiledKernels, FlightsUseThemAndAgreeWithTheInterpreter) {
   for (const char* name : {"mars_woolley.ini", "mars_benito.ini", "coast_only.ini"}) {
     FlightSetup s = prepare_flight(load_scenario(std::string(MARSIM_SOURCE_DIR) + "/scenarios/" + name));
@@ -523,6 +543,9 @@ TEST(CompiledKernels, FlightsUseThemAndAgreeWithTheInterpreter) {
     for (int i = 0; i < kStateSize; ++i) {
       const double scale = i < 3 ? 3.4e6 : (i < 6 ? 3e3 : 100.0);
       EXPECT_NEAR(a.flight.coast_end.x[i], b.flight.coast_end.x[i], 1e-9 * scale) << name << " " << i;
+      if (MARSIM_TEST_TSI_EXACT) {
+        EXPECT_EQ(a.flight.coast_end.x[i], b.flight.coast_end.x[i]) << name << " " << i;
+      }
     }
   }
 }
