@@ -51,9 +51,6 @@ foreach(isa ${MARSIM_ISA_VARIANTS})
   add_library(marsim_tsi_kernels_${tag} OBJECT ${marsim_tsi_kernels_sources})
   set_target_properties(marsim_tsi_kernels_${tag} PROPERTIES UNITY_BUILD OFF)
   target_compile_options(marsim_tsi_kernels_${tag} PRIVATE -march=${isa})
-  if(MARSIM_TSI_EXACT)  # series.h's arithmetic to the bit: no a*b+c fused into an FMA
-    target_compile_options(marsim_tsi_kernels_${tag} PRIVATE -ffp-contract=off)
-  endif()
   target_link_libraries(marsim_tsi_kernels_${tag} PRIVATE marsim_taylor Boost::headers)
   add_dependencies(marsim_tsi_kernels_${tag} marsim_tsi_kernels_generated)
 endforeach()
@@ -65,5 +62,5 @@ install(TARGETS marsim_tsi_kernels EXPORT marsimTargets ARCHIVE DESTINATION ${CM
 # (sim/propagators/CMakeLists.txt), built without optimisation
 # (marsim_kernels).
 if(MARSIM_BUILD_TESTS)
-  marsim_kernels(marsim_kernels_exact gen_kernels ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels_exact 2 --exact)
+  marsim_kernels(marsim_kernels_exact gen_kernels ${CMAKE_CURRENT_BINARY_DIR}/taylor_kernels_exact 2 --exact --reference)
 endif()

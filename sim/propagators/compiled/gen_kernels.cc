@@ -7,7 +7,12 @@
 // the table of operations (sim/taylor/ops.h). Nothing is derived by hand:
 // the code is a transcription of the tape.
 //
-//   gen_kernels OUTDIR NUM_FILES [--exact]
+//   gen_kernels OUTDIR NUM_FILES [--exact [--reference]]
+//
+// --exact: in series.h's exact arithmetic (MARSIM_TSI_EXACT: the kernels
+// the flights run, bit for bit the interpreter's); with --reference in
+// namespace compiled::exact, a second set beside the flights' own
+// (compiled_kernels_test's).
 //
 // writes OUTDIR/kernels_0.cc .. kernels_{NUM_FILES-1}.cc (the kernels, spread
 // over the files so a parallel build compiles them side by side) and
@@ -56,16 +61,17 @@ std::vector<std::unique_ptr<Tape<double>>> record_distinct_tapes(std::vector<com
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: gen_kernels OUTDIR NUM_FILES [--exact]\n");
+    std::fprintf(stderr, "usage: gen_kernels OUTDIR NUM_FILES [--exact [--reference]]\n");
     return 2;
   }
   const std::string dir = argv[1];
   const int num_files = std::stoi(argv[2]);
   const bool exact = argc > 3 && std::string(argv[3]) == "--exact";
+  const bool reference = exact && argc > 4 && std::string(argv[4]) == "--reference";
   std::vector<compiled::KernelSource> srcs;
   const auto tapes = record_distinct_tapes(&srcs);
   compiled::write_kernels(srcs, dir, num_files, exact,
-                          exact ? "marsim::taylor::compiled::exact" : "marsim::taylor::compiled",
+                          reference ? "marsim::taylor::compiled::exact" : "marsim::taylor::compiled",
                           "sim/propagators/compiled/gen_kernels.cc from the flight model's tapes");
   std::printf("gen_kernels: %zu kernels in %d files (%s)\n", srcs.size(), num_files, exact ? "exact" : "fast");
   return 0;
