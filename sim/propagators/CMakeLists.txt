@@ -39,6 +39,13 @@ marsim_gtest(rk_dense_test test/rk_dense_test.cc DEPENDS marsim_flight marsim_pr
 marsim_gtest(tsi_flat_drag_test test/tsi_flat_drag_test.cc DEPENDS marsim_flight marsim_propagators)
 # Each ISA's copy flies its ISA's flights and agrees with the others (cmake/MarsimIsa.cmake).
 marsim_gtest(isa_copies_test test/isa_copies_test.cc DEPENDS marsim_flight marsim_propagators marsim_isa)
+# The exact build's kernels land where the flights call them (compiled/test/exact_namespace.cmake).
+if(MARSIM_BUILD_TESTS AND NOT MARSIM_KERNELS_PREBUILT)
+  add_test(NAME propagators.exact_kernels_namespace
+           COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:gen_kernels> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/exact_namespace
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compiled/test/exact_namespace.cmake)
+  set_tests_properties(propagators.exact_kernels_namespace PROPERTIES LABELS unit TIMEOUT 120)
+endif()
 # The copies' symbols: none shared with the baseline but non-inline ones (the ODR check, nm).
 if(MARSIM_BUILD_TESTS)
   foreach(isa ${MARSIM_ISA_VARIANTS})
