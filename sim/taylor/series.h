@@ -20,12 +20,17 @@ namespace marsim::taylor {
 // a * b, never fused with a following addition into an FMA: the product
 // leaves through an empty asm in a register, which the compiler cannot
 // see through (-ffp-contract=fast and -march=x86-64-v3 would fuse it).
+// On x86 only where the ISA has FMA: without, there is nothing to fuse
+// into, and the asm cost the baseline interpreter 40 % of its speed (it
+// kept GCC from vectorising its sums; docs/tsi.md, "Instruction sets").
 template <class S>
 inline S unfused_mul(const S& a, const S& b) {
   S p = a * b;
   if constexpr (std::is_same_v<S, double>) {
 #if defined(__x86_64__) || defined(__i386__)
+#if defined(__FMA__) || defined(__FMA4__)
     asm("" : "+x"(p));
+#endif
 #else
     asm("" : "+m"(p));
 #endif
