@@ -8,8 +8,6 @@
 namespace marsim::atmosphere {
 namespace {
 
-constexpr double kMetresPerKm = 1e3;
-
 // The change of one section's coefficients: op.k times the section's rows
 // of delta and (pinned) the change of the value and slope per km imposed.
 std::vector<double> project(const SectionOperator& op, const std::vector<double>& delta, double dy_a,

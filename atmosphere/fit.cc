@@ -12,7 +12,6 @@ namespace {
 // Units: the table and the fit's section search are in kilometres (h_km,
 // slopes per km); the polynomials the profile holds are in metres (mid_m,
 // half_m, evaluated at h_m). These two are the only conversions.
-constexpr double kMetresPerKm = 1e3;
 double m_of_km(double h_km) { return h_km * kMetresPerKm; }
 double per_km_of_per_m(double slope_per_m) { return slope_per_m * kMetresPerKm; }
 

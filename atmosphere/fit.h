@@ -11,6 +11,9 @@
 
 namespace marsim::atmosphere {
 
+// The fits' heights are in km, their polynomials' variable in m.
+inline constexpr double kMetresPerKm = 1e3;
+
 struct FitCriteria {
   int max_degree = 8;            // thesis: 8 for temperature, 10 for ln rho
   double max_deviation = 1.0;    // largest |fit - table| allowed
