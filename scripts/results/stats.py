@@ -9,6 +9,8 @@ import numpy as np
 MIN_CASES = 100
 SEED = 20261220  # any fixed number: the bootstrap draws are then reproducible
 RESAMPLES = 2000
+CHUNK = 100  # resamples worked on at a time: 100 x 10,000 cases is 8 MB (cache-sized), not 160 MB;
+# every draw's figure is computed from its own row alone, so chunking changes no digit
 
 
 def percentile(xs, q):
@@ -28,7 +30,8 @@ def resamples(n, count=RESAMPLES):
 def percentile_ci(xs, q):
     """The 95 % percentile-bootstrap interval of the q-th percentile."""
     a = np.asarray(xs, dtype=float)
-    vals = np.percentile(a[resamples(len(a))], q, axis=1)
+    idx = resamples(len(a))
+    vals = np.concatenate([np.percentile(a[idx[i:i + CHUNK]], q, axis=1) for i in range(0, len(idx), CHUNK)])
     return float(np.percentile(vals, 2.5)), float(np.percentile(vals, 97.5))
 
 
@@ -54,12 +57,17 @@ def correlation(a, b):
 def share_ci(a, b):
     """The 95 % bootstrap interval of r^2 of b on a (paired resampling)."""
     idx = resamples(len(a))
-    x, y = np.asarray(a, dtype=float)[idx], np.asarray(b, dtype=float)[idx]
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    r2 = np.concatenate([_r2_of_draws(a[idx[i:i + CHUNK]], b[idx[i:i + CHUNK]]) for i in range(0, len(idx), CHUNK)])
+    return (float(np.percentile(r2, 2.5)), float(np.percentile(r2, 97.5))) if len(r2) else (None, None)
+
+
+def _r2_of_draws(x, y):
+    """r^2 of each row's pairs (a row: one bootstrap draw); rows where a side does not vary are left out."""
     x, y = x - x.mean(axis=1, keepdims=True), y - y.mean(axis=1, keepdims=True)
     sxx, syy = (x * x).sum(axis=1), (y * y).sum(axis=1)
     keep = (sxx > 0) & (syy > 0)
-    r2 = (x * y).sum(axis=1)[keep] ** 2 / (sxx[keep] * syy[keep])
-    return (float(np.percentile(r2, 2.5)), float(np.percentile(r2, 97.5))) if len(r2) else (None, None)
+    return (x * y).sum(axis=1)[keep] ** 2 / (sxx[keep] * syy[keep])
 
 
 def joint_r2(columns, y):
