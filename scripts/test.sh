@@ -4,7 +4,10 @@
 #   --sanitize  builds a second tree (build-asan, or $BUILD_DIR_ASAN) with
 #               AddressSanitizer and UndefinedBehaviorSanitizer
 #               (-DMARSIM_SANITIZE=ON; -O1 with line tables, no benchmarks,
-#               no Java jar)
+#               no Java jar; each library a unity source, as the first run
+#               builds them (setup.sh --run): 909 -> 785 CPU-s, and the suite
+#               then sees a unity build break while the normal tree still
+#               compiles every file on its own)
 #               and runs the tests labelled unit and sanitize there (the
 #               in-process tests, the hostile-bus and fault tests:
 #               tests/CMakeLists.txt); any sanitizer report fails the test
@@ -42,7 +45,7 @@ if [ "$sanitize" = 1 ]; then
   export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/scripts/sanitizer.supp:print_suppressions=0}"
   # No Java jar either: no test of the two labels uses it.
   [ "$setup" = 0 ] || "$here/scripts/setup.sh" "$build" -DMARSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DMARSIM_BUILD_BENCHMARKS=OFF -DMARSIM_BUILD_JAVA=OFF \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DMARSIM_BUILD_BENCHMARKS=OFF -DMARSIM_BUILD_JAVA=OFF -DCMAKE_UNITY_BUILD=ON \
     "-DMARSIM_KERNELS_PREBUILT=${MARSIM_KERNELS_PREBUILT:-}"
   [ $# -gt 0 ] || set -- -L 'unit|sanitize'
 else
