@@ -31,6 +31,6 @@ set_tests_properties(python.marsim_log PROPERTIES
 # the step ends at the knots and the float128 reference between them
 # (tests/python_dense.py; the bounds are docs/trajectory.md's).
 add_test(NAME python.dense COMMAND bash ${MARSIM_SOURCE_DIR}/tests/python_dense.sh)
-set_tests_properties(python.dense PROPERTIES
+set_tests_properties(python.dense PROPERTIES COST 35
   ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR};MARSIM_PYTHON_DIR=${MARSIM_PYTHON_DIR}"
   TIMEOUT 300 LABELS system)

@@ -55,4 +55,12 @@ fi
 [ "$setup" = 1 ] || [ -f "$build/CTestTestfile.cmake" ] || { echo "test.sh: $build is not set up (scripts/test.sh without --tests-only)" >&2; exit 2; }
 [ "$build_only" = 0 ] || exit 0
 cd "$build"
-ctest --output-on-failure -j"$(nproc)" "$@"
+# The sanitizer suite runs two tests a core: its system tests wait on their
+# processes about half the time (alone at -j2 on 2 cores: 74 s, 78 CPU-s),
+# so the unit tests fill the wait (the whole suite on a clone of 7d7c1f1,
+# longest first: 131 s at -j2, 107 at -j3, 71-81 at -j4). The normal suite
+# shares the machine with the sanitizer build in CI (.ci/run), which takes
+# whatever it leaves.
+jobs="$(nproc)"
+[ "$sanitize" = 0 ] || jobs=$((2 * jobs))
+ctest --output-on-failure -j"$jobs" "$@"

@@ -8,6 +8,17 @@
 set(sanitized_system_tests distributed_matches_solo drop_messages kill_process malformed_messages
     forged_ticks authenticated_run output_integrity stopped_participant atmosphere_queries
     launcher_killed replay secure_bus range_messages)
+# Which tests start first: ctest runs those of the highest COST first. A
+# fresh tree (CI's) has no cost data of an earlier run
+# (Testing/Temporary/CTestCostData.txt), and ctest then starts the tests in
+# the order they are declared: the longest started last and ran on alone
+# while the other core idled (CI's sanitizer suite: authenticated_run, 33
+# s, started 306th of 314). The costs are wall seconds of one -j2 run of
+# each tree (21 December 2026, the larger of the two trees' figures); they
+# order the tests and nothing else. view/ and python/ set their own.
+set(system_test_costs authenticated_run 33 log_check 21 multi_host 21 forged_ticks 20
+    distributed_matches_solo 20 kill_process 17 progress 15 output_integrity 14 log_fuzz 14
+    drop_messages 13 endings 12 replay 11 run_options 9 secure_bus 8 malformed_messages 8)
 foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_once kill_process
           replay malformed_messages atmosphere_queries forged_ticks authenticated_run output_integrity
           launcher_killed stopped_participant netns_marker workshop_run log_check log_fuzz run_subset progress
@@ -20,6 +31,12 @@ foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_on
   endif()
   set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
                        TIMEOUT 180 LABELS "${labels}")
+  list(FIND system_test_costs ${t} at)
+  if(at GREATER -1)
+    math(EXPR at "${at} + 1")
+    list(GET system_test_costs ${at} cost)
+    set_tests_properties(system.${t} PROPERTIES COST ${cost})
+  endif()
 endforeach()
 # 300 marsim-log runs and 150 Python reads of damaged logs (slower under the sanitizers).
 set_tests_properties(system.log_fuzz PROPERTIES TIMEOUT 600)
@@ -42,7 +59,7 @@ set_tests_properties(build.options PROPERTIES TIMEOUT 300)
 
 # scripts/plots.sh makes every figure of docs/figures.md.
 add_test(NAME figures.plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh)
-set_tests_properties(figures.plots PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+set_tests_properties(figures.plots PROPERTIES COST 27 ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
 
 # Every tool answers --help and --version (docs/tools.md).
 add_test(NAME tools.help_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_version.sh)
@@ -88,18 +105,18 @@ endif()
 # docs/results.md is what scripts/results.py makes of docs/results/*.csv,
 # byte for byte, and its quick form says it is one (docs/sweeps.md).
 add_test(NAME study.results_chapter COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_chapter.sh)
-set_tests_properties(study.results_chapter PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
+set_tests_properties(study.results_chapter PROPERTIES COST 20 ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
                      LABELS system)
 
 # The shipped CSVs are the current binary's: 30 of their rows, over ten
 # sweeps, flown again give the same digits (tests/results_refly.sh).
 add_test(NAME study.results_refly COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results_refly.sh)
-set_tests_properties(study.results_refly PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
+set_tests_properties(study.results_refly PROPERTIES COST 11 ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 300
                      LABELS system)
 
 # The study in its quick form (3 values an axis): every table and figure is
 # made and every case has its row (scripts/study.sh --quick, docs/sweeps.md).
 if(Python3_EXECUTABLE)
   add_test(NAME study.quick COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/study.sh --quick ${CMAKE_BINARY_DIR}/study_quick)
-  set_tests_properties(study.quick PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 900)
+  set_tests_properties(study.quick PROPERTIES COST 28 ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 900)
 endif()
