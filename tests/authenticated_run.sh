@@ -90,9 +90,20 @@ forged() {  # forged NAME [run.sh options]
   timeout 120 "$runsh" "$woolley" --lcm-url "$LCM_DEFAULT_URL" --run-id "$id" --out "$tmp/$name" "$@" > /dev/null 2> "$tmp/$name.err" || true
   wait "$inj" || { cat "$tmp/$name.inject"; fail "$name: the injector sent nothing"; }
 }
-forged forged_plain --insecure
-cmp -s "$tmp/plain/summary.json" "$tmp/forged_plain/summary.json" &&
-  fail "20 forged engine-off commands did not change an unkeyed run (the test's attack no longer works)"
+# The attack is a race: a forged command is taken only if it reaches the
+# clock after it has moved to the command's frame and before guidance's
+# answer does. On a loaded machine all 20 can lose it (CI's dry run of
+# 8976605, this test started beside the suite's heaviest), so up to three
+# unkeyed runs are forged; one changed run shows the attack works.
+changed=0
+for attempt in 1 2 3; do
+  forged forged_plain --insecure
+  if ! cmp -s "$tmp/plain/summary.json" "$tmp/forged_plain/summary.json"; then changed=1; break; fi
+  echo "forged unkeyed run $attempt: every forged command lost the race to guidance's answer"
+  rm -rf "$tmp/forged_plain"
+done
+[ "$changed" = 1 ] ||
+  fail "20 forged engine-off commands did not change an unkeyed run in 3 runs (the test's attack no longer works)"
 forged forged_keyed --key "$key"
 grep -q " 20 forged engine-off commands sent" "$tmp/forged_keyed.inject" || { cat "$tmp/forged_keyed.inject"; fail "fewer than 20 forged commands sent to the keyed run"; }
 same keyed1 forged_keyed run.lcmlog trajectory.csv summary.json
