@@ -31,13 +31,11 @@ foreach(t distributed_matches_solo repeat_identical drop_messages two_runs_at_on
   endif()
   set_tests_properties(system.${t} PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}"
                        TIMEOUT 180 LABELS "${labels}")
-  list(FIND system_test_costs ${t} at)
-  if(at GREATER -1)
-    math(EXPR at "${at} + 1")
-    list(GET system_test_costs ${at} cost)
-    set_tests_properties(system.${t} PROPERTIES COST ${cost})
-  endif()
 endforeach()
+while(system_test_costs)
+  list(POP_FRONT system_test_costs t cost)
+  set_tests_properties(system.${t} PROPERTIES COST ${cost})
+endwhile()
 # 300 marsim-log runs and 150 Python reads of damaged logs (slower under the sanitizers).
 set_tests_properties(system.log_fuzz PROPERTIES TIMEOUT 600)
 

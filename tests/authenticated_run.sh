@@ -97,10 +97,10 @@ forged() {  # forged NAME [run.sh options]
 # unkeyed runs are forged; one changed run shows the attack works.
 changed=0
 for attempt in 1 2 3; do
+  rm -rf "$tmp/forged_plain"  # the last attempt's outputs stay for a failure's diagnosis
   forged forged_plain --insecure
   if ! cmp -s "$tmp/plain/summary.json" "$tmp/forged_plain/summary.json"; then changed=1; break; fi
-  echo "forged unkeyed run $attempt: every forged command lost the race to guidance's answer"
-  rm -rf "$tmp/forged_plain"
+  echo "forged unkeyed run $attempt: its summary is the unforged run's"
 done
 [ "$changed" = 1 ] ||
   fail "20 forged engine-off commands did not change an unkeyed run in 3 runs (the test's attack no longer works)"

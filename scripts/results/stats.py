@@ -9,8 +9,8 @@ import numpy as np
 MIN_CASES = 100
 SEED = 20261220  # any fixed number: the bootstrap draws are then reproducible
 RESAMPLES = 2000
-CHUNK = 100  # resamples worked on at a time: 100 x 10,000 cases is 8 MB (cache-sized), not 160 MB;
-# every draw's figure is computed from its own row alone, so chunking changes no digit
+CHUNK = 100  # draws gathered at a time: 100 x 10,000 cases is 8 MB, where all 2000 at once were a new
+# 160 MB array a call; each draw's figure comes from its own row alone, so chunking changes no digit
 
 
 def percentile(xs, q):
@@ -29,9 +29,7 @@ def resamples(n, count=RESAMPLES):
 
 def percentile_ci(xs, q):
     """The 95 % percentile-bootstrap interval of the q-th percentile."""
-    a = np.asarray(xs, dtype=float)
-    idx = resamples(len(a))
-    vals = np.concatenate([np.percentile(a[idx[i:i + CHUNK]], q, axis=1) for i in range(0, len(idx), CHUNK)])
+    vals = _over_draws(lambda x: np.percentile(x, q, axis=1), xs)
     return float(np.percentile(vals, 2.5)), float(np.percentile(vals, 97.5))
 
 
@@ -56,10 +54,16 @@ def correlation(a, b):
 
 def share_ci(a, b):
     """The 95 % bootstrap interval of r^2 of b on a (paired resampling)."""
-    idx = resamples(len(a))
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    r2 = np.concatenate([_r2_of_draws(a[idx[i:i + CHUNK]], b[idx[i:i + CHUNK]]) for i in range(0, len(idx), CHUNK)])
+    r2 = _over_draws(_r2_of_draws, a, b)
     return (float(np.percentile(r2, 2.5)), float(np.percentile(r2, 97.5))) if len(r2) else (None, None)
+
+
+def _over_draws(f, *columns):
+    """f of the bootstrap draws of the columns (paired: the same draws of each; a row a draw), CHUNK
+    draws at a time, the results in draw order."""
+    idx = resamples(len(columns[0]))
+    cols = [np.asarray(c, dtype=float) for c in columns]
+    return np.concatenate([f(*(c[idx[i:i + CHUNK]] for c in cols)) for i in range(0, len(idx), CHUNK)])
 
 
 def _r2_of_draws(x, y):
